@@ -1,0 +1,151 @@
+"""`gtd-data`: validate, import, export, split, re-derive masks and summarise gtd-v1 datasets."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from gtd.coco import export_coco, import_coco
+from gtd.config import ConfigError
+from gtd.convert import import_labelme, rebuild_masks
+from gtd.dataset import Problem, list_ids, random_split, read_info, validate_dataset, write_splits
+from gtd.io import DatasetError
+from gtd.stats import dataset_stats, pos_weight
+
+
+def _print_problems(problems: list[Problem]) -> None:
+    for p in problems:
+        print(f"{p.path}: {p.reason}", file=sys.stderr)
+
+
+def _validate(args: argparse.Namespace) -> int:
+    problems = validate_dataset(args.root)
+    _print_problems(problems)
+    if problems:
+        print(f"{len(problems)} problem(s) in {args.root}", file=sys.stderr)
+        return 1
+    print(f"{args.root}: valid gtd-v1 dataset, {len(list_ids(args.root))} images")
+    return 0
+
+
+def _import_labelme(args: argparse.Namespace) -> int:
+    n, problems = import_labelme(args.src, args.root)
+    _print_problems(problems)
+    print(
+        f"imported {n} labelme file(s) into {args.root}"
+        + (f", skipped {len(problems)}" if problems else "")
+    )
+    return 1 if problems else 0
+
+
+def _import_coco(args: argparse.Namespace) -> int:
+    counts = import_coco(args.json, args.root, images_dir=args.images)
+    print(
+        f"imported {counts['images']} images, {counts['annotations']} annotations into {args.root}"
+    )
+    return 0
+
+
+def _export_coco(args: argparse.Namespace) -> int:
+    counts = export_coco(args.root, args.out)
+    print(f"wrote {args.out}: {counts['images']} images, {counts['annotations']} annotations")
+    return 0
+
+
+def _split(args: argparse.Namespace) -> int:
+    read_info(args.root)
+    splits = random_split(list_ids(args.root), test_fraction=args.test_fraction, seed=args.seed)
+    write_splits(args.root, splits)
+    print(
+        f"{args.root}: train {len(splits['train'])}, test {len(splits['test'])} (seed {args.seed})"
+    )
+    return 0
+
+
+def _masks(args: argparse.Namespace) -> int:
+    n, problems = rebuild_masks(args.root)
+    _print_problems(problems)
+    print(f"wrote {n} mask(s) in {Path(args.root) / 'masks'}")
+    return 1 if problems else 0
+
+
+def _stats(args: argparse.Namespace) -> int:
+    read_info(args.root)
+    stats = dataset_stats(args.root, split=args.split)
+    stats["pos_weight"] = pos_weight(stats)
+    if args.json:
+        print(json.dumps(stats, indent=2))
+        return 0
+    print(
+        f"{args.root}: {stats['images']} images, {stats['labelled_images']} labelled, {stats['pixels']} valid pixels"
+    )
+    print(
+        f"{'grasp type':<12} {'pixels':>12} {'frequency':>10} {'images':>8} {'polygons':>9} {'pos_weight':>11}"
+    )
+    for (name, row), w in zip(stats["per_class"].items(), stats["pos_weight"], strict=True):
+        print(
+            f"{name:<12} {row['pixels']:>12} {row['frequency']:>10.4f} {row['images']:>8} {row['polygons']:>9} {w:>11.2f}"
+        )
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The `gtd-data` argument parser."""
+    parser = argparse.ArgumentParser(prog="gtd-data", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("validate", help="list every problem with file and reason; exit 1 if any")
+    p.add_argument("root", type=Path)
+    p.set_defaults(func=_validate)
+    p = sub.add_parser("import-labelme", help="import a folder of labelme JSON files (+ images)")
+    p.add_argument("src", type=Path)
+    p.add_argument("root", type=Path)
+    p.set_defaults(func=_import_labelme)
+    p = sub.add_parser("import-coco", help="import COCO JSON whose categories are grasp types")
+    p.add_argument("json", type=Path)
+    p.add_argument("root", type=Path)
+    p.add_argument(
+        "--images",
+        type=Path,
+        default=None,
+        help="folder that file_name is relative to (default: the JSON's)",
+    )
+    p.set_defaults(func=_import_coco)
+    p = sub.add_parser(
+        "export-coco", help="write COCO JSON, one annotation per image, type and polygon/RLE"
+    )
+    p.add_argument("root", type=Path)
+    p.add_argument("out", type=Path)
+    p.set_defaults(func=_export_coco)
+    p = sub.add_parser("split", help="seeded random train/test split")
+    p.add_argument("root", type=Path)
+    p.add_argument("--test-fraction", type=float, default=0.1)
+    p.add_argument("--seed", type=int, default=0)
+    p.set_defaults(func=_split)
+    p = sub.add_parser("masks", help="re-derive mask PNGs from the labelme labels")
+    p.add_argument("root", type=Path)
+    p.set_defaults(func=_masks)
+    p = sub.add_parser(
+        "stats", help="images, per-type pixel frequencies, polygon counts, pos_weight"
+    )
+    p.add_argument("root", type=Path)
+    p.add_argument("--split", default=None)
+    p.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    p.set_defaults(func=_stats)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of `gtd-data`."""
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.func(args))
+    except (DatasetError, ConfigError, ValueError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,500 @@
+"""The `gtd-v1` dataset format on disk: `dataset.yaml`, images, depth, labels, masks, splits.
+
+```
+ROOT/dataset.yaml       DatasetInfo
+ROOT/images/ID.png|jpg  RGB
+ROOT/depth/ID.png       optional, uint16 in depth_scale units, 0 = unknown
+ROOT/labels/ID.json     labelme schema
+ROOT/masks/ID.png       uint8, bit k = grasp type k, bit 7 = ignore
+ROOT/splits/NAME.txt    one ID a line
+```
+A sample's image is written last, so an ID is listed only once all its files are complete.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from gtd.io import (
+    DatasetError,
+    atomic_write_bytes,
+    atomic_write_text,
+    read_image,
+    read_raw,
+    write_png,
+)
+from gtd.labelme import (
+    LabelmeDoc,
+    LabelmeError,
+    check_points_in_image,
+    doc_masks,
+    read_labelme,
+    write_labelme,
+)
+from gtd.masks import pack_masks, unpack_masks
+from gtd.taxonomy import GRASP_TYPES, IGNORE_BIT, NUM_CLASSES
+
+FORMAT_VERSION = "gtd-v1"
+MASK_ENCODING = "bitpacked-uint8-v1"
+IMAGE_EXTENSIONS = (".png", ".jpg", ".jpeg")
+_UNUSED_BITS = 0xFF & ~((1 << NUM_CLASSES) - 1) & ~(1 << IGNORE_BIT)
+
+
+@dataclass
+class DatasetInfo:
+    """Contents of `dataset.yaml`.
+
+    Attributes:
+        name: dataset name.
+        version: format version, always "gtd-v1".
+        classes: grasp types in channel/bit order; must equal `gtd.taxonomy.GRASP_TYPES`.
+        mask_encoding: "bitpacked-uint8-v1".
+        image_size: [width, height] when all images share one size, else None.
+        depth_scale: metres per depth PNG unit.
+        objects: object names that appear.
+        source: where the images come from.
+        licence: licence of the data.
+        intrinsics: camera intrinsics {fx, fy, cx, cy} in pixels, if known.
+        extra: other keys, preserved.
+    """
+
+    name: str = "gtd"
+    version: str = FORMAT_VERSION
+    classes: list[str] = field(default_factory=lambda: list(GRASP_TYPES))
+    mask_encoding: str = MASK_ENCODING
+    image_size: list[int] | None = None
+    depth_scale: float = 0.001
+    objects: list[str] = field(default_factory=list)
+    source: str = ""
+    licence: str = ""
+    intrinsics: dict[str, float] | None = None
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
+class Sample:
+    """One sample read from disk: `image` (H, W, 3) uint8, `depth` (H, W) float32 metres (0 =
+    unknown) or None, `masks` (6, H, W) bool and `ignore` (H, W) bool (None when unlabelled),
+    `labels` the labelme document or None."""
+
+    id: str
+    image: np.ndarray
+    depth: np.ndarray | None
+    masks: np.ndarray | None
+    ignore: np.ndarray | None
+    labels: LabelmeDoc | None
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One validation finding: the file and what is wrong with it."""
+
+    path: str
+    reason: str
+
+    def __str__(self) -> str:
+        return f"{self.path}: {self.reason}"
+
+
+def read_info(root: str | os.PathLike[str]) -> DatasetInfo:
+    """Read and check `ROOT/dataset.yaml`.
+
+    Raises:
+        DatasetError: missing or invalid file, another format version, other classes.
+    """
+    path = Path(root) / "dataset.yaml"
+    if not path.is_file():
+        raise DatasetError(
+            path,
+            "not found; is this a gtd-v1 dataset folder? (`gtd-data import-labelme` makes one)",
+        )
+    try:
+        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except yaml.YAMLError as e:
+        raise DatasetError(path, f"invalid YAML: {e}") from None
+    if not isinstance(raw, dict):
+        raise DatasetError(path, "must be a YAML mapping")
+    known = {f.name for f in dataclasses.fields(DatasetInfo)} - {"extra"}
+    info = DatasetInfo(**{k: v for k, v in raw.items() if k in known})
+    info.extra = {k: v for k, v in raw.items() if k not in known}
+    if info.version != FORMAT_VERSION:
+        raise DatasetError(path, f"version {info.version!r} is not {FORMAT_VERSION!r}")
+    if list(info.classes) != list(GRASP_TYPES):
+        raise DatasetError(
+            path, f"classes {info.classes} differ from the grasp types {list(GRASP_TYPES)}"
+        )
+    if info.mask_encoding != MASK_ENCODING:
+        raise DatasetError(path, f"mask_encoding {info.mask_encoding!r} is not {MASK_ENCODING!r}")
+    if not isinstance(info.depth_scale, int | float) or info.depth_scale <= 0:
+        raise DatasetError(path, f"depth_scale must be a positive number, got {info.depth_scale!r}")
+    return info
+
+
+def write_info(root: str | os.PathLike[str], info: DatasetInfo) -> None:
+    """Write `ROOT/dataset.yaml` atomically."""
+    data = dataclasses.asdict(info)
+    data.update(data.pop("extra"))
+    atomic_write_text(Path(root) / "dataset.yaml", yaml.safe_dump(data, sort_keys=False))
+
+
+def create_dataset(root: str | os.PathLike[str], info: DatasetInfo | None = None) -> Path:
+    """Create the folder layout and `dataset.yaml` (kept if one exists and `info` is None)."""
+    root = Path(root)
+    for sub in ("images", "depth", "labels", "masks", "splits"):
+        (root / sub).mkdir(parents=True, exist_ok=True)
+    if info is not None or not (root / "dataset.yaml").exists():
+        write_info(root, info or DatasetInfo(name=root.name))
+    return root
+
+
+def image_file(root: str | os.PathLike[str], sample_id: str) -> Path:
+    """Path of a sample's image (PNG or JPEG).
+
+    Raises:
+        DatasetError: no image with that ID.
+    """
+    images = Path(root) / "images"
+    for ext in IMAGE_EXTENSIONS:
+        p = images / f"{sample_id}{ext}"
+        if p.is_file():
+            return p
+    raise DatasetError(images / f"{sample_id}.png", "image not found")
+
+
+def list_ids(root: str | os.PathLike[str]) -> list[str]:
+    """Sorted IDs of all images in `ROOT/images`."""
+    images = Path(root) / "images"
+    if not images.is_dir():
+        raise DatasetError(images, "folder not found")
+    return sorted(
+        p.stem
+        for p in images.iterdir()
+        if p.suffix.lower() in IMAGE_EXTENSIONS and not p.name.startswith(".")
+    )
+
+
+def encode_depth(depth: np.ndarray, *, depth_scale: float) -> np.ndarray:
+    """Metres (H, W) float -> uint16 PNG units; non-finite, <= 0 or out-of-range values become 0 (unknown)."""
+    units = np.where(np.isfinite(depth), depth / depth_scale, 0.0)
+    units = np.where((units > 0) & (units <= np.iinfo(np.uint16).max), np.round(units), 0.0)
+    return units.astype(np.uint16)
+
+
+def write_sample(
+    root: str | os.PathLike[str],
+    sample_id: str,
+    *,
+    image: np.ndarray,
+    depth: np.ndarray | None = None,
+    masks: np.ndarray | None = None,
+    ignore: np.ndarray | None = None,
+    labels: LabelmeDoc | None = None,
+    depth_scale: float = 0.001,
+    image_source: str | os.PathLike[str] | None = None,
+) -> None:
+    """Write one sample's files atomically, the image last.
+
+    Args:
+        image: (H, W, 3) uint8 RGB, written as PNG.
+        depth: (H, W) float32 metres, 0 or non-finite for unknown.
+        masks: (6, H, W) bool; when None and `labels` is given, derived from the labels.
+        ignore: (H, W) bool pixels to ignore.
+        labels: labelme document; its imagePath is set to the image's relative path.
+        image_source: a PNG/JPEG file holding `image`, copied byte for byte instead of re-encoding.
+    """
+    root = Path(root)
+    h, w = image.shape[:2]
+    suffix = Path(image_source).suffix.lower() if image_source is not None else ".png"
+    if suffix == ".jpeg":
+        suffix = ".jpg"
+    if suffix not in IMAGE_EXTENSIONS:
+        raise ValueError(f"{image_source}: images must be PNG or JPEG")
+    if depth is not None:
+        if depth.shape != (h, w):
+            raise ValueError(f"depth must be {(h, w)}, got {depth.shape}")
+        write_png(root / "depth" / f"{sample_id}.png", encode_depth(depth, depth_scale=depth_scale))
+    if labels is not None:
+        labels = dataclasses.replace(labels, image_path=f"../images/{sample_id}{suffix}")
+        write_labelme(root / "labels" / f"{sample_id}.json", labels)
+        if masks is None:
+            masks = doc_masks(labels)
+    if masks is not None:
+        if masks.shape != (NUM_CLASSES, h, w):
+            raise ValueError(f"masks must be {(NUM_CLASSES, h, w)}, got {masks.shape}")
+        write_png(root / "masks" / f"{sample_id}.png", pack_masks(masks, ignore=ignore))
+    if image_source is not None:
+        atomic_write_bytes(
+            root / "images" / f"{sample_id}{suffix}", Path(image_source).read_bytes()
+        )
+    else:
+        write_png(root / "images" / f"{sample_id}.png", image)
+
+
+def read_masks(
+    root: str | os.PathLike[str], sample_id: str
+) -> tuple[np.ndarray, np.ndarray] | None:
+    """Read (masks (6, H, W) bool, ignore (H, W) bool) from the mask PNG, else from the labels; None if neither."""
+    root = Path(root)
+    mask_path = root / "masks" / f"{sample_id}.png"
+    if mask_path.is_file():
+        packed = read_raw(mask_path)
+        if packed.ndim != 2 or packed.dtype != np.uint8:
+            raise DatasetError(
+                mask_path,
+                f"mask PNG must be single-channel 8-bit, got {packed.shape} {packed.dtype}",
+            )
+        return unpack_masks(packed)
+    label_path = root / "labels" / f"{sample_id}.json"
+    if label_path.is_file():
+        doc = read_labelme(label_path)
+        return doc_masks(doc), np.zeros((doc.image_height, doc.image_width), bool)
+    return None
+
+
+def read_depth(
+    root: str | os.PathLike[str], sample_id: str, *, depth_scale: float
+) -> np.ndarray | None:
+    """Read depth in metres (H, W) float32 (0 = unknown), or None if the sample has none."""
+    path = Path(root) / "depth" / f"{sample_id}.png"
+    if not path.is_file():
+        return None
+    raw = read_raw(path)
+    if raw.ndim != 2 or raw.dtype != np.uint16:
+        raise DatasetError(
+            path, f"depth PNG must be single-channel 16-bit, got {raw.shape} {raw.dtype}"
+        )
+    return raw.astype(np.float32) * np.float32(depth_scale)
+
+
+def read_sample(
+    root: str | os.PathLike[str], sample_id: str, *, info: DatasetInfo | None = None
+) -> Sample:
+    """Read all files of one sample (see `Sample`).
+
+    Raises:
+        DatasetError: a missing image or a file that breaks the format, naming it.
+    """
+    root = Path(root)
+    info = info or read_info(root)
+    image = read_image(image_file(root, sample_id))
+    label_path = root / "labels" / f"{sample_id}.json"
+    labels = read_labelme(label_path) if label_path.is_file() else None
+    found = read_masks(root, sample_id)
+    masks, ignore = found if found is not None else (None, None)
+    if masks is not None and masks.shape[1:] != image.shape[:2]:
+        raise DatasetError(
+            root / "masks" / f"{sample_id}.png",
+            f"size {masks.shape[1:]} differs from the image's {image.shape[:2]}",
+        )
+    depth = read_depth(root, sample_id, depth_scale=info.depth_scale)
+    if depth is not None and depth.shape != image.shape[:2]:
+        raise DatasetError(
+            root / "depth" / f"{sample_id}.png",
+            f"size {depth.shape} differs from the image's {image.shape[:2]}",
+        )
+    return Sample(sample_id, image, depth, masks, ignore, labels)
+
+
+def random_split(
+    ids: list[str], *, test_fraction: float = 0.1, seed: int = 0
+) -> dict[str, list[str]]:
+    """Seeded random train/test split of `ids` (the paper's 90/10 by default); each list sorted."""
+    if not 0.0 <= test_fraction < 1.0:
+        raise ValueError(f"test_fraction must be in [0, 1), got {test_fraction}")
+    order = np.random.default_rng(seed).permutation(len(ids))
+    n_test = round(len(ids) * test_fraction)
+    if test_fraction > 0 and n_test == 0 and len(ids) >= 2:
+        n_test = 1
+    shuffled = [sorted(ids)[i] for i in order]
+    return {"train": sorted(shuffled[n_test:]), "test": sorted(shuffled[:n_test])}
+
+
+def write_splits(root: str | os.PathLike[str], splits: dict[str, list[str]]) -> None:
+    """Write `ROOT/splits/NAME.txt` for every split, atomically."""
+    for name, ids in splits.items():
+        atomic_write_text(Path(root) / "splits" / f"{name}.txt", "".join(f"{i}\n" for i in ids))
+
+
+def read_split(root: str | os.PathLike[str], name: str) -> list[str]:
+    """IDs of split `name`.
+
+    Raises:
+        DatasetError: the split file is missing (run `gtd-data split`) or names a missing image.
+    """
+    path = Path(root) / "splits" / f"{name}.txt"
+    if not path.is_file():
+        raise DatasetError(path, f"split {name!r} not found; run `gtd-data split {root}`")
+    ids = [line.strip() for line in path.read_text(encoding="utf-8").splitlines() if line.strip()]
+    missing = sorted(set(ids) - set(list_ids(root)))
+    if missing:
+        raise DatasetError(path, f"{len(missing)} IDs have no image, e.g. {missing[0]!r}")
+    return ids
+
+
+def validate_dataset(root: str | os.PathLike[str]) -> list[Problem]:
+    """Check every file of a dataset; return all problems found (empty when valid)."""
+    root = Path(root)
+    problems: list[Problem] = []
+
+    def add(path: Path, reason: str) -> None:
+        problems.append(Problem(str(path), reason))
+
+    try:
+        info = read_info(root)
+    except DatasetError as e:
+        return [Problem(e.path, e.reason)]
+    try:
+        ids = list_ids(root)
+    except DatasetError as e:
+        return [Problem(e.path, e.reason)]
+    if not ids:
+        add(root / "images", "no images")
+    id_set = set(ids)
+    for sub, ext in (("labels", ".json"), ("masks", ".png"), ("depth", ".png")):
+        folder = root / sub
+        if folder.is_dir():
+            for p in sorted(folder.iterdir()):
+                if p.name.startswith("."):
+                    continue
+                if p.suffix != ext:
+                    add(p, f"unexpected file in {sub}/ (expected *{ext})")
+                elif p.stem not in id_set:
+                    add(p, "no image with this ID")
+    for sample_id in ids:
+        problems.extend(_validate_sample(root, sample_id, info))
+    problems.extend(_validate_splits(root, id_set))
+    return problems
+
+
+def _validate_sample(root: Path, sample_id: str, info: DatasetInfo) -> list[Problem]:
+    problems: list[Problem] = []
+    img_path = image_file(root, sample_id)
+    try:
+        image = read_image(img_path)
+    except DatasetError as e:
+        return [Problem(e.path, e.reason)]
+    h, w = image.shape[:2]
+    if info.image_size is not None and list(info.image_size) != [w, h]:
+        problems.append(
+            Problem(
+                str(img_path),
+                f"size {w}x{h} differs from dataset.yaml image_size {info.image_size}",
+            )
+        )
+    label_path = root / "labels" / f"{sample_id}.json"
+    if label_path.is_file():
+        try:
+            doc = read_labelme(label_path)
+        except LabelmeError as e:
+            problems.append(Problem(e.path, e.reason))
+        else:
+            if (doc.image_height, doc.image_width) != (h, w):
+                problems.append(
+                    Problem(
+                        str(label_path),
+                        f"imageHeight/imageWidth {doc.image_height}x{doc.image_width} differ from the image's {h}x{w}",
+                    )
+                )
+            problems.extend(
+                Problem(str(label_path), r) for r in check_points_in_image(doc, source=label_path)
+            )
+    mask_path = root / "masks" / f"{sample_id}.png"
+    if mask_path.is_file():
+        try:
+            packed = read_raw(mask_path)
+        except DatasetError as e:
+            problems.append(Problem(e.path, e.reason))
+        else:
+            if packed.ndim != 2 or packed.dtype != np.uint8:
+                problems.append(
+                    Problem(
+                        str(mask_path),
+                        f"must be single-channel uint8, got {packed.shape} {packed.dtype}",
+                    )
+                )
+            else:
+                if packed.shape != (h, w):
+                    problems.append(
+                        Problem(
+                            str(mask_path),
+                            f"size {packed.shape[1]}x{packed.shape[0]} differs from the image's {w}x{h}",
+                        )
+                    )
+                if (packed & _UNUSED_BITS).any():
+                    problems.append(
+                        Problem(
+                            str(mask_path),
+                            "bit 6 is set; only bits 0-5 (grasp types) and 7 (ignore) are defined",
+                        )
+                    )
+    depth_path = root / "depth" / f"{sample_id}.png"
+    if depth_path.is_file():
+        try:
+            raw = read_raw(depth_path)
+        except DatasetError as e:
+            problems.append(Problem(e.path, e.reason))
+        else:
+            if raw.ndim != 2 or raw.dtype != np.uint16:
+                problems.append(
+                    Problem(
+                        str(depth_path),
+                        f"must be single-channel uint16, got {raw.shape} {raw.dtype}",
+                    )
+                )
+            elif raw.shape != (h, w):
+                problems.append(
+                    Problem(
+                        str(depth_path),
+                        f"size {raw.shape[1]}x{raw.shape[0]} differs from the image's {w}x{h}",
+                    )
+                )
+    return problems
+
+
+def _validate_splits(root: Path, id_set: set[str]) -> list[Problem]:
+    problems: list[Problem] = []
+    seen: dict[str, str] = {}
+    folder = root / "splits"
+    if not folder.is_dir():
+        return problems
+    for path in sorted(folder.glob("*.txt")):
+        ids = [
+            line.strip() for line in path.read_text(encoding="utf-8").splitlines() if line.strip()
+        ]
+        if len(ids) != len(set(ids)):
+            problems.append(Problem(str(path), "lists an ID more than once"))
+        for i in sorted(set(ids)):
+            if i not in id_set:
+                problems.append(Problem(str(path), f"ID {i!r} has no image"))
+            elif i in seen and {seen[i], path.stem} == {"train", "test"}:
+                problems.append(Problem(str(path), f"ID {i!r} is in both train and test"))
+            seen.setdefault(i, path.stem)
+    return problems
+
+
+__all__ = [
+    "DatasetInfo",
+    "Problem",
+    "Sample",
+    "create_dataset",
+    "encode_depth",
+    "image_file",
+    "list_ids",
+    "random_split",
+    "read_depth",
+    "read_info",
+    "read_masks",
+    "read_sample",
+    "read_split",
+    "validate_dataset",
+    "write_info",
+    "write_sample",
+    "write_splits",
+]

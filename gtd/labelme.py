@@ -1,0 +1,296 @@
+"""labelme-schema JSON: our own strict reader and writer (labelme itself is GPL and Qt-heavy).
+
+One JSON per image: `version, flags, shapes[{label, points, group_id, shape_type, flags,
+description, mask?}], imagePath, imageData, imageHeight, imageWidth`. Unknown keys, at the top
+level and in shapes, round-trip unchanged. Points are (x, y) = (col, row) floats.
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+import os
+from dataclasses import dataclass, field
+from pathlib import Path, PureWindowsPath
+from typing import Any
+
+import numpy as np
+
+from gtd.io import DatasetError, atomic_write_text, decode_image, encode_png
+from gtd.masks import rasterize_shape
+from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES, class_index
+
+LABELME_VERSION = "5.5.0"
+
+# shape type -> (min points, max points or None)
+_POINT_COUNTS: dict[str, tuple[int, int | None]] = {
+    "polygon": (3, None),
+    "rectangle": (2, 2),
+    "circle": (2, 2),
+    "line": (2, 2),
+    "point": (1, 1),
+    "linestrip": (2, None),
+    "points": (1, None),
+    "mask": (2, 2),
+}
+_SHAPE_KEYS = {"label", "points", "group_id", "shape_type", "flags", "description", "mask"}
+_DOC_KEYS = {"version", "flags", "shapes", "imagePath", "imageData", "imageHeight", "imageWidth"}
+
+
+class LabelmeError(DatasetError):
+    """A labelme JSON file breaks the schema; the message names the file and the shape."""
+
+
+@dataclass
+class Shape:
+    """One labelled shape.
+
+    Attributes:
+        label: grasp-type name.
+        points: (N, 2) float64 (x, y).
+        shape_type: labelme shape type.
+        mask: for shape_type "mask", the (h, w) bool mask of the box spanned by `points`.
+        extra: keys we do not know, kept for the round trip.
+    """
+
+    label: str
+    points: np.ndarray
+    shape_type: str = "polygon"
+    group_id: int | None = None
+    flags: dict[str, Any] = field(default_factory=dict)
+    description: str = ""
+    mask: np.ndarray | None = None
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass
+class LabelmeDoc:
+    """One labelme JSON document (see the module docstring for the schema)."""
+
+    shapes: list[Shape]
+    image_path: str
+    image_height: int
+    image_width: int
+    version: str = LABELME_VERSION
+    flags: dict[str, Any] = field(default_factory=dict)
+    image_data: str | None = None
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def image_file(self, json_path: str | os.PathLike[str]) -> Path:
+        """Resolve `imagePath` (POSIX or Windows separators) relative to the JSON's folder."""
+        parts = (
+            PureWindowsPath(self.image_path).parts
+            if "\\" in self.image_path
+            else Path(self.image_path).parts
+        )
+        return Path(json_path).parent.joinpath(*parts)
+
+
+def parse_labelme(obj: Any, *, source: str | os.PathLike[str] = "<labelme>") -> LabelmeDoc:
+    """Validate a decoded labelme JSON object and build a `LabelmeDoc`.
+
+    As strict as labelme 7 (known shape types, point counts, finite coordinates) plus: polygons
+    need 3 points and labels must be grasp types.
+
+    Raises:
+        LabelmeError: naming `source`, the shape index and the problem.
+    """
+    if not isinstance(obj, dict):
+        raise LabelmeError(source, "top level must be a JSON object")
+    for key in ("shapes", "imageHeight", "imageWidth"):
+        if key not in obj:
+            raise LabelmeError(source, f"missing key {key!r}")
+    height, width = obj["imageHeight"], obj["imageWidth"]
+    if not (_is_int(height) and _is_int(width) and height > 0 and width > 0):
+        raise LabelmeError(
+            source, f"imageHeight/imageWidth must be positive integers, got {height!r}/{width!r}"
+        )
+    if not isinstance(obj["shapes"], list):
+        raise LabelmeError(source, "'shapes' must be a list")
+    image_path = obj.get("imagePath") or ""
+    if not isinstance(image_path, str):
+        raise LabelmeError(source, "'imagePath' must be a string")
+    image_data = obj.get("imageData")
+    if image_data is not None and not isinstance(image_data, str):
+        raise LabelmeError(source, "'imageData' must be base64 text or null")
+    shapes = [
+        _parse_shape(s, source=source, index=i, height=height, width=width)
+        for i, s in enumerate(obj["shapes"])
+    ]
+    flags = obj.get("flags") or {}
+    if not isinstance(flags, dict):
+        raise LabelmeError(source, "'flags' must be an object")
+    return LabelmeDoc(
+        shapes=shapes,
+        image_path=image_path,
+        image_height=int(height),
+        image_width=int(width),
+        version=str(obj.get("version", LABELME_VERSION)),
+        flags=flags,
+        image_data=image_data,
+        extra={k: v for k, v in obj.items() if k not in _DOC_KEYS},
+    )
+
+
+def _is_int(v: Any) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+def _parse_shape(
+    s: Any, *, source: str | os.PathLike[str], index: int, height: int, width: int
+) -> Shape:
+    where = f"shape {index}"
+    if not isinstance(s, dict):
+        raise LabelmeError(source, f"{where}: must be an object")
+    label = s.get("label")
+    if label not in GRASP_TYPES:
+        raise LabelmeError(
+            source, f"{where}: label {label!r} is not a grasp type ({', '.join(GRASP_TYPES)})"
+        )
+    shape_type = s.get("shape_type") or "polygon"
+    if shape_type not in _POINT_COUNTS:
+        raise LabelmeError(source, f"{where}: unknown shape_type {shape_type!r}")
+    raw = s.get("points")
+    try:
+        points = np.asarray(raw, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise LabelmeError(source, f"{where}: points must be a list of [x, y] numbers") from None
+    if points.ndim != 2 or points.shape[1] != 2:
+        raise LabelmeError(source, f"{where}: points must be a list of [x, y] pairs")
+    lo, hi = _POINT_COUNTS[shape_type]
+    n = len(points)
+    if n < lo or (hi is not None and n > hi):
+        want = f"{lo}" if hi == lo else f">= {lo}" if hi is None else f"{lo}-{hi}"
+        raise LabelmeError(source, f"{where}: {shape_type} needs {want} points, got {n}")
+    if not np.isfinite(points).all():
+        raise LabelmeError(source, f"{where}: points must be finite numbers")
+    group_id = s.get("group_id")
+    if group_id is not None and not _is_int(group_id):
+        raise LabelmeError(source, f"{where}: group_id must be an integer or null")
+    flags = s.get("flags") or {}
+    if not isinstance(flags, dict):
+        raise LabelmeError(source, f"{where}: flags must be an object")
+    description = s.get("description") or ""
+    if not isinstance(description, str):
+        raise LabelmeError(source, f"{where}: description must be a string")
+    mask = None
+    if shape_type == "mask":
+        mask = _decode_shape_mask(s.get("mask"), source=source, where=where)
+    return Shape(
+        label=label,
+        points=points,
+        shape_type=shape_type,
+        group_id=group_id,
+        flags=flags,
+        description=description,
+        mask=mask,
+        extra={k: v for k, v in s.items() if k not in _SHAPE_KEYS},
+    )
+
+
+def _decode_shape_mask(data: Any, *, source: str | os.PathLike[str], where: str) -> np.ndarray:
+    if not isinstance(data, str):
+        raise LabelmeError(source, f"{where}: mask shape needs a base64 PNG in 'mask'")
+    try:
+        image = decode_image(base64.b64decode(data), source=source)
+    except (ValueError, DatasetError):
+        raise LabelmeError(source, f"{where}: 'mask' is not a base64 image") from None
+    return image[..., 0] > 0
+
+
+def read_labelme(path: str | os.PathLike[str]) -> LabelmeDoc:
+    """Read and validate a labelme JSON file.
+
+    Raises:
+        LabelmeError: missing file, invalid JSON or schema problems, naming the file.
+    """
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise LabelmeError(path, "file not found") from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise LabelmeError(path, f"cannot read: {e}") from None
+    try:
+        obj = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise LabelmeError(
+            path, f"invalid JSON at line {e.lineno} column {e.colno}: {e.msg}"
+        ) from None
+    return parse_labelme(obj, source=path)
+
+
+def to_dict(doc: LabelmeDoc) -> dict[str, Any]:
+    """Turn a `LabelmeDoc` into the labelme JSON object, unknown keys included."""
+    shapes = []
+    for s in doc.shapes:
+        d: dict[str, Any] = {
+            "label": s.label,
+            "points": s.points.tolist(),
+            "group_id": s.group_id,
+            "description": s.description,
+            "shape_type": s.shape_type,
+            "flags": s.flags,
+        }
+        if s.mask is not None:
+            d["mask"] = base64.b64encode(encode_png(s.mask.astype(np.uint8) * 255)).decode("ascii")
+        d.update(s.extra)
+        shapes.append(d)
+    out: dict[str, Any] = {
+        "version": doc.version,
+        "flags": doc.flags,
+        "shapes": shapes,
+        "imagePath": doc.image_path,
+        "imageData": doc.image_data,
+        "imageHeight": doc.image_height,
+        "imageWidth": doc.image_width,
+    }
+    out.update(doc.extra)
+    return out
+
+
+def write_labelme(path: str | os.PathLike[str], doc: LabelmeDoc) -> None:
+    """Write `doc` as labelme JSON, atomically."""
+    atomic_write_text(path, json.dumps(to_dict(doc), indent=2, ensure_ascii=False) + "\n")
+
+
+def doc_from_polygons(
+    polygons: list[tuple[str, np.ndarray]], *, image_path: str, height: int, width: int
+) -> LabelmeDoc:
+    """Build a document of polygon shapes from (label, points (N, 2) (x, y)) pairs."""
+    shapes = [Shape(label=label, points=np.asarray(pts, np.float64)) for label, pts in polygons]
+    return LabelmeDoc(shapes=shapes, image_path=image_path, image_height=height, image_width=width)
+
+
+def doc_masks(doc: LabelmeDoc) -> np.ndarray:
+    """Rasterise every shape of `doc` into (6, H, W) bool masks, overlaps kept (OR per class)."""
+    h, w = doc.image_height, doc.image_width
+    masks = np.zeros((NUM_CLASSES, h, w), bool)
+    for s in doc.shapes:
+        k = class_index(s.label)
+        if s.shape_type == "mask" and s.mask is not None:
+            (x0, y0), _ = np.floor(s.points).astype(int)
+            mh, mw = s.mask.shape
+            ys, xs = slice(max(y0, 0), min(y0 + mh, h)), slice(max(x0, 0), min(x0 + mw, w))
+            masks[k, ys, xs] |= s.mask[ys.start - y0 : ys.stop - y0, xs.start - x0 : xs.stop - x0]
+        else:
+            masks[k] |= rasterize_shape(s.points, shape_type=s.shape_type, height=h, width=w)
+    return masks
+
+
+def check_points_in_image(
+    doc: LabelmeDoc, *, source: str | os.PathLike[str], tolerance: float = 1.0
+) -> list[str]:
+    """List shapes with vertices more than `tolerance` pixels outside the image (labelme clips them)."""
+    problems = []
+    for i, s in enumerate(doc.shapes):
+        x, y = s.points[:, 0], s.points[:, 1]
+        if (
+            (x < -tolerance).any()
+            or (y < -tolerance).any()
+            or (x > doc.image_width - 1 + tolerance).any()
+            or (y > doc.image_height - 1 + tolerance).any()
+        ):
+            problems.append(
+                f"shape {i} ({s.label}) has points outside the {doc.image_width}x{doc.image_height} image"
+            )
+    return problems

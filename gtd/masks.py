@@ -1,0 +1,160 @@
+"""Bit-packed grasp-type masks and polygon rasterising that keeps overlaps.
+
+Mask PNGs (`bitpacked-uint8-v1`) are uint8 (H, W): bit k is set where grasp type k applies
+(k = 0..5 in taxonomy order), bit 7 marks ignored pixels. Polygon points are (x, y) = (col, row)
+with pixel centres at integer coordinates, as in labelme JSON.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+
+import cv2
+import numpy as np
+
+from gtd.taxonomy import COLOURS, GRASP_TYPES, IGNORE_BIT, NUM_CLASSES, class_index
+
+_SHIFT = 4  # sub-pixel bits for cv2 polygon filling
+_LINE_WIDTH = 10  # labelme's width for line-like shapes
+_POINT_RADIUS = 5  # labelme's point size
+
+
+def pack_masks(masks: np.ndarray, *, ignore: np.ndarray | None = None) -> np.ndarray:
+    """Pack (6, H, W) bool masks (and an optional (H, W) ignore mask) into (H, W) uint8.
+
+    Raises:
+        ValueError: wrong shapes.
+    """
+    if masks.ndim != 3 or masks.shape[0] != NUM_CLASSES:
+        raise ValueError(f"masks must be ({NUM_CLASSES}, H, W), got {masks.shape}")
+    bits = (1 << np.arange(NUM_CLASSES, dtype=np.uint8))[:, None, None]
+    packed = (masks.astype(bool) * bits).sum(axis=0, dtype=np.uint8)
+    if ignore is not None:
+        if ignore.shape != masks.shape[1:]:
+            raise ValueError(f"ignore must be {masks.shape[1:]}, got {ignore.shape}")
+        packed |= ignore.astype(np.uint8) << IGNORE_BIT
+    return packed
+
+
+def unpack_masks(packed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Unpack an (H, W) uint8 mask image into (6, H, W) bool masks and an (H, W) bool ignore mask.
+
+    Raises:
+        ValueError: not a 2-D uint8 array.
+    """
+    if packed.ndim != 2 or packed.dtype != np.uint8:
+        raise ValueError(f"packed masks must be (H, W) uint8, got {packed.shape} {packed.dtype}")
+    bits = np.arange(NUM_CLASSES, dtype=np.uint8)[:, None, None]
+    masks = ((packed[None] >> bits) & 1).astype(bool)
+    ignore = ((packed >> IGNORE_BIT) & 1).astype(bool)
+    return masks, ignore
+
+
+def rasterize_shape(
+    points: np.ndarray, *, shape_type: str = "polygon", height: int, width: int
+) -> np.ndarray:
+    """Rasterise one labelme shape to an (H, W) bool mask.
+
+    Args:
+        points: (N, 2) float (x, y) vertices.
+        shape_type: labelme shape type: polygon, rectangle, circle (centre, point on the rim),
+            line, linestrip, point or points (line-like shapes drawn as labelme draws them).
+
+    Raises:
+        ValueError: unknown shape type.
+    """
+    canvas = np.zeros((height, width), np.uint8)
+    pts = np.round(np.asarray(points, np.float64) * (1 << _SHIFT)).astype(np.int32)
+    scale = 1 << _SHIFT
+    if shape_type == "polygon":
+        cv2.fillPoly(canvas, [pts], 1, lineType=cv2.LINE_8, shift=_SHIFT)
+    elif shape_type == "rectangle":
+        (x0, y0), (x1, y1) = pts[0], pts[1]
+        rect = np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], np.int32)
+        cv2.fillPoly(canvas, [rect], 1, lineType=cv2.LINE_8, shift=_SHIFT)
+    elif shape_type == "circle":
+        radius = round(float(np.hypot(*(pts[1] - pts[0]))))
+        cv2.circle(canvas, tuple(int(v) for v in pts[0]), radius, 1, -1, cv2.LINE_8, _SHIFT)
+    elif shape_type in ("line", "linestrip"):
+        cv2.polylines(canvas, [pts], False, 1, _LINE_WIDTH, cv2.LINE_8, _SHIFT)
+    elif shape_type in ("point", "points"):
+        for p in pts:
+            cv2.circle(
+                canvas, tuple(int(v) for v in p), _POINT_RADIUS * scale, 1, -1, cv2.LINE_8, _SHIFT
+            )
+    else:
+        raise ValueError(f"cannot rasterise shape type {shape_type!r}")
+    return canvas.astype(bool)
+
+
+def masks_from_shapes(
+    shapes: Iterable[tuple[str, np.ndarray, str]], *, height: int, width: int
+) -> np.ndarray:
+    """Rasterise labelled shapes into (6, H, W) bool masks, OR-ing each into its class.
+
+    Unlike labelme's `shapes_to_label`, where the last shape wins, overlapping shapes of
+    different grasp types all keep their pixels.
+
+    Args:
+        shapes: (label, points (N, 2) float (x, y), shape_type) triples; labels are grasp types.
+
+    Raises:
+        ValueError: a label that is not a grasp type, or an unknown shape type.
+    """
+    masks = np.zeros((NUM_CLASSES, height, width), bool)
+    for label, points, shape_type in shapes:
+        masks[class_index(label)] |= rasterize_shape(
+            points, shape_type=shape_type, height=height, width=width
+        )
+    return masks
+
+
+def masks_to_polygons(
+    masks: np.ndarray, *, epsilon: float = 1.0, min_area: float = 4.0
+) -> list[tuple[str, np.ndarray]]:
+    """Trace each grasp type's mask into polygons (outer contours; holes are filled).
+
+    Args:
+        masks: (6, H, W) bool.
+        epsilon: Douglas-Peucker tolerance in pixels (0 keeps every contour vertex).
+        min_area: drop polygons whose area in pixels is smaller.
+
+    Returns:
+        (label, points (N, 2) float64 (x, y)) pairs, N >= 3, in taxonomy order.
+    """
+    polygons: list[tuple[str, np.ndarray]] = []
+    for name, mask in zip(GRASP_TYPES, masks, strict=True):
+        contours, _ = cv2.findContours(
+            mask.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE
+        )
+        for contour in contours:
+            if epsilon > 0:
+                contour = cv2.approxPolyDP(contour, epsilon, True)
+            if len(contour) < 3 or cv2.contourArea(contour) < min_area:
+                continue
+            polygons.append((name, contour[:, 0, :].astype(np.float64)))
+    return polygons
+
+
+def class_pixel_counts(masks: np.ndarray, *, ignore: np.ndarray | None = None) -> np.ndarray:
+    """Count labelled pixels per grasp type, skipping ignored pixels. Returns (6,) int64."""
+    valid = ~ignore if ignore is not None else np.ones(masks.shape[1:], bool)
+    return np.array([(m & valid).sum() for m in masks], np.int64)
+
+
+def overlay_masks(
+    image: np.ndarray,
+    masks: np.ndarray,
+    *,
+    alpha: float = 0.5,
+    colours: Sequence[Sequence[int]] | None = None,
+) -> np.ndarray:
+    """Blend the grasp-type colours of `masks` (6, H, W) over `image` (H, W, 3) uint8; returns a new image."""
+    palette = np.asarray(colours if colours is not None else COLOURS, np.float32)
+    counts = masks.sum(axis=0, dtype=np.float32)
+    colour_sum = np.tensordot(masks.astype(np.float32), palette, axes=(0, 0))  # (H, W, 3)
+    labelled = counts > 0
+    out = image.astype(np.float32)
+    mean_colour = colour_sum[labelled] / counts[labelled, None]
+    out[labelled] = (1 - alpha) * out[labelled] + alpha * mean_colour
+    return np.clip(out + 0.5, 0, 255).astype(np.uint8)
