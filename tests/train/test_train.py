@@ -1,0 +1,233 @@
+"""gtd-train: the loop, checkpoints, exact resume, DDP on CPU, and config errors."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import torch
+
+from gtd.config import ConfigError, load_config
+from tests.conftest import make_tiny_dataset
+from train.config import NAMED_CONFIGS, TrainConfig
+from train.train import TrainingError, lr_factor, main, multilabel_loss, run, train_one_epoch
+
+TINY = [
+    "model.name=lraspp_mobilenet_v3",
+    "data.size=[48,64]",
+    "data.workers=0",
+    "data.jitter=0",
+    "batch_size=2",
+    "optim.name=adamw",
+    "optim.lr=0.003",
+    "schedule.name=constant",
+    "log_images=2",
+]
+
+
+@pytest.fixture(scope="module")
+def tiny_root(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return make_tiny_dataset(tmp_path_factory.mktemp("data") / "tiny", n=8)
+
+
+def _cfg(root: Path, out: Path, *extra: str) -> TrainConfig:
+    return load_config(
+        TrainConfig, None, overrides=[*TINY, f"data.root={root}", f"out={out}", *extra]
+    )
+
+
+def test_two_epochs_lower_the_loss_and_write_checkpoints(tiny_root: Path, tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    result = run(_cfg(tiny_root, out, "epochs=2"), config_name="test")
+    losses = [h["loss"] for h in result["history"]]
+    assert len(losses) == 2 and losses[1] < losses[0]
+    for name in ("last.pt", "best.pt", "state.pt", "config.yaml", "metrics.json", "history.json"):
+        assert (out / name).is_file(), name
+    ckpt = torch.load(out / "best.pt", weights_only=True)
+    assert ckpt["model_name"] == "lraspp_mobilenet_v3"
+    saved = load_config(TrainConfig, out / "config.yaml")
+    assert saved.data.root == str(tiny_root) and saved.epochs == 2
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert set(metrics["per_class"]) == {
+        "large_wrap",
+        "small_wrap",
+        "power",
+        "pinch",
+        "precision",
+        "tripod",
+    }
+    assert list((out / "tb").iterdir())
+
+
+def test_resume_matches_an_uninterrupted_run(tiny_root: Path, tmp_path: Path) -> None:
+    full = tmp_path / "full"
+    run(
+        _cfg(tiny_root, full, "epochs=2", "deterministic=true", "data.jitter=0.3"),
+        config_name="test",
+    )
+    part = tmp_path / "part"
+    run(
+        _cfg(tiny_root, part, "epochs=1", "deterministic=true", "data.jitter=0.3"),
+        config_name="test",
+    )
+    assert main(["--resume", str(part), "epochs=2"]) == 0
+    a = torch.load(full / "last.pt", weights_only=True)["state_dict"]
+    b = torch.load(part / "last.pt", weights_only=True)["state_dict"]
+    assert a.keys() == b.keys()
+    for k in a:
+        assert torch.equal(a[k], b[k]), k
+
+
+def test_ddp_two_processes_on_cpu(tiny_root: Path, tmp_path: Path) -> None:
+    out = tmp_path / "ddp"
+    env = {**os.environ, "OMP_NUM_THREADS": "1", "OMP_WAIT_POLICY": "PASSIVE"}
+    cmd = [
+        sys.executable, "-m", "torch.distributed.run", "--standalone", "--nproc_per_node=2",
+        "-m", "train.train", "--data", str(tiny_root), "--out", str(out), "--device", "cpu",
+        *TINY, "epochs=1",
+    ]  # fmt: skip
+    proc = subprocess.run(
+        cmd, env=env, capture_output=True, text=True, timeout=300, cwd=Path(__file__).parents[2]
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert proc.stdout.count("epoch 0: loss") == 1  # only rank 0 reports and writes
+    # rank 0's reduced metrics are those of one process evaluating the whole split
+    from eval.metrics import MultiLabelMeter
+    from gtd.data import GTDSegmentation
+    from gtd.transforms import eval_transforms
+    from models import load_checkpoint
+
+    model, ckpt = load_checkpoint(out / "last.pt")
+    model.eval()
+    meter = MultiLabelMeter(6, thresholds=0.5)
+    for item in GTDSegmentation(tiny_root, split="test", transforms=eval_transforms((48, 64))):
+        with torch.no_grad():
+            probs = torch.sigmoid(model(item["image"][None]))
+        meter.update(probs, item["masks"][None] > 0.5, item["ignore"][None])
+    expected = meter.compute()["mean_iou"]
+    assert ckpt["metrics"]["mean_iou"] == pytest.approx(expected, abs=1e-6)
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["optim.lrr=0.1"], "unknown key 'optim.lrr'"),
+        (["epochs=two"], "epochs must be int"),
+        (["--data", "/nonexistent/gtd", "data.synth_n=0"], "/nonexistent/gtd"),
+        (["--model", "resnet9000"], "resnet9000"),
+        (["--config", "nope"], "nope"),
+    ],
+)
+def test_bad_configs_fail_before_any_work(
+    args: list[str], message: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "never"
+    assert main([*args, "--out", str(out)]) == 2
+    assert message in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_config_file_errors_name_the_file(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("optim:\n  lr: fast\n")
+    with pytest.raises(ConfigError, match=r"bad\.yaml.*optim\.lr"):
+        load_config(TrainConfig, bad)
+
+
+def test_shipped_configs_load() -> None:
+    paper = load_config(TrainConfig, "paper", named=NAMED_CONFIGS)
+    assert (paper.optim.name, paper.optim.lr, paper.optim.momentum, paper.schedule.name) == (
+        "sgd",
+        1e-5,
+        0.9,
+        "step",
+    )
+    quick = load_config(TrainConfig, "quickstart", named=NAMED_CONFIGS)
+    assert quick.data.root == "data/synth"
+
+
+def test_existing_run_is_not_overwritten(
+    tiny_root: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "run"
+    run(_cfg(tiny_root, out, "epochs=1"), config_name="test")
+    assert main(["--data", str(tiny_root), "--out", str(out), *TINY]) == 2
+    assert "--resume" in capsys.readouterr().err
+
+
+def test_non_finite_loss_stops_with_a_message(tiny_root: Path) -> None:
+    class NaNModel(torch.nn.Module):
+        def __init__(self) -> None:
+            super().__init__()
+            self.w = torch.nn.Parameter(torch.zeros(()))
+
+        def forward(self, x: torch.Tensor) -> torch.Tensor:
+            return torch.full((x.shape[0], 6, *x.shape[2:]), float("nan")) * self.w
+
+    from torch.utils.data import DataLoader
+
+    from gtd.data import GTDSegmentation
+    from gtd.transforms import eval_transforms
+
+    model = NaNModel()
+    opt = torch.optim.SGD(model.parameters(), lr=0.1)
+    sched = torch.optim.lr_scheduler.LambdaLR(opt, lambda s: 1.0)
+    loader = DataLoader(
+        GTDSegmentation(tiny_root, transforms=eval_transforms((48, 64))), batch_size=2
+    )
+    with pytest.raises(TrainingError, match="last good checkpoint"):
+        train_one_epoch(
+            model, multilabel_loss, opt, loader, sched, torch.device("cpu"), 0, show_progress=False
+        )
+
+
+def test_loss_ignores_ignored_pixels() -> None:
+    g = torch.Generator().manual_seed(0)
+    logits = torch.randn(2, 6, 8, 8, generator=g)
+    masks = (torch.rand(2, 6, 8, 8, generator=g) > 0.5).float()
+    ignore = torch.zeros(2, 8, 8, dtype=torch.bool)
+    ignore[:, :4] = True
+    changed = logits.clone()
+    changed[:, :, :4] = 100.0  # wild logits where pixels are ignored
+    assert torch.allclose(
+        multilabel_loss(logits, masks, ignore), multilabel_loss(changed, masks, ignore)
+    )
+    plain = multilabel_loss(logits, masks, torch.zeros_like(ignore))
+    assert torch.allclose(
+        plain, torch.nn.functional.binary_cross_entropy_with_logits(logits, masks)
+    )
+    weighted = multilabel_loss(
+        logits, masks, torch.zeros_like(ignore), pos_weight=torch.full((6,), 3.0)
+    )
+    assert weighted > plain
+
+
+def test_lr_schedules() -> None:
+    cfg = load_config(
+        TrainConfig,
+        None,
+        overrides=[
+            "epochs=10",
+            "schedule.name=step",
+            "schedule.step_epochs=4",
+            "schedule.gamma=0.5",
+        ],
+    )
+    assert [lr_factor(s * 10, cfg=cfg, steps_per_epoch=10) for s in (0, 3, 4, 8)] == [
+        1.0,
+        1.0,
+        0.5,
+        0.25,
+    ]
+    cfg = load_config(
+        TrainConfig, None, overrides=["epochs=10", "schedule.name=poly", "schedule.power=1.0"]
+    )
+    assert lr_factor(50, cfg=cfg, steps_per_epoch=10) == pytest.approx(0.5)
+    cfg = load_config(
+        TrainConfig, None, overrides=["epochs=10", "schedule.name=poly", "schedule.warmup_epochs=1"]
+    )
+    assert lr_factor(0, cfg=cfg, steps_per_epoch=10) == pytest.approx(0.01)

@@ -1,0 +1,82 @@
+"""The training config: one dataclass tree, loaded from a shipped recipe or a YAML file."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+CONFIG_DIR = Path(__file__).parent / "configs"
+NAMED_CONFIGS = {p.stem: p for p in sorted(CONFIG_DIR.glob("*.yaml"))}
+
+
+@dataclass
+class DataConfig:
+    root: str = "data/synth"  # gtd-v1 dataset folder
+    size: tuple[int, int] = (120, 160)  # (height, width) the network sees, train and eval
+    train_split: str = "train"
+    val_split: str = "test"
+    use_depth: bool = False  # RGB-D input (4 channels)
+    workers: int = 2  # DataLoader worker processes
+    scale: tuple[float, float] = (0.5, 2.0)  # random scale range of RandomScaleCrop
+    flip: float = 0.5  # horizontal flip probability
+    jitter: float = 0.3  # colour jitter strength, 0 = off
+    synth_n: int = 300  # images rendered by gtd-synth when `root` is missing; 0 = never render
+    synth_size: tuple[int, int] = (240, 320)  # (height, width) of those rendered images
+
+
+@dataclass
+class ModelConfig:
+    name: str = "lraspp_mobilenet_v3"  # one of models.list_models()
+    options: dict[str, Any] = field(
+        default_factory=dict
+    )  # model keyword options, e.g. output_stride
+    weights: str | None = None  # local torchvision backbone weights file (never downloaded)
+
+
+@dataclass
+class OptimConfig:
+    name: Literal["sgd", "adamw"] = "sgd"
+    lr: float = 0.01
+    momentum: float = 0.9  # SGD only
+    nesterov: bool = False
+    weight_decay: float = 1e-4
+
+
+@dataclass
+class ScheduleConfig:
+    name: Literal["step", "poly", "cosine", "constant"] = "poly"  # stepped every iteration
+    step_epochs: int = 10  # step: multiply the lr by gamma every this many epochs
+    gamma: float = 0.1
+    power: float = 0.9  # poly: lr * (1 - t)^power
+    warmup_epochs: float = 0.0  # linear warm-up from lr/100
+
+
+@dataclass
+class LossConfig:
+    pos_weight: Literal["none", "auto"] | list[float] = (
+        "none"  # auto = negatives/positives per class
+    )
+    dice_weight: float = 0.0  # adds dice_weight * soft Dice over the 6 maps
+
+
+@dataclass
+class TrainConfig:
+    data: DataConfig = field(default_factory=DataConfig)
+    model: ModelConfig = field(default_factory=ModelConfig)
+    optim: OptimConfig = field(default_factory=OptimConfig)
+    schedule: ScheduleConfig = field(default_factory=ScheduleConfig)
+    loss: LossConfig = field(default_factory=LossConfig)
+    epochs: int = 10
+    batch_size: int = 8  # per process
+    accumulate: int = 1  # gradient accumulation steps per optimiser step
+    seed: int = 0
+    deterministic: bool = False  # torch deterministic algorithms (slower on GPUs)
+    amp: bool = (
+        True  # float16 autocast + GradScaler on CUDA; ignored on CPUs (bf16 there is 20-30x slower)
+    )
+    device: str = "auto"  # auto | cpu | cuda | cuda:N
+    early_stopping: int = 0  # stop after this many epochs without a better mean IoU; 0 = off
+    threshold: float = 0.5  # probability threshold for validation IoU
+    log_images: int = 4  # prediction images logged to TensorBoard per evaluation
+    out: str | None = None  # run folder; default runs/<config>-<time>

@@ -1,0 +1,780 @@
+"""`gtd-train`: multi-label grasp-type segmentation training, written out in plain sight.
+
+The loop follows torchvision's segmentation reference: `train_one_epoch`, `evaluate`, `main`.
+One process, or `torchrun --nproc_per_node=N gtd-train ...` for DDP (NCCL on GPUs, gloo on CPUs).
+A run folder holds `config.yaml` (resolved), `last.pt` and `best.pt` (model checkpoints, see
+`models.save_checkpoint`), `state.pt` (optimiser, scheduler, scaler, epoch, RNG: what `--resume`
+needs), `metrics.json` (the best epoch's evaluation), `history.json` and `tb/` (TensorBoard).
+"""
+
+from __future__ import annotations
+
+import argparse
+import io
+import json
+import math
+import os
+import random
+import sys
+import time
+from collections.abc import Iterable, Sequence
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+import torch.distributed as dist
+import torch.nn.functional as F
+from torch import Tensor, nn
+from torch.utils.data import DataLoader, DistributedSampler, Subset
+from tqdm import tqdm
+
+from eval.metrics import MultiLabelMeter
+from eval.report import metrics_document
+from gtd.config import ConfigError, load_config, save_config, to_dict
+from gtd.data import GTDSegmentation
+from gtd.io import DatasetError, atomic_write_bytes, atomic_write_text
+from gtd.masks import overlay_masks
+from gtd.stats import dataset_stats, pos_weight
+from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
+from gtd.transforms import default_normalization, eval_transforms, train_transforms
+from models import build_model, list_models, save_checkpoint
+from train.config import NAMED_CONFIGS, TrainConfig
+
+
+class TrainingError(RuntimeError):
+    """Training cannot go on (e.g. a non-finite loss); the message says why and what was kept."""
+
+
+# --------------------------------------------------------------------------- distributed helpers
+
+
+def init_distributed() -> tuple[int, int, int]:
+    """Start the process group when launched by torchrun; returns (rank, world_size, local_rank)."""
+    if int(os.environ.get("WORLD_SIZE", "1")) <= 1:
+        return 0, 1, 0
+    backend = "nccl" if torch.cuda.is_available() else "gloo"
+    dist.init_process_group(backend=backend)
+    local_rank = int(os.environ.get("LOCAL_RANK", "0"))
+    if backend == "nccl":
+        torch.cuda.set_device(local_rank)
+    return dist.get_rank(), dist.get_world_size(), local_rank
+
+
+def resolve_device(name: str, local_rank: int) -> torch.device:
+    """'auto' is the local rank's GPU when CUDA is available, else the CPU."""
+    if name == "auto":
+        return (
+            torch.device("cuda", local_rank) if torch.cuda.is_available() else torch.device("cpu")
+        )
+    device = torch.device(name)
+    if device.type == "cuda" and not torch.cuda.is_available():
+        raise ConfigError(f"device {name!r} asked for, but CUDA is not available")
+    return device
+
+
+def _all_mean(value: float, device: torch.device) -> float:
+    if not (dist.is_available() and dist.is_initialized()):
+        return value
+    t = torch.tensor([value], dtype=torch.float64, device=device)
+    dist.all_reduce(t)
+    return float(t.item()) / dist.get_world_size()
+
+
+# --------------------------------------------------------------------------- loss, optimiser, schedule
+
+
+def multilabel_loss(
+    logits: Tensor,
+    masks: Tensor,
+    ignore: Tensor,
+    *,
+    pos_weight: Tensor | None = None,
+    dice_weight: float = 0.0,
+) -> Tensor:
+    """Per-pixel binary cross-entropy over the 6 maps, ignored pixels left out, plus optional Dice.
+
+    Args:
+        logits: (B, 6, H, W).
+        masks: (B, 6, H, W) float 0/1.
+        ignore: (B, H, W) bool.
+        pos_weight: (6,) weight of positive pixels per class.
+        dice_weight: weight of the soft Dice loss (mean over classes).
+    """
+    valid = (~ignore).unsqueeze(1).to(logits.dtype)  # (B, 1, H, W)
+    pw = pos_weight.view(1, -1, 1, 1) if pos_weight is not None else None
+    bce = F.binary_cross_entropy_with_logits(logits, masks, pos_weight=pw, reduction="none")
+    loss = (bce * valid).sum() / (valid.sum() * logits.shape[1]).clamp_min(1.0)
+    if dice_weight > 0:
+        probs = torch.sigmoid(logits) * valid
+        target = masks * valid
+        inter = (probs * target).sum(dim=(0, 2, 3))
+        denom = probs.sum(dim=(0, 2, 3)) + target.sum(dim=(0, 2, 3))
+        loss = loss + dice_weight * (1 - (2 * inter + 1) / (denom + 1)).mean()
+    return loss
+
+
+def build_optimizer(cfg: TrainConfig, model: nn.Module) -> torch.optim.Optimizer:
+    """SGD or AdamW over the model's parameters; no weight decay on norms and biases."""
+    decay: list[nn.Parameter] = []
+    no_decay: list[nn.Parameter] = []
+    for p in model.parameters():
+        if p.requires_grad:
+            (no_decay if p.ndim <= 1 else decay).append(p)
+    groups = [
+        {"params": decay, "weight_decay": cfg.optim.weight_decay},
+        {"params": no_decay, "weight_decay": 0.0},
+    ]
+    if cfg.optim.name == "sgd":
+        return torch.optim.SGD(
+            groups, lr=cfg.optim.lr, momentum=cfg.optim.momentum, nesterov=cfg.optim.nesterov
+        )
+    return torch.optim.AdamW(groups, lr=cfg.optim.lr)
+
+
+def lr_factor(step: int, *, cfg: TrainConfig, steps_per_epoch: int) -> float:
+    """Learning-rate multiplier at optimiser step `step` (scheduled per step, as torchvision's reference)."""
+    total = max(1, cfg.epochs * steps_per_epoch)
+    warmup = int(cfg.schedule.warmup_epochs * steps_per_epoch)
+    if step < warmup:
+        return 0.01 + 0.99 * step / warmup
+    s = cfg.schedule
+    if s.name == "step":
+        return float(s.gamma ** (step // max(1, s.step_epochs * steps_per_epoch)))
+    t = min(1.0, (step - warmup) / max(1, total - warmup))
+    if s.name == "poly":
+        return float((1 - t) ** s.power)
+    if s.name == "cosine":
+        return 0.5 * (1 + math.cos(math.pi * t))
+    return 1.0
+
+
+# --------------------------------------------------------------------------- the loop
+
+
+def train_one_epoch(
+    model: nn.Module,
+    criterion: Any,
+    optimizer: torch.optim.Optimizer,
+    data_loader: DataLoader[Any],
+    lr_scheduler: torch.optim.lr_scheduler.LRScheduler,
+    device: torch.device,
+    epoch: int,
+    *,
+    scaler: torch.amp.GradScaler | None = None,
+    accumulate: int = 1,
+    writer: Any = None,
+    show_progress: bool = True,
+) -> float:
+    """Train one epoch; returns the mean loss over its batches (this process's).
+
+    Raises:
+        TrainingError: a non-finite loss; nothing of this epoch is saved.
+    """
+    model.train()
+    total, count = 0.0, 0
+    n_batches = len(data_loader)
+    bar = tqdm(
+        data_loader,
+        total=n_batches,
+        desc=f"epoch {epoch} train",
+        disable=not show_progress,
+        leave=False,
+        dynamic_ncols=True,
+    )
+    optimizer.zero_grad(set_to_none=True)
+    for i, batch in enumerate(bar):
+        image = batch["image"].to(device, non_blocking=True)  # (B, C, H, W)
+        masks = batch["masks"].to(device, non_blocking=True)  # (B, 6, H, W)
+        ignore = batch["ignore"].to(device, non_blocking=True)  # (B, H, W)
+        with torch.autocast(device.type, dtype=torch.float16, enabled=scaler is not None):
+            logits = model(image)
+            loss = criterion(logits.float(), masks, ignore)
+        if not torch.isfinite(loss):
+            raise TrainingError(
+                f"loss became {loss.item()} at epoch {epoch}, batch {i}; stopped. The last good checkpoint "
+                "(last.pt of the previous epoch) is kept; try a lower optim.lr"
+            )
+        scaled = loss / accumulate
+        if scaler is not None:
+            scaler.scale(scaled).backward()
+        else:
+            scaled.backward()
+        last = i + 1 == n_batches
+        if (i + 1) % accumulate == 0 or last:
+            if scaler is not None:
+                scaler.step(optimizer)
+                scaler.update()
+            else:
+                optimizer.step()
+            optimizer.zero_grad(set_to_none=True)
+            lr_scheduler.step()
+        total += loss.item()
+        count += 1
+        bar.set_postfix(loss=f"{loss.item():.4f}", lr=f"{optimizer.param_groups[0]['lr']:.2e}")
+        if writer is not None:
+            step = epoch * n_batches + i
+            writer.add_scalar("train/loss", loss.item(), step)
+            writer.add_scalar("train/lr", optimizer.param_groups[0]["lr"], step)
+    return total / max(1, count)
+
+
+@torch.inference_mode()
+def evaluate(
+    model: nn.Module,
+    data_loader: Iterable[dict[str, Any]],
+    device: torch.device,
+    *,
+    thresholds: float | Sequence[float] = 0.5,
+    show_progress: bool = True,
+    keep_images: int = 0,
+) -> tuple[MultiLabelMeter, list[dict[str, Tensor]]]:
+    """Run the model over a split; returns the meter (reduced across ranks) and a few predictions."""
+    model.eval()
+    meter = MultiLabelMeter(NUM_CLASSES, thresholds=thresholds)
+    kept: list[dict[str, Tensor]] = []
+    for batch in tqdm(
+        data_loader, desc="evaluate", disable=not show_progress, leave=False, dynamic_ncols=True
+    ):
+        image = batch["image"].to(device, non_blocking=True)
+        probs = torch.sigmoid(model(image).float())  # (B, 6, H, W)
+        meter.update(probs, batch["masks"].to(device) > 0.5, batch["ignore"].to(device))
+        for j in range(min(keep_images - len(kept), image.shape[0])):
+            kept.append(
+                {"image": batch["image"][j], "masks": batch["masks"][j], "probs": probs[j].cpu()}
+            )
+    meter.reduce_from_all_processes()
+    return meter, kept
+
+
+def prediction_grid(
+    samples: list[dict[str, Tensor]], *, normalization: dict[str, list[float]], threshold: float
+) -> np.ndarray:
+    """(H', W', 3) uint8 grid: one row per sample, columns image / ground truth / prediction."""
+    mean = torch.tensor(normalization["mean"][:3]).view(3, 1, 1)
+    std = torch.tensor(normalization["std"][:3]).view(3, 1, 1)
+    rows = []
+    for s in samples:
+        image = (
+            ((s["image"][:3] * std + mean).clamp(0, 1) * 255)
+            .round()
+            .byte()
+            .permute(1, 2, 0)
+            .numpy()
+        )
+        gt = overlay_masks(image, s["masks"].numpy() > 0.5)
+        pred = overlay_masks(image, s["probs"].numpy() > threshold)
+        rows.append(np.concatenate([image, gt, pred], axis=1))
+    return np.concatenate(rows, axis=0)
+
+
+# --------------------------------------------------------------------------- run setup
+
+
+def _state_bytes(obj: dict[str, Any]) -> bytes:
+    buf = io.BytesIO()
+    torch.save(obj, buf)
+    return buf.getvalue()
+
+
+def _load_state(path: Path) -> dict[str, Any]:
+    try:
+        return torch.load(path, map_location="cpu", weights_only=True)
+    except FileNotFoundError:
+        raise ConfigError(f"{path}: no training state to resume from") from None
+    except Exception as e:  # torch raises UnpicklingError/RuntimeError for foreign content
+        raise ConfigError(f"{path}: not a gtd-train state file ({e})") from None
+
+
+def _seed_everything(seed: int) -> None:
+    random.seed(seed)
+    torch.manual_seed(seed)
+
+
+def _check_config(cfg: TrainConfig) -> None:
+    """Fail fast, before any work, on values that cannot run."""
+    if cfg.model.name not in list_models():
+        raise ConfigError(f"model.name {cfg.model.name!r} is not one of {', '.join(list_models())}")
+    for key, value in (
+        ("epochs", cfg.epochs),
+        ("batch_size", cfg.batch_size),
+        ("accumulate", cfg.accumulate),
+    ):
+        if value < 1:
+            raise ConfigError(f"{key} must be >= 1, got {value}")
+    if cfg.optim.lr <= 0:
+        raise ConfigError(f"optim.lr must be > 0, got {cfg.optim.lr}")
+    if min(cfg.data.size) < 16:
+        raise ConfigError(f"data.size must be at least 16x16, got {cfg.data.size}")
+    if isinstance(cfg.loss.pos_weight, list) and len(cfg.loss.pos_weight) != NUM_CLASSES:
+        raise ConfigError(
+            f"loss.pos_weight must list {NUM_CLASSES} numbers, got {len(cfg.loss.pos_weight)}"
+        )
+
+
+def _ensure_data(cfg: TrainConfig, *, is_main: bool) -> None:
+    root = Path(cfg.data.root)
+    if (root / "dataset.yaml").exists():
+        return
+    if cfg.data.synth_n <= 0 or (root.exists() and any(root.iterdir())):
+        raise ConfigError(f"{root}: data root not found or not a gtd-v1 dataset (no dataset.yaml)")
+    if is_main:
+        from gtd.synth import ensure_synthetic
+
+        print(
+            f"{root} is missing: rendering {cfg.data.synth_n} synthetic images first (gtd-synth)",
+            flush=True,
+        )
+        ensure_synthetic(root, n=cfg.data.synth_n, seed=cfg.seed, size=cfg.data.synth_size)
+    if dist.is_available() and dist.is_initialized():
+        dist.barrier()
+
+
+def build_loaders(
+    cfg: TrainConfig, *, rank: int, world_size: int, normalization: dict[str, list[float]]
+) -> tuple[DataLoader[Any], DataLoader[Any], torch.Generator]:
+    """Train and validation loaders; the train loader's generator is reseeded every epoch."""
+    size = tuple(cfg.data.size)
+    train_set = GTDSegmentation(
+        cfg.data.root,
+        split=cfg.data.train_split,
+        transforms=train_transforms(
+            (size[0], size[1]),
+            scale=cfg.data.scale,
+            flip=cfg.data.flip,
+            jitter=cfg.data.jitter,
+            normalization=normalization,
+            use_depth=cfg.data.use_depth,
+        ),
+    )
+    val_set = GTDSegmentation(
+        cfg.data.root,
+        split=cfg.data.val_split,
+        transforms=eval_transforms(
+            (size[0], size[1]), normalization=normalization, use_depth=cfg.data.use_depth
+        ),
+    )
+    per_rank = len(train_set) // world_size
+    if per_rank < max(2, cfg.batch_size) and per_rank < 2:
+        raise DatasetError(
+            train_set.root / "splits" / f"{cfg.data.train_split}.txt",
+            f"{len(train_set)} images cannot feed {world_size} process(es)",
+        )
+    generator = torch.Generator()
+    workers = cfg.data.workers
+    common: dict[str, Any] = {
+        "num_workers": workers,
+        "pin_memory": torch.cuda.is_available(),
+        "persistent_workers": False,
+    }
+    if world_size > 1:
+        sampler: DistributedSampler[Any] = DistributedSampler(
+            train_set,
+            num_replicas=world_size,
+            rank=rank,
+            shuffle=True,
+            seed=cfg.seed,
+            drop_last=True,
+        )
+        train_loader = DataLoader(
+            train_set,
+            batch_size=cfg.batch_size,
+            sampler=sampler,
+            drop_last=True,
+            generator=generator,
+            **common,
+        )
+    else:
+        train_loader = DataLoader(
+            train_set,
+            batch_size=cfg.batch_size,
+            shuffle=True,
+            drop_last=len(train_set) > cfg.batch_size,
+            generator=generator,
+            **common,
+        )
+    # every rank evaluates its own stride of the split without padding, so the reduced counts are exact
+    val_part = Subset(val_set, list(range(rank, len(val_set), world_size)))
+    val_loader = DataLoader(val_part, batch_size=cfg.batch_size, shuffle=False, **common)
+    return train_loader, val_loader, generator
+
+
+def _pos_weight(cfg: TrainConfig, device: torch.device) -> Tensor | None:
+    pw = cfg.loss.pos_weight
+    if pw == "none":
+        return None
+    if pw == "auto":
+        pw = pos_weight(dataset_stats(cfg.data.root, split=cfg.data.train_split))
+    return torch.tensor(pw, dtype=torch.float32, device=device)
+
+
+def _default_out(config_name: str) -> str:
+    return str(Path("runs") / f"{config_name}-{time.strftime('%Y%m%d-%H%M%S')}")
+
+
+def _summary(result: dict[str, Any]) -> str:
+    cells = " ".join(f"{n}={v:.3f}" for n, v in zip(GRASP_TYPES, result["iou"], strict=True))
+    return f"mean IoU {result['mean_iou']:.4f} | {cells}"
+
+
+def run(
+    cfg: TrainConfig,
+    *,
+    resume: Path | None = None,
+    initial_weights: Path | None = None,
+    config_name: str = "custom",
+) -> dict[str, Any]:
+    """Train with `cfg`, or continue the run in `resume`, optionally starting from a checkpoint's weights.
+
+    Returns:
+        {"out", "best_mean_iou", "history", "best" (the best epoch's `MultiLabelMeter.compute()`)}.
+    """
+    rank, world_size, local_rank = init_distributed()
+    is_main = rank == 0
+    try:
+        return _run(
+            cfg,
+            resume=resume,
+            initial_weights=initial_weights,
+            config_name=config_name,
+            rank=rank,
+            world_size=world_size,
+            local_rank=local_rank,
+            is_main=is_main,
+        )
+    finally:
+        if dist.is_available() and dist.is_initialized():
+            dist.destroy_process_group()
+
+
+def _run(
+    cfg: TrainConfig,
+    *,
+    resume: Path | None,
+    initial_weights: Path | None,
+    config_name: str,
+    rank: int,
+    world_size: int,
+    local_rank: int,
+    is_main: bool,
+) -> dict[str, Any]:
+    _check_config(cfg)
+    device = resolve_device(cfg.device, local_rank)
+    out = Path(cfg.out or _default_out(config_name))
+    state: dict[str, Any] | None = None
+    if resume is not None:
+        state = _load_state(resume / "state.pt")
+    elif (out / "state.pt").exists():
+        raise ConfigError(
+            f"{out}: already holds a run; continue it with --resume {out} or choose another --out"
+        )
+    _ensure_data(cfg, is_main=is_main)
+    if cfg.deterministic:
+        torch.use_deterministic_algorithms(True, warn_only=True)
+        torch.backends.cudnn.benchmark = False
+        os.environ.setdefault("CUBLAS_WORKSPACE_CONFIG", ":4096:8")
+    elif device.type == "cuda":
+        torch.backends.cudnn.benchmark = True
+    _seed_everything(cfg.seed + rank)
+
+    in_channels = 4 if cfg.data.use_depth else 3
+    normalization = default_normalization(in_channels)
+    train_loader, val_loader, generator = build_loaders(
+        cfg, rank=rank, world_size=world_size, normalization=normalization
+    )
+    model_kwargs = {
+        **cfg.model.options,
+        **({"weights": cfg.model.weights} if cfg.model.weights else {}),
+    }
+    model = build_model(
+        cfg.model.name, num_classes=NUM_CLASSES, in_channels=in_channels, **model_kwargs
+    ).to(device)
+    if world_size > 1 and device.type == "cuda":
+        model = nn.SyncBatchNorm.convert_sync_batchnorm(model)
+    net = model
+    if world_size > 1:
+        net = nn.parallel.DistributedDataParallel(
+            model, device_ids=[device.index] if device.type == "cuda" else None
+        )
+    optimizer = build_optimizer(cfg, model)
+    steps_per_epoch = math.ceil(len(train_loader) / cfg.accumulate)
+    scheduler = torch.optim.lr_scheduler.LambdaLR(
+        optimizer, lambda s: lr_factor(s, cfg=cfg, steps_per_epoch=steps_per_epoch)
+    )
+    scaler = torch.amp.GradScaler("cuda") if cfg.amp and device.type == "cuda" else None
+    pw = _pos_weight(cfg, device)
+
+    def criterion(logits: Tensor, masks: Tensor, ignore: Tensor) -> Tensor:
+        return multilabel_loss(
+            logits, masks, ignore, pos_weight=pw, dice_weight=cfg.loss.dice_weight
+        )
+
+    start_epoch, best_iou, stale = 0, -1.0, 0
+    history: list[dict[str, Any]] = []
+    if state is not None:
+        model.load_state_dict(state["model"])
+        optimizer.load_state_dict(state["optimizer"])
+        scheduler.load_state_dict(state["scheduler"])
+        if scaler is not None and state.get("scaler"):
+            scaler.load_state_dict(state["scaler"])
+        start_epoch, best_iou, stale = state["epoch"] + 1, state["best_iou"], state["stale"]
+        history = json.loads(state["history"])
+    elif initial_weights is not None:
+        _load_initial_weights(model, initial_weights, cfg.model.name)
+
+    writer = None
+    if is_main:
+        out.mkdir(parents=True, exist_ok=True)
+        save_config(out / "config.yaml", replace(cfg, out=str(out)))
+        from torch.utils.tensorboard import SummaryWriter
+
+        writer = SummaryWriter(log_dir=str(out / "tb"))
+        print(
+            f"gtd-train: {cfg.model.name} on {cfg.data.root} ({len(train_loader.sampler)} train / "  # type: ignore[arg-type]
+            f"{len(val_loader.dataset)} val images per process), {cfg.epochs} epochs, device {device}, "  # type: ignore[arg-type]
+            f"{world_size} process(es); run folder {out}",
+            flush=True,
+        )
+    ckpt_common = {
+        "model_name": cfg.model.name,
+        "model_kwargs": {**cfg.model.options, "in_channels": in_channels},
+        "config": to_dict(replace(cfg, out=str(out))),
+        "normalization": normalization,
+        "thresholds": [cfg.threshold] * NUM_CLASSES,
+    }
+    best_result: dict[str, Any] | None = None
+    try:
+        for epoch in range(start_epoch, cfg.epochs):
+            t0 = time.perf_counter()
+            # every random stream restarts from (seed, epoch, rank), which makes --resume exact
+            generator.manual_seed(cfg.seed * 100_003 + epoch)
+            torch.manual_seed(cfg.seed * 100_003 + epoch * 1_009 + rank)
+            if isinstance(train_loader.sampler, DistributedSampler):
+                train_loader.sampler.set_epoch(epoch)
+            loss = train_one_epoch(
+                net,
+                criterion,
+                optimizer,
+                train_loader,
+                scheduler,
+                device,
+                epoch,
+                scaler=scaler,
+                accumulate=cfg.accumulate,
+                writer=writer,
+                show_progress=is_main,
+            )
+            loss = _all_mean(loss, device)
+            meter, samples = evaluate(
+                net,
+                val_loader,
+                device,
+                thresholds=cfg.threshold,
+                show_progress=is_main,
+                keep_images=cfg.log_images if is_main else 0,
+            )
+            result = meter.compute()
+            improved = result["mean_iou"] > best_iou
+            best_iou, stale = (result["mean_iou"], 0) if improved else (best_iou, stale + 1)
+            history.append(
+                {
+                    "epoch": epoch,
+                    "loss": loss,
+                    "mean_iou": result["mean_iou"],
+                    "iou": [float(v) for v in result["iou"]],
+                    "seconds": time.perf_counter() - t0,
+                }
+            )
+            if is_main:
+                _log_epoch(writer, epoch, loss, result, samples, normalization, cfg.threshold)
+                metrics = {
+                    "epoch": epoch,
+                    "loss": loss,
+                    "mean_iou": float(result["mean_iou"]),
+                    "per_class_iou": dict(zip(GRASP_TYPES, map(float, result["iou"]), strict=True)),
+                }
+                save_checkpoint(out / "last.pt", model=model, metrics=metrics, **ckpt_common)
+                if improved:
+                    save_checkpoint(out / "best.pt", model=model, metrics=metrics, **ckpt_common)
+                    doc = metrics_document(
+                        {cfg.model.name: result},
+                        meta={
+                            cfg.model.name: {
+                                "epoch": epoch,
+                                "split": cfg.data.val_split,
+                                "data": cfg.data.root,
+                            }
+                        },
+                    )
+                    atomic_write_text(out / "metrics.json", json.dumps(doc, indent=2) + "\n")
+                    best_result = result
+                atomic_write_text(out / "history.json", json.dumps(history, indent=2) + "\n")
+                atomic_write_bytes(
+                    out / "state.pt",
+                    _state_bytes(
+                        _training_state(
+                            model, optimizer, scheduler, scaler, epoch, best_iou, stale, history
+                        )
+                    ),
+                )
+                print(
+                    f"epoch {epoch}: loss {loss:.4f} | {_summary(result)} | {history[-1]['seconds']:.1f} s",
+                    flush=True,
+                )
+            if cfg.early_stopping and stale >= cfg.early_stopping:
+                if is_main:
+                    print(f"early stopping: no better mean IoU for {stale} epochs", flush=True)
+                break
+    finally:
+        if writer is not None:
+            writer.close()
+    if is_main:
+        print(f"checkpoints: {out / 'best.pt'} (best mean IoU {best_iou:.4f}), {out / 'last.pt'}")
+        print(f"evaluation: {out / 'metrics.json'}; TensorBoard: tensorboard --logdir {out / 'tb'}")
+    return {"out": str(out), "best_mean_iou": best_iou, "history": history, "best": best_result}
+
+
+def _training_state(
+    model: nn.Module,
+    optimizer: torch.optim.Optimizer,
+    scheduler: Any,
+    scaler: Any,
+    epoch: int,
+    best_iou: float,
+    stale: int,
+    history: list[dict[str, Any]],
+) -> dict[str, Any]:
+    # RNG streams are reseeded from (seed, epoch, rank) at every epoch start, so they need no saving
+    return {
+        "format": "gtd-train-state-v1",
+        "model": model.state_dict(),
+        "optimizer": optimizer.state_dict(),
+        "scheduler": scheduler.state_dict(),
+        "scaler": scaler.state_dict() if scaler is not None else None,
+        "epoch": epoch,
+        "best_iou": best_iou,
+        "stale": stale,
+        "history": json.dumps(history),
+    }
+
+
+def _log_epoch(
+    writer: Any,
+    epoch: int,
+    loss: float,
+    result: dict[str, Any],
+    samples: list[dict[str, Tensor]],
+    normalization: dict[str, list[float]],
+    threshold: float,
+) -> None:
+    writer.add_scalar("val/mean_iou", result["mean_iou"], epoch)
+    writer.add_scalar("train/epoch_loss", loss, epoch)
+    for name, v in zip(GRASP_TYPES, result["iou"], strict=True):
+        if not math.isnan(v):
+            writer.add_scalar(f"val_iou/{name}", v, epoch)
+    if samples:
+        writer.add_image(
+            "val/predictions",
+            prediction_grid(samples, normalization=normalization, threshold=threshold),
+            epoch,
+            dataformats="HWC",
+        )
+
+
+# --------------------------------------------------------------------------- command line
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The `gtd-train` argument parser."""
+    p = argparse.ArgumentParser(
+        prog="gtd-train",
+        description="Train a multi-label grasp-type segmentation network. Without arguments: the quickstart recipe on data/synth.",
+        epilog=f"named configs: {', '.join(NAMED_CONFIGS)}; overrides are dotted keys, e.g. optim.lr=0.001 data.size=[240,320]",
+    )
+    p.add_argument("--config", default=None, help="named config or YAML file (default: quickstart)")
+    p.add_argument("--data", default=None, help="dataset root (data.root)")
+    p.add_argument(
+        "--model", default=None, help=f"network (model.name): {', '.join(list_models())}"
+    )
+    p.add_argument("--out", default=None, help="run folder (default runs/<config>-<time>)")
+    p.add_argument(
+        "--resume",
+        type=Path,
+        default=None,
+        help="continue the run in this folder exactly where it stopped",
+    )
+    p.add_argument(
+        "--weights",
+        default=None,
+        help="initialise the model from a checkpoint (weights only; no optimiser state)",
+    )
+    p.add_argument("--device", default=None, help="auto, cpu, cuda or cuda:N")
+    p.add_argument("overrides", nargs="*", help="key=value config overrides")
+    return p
+
+
+def resolve_config(args: argparse.Namespace) -> tuple[TrainConfig, str]:
+    """Merge the config file (or the resumed run's config), the flags and the overrides."""
+    overrides = list(args.overrides)
+    for flag, key in (
+        ("data", "data.root"),
+        ("model", "model.name"),
+        ("out", "out"),
+        ("device", "device"),
+    ):
+        value = getattr(args, flag)
+        if value is not None:
+            overrides.append(f"{key}={value}")
+    if args.resume is not None:
+        if args.config is not None:
+            raise ConfigError(
+                "--resume takes the run's own config.yaml; pass changes as overrides (e.g. epochs=20)"
+            )
+        return load_config(
+            TrainConfig, args.resume / "config.yaml", overrides=[*overrides, f"out={args.resume}"]
+        ), "resume"
+    name = args.config or "quickstart"
+    return load_config(TrainConfig, name, overrides=overrides, named=NAMED_CONFIGS), Path(name).stem
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of `gtd-train`."""
+    args = build_parser().parse_args(argv)
+    try:
+        cfg, name = resolve_config(args)
+        if args.weights is not None and args.resume is not None:
+            raise ConfigError("--weights starts a new run; --resume continues one: use one of them")
+        run(
+            cfg,
+            resume=args.resume,
+            initial_weights=Path(args.weights) if args.weights else None,
+            config_name=name,
+        )
+    except (ConfigError, DatasetError, TrainingError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    return 0
+
+
+def _load_initial_weights(model: nn.Module, path: Path, model_name: str) -> None:
+    from models import load_checkpoint
+
+    try:
+        _, ckpt = load_checkpoint(path)
+    except (OSError, ValueError, RuntimeError) as e:
+        raise ConfigError(f"{path}: cannot load weights ({e})") from None
+    if ckpt["model_name"] != model_name:
+        raise ConfigError(
+            f"{path}: holds a {ckpt['model_name']} model, the config trains {model_name}"
+        )
+    try:
+        model.load_state_dict(ckpt["state_dict"])
+    except RuntimeError as e:
+        raise ConfigError(
+            f"{path}: weights do not fit the model ({str(e).splitlines()[0]})"
+        ) from None
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
