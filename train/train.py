@@ -36,6 +36,7 @@ from gtd.config import ConfigError, load_config, save_config, to_dict
 from gtd.data import GTDSegmentation
 from gtd.io import DatasetError, atomic_write_bytes, atomic_write_text
 from gtd.masks import overlay_masks
+from gtd.render import RenderError
 from gtd.stats import dataset_stats, pos_weight
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 from gtd.transforms import default_normalization, eval_transforms, train_transforms
@@ -326,7 +327,8 @@ def _ensure_data(cfg: TrainConfig, *, is_main: bool) -> None:
             f"{root} is missing: rendering {cfg.data.synth_n} synthetic images first (gtd-synth)",
             flush=True,
         )
-        ensure_synthetic(root, n=cfg.data.synth_n, seed=cfg.seed, size=cfg.data.synth_size)
+        h, w = cfg.data.synth_size
+        ensure_synthetic(root, n=cfg.data.synth_n, seed=cfg.seed, size=(w, h))
     if dist.is_available() and dist.is_initialized():
         dist.barrier()
 
@@ -751,7 +753,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             initial_weights=Path(args.weights) if args.weights else None,
             config_name=name,
         )
-    except (ConfigError, DatasetError, TrainingError) as e:
+    except (ConfigError, DatasetError, TrainingError, RenderError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     return 0

@@ -1,0 +1,431 @@
+"""`gtd-synth`: render a synthetic, labelled grasp-type dataset in the `gtd-v1` format.
+
+Each sample `i` of a dataset made with `seed` comes from `gtd.render.sample_rng(seed, i)` alone, so
+re-running, resuming or changing the number of workers writes byte-identical files. A sample is
+complete once its image exists (`gtd.dataset.write_sample` writes it last); a re-run renders only
+the missing ones, then rewrites the train/test split over all samples.
+
+    gtd-synth --out data/synth --n 2000 --seed 0 --workers 2 --size 640x480 --preview
+"""
+
+from __future__ import annotations
+
+import argparse
+import multiprocessing
+import os
+import sys
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+
+from gtd.dataset import (
+    DatasetInfo,
+    create_dataset,
+    list_ids,
+    random_split,
+    read_info,
+    read_sample,
+    write_sample,
+    write_splits,
+)
+from gtd.io import DatasetError, write_png
+from gtd.masks import overlay_masks
+from gtd.objects import HOUSEHOLD, OBJECTS, YCB6
+from gtd.render import (
+    RenderError,
+    SceneConfig,
+    SceneRenderer,
+    gl_backend,
+    intrinsics,
+    labelme_from_masks,
+    scene_record,
+)
+from gtd.taxonomy import COLOURS, GRASP_TYPES
+
+SYNTH_VERSION = 1
+"""Bumped whenever a change alters the pixels a (seed, index, config) gives; part of dataset.yaml."""
+
+DEPTH_SCALE = 0.001  # metres per depth PNG unit (millimetres)
+OBJECT_GROUPS = {"all": tuple(OBJECTS), "household": HOUSEHOLD, "ycb": YCB6}
+
+
+def sample_id(index: int) -> str:
+    """The ID of sample `index` (zero-padded so IDs sort by index)."""
+    return f"{index:06d}"
+
+
+@dataclass(frozen=True)
+class SynthStats:
+    """What a `synthesize` call did.
+
+    Attributes:
+        root: dataset folder.
+        rendered: samples rendered by this call.
+        skipped: samples already complete.
+        seconds: wall time of the rendering loop.
+        render_seconds, label_seconds, write_seconds: time summed over samples (all workers) for
+            scene building + rendering + masks, polygon tracing, and file writing.
+    """
+
+    root: Path
+    rendered: int
+    skipped: int
+    seconds: float
+    render_seconds: float
+    label_seconds: float
+    write_seconds: float
+
+
+def _synth_record(seed: int, config: SceneConfig) -> dict[str, Any]:
+    return {"generator_version": SYNTH_VERSION, "seed": seed, "config": config.to_dict()}
+
+
+def prepare_dataset(root: str | os.PathLike[str], *, seed: int, config: SceneConfig) -> Path:
+    """Create `root` with its dataset.yaml, or check that an existing one was made the same way.
+
+    Raises:
+        DatasetError: `root` holds a dataset made with another seed, size, object set or renderer
+            version (resuming would mix two datasets).
+    """
+    root = Path(root)
+    record = _synth_record(seed, config)
+    if (root / "dataset.yaml").exists():
+        info = read_info(root)
+        found = info.extra.get("synth")
+        if found != record:
+            raise DatasetError(
+                root / "dataset.yaml",
+                f"was made with other settings ({_describe(found)}), not ({_describe(record)}); "
+                "use another --out folder or the same options to resume",
+            )
+        return create_dataset(root)
+    info = DatasetInfo(
+        name=root.name or "gtd-synth",
+        image_size=[config.width, config.height],
+        depth_scale=DEPTH_SCALE,
+        objects=list(config.objects),
+        source=f"gtd-synth: MuJoCo renders of primitive-built objects (gtd.objects), seed {seed}",
+        licence="CC0-1.0",
+        intrinsics=intrinsics(config),
+        extra={"synth": record},
+    )
+    return create_dataset(root, info)
+
+
+def _describe(record: Any) -> str:
+    if not isinstance(record, dict):
+        return "not by gtd-synth"
+    cfg = record.get("config", {})
+    return (
+        f"seed {record.get('seed')}, {cfg.get('width')}x{cfg.get('height')}, "
+        f"{len(cfg.get('objects', []))} objects, version {record.get('generator_version')}"
+    )
+
+
+def is_complete(root: Path, index: int) -> bool:
+    """Whether sample `index` was written completely (its image exists; it is written last)."""
+    return (root / "images" / f"{sample_id(index)}.png").is_file()
+
+
+def render_and_write(
+    renderer: SceneRenderer, root: Path, *, seed: int, index: int
+) -> tuple[float, float, float]:
+    """Render sample `index` and write its image, depth, masks and labelme JSON.
+
+    Returns:
+        Seconds spent (rendering, tracing polygons, writing files).
+    """
+    t0 = time.perf_counter()
+    sample = renderer.render(seed=seed, index=index)
+    t1 = time.perf_counter()
+    sid = sample_id(index)
+    extra = {"gtd_synth": {"seed": seed, "index": index, **scene_record(sample.scene)}}
+    doc = labelme_from_masks(sample.masks, image_path=f"../images/{sid}.png", extra=extra)
+    t2 = time.perf_counter()
+    write_sample(
+        root,
+        sid,
+        image=sample.image,
+        depth=sample.depth,
+        masks=sample.masks,
+        labels=doc,
+        depth_scale=DEPTH_SCALE,
+    )
+    return t1 - t0, t2 - t1, time.perf_counter() - t2
+
+
+# worker state of a multiprocessing pool (one renderer per process)
+_WORKER: dict[str, Any] = {}
+
+
+def _worker_init(config: SceneConfig, root: str, seed: int) -> None:
+    _WORKER["renderer"] = SceneRenderer(config)
+    _WORKER["root"] = Path(root)
+    _WORKER["seed"] = seed
+
+
+def _worker_task(index: int) -> tuple[int, float, float, float]:
+    times = render_and_write(
+        _WORKER["renderer"], _WORKER["root"], seed=_WORKER["seed"], index=index
+    )
+    return (index, *times)
+
+
+def synthesize(
+    root: str | os.PathLike[str],
+    *,
+    n: int,
+    seed: int = 0,
+    config: SceneConfig | None = None,
+    workers: int = 1,
+    progress: bool = True,
+    preview: bool = False,
+    test_fraction: float = 0.1,
+) -> SynthStats:
+    """Render samples 0..n-1 that are not complete yet, then write the splits (and a preview).
+
+    Args:
+        root: dataset folder (created if missing).
+        n: number of samples the dataset should have.
+        seed: dataset seed.
+        config: scene configuration (default `SceneConfig()`: 640x480, all objects).
+        workers: rendering processes; 1 renders in this process.
+        progress: show a tqdm progress bar.
+        preview: write `ROOT/preview.png`, a contact sheet of the first samples with masks overlaid.
+        test_fraction: share of the seeded random test split (the paper's 10 %).
+
+    Raises:
+        DatasetError: `root` holds a dataset made with other settings.
+        RenderError: offscreen rendering is unavailable.
+    """
+    from tqdm import tqdm
+
+    config = config or SceneConfig()
+    if n < 0 or workers < 1:
+        raise ValueError(f"need n >= 0 and workers >= 1, got n={n}, workers={workers}")
+    root = prepare_dataset(root, seed=seed, config=config)
+    _remove_stale_temporaries(root)
+    todo = [i for i in range(n) if not is_complete(root, i)]
+    totals = np.zeros(3)
+    start = time.perf_counter()
+    bar = tqdm(
+        total=len(todo), desc=f"gtd-synth {root}", unit="img", disable=not progress or not todo
+    )
+    if todo and workers == 1:
+        with SceneRenderer(config) as renderer:
+            for i in todo:
+                totals += render_and_write(renderer, root, seed=seed, index=i)
+                bar.update()
+    elif todo:
+        gl_backend()  # probe once here; workers inherit the choice through the environment
+        # one llvmpipe thread per worker: the workers are the parallelism (pixels do not change)
+        saved = os.environ.get("LP_NUM_THREADS")
+        os.environ.setdefault("LP_NUM_THREADS", "0")
+        try:
+            ctx = multiprocessing.get_context("spawn")
+            with ctx.Pool(
+                min(workers, len(todo)),
+                initializer=_worker_init,
+                initargs=(config, str(root), seed),
+            ) as pool:
+                for _, *times in pool.imap_unordered(_worker_task, todo, chunksize=2):
+                    totals += times
+                    bar.update()
+        finally:
+            if saved is None:
+                os.environ.pop("LP_NUM_THREADS", None)
+    bar.close()
+    seconds = time.perf_counter() - start
+    ids = list_ids(root)
+    write_splits(root, random_split(ids, test_fraction=test_fraction, seed=seed))
+    if preview and ids:
+        write_png(root / "preview.png", contact_sheet(root, ids[:8]))
+    return SynthStats(root, len(todo), n - len(todo), seconds, *(float(t) for t in totals))
+
+
+def _remove_stale_temporaries(root: Path) -> None:
+    """Delete temporary files an interrupted run left behind (`gtd.io`'s atomic writes name them
+    `.NAME.*.tmp`); complete files are never touched."""
+    for sub in ("images", "depth", "labels", "masks"):
+        for p in (root / sub).glob(".*.tmp"):
+            p.unlink(missing_ok=True)
+
+
+def contact_sheet(
+    root: str | os.PathLike[str], ids: Sequence[str], *, columns: int = 4, tile_width: int = 320
+) -> np.ndarray:
+    """A preview image: each sample's RGB above its masks overlaid, plus a colour legend.
+
+    Returns:
+        (H, W, 3) uint8 RGB.
+    """
+    tiles = []
+    for sid in ids:
+        s = read_sample(root, sid)
+        over = overlay_masks(s.image, s.masks, alpha=0.6) if s.masks is not None else s.image
+        pair = np.concatenate([s.image, over], axis=0)
+        scale = tile_width / pair.shape[1]
+        pair = cv2.resize(
+            pair, (tile_width, round(pair.shape[0] * scale)), interpolation=cv2.INTER_AREA
+        )
+        cv2.putText(
+            pair, sid, (4, 14), cv2.FONT_HERSHEY_SIMPLEX, 0.4, (255, 255, 255), 1, cv2.LINE_AA
+        )
+        tiles.append(pair)
+    th = max(t.shape[0] for t in tiles)
+    tiles = [np.pad(t, ((0, th - t.shape[0]), (0, 0), (0, 0))) for t in tiles]
+    while len(tiles) % columns:
+        tiles.append(np.zeros_like(tiles[0]))
+    rows = [np.concatenate(tiles[r : r + columns], axis=1) for r in range(0, len(tiles), columns)]
+    sheet = np.concatenate(rows, axis=0)
+    legend = np.full((24, sheet.shape[1], 3), 255, np.uint8)
+    step = sheet.shape[1] // len(GRASP_TYPES)
+    for k, name in enumerate(GRASP_TYPES):
+        x = k * step + 6
+        cv2.rectangle(legend, (x, 5), (x + 14, 19), tuple(int(c) for c in COLOURS[k]), -1)
+        cv2.putText(
+            legend, name, (x + 20, 17), cv2.FONT_HERSHEY_SIMPLEX, 0.45, (0, 0, 0), 1, cv2.LINE_AA
+        )
+    return np.concatenate([sheet, legend], axis=0)
+
+
+def ensure_synthetic(
+    root: str | os.PathLike[str],
+    *,
+    n: int = 200,
+    seed: int = 0,
+    size: tuple[int, int] = (160, 120),
+) -> Path:
+    """Return a synthetic dataset at `root` with samples 0..n-1, rendering only what is missing.
+
+    Args:
+        root: dataset folder.
+        n: number of samples.
+        seed: dataset seed.
+        size: (width, height) of the images.
+
+    Raises:
+        DatasetError: `root` holds a dataset made with other settings.
+        RenderError: offscreen rendering is unavailable.
+    """
+    root = Path(root)
+    config = SceneConfig(width=size[0], height=size[1])
+    complete = (root / "splits" / "train.txt").is_file() and all(
+        is_complete(root, i) for i in range(n)
+    )
+    if complete:
+        prepare_dataset(root, seed=seed, config=config)  # still refuse a dataset made otherwise
+        return root
+    synthesize(root, n=n, seed=seed, config=config, workers=1, progress=False)
+    return root
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    """Parse "WIDTHxHEIGHT" (e.g. "640x480") into (width, height)."""
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"size must look like 640x480, got {text!r}") from None
+    if w < 8 or h < 8:
+        raise argparse.ArgumentTypeError(f"size {text!r} is too small (at least 8x8)")
+    return w, h
+
+
+def parse_objects(names: Sequence[str]) -> tuple[str, ...]:
+    """Expand object names and groups (all, household, ycb) into unique object names, in order."""
+    out: list[str] = []
+    for name in names:
+        for n in OBJECT_GROUPS.get(name, (name,)):
+            if n not in OBJECTS:
+                raise ValueError(
+                    f"unknown object {n!r}; choose from {', '.join(OBJECT_GROUPS)}, {', '.join(OBJECTS)}"
+                )
+            if n not in out:
+                out.append(n)
+    return tuple(out)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="gtd-synth",
+        description="Render a synthetic grasp-type dataset (gtd-v1) with MuJoCo on the CPU. "
+        "Resumable: re-running with the same options renders only missing samples.",
+    )
+    p.add_argument("--out", required=True, type=Path, help="dataset folder (created if missing)")
+    p.add_argument("--n", type=int, default=2000, help="number of samples (default 2000)")
+    p.add_argument("--seed", type=int, default=0, help="dataset seed (default 0)")
+    p.add_argument("--workers", type=int, default=1, help="rendering processes (default 1)")
+    p.add_argument(
+        "--size", type=parse_size, default=(640, 480), help="WIDTHxHEIGHT (default 640x480)"
+    )
+    p.add_argument(
+        "--objects",
+        nargs="+",
+        default=["all"],
+        help="object names or groups: all (default), household, ycb, or names such as mug banana",
+    )
+    p.add_argument("--max-objects", type=int, default=6, help="labelled objects per image, at most")
+    p.add_argument(
+        "--max-distractors", type=int, default=4, help="unlabelled clutter per image, at most"
+    )
+    p.add_argument(
+        "--shadows",
+        type=float,
+        default=0.5,
+        metavar="P",
+        help="share of images with cast shadows (default 0.5; each costs an extra render pass)",
+    )
+    p.add_argument("--preview", action="store_true", help="write ROOT/preview.png, a contact sheet")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of `gtd-synth`; returns the exit status."""
+    args = build_parser().parse_args(argv)
+    try:
+        config = SceneConfig(
+            width=args.size[0],
+            height=args.size[1],
+            objects=parse_objects(args.objects),
+            max_objects=args.max_objects,
+            max_distractors=args.max_distractors,
+            shadow_probability=args.shadows,
+        )
+        stats = synthesize(
+            args.out,
+            n=args.n,
+            seed=args.seed,
+            config=config,
+            workers=args.workers,
+            progress=not args.quiet,
+            preview=args.preview,
+        )
+    except (DatasetError, RenderError, ValueError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("interrupted; re-run the same command to continue", file=sys.stderr)
+        return 130
+    busy = stats.render_seconds + stats.label_seconds + stats.write_seconds
+    rate = stats.rendered / stats.seconds if stats.seconds > 0 else 0.0
+    print(f"{stats.root}: {stats.rendered} rendered, {stats.skipped} already there", end="")
+    if stats.rendered:
+        print(
+            f", {rate:.1f} images/s; time: render {100 * stats.render_seconds / busy:.0f} %, "
+            f"polygons {100 * stats.label_seconds / busy:.0f} %, write {100 * stats.write_seconds / busy:.0f} %"
+        )
+    else:
+        print()
+    if args.preview:
+        print(f"preview: {stats.root / 'preview.png'}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

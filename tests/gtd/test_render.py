@@ -1,0 +1,255 @@
+"""Tests for gtd.render: exact masks from segmentation, determinism, geometry, physics sanity."""
+
+import dataclasses
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+from gtd.labelme import doc_masks
+from gtd.objects import OBJECTS, part_grasp_bits
+from gtd.render import (
+    SYSTEM_PACKAGES,
+    Look,
+    Placement,
+    RenderError,
+    SceneConfig,
+    SceneRenderer,
+    choose_backend,
+    intrinsics,
+    labelme_from_masks,
+    look_at_quat,
+    masks_from_geom_ids,
+    sample_rng,
+    sample_scene,
+)
+from gtd.taxonomy import NUM_CLASSES
+
+TINY = SceneConfig(width=64, height=48)
+
+
+@pytest.fixture(scope="module")
+def tiny():
+    with SceneRenderer(TINY) as r:
+        yield r
+
+
+@pytest.fixture(scope="module")
+def small():
+    with SceneRenderer(SceneConfig(width=160, height=120)) as r:
+        yield r
+
+
+def _bits_by_name(model: mujoco.MjModel) -> np.ndarray:
+    """Grasp-type bits per geom worked out from geom names alone ("{object}_{k}/{part}")."""
+    bits = np.zeros(model.ngeom, np.uint8)
+    for g in range(model.ngeom):
+        name = model.geom(g).name
+        if "/" not in name:
+            continue
+        instance, part = name.split("/")
+        obj = instance.rsplit("_", 1)[0]
+        if obj in OBJECTS:
+            bits[g] = part_grasp_bits(OBJECTS[obj])[part]
+    return bits
+
+
+def _first_index_with(renderer, predicate, seed=0):
+    for i in range(50):
+        if predicate(sample_scene(sample_rng(seed, i), renderer.config)):
+            return i
+    raise AssertionError("no such scene in 50 draws")
+
+
+def test_masks_agree_with_mujoco_segmentation(tiny):
+    """Two images: geom ids equal mujoco.Renderer's segmentation; masks are the parts' bits."""
+    model = tiny.scene_model.model
+    by_name = _bits_by_name(model)
+    np.testing.assert_array_equal(tiny.scene_model.geom_bits, by_name)
+    with_distractors = _first_index_with(
+        tiny, lambda s: len(s.distractors) >= 2 and len(s.placements) >= 2
+    )
+    for index in (0, with_distractors):
+        sample = tiny.render(seed=0, index=index)
+        with mujoco.Renderer(model, TINY.height, TINY.width) as ref:
+            ref.enable_segmentation_rendering()
+            ref.update_scene(tiny.scene_model.data, camera="cam")
+            seg = ref.render()
+        ref_ids = np.where(seg[..., 1] == mujoco.mjtObj.mjOBJ_GEOM, seg[..., 0], -1)
+        np.testing.assert_array_equal(sample.geom_ids, ref_ids)
+        expected = np.where(ref_ids >= 0, by_name[np.maximum(ref_ids, 0)], 0)
+        for k in range(NUM_CLASSES):
+            np.testing.assert_array_equal(sample.masks[k], (expected >> k) & 1 == 1)
+        assert sample.masks.any()
+        # unlabelled geoms (table, floor, distractors) carry no label
+        names = np.array([model.geom(g).name for g in range(model.ngeom)])
+        visible = np.unique(sample.geom_ids[sample.geom_ids >= 0])
+        for g in visible:
+            labelled = sample.masks[:, sample.geom_ids == g].any()
+            assert labelled == (not names[g].startswith(("table", "floor", "distractor"))), names[g]
+    assert any(n.startswith("distractor") for n in names[visible]), "a distractor should be in view"
+
+
+def test_rendering_is_deterministic_for_a_seed(tiny):
+    a = tiny.render(seed=3, index=7)
+    tiny.render(seed=3, index=8)  # state from another image must not leak
+    b = tiny.render(seed=3, index=7)
+    for field in ("image", "depth", "masks", "geom_ids"):
+        np.testing.assert_array_equal(getattr(a, field), getattr(b, field))
+    assert a.scene == b.scene
+    c = tiny.render(seed=4, index=7)
+    assert not np.array_equal(a.image, c.image)
+    assert sample_scene(sample_rng(5, 1), TINY) == sample_scene(sample_rng(5, 1), TINY)
+    assert sample_scene(sample_rng(5, 1), TINY) != sample_scene(sample_rng(5, 2), TINY)
+
+
+def test_outputs_have_the_documented_types(tiny):
+    s = tiny.render(seed=0, index=2)
+    assert s.image.shape == (48, 64, 3) and s.image.dtype == np.uint8
+    assert s.depth.shape == (48, 64) and s.depth.dtype == np.float32
+    assert s.masks.shape == (NUM_CLASSES, 48, 64) and s.masks.dtype == bool
+    assert (s.depth >= 0).all() and np.isfinite(s.depth).all()
+    assert (s.depth[s.masks.any(axis=0)] > 0.1).all()  # labelled surfaces have a depth
+
+
+@pytest.mark.parametrize("name", list(OBJECTS))
+def test_every_object_renders_with_its_labels(small, name):
+    """Each object alone under the camera: visible, and only its own parts' labels appear."""
+    base = sample_scene(sample_rng(0, 0), small.config)
+    spec = OBJECTS[name]
+    placement = Placement(
+        instance=f"{name}_0",
+        object=name,
+        pos=(0.0, 0.0, 0.0),
+        quat=(1.0, 0.0, 0.0, 0.0),
+        rgba={p.name: (0.8, 0.5, 0.3, 1.0) for p in spec.parts},
+        look=Look(-1, 1.0, 0.2, 0.2),
+    )
+    cam = np.array([0.3, -0.3, 0.45])
+    scene = dataclasses.replace(
+        base,
+        placements=(placement,),
+        distractors=(),
+        camera_pos=tuple(cam),
+        camera_quat=look_at_quat(cam, np.array([0.0, 0.0, 0.03])),
+    )
+    s = small.render_scene(scene)
+    allowed = 0
+    for b in part_grasp_bits(spec).values():
+        allowed |= b
+    seen = 0
+    for k in range(NUM_CLASSES):
+        if s.masks[k].any():
+            seen |= 1 << k
+    assert seen != 0 and seen & ~allowed == 0
+    assert s.masks.any(axis=0).sum() >= 20
+
+
+def test_depth_and_intrinsics_back_project_onto_the_table(small):
+    """Pixels of the table top, back-projected with the intrinsics and depth, lie at z = 0 (to
+    1e-5 m; half a pixel off in cx or 1 % off in fx gives errors of 1e-4 m and more here)."""
+    s = small.render(seed=1, index=1)
+    k = intrinsics(small.config)
+    model = small.scene_model.model
+    top = model.geom("table/top").id
+    rows, cols = np.nonzero(s.geom_ids == top)
+    assert rows.size > 100
+    z = s.depth[rows, cols].astype(np.float64)
+    cam_xyz = np.stack([(cols - k["cx"]) / k["fx"] * z, -(rows - k["cy"]) / k["fy"] * z, -z])
+    rot = np.zeros(9)
+    mujoco.mju_quat2Mat(rot, np.asarray(s.scene.camera_quat, np.float64))
+    world = rot.reshape(3, 3) @ cam_xyz + np.asarray(s.scene.camera_pos)[:, None]
+    np.testing.assert_allclose(world[2], 0.0, atol=1e-5)
+
+
+def test_intrinsics_follow_fovy():
+    k = intrinsics(SceneConfig(width=640, height=480, fovy=90.0))
+    assert k["fy"] == pytest.approx(240.0) and k["fx"] == pytest.approx(240.0)
+    assert (k["cx"], k["cy"]) == (319.5, 239.5)
+
+
+def test_scene_steps_without_mujoco_warnings(tiny):
+    index = _first_index_with(tiny, lambda s: len(s.placements) >= 3 and len(s.distractors) >= 1)
+    scene = sample_scene(sample_rng(0, index), TINY)
+    sm = tiny.scene_model
+    sm.apply(scene)
+    model, data = sm.model, sm.data
+    start = {p.instance: np.array(p.pos) for p in scene.placements}
+    for _ in range(250):
+        mujoco.mj_step(model, data)
+    assert all(w.number == 0 for w in data.warning), [w.number for w in data.warning]
+    assert np.isfinite(data.qpos).all()
+    for p in scene.placements:
+        if p.quat[1:3] == (0.0, 0.0):  # standing objects (yaw only) stay where they were put
+            adr = model.jnt_qposadr[model.joint(f"{p.instance}/joint").id]
+            assert np.linalg.norm(data.qpos[adr : adr + 3] - start[p.instance]) < 0.01, p.object
+
+
+def test_scenes_vary_and_respect_the_config():
+    cfg = SceneConfig(
+        objects=("mug", "banana"), max_objects=3, max_distractors=0, instances_per_object=1
+    )
+    scenes = [sample_scene(sample_rng(0, i), cfg) for i in range(30)]
+    for s in scenes:
+        assert 1 <= len(s.placements) <= 2 and not s.distractors
+        assert {p.object for p in s.placements} <= {"mug", "banana"}
+        assert len({p.instance for p in s.placements}) == len(s.placements)
+    assert len({s.camera_pos for s in scenes}) == 30
+    assert any(s.shadows for s in scenes) and not all(s.shadows for s in scenes)
+
+
+def test_config_is_validated():
+    with pytest.raises(ValueError, match="unknown objects"):
+        SceneConfig(objects=("mug", "teapot"))
+    with pytest.raises(ValueError, match="min_objects"):
+        SceneConfig(min_objects=3, max_objects=2)
+    with pytest.raises(ValueError, match="too small"):
+        SceneConfig(width=4)
+
+
+def test_masks_from_geom_ids_on_a_hand_made_image():
+    ids = np.array([[-1, 0, 1], [2, 2, -1]])
+    bits = np.array([0b000001, 0b101000, 0], np.uint8)
+    masks = masks_from_geom_ids(ids, bits)
+    assert masks.shape == (NUM_CLASSES, 2, 3)
+    np.testing.assert_array_equal(masks[0], [[0, 1, 0], [0, 0, 0]])
+    np.testing.assert_array_equal(masks[3], [[0, 0, 1], [0, 0, 0]])
+    np.testing.assert_array_equal(masks[5], [[0, 0, 1], [0, 0, 0]])
+    assert masks.sum() == 3
+    np.testing.assert_array_equal(ids, [[-1, 0, 1], [2, 2, -1]])  # input untouched
+
+
+def test_labelme_polygons_trace_the_masks():
+    masks = np.zeros((NUM_CLASSES, 30, 40), bool)
+    masks[0, 5:20, 5:25] = True
+    masks[4, 10:28, 15:35] = True  # overlaps type 0
+    doc = labelme_from_masks(masks, image_path="../images/x.png", extra={"note": 1})
+    assert {s.label for s in doc.shapes} == {"large_wrap", "precision"}
+    assert doc.extra["note"] == 1 and (doc.image_height, doc.image_width) == (30, 40)
+    back = doc_masks(doc)
+    for k in (0, 4):
+        inter = (back[k] & masks[k]).sum()
+        assert inter / (back[k] | masks[k]).sum() > 0.95
+
+
+def test_backend_choice_falls_back_and_explains_failure():
+    assert (
+        choose_backend(["egl", "osmesa"], probe=lambda b: None if b == "osmesa" else "no display")
+        == "osmesa"
+    )
+    with pytest.raises(RenderError) as err:
+        choose_backend(["egl", "osmesa"], probe=lambda b: f"{b} missing")
+    message = str(err.value)
+    assert "egl: egl missing" in message and "osmesa: osmesa missing" in message
+    for pkg in SYSTEM_PACKAGES.values():
+        assert pkg in message
+
+
+def test_look_at_points_the_camera_axis_at_the_target():
+    pos, target = np.array([1.0, -2.0, 1.5]), np.array([0.1, 0.2, 0.0])
+    rot = np.zeros(9)
+    mujoco.mju_quat2Mat(rot, np.asarray(look_at_quat(pos, target, roll=0.3), np.float64))
+    forward = -rot.reshape(3, 3)[:, 2]
+    np.testing.assert_allclose(forward, (target - pos) / np.linalg.norm(target - pos), atol=1e-12)
+    assert math.isclose(np.linalg.det(rot.reshape(3, 3)), 1.0, rel_tol=1e-9)
