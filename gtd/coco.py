@@ -47,6 +47,8 @@ def _decode_compressed_counts(s: str) -> list[int]:
     while i < len(s):
         x, k, more = 0, 0, True
         while more:
+            if i >= len(s):
+                raise ValueError("compressed RLE counts end in the middle of a number")
             c = ord(s[i]) - 48
             x |= (c & 0x1F) << (5 * k)
             more = bool(c & 0x20)
@@ -114,6 +116,7 @@ def export_coco(root: str | os.PathLike[str], out: str | os.PathLike[str]) -> di
                     entries.append((s.label, {"segmentation": rle_encode(mask)}, mask))
         else:
             found = read_masks(root, sample_id)
+            entries = []
             if found is None:
                 h, w = read_image(path).shape[:2]
             else:
@@ -179,8 +182,17 @@ def import_coco(
         raise DatasetError(coco_json, f"invalid JSON: {e}") from None
     if not isinstance(coco, dict) or not {"images", "annotations", "categories"} <= set(coco):
         raise DatasetError(coco_json, "not COCO: needs 'images', 'annotations' and 'categories'")
+    for key in ("images", "annotations", "categories"):
+        entries = coco[key]
+        if not isinstance(entries, list) or not all(isinstance(e, dict) for e in entries):
+            raise DatasetError(coco_json, f"'{key}' must be a list of objects")
+    for img in coco["images"]:
+        if "id" not in img or not isinstance(img.get("file_name"), str):
+            raise DatasetError(coco_json, f"image entry {img} needs 'id' and 'file_name'")
     cat_to_class: dict[int, int] = {}
     for cat in coco["categories"]:
+        if "id" not in cat:
+            raise DatasetError(coco_json, f"category {cat} has no 'id'")
         if cat.get("name") not in GRASP_TYPES:
             raise DatasetError(
                 coco_json,
@@ -223,7 +235,17 @@ def import_coco(
             name = GRASP_TYPES[k]
             if isinstance(seg, list):
                 for poly in seg:
-                    pts = np.asarray(poly, np.float64).reshape(-1, 2)
+                    try:
+                        pts = np.asarray(poly, np.float64).reshape(-1, 2)
+                    except (TypeError, ValueError, OverflowError):
+                        raise DatasetError(
+                            coco_json,
+                            f"annotation {ann.get('id')}: a polygon must be a flat list of x, y numbers",
+                        ) from None
+                    if not np.isfinite(pts).all():
+                        raise DatasetError(
+                            coco_json, f"annotation {ann.get('id')}: non-finite polygon coordinates"
+                        )
                     if len(pts) < 3:
                         raise DatasetError(
                             coco_json,

@@ -40,6 +40,8 @@ def parse_overrides(overrides: Sequence[str]) -> dict[str, Any]:
         *parents, leaf = key.split(".")
         for p in parents:
             node = node.setdefault(p, {})
+            if not isinstance(node, dict):
+                raise ConfigError(f"command line: override {item!r} conflicts with {p}={node!r}")
         try:
             node[leaf] = yaml.safe_load(value) if value != "" else ""
         except yaml.YAMLError:
@@ -76,7 +78,7 @@ def _build(cls: Any, data: Any, *, source: str, prefix: str) -> Any:
     unknown = sorted(set(data) - set(fields))
     if unknown:
         raise ConfigError(
-            f"{source}: unknown key {prefix}{unknown[0]!r}; valid keys: {', '.join(sorted(fields))}"
+            f"{source}: unknown key {prefix + unknown[0]!r}; valid keys: {', '.join(sorted(fields))}"
         )
     kwargs = {
         name: _coerce(hints[name], value, source=source, key=f"{prefix}{name}")

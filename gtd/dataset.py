@@ -14,7 +14,9 @@ A sample's image is written last, so an ID is listed only once all its files are
 from __future__ import annotations
 
 import dataclasses
+import glob
 import os
+from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -165,6 +167,10 @@ def image_file(root: str | os.PathLike[str], sample_id: str) -> Path:
         p = images / f"{sample_id}{ext}"
         if p.is_file():
             return p
+    # list_ids accepts any case of the extension (a.PNG, b.JPG): find those too
+    for p in images.glob(f"{glob.escape(sample_id)}.*"):
+        if p.suffix.lower() in IMAGE_EXTENSIONS and p.stem == sample_id and p.is_file():
+            return p
     raise DatasetError(images / f"{sample_id}.png", "image not found")
 
 
@@ -206,7 +212,8 @@ def write_sample(
         depth: (H, W) float32 metres, 0 or non-finite for unknown.
         masks: (6, H, W) bool; when None and `labels` is given, derived from the labels.
         ignore: (H, W) bool pixels to ignore.
-        labels: labelme document; its imagePath is set to the image's relative path.
+        labels: labelme document; its imagePath is set to the image's relative path and its
+            imageData to null.
         image_source: a PNG/JPEG file holding `image`, copied byte for byte instead of re-encoding.
     """
     root = Path(root)
@@ -216,19 +223,26 @@ def write_sample(
         suffix = ".jpg"
     if suffix not in IMAGE_EXTENSIONS:
         raise ValueError(f"{image_source}: images must be PNG or JPEG")
-    if depth is not None:
-        if depth.shape != (h, w):
-            raise ValueError(f"depth must be {(h, w)}, got {depth.shape}")
-        write_png(root / "depth" / f"{sample_id}.png", encode_depth(depth, depth_scale=depth_scale))
+    # check everything before writing anything, so a bad sample leaves no partial files
+    if depth is not None and depth.shape != (h, w):
+        raise ValueError(f"depth must be {(h, w)}, got {depth.shape}")
     if labels is not None:
-        labels = dataclasses.replace(labels, image_path=f"../images/{sample_id}{suffix}")
-        write_labelme(root / "labels" / f"{sample_id}.json", labels)
+        # the image lives in images/: point at it, and do not embed a second copy
+        labels = dataclasses.replace(
+            labels, image_path=f"../images/{sample_id}{suffix}", image_data=None
+        )
         if masks is None:
             masks = doc_masks(labels)
     if masks is not None:
         if masks.shape != (NUM_CLASSES, h, w):
             raise ValueError(f"masks must be {(NUM_CLASSES, h, w)}, got {masks.shape}")
-        write_png(root / "masks" / f"{sample_id}.png", pack_masks(masks, ignore=ignore))
+        packed = pack_masks(masks, ignore=ignore)
+    if depth is not None:
+        write_png(root / "depth" / f"{sample_id}.png", encode_depth(depth, depth_scale=depth_scale))
+    if labels is not None:
+        write_labelme(root / "labels" / f"{sample_id}.json", labels)
+    if masks is not None:
+        write_png(root / "masks" / f"{sample_id}.png", packed)
     if image_source is not None:
         atomic_write_bytes(
             root / "images" / f"{sample_id}{suffix}", Path(image_source).read_bytes()
@@ -289,8 +303,9 @@ def read_sample(
     found = read_masks(root, sample_id)
     masks, ignore = found if found is not None else (None, None)
     if masks is not None and masks.shape[1:] != image.shape[:2]:
+        mask_path = root / "masks" / f"{sample_id}.png"
         raise DatasetError(
-            root / "masks" / f"{sample_id}.png",
+            mask_path if mask_path.is_file() else label_path,  # masks came from the labels
             f"size {masks.shape[1:]} differs from the image's {image.shape[:2]}",
         )
     depth = read_depth(root, sample_id, depth_scale=info.depth_scale)
@@ -312,7 +327,8 @@ def random_split(
     n_test = round(len(ids) * test_fraction)
     if test_fraction > 0 and n_test == 0 and len(ids) >= 2:
         n_test = 1
-    shuffled = [sorted(ids)[i] for i in order]
+    ordered = sorted(ids)
+    shuffled = [ordered[i] for i in order]
     return {"train": sorted(shuffled[n_test:]), "test": sorted(shuffled[:n_test])}
 
 
@@ -356,6 +372,9 @@ def validate_dataset(root: str | os.PathLike[str]) -> list[Problem]:
         return [Problem(e.path, e.reason)]
     if not ids:
         add(root / "images", "no images")
+    for sample_id in sorted(i for i, n in Counter(ids).items() if n > 1):
+        add(root / "images", f"more than one image with ID {sample_id!r} (e.g. .png and .jpg)")
+    ids = sorted(set(ids))
     id_set = set(ids)
     for sub, ext in (("labels", ".json"), ("masks", ".png"), ("depth", ".png")):
         folder = root / sub

@@ -50,7 +50,7 @@ class Shape:
         points: (N, 2) float64 (x, y).
         shape_type: labelme shape type.
         mask: for shape_type "mask", the (h, w) bool mask of the box spanned by `points`.
-        extra: keys we do not know, kept for the round trip.
+        extra: keys we do not know (and a non-mask shape's `"mask": null`), kept for the round trip.
     """
 
     label: str
@@ -148,12 +148,12 @@ def _parse_shape(
             source, f"{where}: label {label!r} is not a grasp type ({', '.join(GRASP_TYPES)})"
         )
     shape_type = s.get("shape_type") or "polygon"
-    if shape_type not in _POINT_COUNTS:
+    if not isinstance(shape_type, str) or shape_type not in _POINT_COUNTS:
         raise LabelmeError(source, f"{where}: unknown shape_type {shape_type!r}")
     raw = s.get("points")
     try:
         points = np.asarray(raw, dtype=np.float64)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):  # OverflowError: JSON integers beyond float
         raise LabelmeError(source, f"{where}: points must be a list of [x, y] numbers") from None
     if points.ndim != 2 or points.shape[1] != 2:
         raise LabelmeError(source, f"{where}: points must be a list of [x, y] pairs")
@@ -174,8 +174,11 @@ def _parse_shape(
     if not isinstance(description, str):
         raise LabelmeError(source, f"{where}: description must be a string")
     mask = None
+    extra = {k: v for k, v in s.items() if k not in _SHAPE_KEYS}
     if shape_type == "mask":
         mask = _decode_shape_mask(s.get("mask"), source=source, where=where)
+    elif "mask" in s:
+        extra["mask"] = s["mask"]  # labelme >= 5.3 writes "mask": null on every shape; keep it
     return Shape(
         label=label,
         points=points,
@@ -184,7 +187,7 @@ def _parse_shape(
         flags=flags,
         description=description,
         mask=mask,
-        extra={k: v for k, v in s.items() if k not in _SHAPE_KEYS},
+        extra=extra,
     )
 
 

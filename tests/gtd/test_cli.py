@@ -1,0 +1,176 @@
+"""Tests for `gtd-data` (gtd.cli.main): return codes and messages of every subcommand."""
+
+import json
+
+import cv2
+import numpy as np
+import pytest
+
+from gtd.cli import main
+from gtd.dataset import list_ids, read_masks, read_split
+from gtd.io import write_png
+from tests.conftest import make_tiny_dataset
+
+
+@pytest.fixture
+def tiny(tmp_path):
+    return make_tiny_dataset(tmp_path / "tiny", n=6, height=24, width=32)
+
+
+def _run(capsys, *argv):
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_validate_ok(tiny, capsys):
+    code, out, err = _run(capsys, "validate", tiny)
+    assert code == 0 and err == ""
+    assert out == f"{tiny}: valid gtd-v1 dataset, 6 images\n"
+
+
+def test_validate_lists_every_problem_and_fails(tiny, capsys):
+    (tiny / "labels" / "ghost.json").write_text("{}")
+    packed = cv2.imread(str(tiny / "masks" / "img001.png"), cv2.IMREAD_UNCHANGED)
+    write_png(tiny / "masks" / "img001.png", packed | 0x40)
+    test_ids = read_split(tiny, "test")
+    (tiny / "splits" / "test.txt").write_text("".join(f"{i}\n" for i in [*test_ids, "nobody"]))
+    code, out, err = _run(capsys, "validate", tiny)
+    assert code == 1 and out == ""
+    lines = err.splitlines()
+    assert lines[-1] == f"3 problem(s) in {tiny}"
+    assert sorted(lines[:-1]) == sorted(
+        [
+            f"{tiny / 'labels' / 'ghost.json'}: no image with this ID",
+            f"{tiny / 'masks' / 'img001.png'}: bit 6 is set; only bits 0-5 (grasp types) and 7 (ignore) are defined",
+            f"{tiny / 'splits' / 'test.txt'}: ID 'nobody' has no image",
+        ]
+    )
+
+
+def test_validate_a_folder_that_is_not_a_dataset(tmp_path, capsys):
+    code, _, err = _run(capsys, "validate", tmp_path)
+    assert code == 1
+    assert f"{tmp_path / 'dataset.yaml'}: not found" in err
+
+
+def test_split(tiny, capsys):
+    code, out, _ = _run(capsys, "split", tiny, "--test-fraction", "0.5", "--seed", "3")
+    assert code == 0
+    assert out == f"{tiny}: train 3, test 3 (seed 3)\n"
+    train, test = read_split(tiny, "train"), read_split(tiny, "test")
+    assert sorted(train + test) == list_ids(tiny)
+    _run(capsys, "split", tiny, "--test-fraction", "0.5", "--seed", "3")
+    assert read_split(tiny, "train") == train  # seeded: the same split again
+    code, _, err = _run(capsys, "split", tiny, "--test-fraction", "1.5")
+    assert code == 2 and err.startswith("error: test_fraction must be in [0, 1)")
+
+
+def test_masks(tiny, capsys):
+    before = read_masks(tiny, "img002")[0]
+    (tiny / "masks" / "img002.png").unlink()
+    code, out, _ = _run(capsys, "masks", tiny)
+    assert code == 0 and out == f"wrote 6 mask(s) in {tiny / 'masks'}\n"
+    np.testing.assert_array_equal(read_masks(tiny, "img002")[0], before)
+    (tiny / "labels" / "img003.json").write_text("nope")
+    code, out, err = _run(capsys, "masks", tiny)
+    assert code == 1
+    assert "img003.json: invalid JSON" in err and out == f"wrote 5 mask(s) in {tiny / 'masks'}\n"
+
+
+def test_stats_table_and_json(tiny, capsys):
+    code, out, _ = _run(capsys, "stats", tiny)
+    assert code == 0
+    lines = out.splitlines()
+    assert lines[0] == f"{tiny}: 6 images, 6 labelled, {6 * 24 * 32} valid pixels"
+    assert lines[1].split() == [
+        "grasp",
+        "type",
+        "pixels",
+        "frequency",
+        "images",
+        "polygons",
+        "pos_weight",
+    ]
+    rows = {line.split()[0]: line.split()[1:] for line in lines[2:]}
+    assert list(rows) == ["large_wrap", "small_wrap", "power", "pinch", "precision", "tripod"]
+    assert rows["large_wrap"][2:4] == ["6", "6"] and rows["pinch"][2:4] == ["6", "6"]
+    assert rows["power"] == ["0", "0.0000", "0", "0", "50.00"]
+    code, out, _ = _run(capsys, "stats", tiny, "--json")
+    assert code == 0
+    stats = json.loads(out)
+    assert stats["images"] == 6 and stats["labelled_images"] == 6
+    assert stats["per_class"]["pinch"]["polygons"] == 6
+    assert len(stats["pos_weight"]) == 6
+    assert int(rows["large_wrap"][0]) == stats["per_class"]["large_wrap"]["pixels"]
+    code, out, _ = _run(capsys, "stats", tiny, "--split", "test", "--json")
+    assert json.loads(out)["images"] == len(read_split(tiny, "test"))
+
+
+def test_stats_errors(tmp_path, tiny, capsys):
+    code, out, err = _run(capsys, "stats", tmp_path / "none")
+    assert code == 2 and out == ""
+    assert err.startswith("error: ") and "dataset.yaml: not found" in err
+    code, _, err = _run(capsys, "stats", tiny, "--split", "val")
+    assert code == 2 and "split 'val' not found" in err
+
+
+def test_export_and_import_coco(tiny, tmp_path, capsys):
+    out_json = tmp_path / "coco.json"
+    code, out, _ = _run(capsys, "export-coco", tiny, out_json)
+    assert code == 0 and out == f"wrote {out_json}: 6 images, 12 annotations\n"
+    dst = tmp_path / "back"
+    code, out, _ = _run(capsys, "import-coco", out_json, dst, "--images", tiny)
+    assert code == 0 and out == f"imported 6 images, 12 annotations into {dst}\n"
+    for i in list_ids(tiny):
+        np.testing.assert_array_equal(read_masks(dst, i)[0], read_masks(tiny, i)[0])
+    code, out, err = _run(capsys, "import-coco", out_json, tmp_path / "again")
+    assert code == 2  # file_name is relative to the JSON's folder by default
+    assert err.startswith("error: ") and "image of COCO image id 1 not found" in err
+    code, _, err = _run(capsys, "import-coco", tmp_path / "missing.json", dst)
+    assert code == 2 and "missing.json: file not found" in err
+
+
+def test_import_labelme(tmp_path, capsys):
+    src = tmp_path / "lm"
+    src.mkdir()
+    image = np.zeros((6, 8, 3), np.uint8)
+    cv2.imwrite(str(src / "a.png"), image)
+    shape = {"label": "power", "points": [[1, 1], [5, 1], [5, 4]], "shape_type": "polygon"}
+    doc = {"shapes": [shape], "imagePath": "a.png", "imageHeight": 6, "imageWidth": 8}
+    (src / "a.json").write_text(json.dumps(doc))
+    (src / "b.json").write_text(json.dumps(dict(doc, shapes=[dict(shape, label="grab")])))
+    root = tmp_path / "ds"
+    code, out, err = _run(capsys, "import-labelme", src, root)
+    assert code == 1
+    assert out == f"imported 1 labelme file(s) into {root}, skipped 1\n"
+    assert f"{src / 'b.json'}: shape 0: label 'grab' is not a grasp type" in err
+    (src / "b.json").unlink()
+    code, out, err = _run(capsys, "import-labelme", src, root)
+    assert code == 0 and out == f"imported 1 labelme file(s) into {root}\n" and err == ""
+    assert list_ids(root) == ["a"]
+    code, _, err = _run(capsys, "import-labelme", tmp_path / "nope", root)
+    assert code == 2 and "nope: source folder not found" in err
+
+
+def test_usage_errors_exit_2(capsys):
+    with pytest.raises(SystemExit) as info:
+        main([])
+    assert info.value.code == 2
+    with pytest.raises(SystemExit) as info:
+        main(["frobnicate"])
+    assert info.value.code == 2
+    with pytest.raises(SystemExit) as info:
+        main(["--help"])
+    assert info.value.code == 0
+    out = capsys.readouterr().out
+    for command in (
+        "validate",
+        "import-labelme",
+        "import-coco",
+        "export-coco",
+        "split",
+        "masks",
+        "stats",
+    ):
+        assert command in out

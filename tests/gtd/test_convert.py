@@ -1,0 +1,167 @@
+"""Tests for gtd.convert: importing labelme folders and re-deriving mask PNGs."""
+
+import base64
+import json
+import os
+
+import cv2
+import numpy as np
+import pytest
+
+from gtd.convert import import_labelme, rebuild_masks
+from gtd.dataset import list_ids, read_masks, read_sample, validate_dataset
+from gtd.io import DatasetError
+from gtd.taxonomy import class_index
+
+
+def _image(h=10, w=12, seed=0):
+    return np.random.default_rng(seed).integers(0, 256, (h, w, 3), dtype=np.uint8)
+
+
+def _labelme(image_path, *, h=10, w=12, label="pinch", image_data=None, **top):
+    doc = {
+        "version": "5.4.1",
+        "flags": {},
+        "shapes": [
+            {
+                "label": label,
+                "points": [[1, 1], [8, 1], [8, 6], [1, 6]],
+                "group_id": None,
+                "description": "",
+                "shape_type": "polygon",
+                "flags": {},
+                "mask": None,
+            },
+            {
+                "label": "large_wrap",
+                "points": [[5, 4], [11, 9]],
+                "group_id": None,
+                "description": "",
+                "shape_type": "rectangle",
+                "flags": {},
+                "mask": None,
+            },
+        ],
+        "imagePath": image_path,
+        "imageData": image_data,
+        "imageHeight": h,
+        "imageWidth": w,
+    }
+    doc.update(top)
+    return doc
+
+
+def _write_json(path, obj):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(obj), encoding="utf-8")
+
+
+def _png_bytes(image):
+    ok, buf = cv2.imencode(".png", image[..., ::-1])
+    assert ok
+    return buf.tobytes()
+
+
+@pytest.fixture
+def labelme_folder(tmp_path):
+    src = tmp_path / "labelme"
+    src.mkdir()
+    # a PNG beside its JSON
+    (src / "a.png").write_bytes(_png_bytes(_image(seed=1)))
+    _write_json(src / "a.json", _labelme("a.png", team="x"))
+    # a JPEG in a sibling folder named with Windows separators
+    (src / "pics").mkdir()
+    _, buf = cv2.imencode(".jpg", _image(seed=2))
+    (src / "pics" / "b.jpg").write_bytes(buf.tobytes())
+    _write_json(src / "ann" / "b.json", _labelme("..\\pics\\b.jpg"))
+    # the image only inside the JSON
+    _write_json(
+        src / "c.json",
+        _labelme("", image_data=base64.b64encode(_png_bytes(_image(seed=3))).decode()),
+    )
+    # imagePath pointing nowhere, but an image with the JSON's stem beside it
+    (src / "d.png").write_bytes(_png_bytes(_image(seed=4)))
+    _write_json(src / "d.json", _labelme("C:\\Users\\ana\\Desktop\\d.png"))
+    # bad files: a label that is not a grasp type, JSON that is not JSON, a size that disagrees,
+    # no image at all, and an ID that is already taken
+    (src / "e.png").write_bytes(_png_bytes(_image(seed=5)))
+    _write_json(src / "e.json", _labelme("e.png", label="cup"))
+    (src / "f.json").write_text("{oops", encoding="utf-8")
+    (src / "g.png").write_bytes(_png_bytes(_image(8, 8)))
+    _write_json(src / "g.json", _labelme("g.png"))
+    _write_json(src / "h.json", _labelme("missing.png"))
+    _write_json(src / "sub" / "a.json", _labelme("../a.png"))
+    return src
+
+
+def test_import_reports_bad_files_and_imports_the_rest(labelme_folder, tmp_path):
+    src = labelme_folder
+    before = {p: p.read_bytes() for p in src.rglob("*") if p.is_file()}
+    n, problems = import_labelme(src, tmp_path / "ds")
+    root = tmp_path / "ds"
+    assert n == 4
+    assert list_ids(root) == ["a", "b", "c", "d"]
+    reasons = {os.path.relpath(p.path, src): p.reason for p in problems}
+    assert set(reasons) == {"e.json", "f.json", "g.json", "h.json", os.path.join("sub", "a.json")}
+    assert "label 'cup' is not a grasp type" in reasons["e.json"]
+    assert reasons["f.json"].startswith("invalid JSON at line 1")
+    assert reasons["g.json"] == "imageHeight/imageWidth 10x12 differ from the image's 8x8"
+    assert "not found and no imageData embedded" in reasons["h.json"]
+    assert "also used by" in reasons[os.path.join("sub", "a.json")]
+    assert validate_dataset(root) == []
+    # the source folder is left as it was
+    assert {p: p.read_bytes() for p in src.rglob("*") if p.is_file()} == before
+
+
+def test_imported_samples(labelme_folder, tmp_path):
+    import_labelme(labelme_folder, tmp_path / "ds")
+    root = tmp_path / "ds"
+    # images: PNG and JPEG kept byte for byte; imageData decoded and written as PNG
+    assert (root / "images" / "a.png").read_bytes() == (labelme_folder / "a.png").read_bytes()
+    assert (root / "images" / "b.jpg").read_bytes() == (
+        labelme_folder / "pics" / "b.jpg"
+    ).read_bytes()
+    np.testing.assert_array_equal(read_sample(root, "c").image, _image(seed=3))
+    np.testing.assert_array_equal(read_sample(root, "d").image, _image(seed=4))
+    # labels: imagePath points at images/, imageData is dropped, unknown keys survive
+    a = json.loads((root / "labels" / "a.json").read_text())
+    assert a["imagePath"] == "../images/a.png" and a["imageData"] is None and a["team"] == "x"
+    c = json.loads((root / "labels" / "c.json").read_text())
+    assert c["imagePath"] == "../images/c.png" and c["imageData"] is None
+    assert json.loads((root / "labels" / "b.json").read_text())["imagePath"] == "../images/b.jpg"
+    # masks: both shapes, overlap kept
+    s = read_sample(root, "b")
+    pi, lw = class_index("pinch"), class_index("large_wrap")
+    assert s.masks[pi].sum() == 8 * 6 and s.masks[lw].sum() == 7 * 6
+    assert (s.masks[pi] & s.masks[lw]).sum() == 4 * 3  # cols 5..8, rows 4..6
+
+
+def test_import_into_an_existing_dataset_keeps_its_yaml(labelme_folder, tmp_path):
+    root = tmp_path / "ds"
+    import_labelme(labelme_folder, root)
+    yaml_before = (root / "dataset.yaml").read_text()
+    assert "labelme import of" in yaml_before
+    import_labelme(labelme_folder, root)
+    assert (root / "dataset.yaml").read_text() == yaml_before
+
+
+def test_import_from_a_missing_folder(tmp_path):
+    with pytest.raises(DatasetError, match="nowhere: source folder not found"):
+        import_labelme(tmp_path / "nowhere", tmp_path / "ds")
+
+
+def test_rebuild_masks(labelme_folder, tmp_path):
+    root = tmp_path / "ds"
+    import_labelme(labelme_folder, root)
+    original = {i: read_masks(root, i)[0] for i in list_ids(root)}
+    for p in (root / "masks").iterdir():
+        p.unlink()
+    (root / "labels" / "d.json").write_text("[]")
+    n, problems = rebuild_masks(root)
+    assert n == 3
+    assert [(os.path.basename(p.path), p.reason) for p in problems] == [
+        ("d.json", "top level must be a JSON object")
+    ]
+    for i in ("a", "b", "c"):
+        np.testing.assert_array_equal(read_masks(root, i)[0], original[i])
+    assert not (root / "masks" / "d.png").exists()
