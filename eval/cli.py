@@ -1,0 +1,460 @@
+"""`gtd-eval`: evaluate checkpoints or saved predictions on a split and write the paper-style reports.
+
+```
+gtd-eval --checkpoint CKPT [--checkpoint CKPT2 ...] --data ROOT [--split test] [--out DIR]
+         [--thresholds checkpoint|auto|0.5|0.4,0.5,...|FILE] [--val-split NAME] [--write-thresholds]
+         [--batch-size N] [--device auto|cpu|cuda[:i]] [--size HxW]
+gtd-eval --predictions DIR [--predictions DIR2 ...] --data ROOT [...]
+```
+Writes metrics.json, per_class_iou.csv, table.md, confusion_matrix.png and iou_bars.png in DIR.
+"""
+
+from __future__ import annotations
+
+import argparse
+import io
+import json
+import sys
+from collections import Counter
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+import yaml
+
+from eval.inference import (
+    PredictionSet,
+    Sink,
+    evaluate_model,
+    evaluate_predictions,
+    validation_ids,
+)
+from eval.metrics import MultiLabelMeter, ThresholdSweep, resolve_thresholds
+from eval.report import write_reports
+from gtd.io import DatasetError, atomic_write_bytes
+from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
+from models import load_checkpoint, read_checkpoint
+
+
+class EvalError(ValueError):
+    """A problem with the command's inputs, reported as `error: ...` by `main`."""
+
+
+@dataclass
+class Candidate:
+    """One thing to evaluate: a checkpoint or a folder of predictions."""
+
+    kind: str  # "checkpoint" or "predictions"
+    path: Path
+    name: str = ""
+    model: torch.nn.Module | None = None
+    ckpt: dict[str, Any] = field(default_factory=dict)
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    """'HxW' -> (h, w), e.g. '120x160' -> (120, 160)."""
+    try:
+        h, w = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"size must be 'checkpoint', 'native' or HxW (e.g. 240x320), got {text!r}"
+        ) from None
+    if h < 1 or w < 1:
+        raise argparse.ArgumentTypeError(f"size must be positive, got {text!r}")
+    return h, w
+
+
+def _size_arg(text: str) -> str:
+    if text not in ("checkpoint", "native"):
+        parse_size(text)
+    return text
+
+
+def checkpoint_input_size(ckpt: dict[str, Any]) -> tuple[int, int] | None:
+    """The (h, w) a checkpoint's network was trained at, if it records one.
+
+    Looks at "input_size", then the gtd-train config's data.size.
+    """
+    size = ckpt.get("input_size")
+    if size is None:
+        config = ckpt.get("config")
+        data = config.get("data") if isinstance(config, dict) else None
+        size = data.get("size") if isinstance(data, dict) else None
+    if size is None:
+        return None
+    try:
+        h, w = (int(v) for v in size)
+    except (TypeError, ValueError):
+        raise EvalError(f"checkpoint input size {size!r} is not (height, width)") from None
+    return h, w
+
+
+def _input_size(c: Candidate, spec: str) -> tuple[int, int] | None:
+    if spec == "native" or c.kind != "checkpoint":
+        return None
+    if spec == "checkpoint":
+        return checkpoint_input_size(c.ckpt)
+    return parse_size(spec)
+
+
+def read_thresholds_file(path: str | Path, *, model_name: str | None = None) -> np.ndarray:
+    """Per-class thresholds from a file.
+
+    Accepted: a JSON/YAML list of 6 numbers; a mapping {grasp type: number}; or a `metrics.json`
+    of a previous run (per_class.*.threshold; with several models, the entry of `model_name`).
+
+    Raises:
+        EvalError: unreadable file or a shape other than those above.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+        data = json.loads(text) if path.suffix == ".json" else yaml.safe_load(text)
+    except (OSError, ValueError, yaml.YAMLError) as e:
+        raise EvalError(f"{path}: cannot read thresholds: {e}") from None
+    if isinstance(data, dict) and "per_class" not in data and not set(data) <= set(GRASP_TYPES):
+        # A metrics.json of several models.
+        entry = data.get(model_name) if model_name else None
+        if not isinstance(entry, dict):
+            raise EvalError(
+                f"{path}: holds several models ({', '.join(map(str, data))}); none is named {model_name!r}"
+            )
+        data = entry
+    if isinstance(data, dict) and "per_class" in data:
+        data = {k: v.get("threshold") for k, v in data["per_class"].items()}
+    if isinstance(data, dict):
+        missing = [t for t in GRASP_TYPES if t not in data]
+        if missing:
+            raise EvalError(f"{path}: no threshold for {', '.join(missing)}")
+        data = [data[t] for t in GRASP_TYPES]
+    try:
+        return resolve_thresholds(data)
+    except (TypeError, ValueError) as e:
+        raise EvalError(f"{path}: {e}") from None
+
+
+def parse_thresholds(
+    spec: str, *, ckpt: dict[str, Any] | None, model_name: str
+) -> tuple[np.ndarray, str]:
+    """Resolve a --thresholds value other than "auto" to (thresholds (6,), description)."""
+    if spec == "checkpoint":
+        stored = (ckpt or {}).get("thresholds")
+        if stored is None:
+            return resolve_thresholds(0.5), "0.5 (none stored in the checkpoint)"
+        try:
+            return resolve_thresholds(stored), "stored in the checkpoint"
+        except ValueError as e:
+            raise EvalError(f"checkpoint thresholds: {e}") from None
+    try:
+        values = [float(v) for v in spec.split(",")]
+    except ValueError:
+        values = []
+    if values:
+        try:
+            arr = resolve_thresholds(values[0] if len(values) == 1 else values)
+        except ValueError as e:
+            raise EvalError(f"--thresholds {spec}: {e}") from None
+        return arr, spec
+    if not Path(spec).is_file():
+        raise EvalError(
+            f"--thresholds {spec!r}: not 'checkpoint', 'auto', numbers or an existing file"
+        )
+    return read_thresholds_file(spec, model_name=model_name), f"from {spec}"
+
+
+def write_checkpoint_thresholds(path: str | Path, thresholds: np.ndarray) -> None:
+    """Store per-class thresholds in a checkpoint under "thresholds", atomically.
+
+    The file is re-read (validated, `weights_only=True`) so nothing else in it changes.
+    """
+    path = Path(path)
+    ckpt = read_checkpoint(path)
+    ckpt["thresholds"] = [float(t) for t in thresholds]
+    buf = io.BytesIO()
+    torch.save(ckpt, buf)
+    atomic_write_bytes(path, buf.getvalue())
+
+
+def _device(spec: str) -> torch.device:
+    if spec == "auto":
+        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    try:
+        device = torch.device(spec)
+    except RuntimeError as e:
+        raise EvalError(f"--device {spec!r}: {e}") from None
+    if device.type == "cuda" and not torch.cuda.is_available():
+        raise EvalError(f"--device {spec}: CUDA is not available on this machine")
+    return device
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="gtd-eval",
+        description="Per-class IoU, the paper's probability confusion matrix and Table 1 style reports "
+        "for GTD models (checkpoints) or saved predictions of any other system.",
+    )
+    src = p.add_argument_group("what to evaluate (one or more)")
+    src.add_argument(
+        "--checkpoint",
+        action="append",
+        default=[],
+        metavar="CKPT",
+        help="checkpoint from gtd-train (repeat to compare models)",
+    )
+    src.add_argument(
+        "--predictions",
+        action="append",
+        default=[],
+        metavar="DIR",
+        help="folder of ID.npy float32 (6, H, W) probabilities or ID.png bit-packed masks",
+    )
+    src.add_argument(
+        "--name",
+        action="append",
+        default=[],
+        help="display name per checkpoint then prediction folder, in order",
+    )
+    p.add_argument("--data", required=True, metavar="ROOT", help="gtd-v1 dataset folder")
+    p.add_argument("--split", default="test", help="split to evaluate (default: test)")
+    p.add_argument(
+        "--out", default="runs/eval", metavar="DIR", help="report folder (default: runs/eval)"
+    )
+    p.add_argument(
+        "--thresholds",
+        default="checkpoint",
+        help="'checkpoint' (stored ones, else 0.5; default), 'auto' (per class, maximising IoU "
+        "on a validation split), one number, six comma-separated numbers, or a JSON/YAML file "
+        "(list, {type: value} or a previous metrics.json)",
+    )
+    p.add_argument(
+        "--val-split",
+        default=None,
+        help="split for --thresholds auto (default: a seeded subset of train)",
+    )
+    p.add_argument(
+        "--val-images",
+        type=int,
+        default=200,
+        help="at most this many validation images for --thresholds auto (default: 200)",
+    )
+    p.add_argument(
+        "--write-thresholds",
+        action="store_true",
+        help="store the thresholds used into each checkpoint (atomic rewrite)",
+    )
+    p.add_argument(
+        "--empty-class",
+        choices=("nan", "zero", "one"),
+        default="nan",
+        help="value of a class absent from both ground truth and prediction: nan (default: "
+        "left out of the average), zero (torchmetrics) or one",
+    )
+    p.add_argument("--batch-size", type=int, default=4)
+    p.add_argument(
+        "--workers", type=int, default=2, help="DataLoader worker processes (default: 2)"
+    )
+    p.add_argument(
+        "--device", default="auto", help="auto (CUDA if available), cpu, cuda, cuda:1 ..."
+    )
+    p.add_argument(
+        "--size",
+        type=_size_arg,
+        default="checkpoint",
+        metavar="HxW",
+        help="network input size: HxW, 'native' (each image's own size) or 'checkpoint' (the size "
+        "it was trained at, else native; default). Metrics are computed at the labels' resolution",
+    )
+    p.add_argument(
+        "--no-paper", action="store_true", help="leave the paper's published numbers out"
+    )
+    p.add_argument("--no-progress", action="store_true", help="no progress bars")
+    return p
+
+
+def _load_candidates(args: argparse.Namespace) -> list[Candidate]:
+    cands = [Candidate("checkpoint", Path(c)) for c in args.checkpoint]
+    cands += [Candidate("predictions", Path(d)) for d in args.predictions]
+    if not cands:
+        raise EvalError("give at least one --checkpoint or --predictions")
+    if args.name and len(args.name) != len(cands):
+        raise EvalError(f"{len(args.name)} --name for {len(cands)} checkpoints/prediction folders")
+    for c in cands:
+        if c.kind == "checkpoint":
+            c.model, c.ckpt = load_checkpoint(c.path)
+            names = c.ckpt.get("class_names")
+            if names is not None and list(names) != list(GRASP_TYPES):
+                raise EvalError(
+                    f"{c.path}: classes {list(names)} are not the grasp types {list(GRASP_TYPES)}"
+                )
+            c.name = str(c.ckpt.get("model_name") or c.path.stem)
+        else:
+            c.name = c.path.resolve().name
+    if args.name:
+        for c, n in zip(cands, args.name, strict=True):
+            c.name = n
+    # The same architecture twice: tell them apart by file name, else folder/file, else the path.
+    labels: list[Callable[[Path], str]] = [
+        lambda p: p.stem,
+        lambda p: f"{p.parent.name}/{p.stem}",
+        str,
+    ]
+    for name, count in Counter(c.name for c in cands).items():
+        if count == 1:
+            continue
+        group = [c for c in cands if c.name == name]
+        for label in labels:
+            renamed = [f"{name} ({label(c.path)})" for c in group]
+            if len(set(renamed)) == len(renamed):
+                break
+        for c, new_name in zip(group, renamed, strict=True):
+            c.name = new_name
+    if len({c.name for c in cands}) != len(cands):
+        raise EvalError("two inputs share a name; use --name")
+    return cands
+
+
+def _run(
+    c: Candidate,
+    args: argparse.Namespace,
+    sinks: Sequence[Sink],
+    *,
+    split: str | None,
+    ids: Sequence[str] | None,
+    device: torch.device,
+    desc: str,
+) -> int:
+    progress = False if args.no_progress else None
+    if c.kind == "predictions":
+        return evaluate_predictions(
+            PredictionSet(c.path, args.data, split=split, ids=ids),
+            sinks,
+            batch_size=args.batch_size,
+            workers=args.workers,
+            progress=progress,
+            desc=desc,
+        )
+    assert c.model is not None
+    in_channels = int(c.ckpt.get("in_channels", 3))
+    norm = c.ckpt.get("normalization")
+    if not norm or "mean" not in norm or "std" not in norm:
+        raise EvalError(f"{c.path}: checkpoint has no normalization {{mean, std}}")
+    return evaluate_model(
+        c.model,
+        args.data,
+        sinks,
+        split=split,
+        ids=ids,
+        normalization={"mean": list(norm["mean"]), "std": list(norm["std"])},
+        in_channels=in_channels,
+        device=device,
+        size=_input_size(c, args.size),
+        batch_size=args.batch_size,
+        workers=args.workers,
+        progress=progress,
+        desc=desc,
+    )
+
+
+def _choose_thresholds(
+    c: Candidate, args: argparse.Namespace, device: torch.device
+) -> tuple[np.ndarray, dict[str, Any]]:
+    if args.val_split is not None:
+        if args.val_split == args.split:
+            print(
+                f"warning: choosing thresholds on the evaluated split {args.split!r} itself "
+                "overstates the result",
+                file=sys.stderr,
+            )
+        ids = validation_ids(args.data, split=args.val_split, limit=args.val_images)
+        where = args.val_split
+    else:
+        ids = validation_ids(args.data, split="train", limit=args.val_images)
+        where = "train (subset; the model may have seen these images)"
+    sweep = ThresholdSweep(NUM_CLASSES)
+    try:
+        n = _run(c, args, [sweep], split=None, ids=ids, device=device, desc=f"{c.name} thresholds")
+    except DatasetError as e:
+        raise EvalError(f"choosing thresholds on {where}: {e}") from None
+    thresholds, best = sweep.best_thresholds()
+    info = {
+        "split": where,
+        "num_images": n,
+        "val_iou": [None if np.isnan(v) else float(v) for v in best],
+    }
+    return thresholds, info
+
+
+def evaluate(args: argparse.Namespace) -> dict[str, Path]:
+    """Run the whole command; returns the report files."""
+    if args.batch_size < 1:
+        raise EvalError(f"--batch-size must be at least 1, got {args.batch_size}")
+    if args.val_images < 1:
+        raise EvalError(f"--val-images must be at least 1, got {args.val_images}")
+    if args.write_thresholds and not args.checkpoint:
+        raise EvalError("--write-thresholds needs a --checkpoint")
+    device = _device(args.device)
+    cands = _load_candidates(args)
+    results: dict[str, dict[str, Any]] = {}
+    meta: dict[str, dict[str, Any]] = {}
+    sources: list[str] = []
+    for c in cands:
+        selection: dict[str, Any] | None = None
+        if args.thresholds == "auto":
+            thresholds, selection = _choose_thresholds(c, args, device)
+            source = f"auto (max IoU per class on {selection['split']}, {selection['num_images']} images)"
+        else:
+            thresholds, source = parse_thresholds(
+                args.thresholds, ckpt=c.ckpt if c.kind == "checkpoint" else None, model_name=c.name
+            )
+        meter = MultiLabelMeter(NUM_CLASSES, thresholds=thresholds, empty_class=args.empty_class)
+        _run(c, args, [meter], split=args.split, ids=None, device=device, desc=c.name)
+        results[c.name] = meter.compute()
+        sources.append(f"{c.name}: {source}")
+        meta[c.name] = {
+            "source": c.kind,
+            "path": str(c.path),
+            "model_name": c.ckpt.get("model_name") if c.kind == "checkpoint" else None,
+            "data": str(args.data),
+            "split": args.split,
+            "thresholds": source,
+            "threshold_selection": selection,
+            "input_size": list(size) if (size := _input_size(c, args.size)) else None,
+            "device": str(device) if c.kind == "checkpoint" else "cpu",
+            "empty_class": args.empty_class,
+        }
+        if args.write_thresholds and c.kind == "checkpoint":
+            write_checkpoint_thresholds(c.path, thresholds)
+    first = next(iter(results.values()))
+    rule = {"nan": "undefined, left out of the average", "zero": "0", "one": "1"}[args.empty_class]
+    caption = (
+        f"Split `{args.split}` of `{args.data}`: {first['num_images']} images, IoU = TP / (TP + FP + FN) "
+        f"over all pixels of the split, a pixel positive where prob > threshold. Thresholds: "
+        f"{'; '.join(sources)}. A class absent from both ground truth and prediction: {rule}."
+    )
+    return write_reports(
+        args.out, results, meta=meta, caption=caption, include_paper=not args.no_paper
+    )
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of `gtd-eval`; returns the exit status."""
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as e:  # argparse has printed usage and the problem
+        return int(e.code or 0)
+    try:
+        paths = evaluate(args)
+    except (EvalError, DatasetError, ValueError, OSError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 1
+    print(Path(paths["table"]).read_text(encoding="utf-8"))
+    print("wrote " + ", ".join(str(p) for p in paths.values()))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

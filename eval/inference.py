@@ -1,0 +1,348 @@
+"""Batched inference over a dataset split, and reading another system's saved predictions, feeding
+metric accumulators (`MultiLabelMeter`, `ThresholdSweep`, anything with `update(probs, target,
+ignore)`).
+
+Metrics are computed at the labels' own resolution: when the network runs at another size
+(`size`), its logits are resized back to each image's size before the sigmoid, so results do not
+depend on the inference size's rounding of thin masks.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+from typing import Any, Protocol
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+from torch import nn
+from torch.utils.data import DataLoader, Dataset
+from tqdm import tqdm
+
+from gtd.data import GTDSegmentation
+from gtd.dataset import read_split
+from gtd.io import DatasetError, read_raw
+from gtd.masks import unpack_masks
+from gtd.taxonomy import NUM_CLASSES
+from gtd.transforms import eval_transforms
+
+__all__ = [
+    "PredictionSet",
+    "Sink",
+    "evaluate_model",
+    "evaluate_predictions",
+    "find_prediction_file",
+    "predict_batch",
+    "read_prediction",
+    "validation_ids",
+]
+
+
+class Sink(Protocol):
+    """An accumulator fed with batches."""
+
+    def update(
+        self, probs: torch.Tensor, target: torch.Tensor, ignore: torch.Tensor | None = None
+    ) -> None: ...
+
+
+def _resize_input(images: torch.Tensor, size: tuple[int, int]) -> torch.Tensor:
+    """Resize a normalised (B, C, H, W) batch to `size` (h, w) the way `gtd.transforms.Resize`
+    does: colour bilinear, a 4th (depth) channel nearest so unknown depth stays unmixed."""
+    if tuple(images.shape[-2:]) == tuple(size):
+        return images
+    rgb = F.interpolate(images[:, :3], size=size, mode="bilinear", align_corners=False)
+    if images.shape[1] == 3:
+        return rgb
+    rest = F.interpolate(images[:, 3:], size=size, mode="nearest")
+    return torch.cat([rgb, rest], dim=1)
+
+
+@torch.inference_mode()
+def predict_batch(
+    model: nn.Module,
+    images: torch.Tensor,
+    *,
+    size: tuple[int, int] | None = None,
+    out_size: tuple[int, int] | None = None,
+) -> torch.Tensor:
+    """Run `model` on a normalised batch and return probabilities.
+
+    Args:
+        model: maps (B, C, h, w) normalised images to (B, 6, h, w) logits (a dict's "out" is taken).
+        images: (B, C, H, W) float, normalised, on the model's device.
+        size: (h, w) to run the network at; None keeps (H, W).
+        out_size: (H', W') of the returned maps; None gives (H, W).
+
+    Returns:
+        (B, 6, H', W') float32 probabilities.
+
+    Raises:
+        ValueError: the model's output is not (B, 6, h, w).
+    """
+    x = _resize_input(images, size) if size is not None else images
+    out = model(x)
+    if isinstance(out, dict):
+        out = out["out"]
+    if out.ndim != 4 or out.shape[0] != x.shape[0] or out.shape[1] != NUM_CLASSES:
+        raise ValueError(
+            f"the model returned shape {tuple(out.shape)}; expected ({x.shape[0]}, {NUM_CLASSES}, h, w) logits"
+        )
+    target_size = tuple(out_size) if out_size is not None else tuple(images.shape[-2:])
+    if tuple(out.shape[-2:]) != target_size:
+        out = F.interpolate(out.float(), size=target_size, mode="bilinear", align_corners=False)
+    return torch.sigmoid(out.float())
+
+
+def _as_list(batch: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    return batch
+
+
+def _groups(items: Sequence[dict[str, Any]], key: str) -> Iterable[list[dict[str, Any]]]:
+    """Consecutive runs of items whose `key` tensors share a shape (so they stack into a batch)."""
+    run: list[dict[str, Any]] = []
+    for item in items:
+        if run and tuple(item[key].shape) != tuple(run[0][key].shape):
+            yield run
+            run = []
+        run.append(item)
+    if run:
+        yield run
+
+
+def _loader(
+    dataset: Dataset[Any], *, batch_size: int, workers: int, device: torch.device
+) -> DataLoader[Any]:
+    if batch_size < 1:
+        raise ValueError(f"batch size must be at least 1; got {batch_size}")
+    return DataLoader(
+        dataset,
+        batch_size=batch_size,
+        shuffle=False,
+        num_workers=workers,
+        collate_fn=_as_list,
+        pin_memory=device.type == "cuda",
+        persistent_workers=False,
+    )
+
+
+def evaluate_model(
+    model: nn.Module,
+    root: str | os.PathLike[str],
+    sinks: Sequence[Sink],
+    *,
+    split: str | None = "test",
+    ids: Sequence[str] | None = None,
+    normalization: dict[str, list[float]],
+    in_channels: int = 3,
+    device: torch.device | str = "cpu",
+    size: tuple[int, int] | None = None,
+    batch_size: int = 4,
+    workers: int = 0,
+    progress: bool | None = None,
+    desc: str = "eval",
+) -> int:
+    """Run `model` over a split in batches and feed every sink.
+
+    Args:
+        model: a network from `models` (normalised (B, C, H, W) -> logits); put in eval mode here.
+        root: `gtd-v1` dataset folder.
+        sinks: accumulators updated with (probs, masks, ignore) at label resolution.
+        split: split name; ignored when `ids` is given.
+        ids: explicit sample IDs (e.g. a validation subset).
+        normalization: {"mean", "std"} the model was trained with.
+        in_channels: 3 (RGB) or 4 (RGB-D).
+        device: where to run.
+        size: (h, w) network input size; None runs at each image's own size.
+        batch_size: images per forward pass (same-size images are batched together).
+        workers: DataLoader worker processes.
+        progress: tqdm bar; None shows it only on a terminal.
+        desc: progress bar label.
+
+    Returns:
+        number of images evaluated.
+
+    Raises:
+        DatasetError: an invalid dataset, split or sample file.
+    """
+    device = torch.device(device)
+    transforms = eval_transforms(None, normalization=normalization, use_depth=in_channels == 4)
+    dataset = GTDSegmentation(root, split=None if ids is not None else split, transforms=transforms)
+    if ids is not None:
+        if not ids:
+            raise DatasetError(root, "no images selected")
+        dataset.ids = list(ids)
+    model = model.to(device).eval()
+    count = 0
+    bar = tqdm(
+        _loader(dataset, batch_size=batch_size, workers=workers, device=device),
+        desc=desc,
+        unit="batch",
+        disable=None if progress is None else not progress,
+    )
+    for batch in bar:
+        for group in _groups(batch, "image"):
+            images = torch.stack([it["image"] for it in group]).to(device, non_blocking=True)
+            # Images are at full resolution here (read_sample checks masks match), so the
+            # network output is resized back to the image size.
+            probs = predict_batch(model, images, size=size)  # (B, 6, H, W)
+            masks = torch.stack([it["masks"] for it in group]).to(device, non_blocking=True)
+            ignore = torch.stack([it["ignore"] for it in group]).to(device, non_blocking=True)
+            for sink in sinks:
+                sink.update(probs, masks, ignore)
+            count += len(group)
+    return count
+
+
+def find_prediction_file(pred_dir: str | os.PathLike[str], sample_id: str) -> Path | None:
+    """`DIR/ID.npy` (probabilities) if present, else `DIR/ID.png` (bit-packed masks), else None."""
+    for ext in (".npy", ".png"):
+        path = Path(pred_dir) / f"{sample_id}{ext}"
+        if path.is_file():
+            return path
+    return None
+
+
+def read_prediction(path: str | os.PathLike[str], *, shape: tuple[int, int]) -> np.ndarray:
+    """Read one saved prediction as probabilities.
+
+    Args:
+        path: `ID.npy` holding float (6, H, W) probabilities in [0, 1], or `ID.png` holding uint8
+            bit-packed masks as in the dataset format (bit k = type k; read as 0/1 probabilities).
+        shape: (H, W) the ground truth has.
+
+    Returns:
+        (6, H, W) float32.
+
+    Raises:
+        DatasetError: unreadable file, wrong shape or dtype, NaN or values outside [0, 1].
+    """
+    path = Path(path)
+    if path.suffix == ".npy":
+        try:
+            arr = np.load(path, allow_pickle=False)
+        except (OSError, ValueError) as e:
+            raise DatasetError(path, f"not a readable .npy file: {e}") from None
+        if not np.issubdtype(arr.dtype, np.floating):
+            raise DatasetError(path, f"probabilities must be float32, got {arr.dtype}")
+        if arr.shape != (NUM_CLASSES, *shape):
+            raise DatasetError(
+                path, f"shape {arr.shape} does not match the ground truth's {(NUM_CLASSES, *shape)}"
+            )
+        probs = arr.astype(np.float32, copy=False)
+        if np.isnan(probs).any():
+            raise DatasetError(path, f"{int(np.isnan(probs).sum())} NaN probabilities")
+        if probs.min() < 0 or probs.max() > 1:
+            raise DatasetError(
+                path,
+                f"values must be probabilities in [0, 1] (apply a sigmoid); got {probs.min():.4g}..{probs.max():.4g}",
+            )
+        return probs
+    packed = read_raw(path)
+    if packed.ndim != 2 or packed.dtype != np.uint8:
+        raise DatasetError(
+            path, f"mask PNG must be single-channel 8-bit, got {packed.shape} {packed.dtype}"
+        )
+    if packed.shape != shape:
+        raise DatasetError(path, f"size {packed.shape} does not match the ground truth's {shape}")
+    masks, _ = unpack_masks(packed)
+    return masks.astype(np.float32)
+
+
+class PredictionSet(Dataset[dict[str, Any]]):
+    """Ground truth of a split paired with another system's saved predictions.
+
+    Items: `probs` (6, H, W) float32 tensor, `masks` (6, H, W) bool, `ignore` (H, W) bool, `id`.
+
+    Raises:
+        DatasetError: a missing prediction for an ID of the split (all such IDs are counted in the
+            message), or an invalid dataset.
+    """
+
+    def __init__(
+        self,
+        pred_dir: str | os.PathLike[str],
+        root: str | os.PathLike[str],
+        *,
+        split: str | None = "test",
+        ids: Sequence[str] | None = None,
+    ) -> None:
+        self.pred_dir = Path(pred_dir)
+        if not self.pred_dir.is_dir():
+            raise DatasetError(self.pred_dir, "predictions folder not found")
+        self.data = GTDSegmentation(root, split=None if ids is not None else split, transforms=None)
+        if ids is not None:
+            if not ids:
+                raise DatasetError(root, "no images selected")
+            self.data.ids = list(ids)
+        self.files: list[Path] = []
+        missing: list[str] = []
+        for sample_id in self.data.ids:
+            found = find_prediction_file(self.pred_dir, sample_id)
+            if found is None:
+                missing.append(sample_id)
+            else:
+                self.files.append(found)
+        if missing:
+            raise DatasetError(
+                self.pred_dir,
+                f"no prediction (ID.npy or ID.png) for {len(missing)} of {len(self.data.ids)} images, "
+                f"e.g. {missing[0]!r}",
+            )
+
+    def __len__(self) -> int:
+        return len(self.data)
+
+    def __getitem__(self, index: int) -> dict[str, Any]:
+        item = self.data[index]
+        probs = read_prediction(self.files[index], shape=item["masks"].shape[1:])
+        return {
+            "id": item["id"],
+            "probs": torch.from_numpy(probs),
+            "masks": torch.from_numpy(item["masks"]),
+            "ignore": torch.from_numpy(item["ignore"]),
+        }
+
+
+def evaluate_predictions(
+    dataset: PredictionSet,
+    sinks: Sequence[Sink],
+    *,
+    batch_size: int = 8,
+    workers: int = 0,
+    progress: bool | None = None,
+    desc: str = "predictions",
+) -> int:
+    """Feed saved predictions and their ground truth to every sink; returns the image count."""
+    device = torch.device("cpu")
+    count = 0
+    bar = tqdm(
+        _loader(dataset, batch_size=batch_size, workers=workers, device=device),
+        desc=desc,
+        unit="batch",
+        disable=None if progress is None else not progress,
+    )
+    for batch in bar:
+        for group in _groups(batch, "probs"):
+            probs = torch.stack([it["probs"] for it in group])
+            masks = torch.stack([it["masks"] for it in group])
+            ignore = torch.stack([it["ignore"] for it in group])
+            for sink in sinks:
+                sink.update(probs, masks, ignore)
+            count += len(group)
+    return count
+
+
+def validation_ids(
+    root: str | os.PathLike[str], *, split: str = "train", limit: int | None = 200, seed: int = 0
+) -> list[str]:
+    """A seeded random subset (at most `limit` IDs, sorted) of a split, for choosing thresholds."""
+    ids = read_split(root, split)
+    if not ids:
+        raise DatasetError(Path(root) / "splits" / f"{split}.txt", "split is empty")
+    if limit is not None and len(ids) > limit:
+        order = np.random.default_rng(seed).permutation(len(ids))[:limit]
+        ids = sorted(ids[i] for i in order)
+    return list(ids)
