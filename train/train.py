@@ -538,7 +538,7 @@ def _run(
             f"{world_size} process(es); run folder {out}",
             flush=True,
         )
-    ckpt_common = {
+    ckpt_common: dict[str, Any] = {
         "model_name": cfg.model.name,
         "model_kwargs": {**cfg.model.options, "in_channels": in_channels},
         "config": to_dict(replace(cfg, out=str(out))),

@@ -1,0 +1,116 @@
+"""The baseline planner of Veres et al. (2017), as the paper ran it: random normal sampling.
+
+Each attempt samples a random point of the object's surface with its normal, puts the palm along the
+normal at 0.07 m from the surface with random jitter (+-3 cm along the normal, +-10 degrees about the
+palm's x and y axes, any angle about z) and tries the power grasp, up to 40 attempts. Unlike ours it
+knows the object's geometry (the simulator's model), not the picture. Surface points come from rays
+cast at the object from random directions outside it; a ray that meets the table or misses is drawn
+again (those points cannot be reached by a hand), which does not count as an attempt.
+
+It shares `sim_check.planner.search` and `execute` with ours: the same scene, attempt and budget.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Iterator
+
+import mujoco
+import numpy as np
+
+from sim_check.planner import (
+    AttemptConfig,
+    Grasp,
+    PlanResult,
+    grasp_at,
+    palm_frame,
+    perturb,
+    search,
+)
+from sim_check.scene import Scene
+
+OFFSET = 0.07
+JITTER = 0.03
+TILT = math.radians(10)
+
+
+def sample_surface(
+    scene: Scene, rng: np.random.Generator, *, tries: int = 1000
+) -> tuple[np.ndarray, np.ndarray]:
+    """A random surface point of the object with its outward unit normal.
+
+    Args:
+        scene: the scene (its current state; call after `reset()`).
+        rng: random generator.
+        tries: rays to cast before giving up.
+
+    Returns:
+        point (3,), normal (3,) in world.
+
+    Raises:
+        RuntimeError: no ray hit the object (e.g. it is not in the scene).
+    """
+    m, d = scene.model, scene.data
+    centre = d.xipos[scene.object_body].copy()
+    obj = set(scene.object_geoms.tolist())
+    geomid = np.zeros(1, dtype=np.int32)
+    normal = np.zeros(3)
+    for _ in range(tries):
+        u = rng.normal(size=3)
+        u /= np.linalg.norm(u)
+        origin = centre + 0.5 * u
+        dist = mujoco.mj_ray(m, d, origin, -u, None, 1, -1, geomid, normal)
+        if dist >= 0 and int(geomid[0]) in obj:
+            return origin - dist * u, normal / np.linalg.norm(normal)
+    raise RuntimeError(f"no ray of {tries} hit the object")
+
+
+def baseline_candidates(scene: Scene, rng: np.random.Generator) -> Iterator[Grasp]:
+    """Random-normal grasps, forever: power pre-shape, palm along the normal at 0.07 m +- jitter.
+
+    Args:
+        scene: the scene (reset before sampling; sampling uses its settled start).
+        rng: random generator.
+    """
+    scene.reset()
+    while True:
+        point, normal = sample_surface(scene, rng)
+        rot = palm_frame(-normal)
+        base = grasp_at("power", point, rot, OFFSET)
+        yield perturb(
+            base,
+            point,
+            d=float(rng.uniform(-JITTER, JITTER)),
+            alpha=float(rng.uniform(-TILT, TILT)),
+            beta=float(rng.uniform(-TILT, TILT)),
+            gamma=float(rng.uniform(-math.pi, math.pi)),
+        )
+
+
+def plan_baseline(
+    scene: Scene,
+    *,
+    rng: np.random.Generator,
+    max_attempts: int = 40,
+    n_feasible: int = 1,
+    config: AttemptConfig | None = None,
+) -> PlanResult:
+    """The baseline's search on a scene.
+
+    Args:
+        scene: the trial scene (the same one ours plans in).
+        rng: random generator of the samples.
+        max_attempts: attempt budget (40, as ours).
+        n_feasible: feasible grasps to collect before stopping.
+        config: attempt settings (the same as ours).
+    """
+    return search(
+        scene,
+        baseline_candidates(scene, rng),
+        method="baseline",
+        max_attempts=max_attempts,
+        n_feasible=n_feasible,
+        config=config,
+        started=time.perf_counter(),
+    )

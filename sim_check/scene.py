@@ -1,0 +1,362 @@
+"""The physics scene of a grasp-planning trial: table, one object, a camera and a hand.
+
+One MuJoCo model serves both the picture and the physics, so a rendered RGB-D frame and the scene the
+planner acts in agree exactly: the object has its real size and mass from `gtd.objects`, the camera
+has the pinhole intrinsics `Camera.intrinsics()` returns (MuJoCo's square-pixel camera with vertical
+field of view `fovy`), and depth is the z distance along the optical axis in metres.
+
+Contact settings follow DESIGN.md section 9: elliptic friction cones, `impratio` 10, and the object's
+friction wins every contact through `geom_priority` (MuJoCo otherwise takes the larger friction of a
+pair). The hand waits out of view until an attempt places it.
+
+Camera conventions: the renderer's camera is a MuJoCo camera looking at `lookat` from `distance`,
+`azimuth` and `elevation` (degrees, as `mjvCamera`). Image coordinates are (x, y) = (column, row);
+`backproject` maps them with depth to world points.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from gtd.objects import ObjectSpec, object_body_xml, part_grasp_bits
+from gtd.render import OffscreenRenderer, masks_from_geom_ids
+from sim_check.hands import Hand, hand_spec
+
+TIMESTEP = 0.002
+PARK = (0.0, 0.0, 1.5)
+"""Where the hand waits (world, m): above the camera, so it never shows in the trial's frame."""
+TABLE_HALF = (0.8, 0.8, 0.02)
+
+
+@dataclass(frozen=True)
+class Camera:
+    """A pinhole camera looking at the table.
+
+    Attributes:
+        lookat: (x, y, z) world point at the image centre (m).
+        distance: from `lookat` to the camera (m).
+        azimuth: degrees about world z (MuJoCo's `mjvCamera` convention).
+        elevation: degrees; negative looks down.
+        fovy: vertical field of view in degrees.
+        width: image width in pixels.
+        height: image height in pixels.
+    """
+
+    lookat: tuple[float, float, float] = (0.0, 0.0, 0.04)
+    distance: float = 0.5
+    azimuth: float = 180.0
+    elevation: float = -50.0
+    fovy: float = 45.0
+    width: int = 640
+    height: int = 480
+
+    def intrinsics(self) -> np.ndarray:
+        """(3, 3) float64 K, the renderer's convention (`gtd.render.intrinsics`): fx = fy from
+        `fovy`, pixel centres at integers, principal point ((W - 1) / 2, (H - 1) / 2)."""
+        f = 0.5 * self.height / math.tan(math.radians(self.fovy) / 2)
+        return np.array([[f, 0, (self.width - 1) / 2], [0, f, (self.height - 1) / 2], [0, 0, 1]])
+
+    def pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """Camera position (3,) and rotation (3, 3) in world; columns = camera x (right), y (up),
+        z (backwards), as MuJoCo cameras."""
+        az, el = math.radians(self.azimuth), math.radians(self.elevation)
+        forward = np.array([math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el)])
+        pos = np.asarray(self.lookat, dtype=np.float64) - self.distance * forward
+        right = np.cross(forward, [0.0, 0.0, 1.0])
+        right /= np.linalg.norm(right)
+        up = np.cross(right, forward)
+        return pos, np.stack([right, up, -forward], axis=1)
+
+
+def backproject(depth: np.ndarray, xy: np.ndarray, camera: Camera) -> np.ndarray:
+    """World points of image pixels from depth.
+
+    Args:
+        depth: (H, W) float32 depth in metres (z along the optical axis); 0 = unknown.
+        xy: (N, 2) pixel coordinates (x = column, y = row), integers or floats.
+        camera: the camera that took `depth`.
+
+    Returns:
+        (N, 3) float64 world points; rows with unknown depth are NaN.
+    """
+    xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+    cols = np.clip(np.rint(xy[:, 0]).astype(int), 0, depth.shape[1] - 1)
+    rows = np.clip(np.rint(xy[:, 1]).astype(int), 0, depth.shape[0] - 1)
+    z = depth[rows, cols].astype(np.float64)
+    k = camera.intrinsics()
+    # OpenCV camera frame (x right, y down, z forward) -> MuJoCo camera frame (y up, z backwards)
+    x = (xy[:, 0] - k[0, 2]) * z / k[0, 0]
+    y = (xy[:, 1] - k[1, 2]) * z / k[1, 1]
+    pts_cam = np.stack([x, -y, -z], axis=1)
+    pos, rot = camera.pose()
+    out = pos + pts_cam @ rot.T
+    out[~(z > 0)] = np.nan
+    return out
+
+
+def project(points: np.ndarray, camera: Camera) -> np.ndarray:
+    """Pixel coordinates (N, 2) as (x, y) of world points (N, 3) (inverse of `backproject`)."""
+    pos, rot = camera.pose()
+    cam = (np.asarray(points, dtype=np.float64).reshape(-1, 3) - pos) @ rot
+    z = -cam[:, 2]
+    k = camera.intrinsics()
+    return np.stack([k[0, 0] * cam[:, 0] / z + k[0, 2], -k[1, 1] * cam[:, 1] / z + k[1, 2]], axis=1)
+
+
+def _scene_xml(obj: ObjectSpec, *, xy: tuple[float, float], yaw: float, camera: Camera) -> str:
+    pos, rot = camera.pose()
+    cam_xy = " ".join(f"{v:.6g}" for v in (*rot[:, 0], *rot[:, 1]))
+    quat = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+    body = object_body_xml(obj, name="object", pos=(xy[0], xy[1], 0.0), quat=quat)
+    tx, ty, tz = TABLE_HALF
+    return f"""
+<mujoco model="grasp_scene">
+  <option timestep="{TIMESTEP}" impratio="10" cone="elliptic" integrator="implicitfast"/>
+  <visual>
+    <global offwidth="{camera.width}" offheight="{camera.height}"/>
+    <quality shadowsize="0" offsamples="0"/>
+    <headlight ambient="0.35 0.35 0.35" diffuse="0.5 0.5 0.5"/>
+  </visual>
+  <asset>
+    <material name="table" rgba="0.62 0.6 0.56 1"/>
+  </asset>
+  <worldbody>
+    <light pos="0.3 0.3 1.2" dir="-0.3 -0.3 -1" diffuse="0.6 0.6 0.6" castshadow="false"/>
+    <geom name="table" type="box" size="{tx} {ty} {tz}" pos="0 0 {-tz}" material="table" friction="0.5 0.005 0.0001"/>
+    <camera name="cam" pos="{pos[0]:.6g} {pos[1]:.6g} {pos[2]:.6g}" xyaxes="{cam_xy}" fovy="{camera.fovy:.6g}"/>
+    {body}
+  </worldbody>
+</mujoco>
+"""
+
+
+class Scene:
+    """A compiled trial scene with its bookkeeping; `reset()` returns it to the settled start.
+
+    Attributes:
+        model, data: MuJoCo model and data.
+        hand: the hand; its names carry the prefix `hand/`.
+        obj: the object spec.
+        camera: the camera of the frame.
+        object_body: body id of the object.
+        object_geoms: (G,) geom ids of the object's parts, in `obj.parts` order.
+        geom_finger: (ngeom,) int, finger index of each geom (-2 palm, -1 not the hand).
+        finger_actuators: per finger, (A,) actuator ids of its closing actuators.
+    """
+
+    def __init__(
+        self,
+        hand: Hand,
+        obj: ObjectSpec,
+        *,
+        xy: tuple[float, float] = (0.0, 0.0),
+        yaw: float = 0.0,
+        camera: Camera | None = None,
+        settle_s: float = 0.3,
+    ) -> None:
+        self.hand = hand
+        self.obj = obj
+        self.camera = camera or Camera()
+        self.placement = (float(xy[0]), float(xy[1]), float(yaw))
+        spec = mujoco.MjSpec.from_string(_scene_xml(obj, xy=xy, yaw=yaw, camera=self.camera))
+        for p in obj.parts:
+            g = spec.geom(f"object/{p.name}")
+            g.priority = 1  # the object's friction governs its contacts
+            g.condim = 4  # torsional friction: soft fingertips can hold against twisting
+        frame = spec.worldbody.add_frame(pos=list(PARK))
+        spec.attach(hand_spec(hand), prefix="hand/", frame=frame)
+        self.model = spec.compile()
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        self.object_body = m.body("object").id
+        self.object_geoms = np.array([m.geom(f"object/{p.name}").id for p in obj.parts])
+        self.table_geom = m.geom("table").id
+        self.mocap = int(m.body_mocapid[m.body("hand/mocap").id])
+        root = m.body(f"hand/{hand.root_body}").id
+        self.root_qpos = int(m.jnt_qposadr[m.body_jntadr[root]])
+        self.root_dof = int(m.jnt_dofadr[m.body_jntadr[root]])
+        self.geom_finger = np.full(m.ngeom, -1, dtype=np.int64)
+        hand_bodies = [b for b in range(m.nbody) if m.body(b).name.startswith("hand/")]
+        for g in range(m.ngeom):
+            if m.geom_bodyid[g] in hand_bodies and m.geom_contype[g]:
+                self.geom_finger[g] = -2
+        for i, f in enumerate(hand.fingers):
+            for bname in f.bodies:
+                self._mark_body(m.body(f"hand/{bname}").id, i)
+        self.finger_actuators = [
+            np.array([m.actuator(f"hand/{a}").id for a in f.actuators]) for f in hand.fingers
+        ]
+        # palm site pose in the root body frame (rigid: the base joint is the only one above it)
+        mujoco.mj_forward(m, self.data)
+        site = m.site("hand/palm_centre").id
+        r_root = self.data.xmat[root].reshape(3, 3)
+        r_site = self.data.site_xmat[site].reshape(3, 3)
+        self._palm_rot = r_root.T @ r_site
+        self._palm_pos = r_root.T @ (self.data.site_xpos[site] - self.data.xpos[root])
+        self._settle(settle_s)
+
+    def _mark_body(self, body: int, finger: int) -> None:
+        m = self.model
+        for g in range(m.ngeom):
+            if m.geom_bodyid[g] == body and m.geom_contype[g]:
+                self.geom_finger[g] = finger
+
+    def _settle(self, seconds: float) -> None:
+        m, d = self.model, self.data
+        mujoco.mj_resetData(m, d)
+        self.set_ctrl_open("power")
+        for _ in range(int(seconds / m.opt.timestep)):
+            mujoco.mj_step(m, d)
+        d.qvel[:] = 0
+        self._qpos0 = d.qpos.copy()
+        self.object_pos0 = d.xpos[self.object_body].copy()
+
+    def reset(self) -> None:
+        """Back to the settled start: object at rest on the table, the hand parked and open."""
+        m, d = self.model, self.data
+        mujoco.mj_resetData(m, d)
+        d.qpos[:] = self._qpos0
+        d.mocap_pos[self.mocap] = PARK
+        d.mocap_quat[self.mocap] = (1, 0, 0, 0)
+        self.set_ctrl_open("power")
+        mujoco.mj_forward(m, d)
+
+    def set_ctrl_open(self, grasp_type: str) -> None:
+        """Put every actuator at the grasp type's open pre-shape."""
+        for name, value in self.hand.preshape(grasp_type).ctrl:
+            self.data.ctrl[self.model.actuator(f"hand/{name}").id] = value
+
+    def root_pose_for_palm(self, pos: np.ndarray, rot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Root body pose (position (3,), quaternion (4,) w-first) that puts the palm site at
+        `pos` with orientation `rot` (3, 3)."""
+        r_root = rot @ self._palm_rot.T
+        p_root = pos - r_root @ self._palm_pos
+        quat = np.empty(4)
+        mujoco.mju_mat2Quat(quat, np.ascontiguousarray(r_root).ravel())
+        return p_root, quat
+
+    def place_hand(self, pos: np.ndarray, rot: np.ndarray) -> None:
+        """Teleport the hand (base and mocap) so the palm site is at `pos`, `rot`; zero its velocity."""
+        p, q = self.root_pose_for_palm(np.asarray(pos, float), np.asarray(rot, float))
+        d = self.data
+        d.qpos[self.root_qpos : self.root_qpos + 3] = p
+        d.qpos[self.root_qpos + 3 : self.root_qpos + 7] = q
+        d.qvel[self.root_dof : self.root_dof + 6] = 0
+        d.mocap_pos[self.mocap] = p
+        d.mocap_quat[self.mocap] = q
+        mujoco.mj_forward(self.model, d)
+
+    def move_mocap(self, pos: np.ndarray, rot: np.ndarray) -> None:
+        """Command the base (through the weld) to put the palm at `pos`, `rot`."""
+        p, q = self.root_pose_for_palm(np.asarray(pos, float), np.asarray(rot, float))
+        self.data.mocap_pos[self.mocap] = p
+        self.data.mocap_quat[self.mocap] = q
+
+    def palm_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """Current palm site position (3,) and rotation (3, 3)."""
+        site = self.model.site("hand/palm_centre").id
+        return self.data.site_xpos[site].copy(), self.data.site_xmat[site].reshape(3, 3).copy()
+
+    def contacts(self) -> dict[str, Any]:
+        """Current contacts of the object.
+
+        Returns:
+            dict with `points` (N, 3) and `normals` (N, 3) of hand-object contacts (normals point
+            into the object), `forces` (N,) normal forces (N), `finger` (N,) finger index (-2 palm),
+            `finger_force` (F,) summed normal force per finger, and `table` (float) the normal
+            force between object and table.
+        """
+        m, d = self.model, self.data
+        obj = set(self.object_geoms.tolist())
+        pts, nrm, frc, fin = [], [], [], []
+        table = 0.0
+        wrench = np.zeros(6)
+        for i in range(d.ncon):
+            c = d.contact[i]
+            g1, g2 = int(c.geom1), int(c.geom2)
+            if (g1 in obj) == (g2 in obj):
+                continue
+            other, sign = (g2, 1.0) if g1 in obj else (g1, -1.0)
+            mujoco.mj_contactForce(m, d, i, wrench)
+            if other == self.table_geom:
+                table += wrench[0]
+                continue
+            if self.geom_finger[other] == -1:
+                continue
+            # the contact frame's x axis points from geom1 to geom2; we want into the object
+            normal = -sign * c.frame[:3]
+            pts.append(c.pos.copy())
+            nrm.append(normal)
+            frc.append(wrench[0])
+            fin.append(self.geom_finger[other])
+        finger = np.array(fin, dtype=np.int64)
+        forces = np.array(frc, dtype=np.float64)
+        per_finger = np.array([forces[finger == k].sum() for k in range(len(self.hand.fingers))])
+        return {
+            "points": np.array(pts, dtype=np.float64).reshape(-1, 3),
+            "normals": np.array(nrm, dtype=np.float64).reshape(-1, 3),
+            "forces": forces,
+            "finger": finger,
+            "finger_force": per_finger,
+            "table": table,
+        }
+
+    def object_pos(self) -> np.ndarray:
+        """Current world position (3,) of the object body."""
+        return self.data.xpos[self.object_body].copy()
+
+    def state_key(self) -> tuple[float, ...]:
+        """The settled start (object pose) as a tuple, to check two planners share a scene."""
+        adr = int(self.model.jnt_qposadr[self.model.body_jntadr[self.object_body]])
+        return tuple(np.round(self._qpos0[adr : adr + 7], 9).tolist())
+
+
+class SceneRenderer:
+    """Offscreen RGB, depth and segmentation of a scene from its camera.
+
+    The renderer's own `gtd.render.OffscreenRenderer` (EGL or OSMesa, chosen and probed there)
+    draws the scene's camera, which is the model's camera 0.
+    """
+
+    def __init__(self, scene: Scene) -> None:
+        if scene.model.camera("cam").id != 0:
+            raise ValueError("the scene camera must be the model's camera 0")
+        self.scene = scene
+        cam = scene.camera
+        self._renderer = OffscreenRenderer(scene.model, width=cam.width, height=cam.height)
+
+    def close(self) -> None:
+        """Free the GL context."""
+        self._renderer.close()
+
+    def render(self) -> dict[str, np.ndarray]:
+        """Render the scene's current state.
+
+        Returns:
+            dict with `image` (H, W, 3) uint8 RGB, `depth` (H, W) float32 metres along the optical
+            axis (0 where nothing was hit) and `geom` (H, W) int32 geom id per pixel (-1: none).
+        """
+        image, depth, geom = self._renderer.render(self.scene.data)
+        return {"image": image, "depth": depth, "geom": geom}
+
+
+def oracle_masks(geom: np.ndarray, scene: Scene) -> np.ndarray:
+    """Ground-truth grasp-type masks of the object from a segmentation frame.
+
+    Args:
+        geom: (H, W) int32 geom id per pixel, as `SceneRenderer.render()["geom"]`.
+        scene: the scene it was rendered from.
+
+    Returns:
+        (6, H, W) bool, channel k true on the object's parts that afford grasp type k.
+    """
+    bits = np.zeros(scene.model.ngeom, dtype=np.uint8)
+    part_bits = part_grasp_bits(scene.obj)
+    for part, gid in zip(scene.obj.parts, scene.object_geoms, strict=True):
+        bits[gid] = part_bits[part.name]
+    return masks_from_geom_ids(geom, bits)

@@ -1,0 +1,110 @@
+"""Planner: a known good grasp holds the soup can, the same grasp in the air fails, pre-grasp geometry."""
+
+import importlib.util
+import math
+
+import numpy as np
+import pytest
+
+from gtd.objects import OBJECTS
+from sim_check.hands import get_hand
+from sim_check.planner import (
+    AttemptConfig,
+    execute,
+    grasp_at,
+    palm_frame,
+    perturb,
+    pregrasp,
+    rotation_about,
+    search,
+)
+from sim_check.scene import Camera, Scene, SceneRenderer
+
+HAS_SHADOW = importlib.util.find_spec("gymnasium_robotics") is not None
+SOUP_R = 0.033
+
+
+def side_grasp(hand_name: str, shift=(0.0, 0.0, 0.0)):
+    """Palm facing the can's side from +x at half its height, wrapped cylinder axis vertical."""
+    hand = get_hand(hand_name)
+    rot = palm_frame(np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
+    surface = np.array([SOUP_R, 0.0, 0.05]) + np.asarray(shift)
+    return grasp_at("large_wrap", surface, rot, hand.preshape("large_wrap").offset)
+
+
+@pytest.mark.parametrize(
+    "hand_name",
+    [
+        pytest.param(
+            "shadow", marks=pytest.mark.skipif(not HAS_SHADOW, reason="needs gymnasium-robotics")
+        ),
+        "gripper",
+    ],
+)
+def test_known_good_grasp_lifts_the_soup_can_and_the_same_grasp_in_the_air_fails(hand_name):
+    scene = Scene(get_hand(hand_name), OBJECTS["tomato_soup_can"])
+    good = execute(scene, side_grasp(hand_name))
+    assert good.success
+    assert good.rise > 0.08
+    assert good.contacts >= 2
+    assert good.fc_margin > 0 and good.epsilon > 0
+    assert np.all(scene.data.warning.number == 0)
+    # 12 cm higher the hand closes on nothing above the 10 cm can
+    air = execute(scene, side_grasp(hand_name, shift=(0.0, 0.0, 0.12)))
+    assert not air.success
+    assert air.contacts == 0 and air.rise < 0.01
+
+
+def test_search_stops_at_the_first_feasible_grasp_and_counts_attempts():
+    scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    air = side_grasp("gripper", shift=(0.0, 0.12, 0.0))
+    good = side_grasp("gripper")
+    cfg = AttemptConfig()
+    res = search(scene, iter([air, air, good, good]), method="prior", max_attempts=40, config=cfg)
+    assert res.success and res.attempts == 3 and len(res.tried) == 3
+    assert res.best is not None and res.best.success
+    res = search(scene, iter([air] * 5), method="prior", max_attempts=2, config=cfg)
+    assert not res.success and res.attempts == 2 and len(res.tried) == 2
+
+
+def test_palm_frame_is_a_rotation_with_z_along_the_approach_and_y_down():
+    rot = palm_frame(np.array([1.0, 1.0, 0.0]), np.array([0.0, 0.2, 1.0]))
+    assert np.allclose(rot.T @ rot, np.eye(3), atol=1e-12) and np.linalg.det(rot) == pytest.approx(
+        1.0
+    )
+    assert np.allclose(rot[:, 2], np.array([1.0, 1.0, 0.0]) / math.sqrt(2))
+    assert rot[2, 1] < 0
+    # an axis parallel to the approach falls back to world z
+    assert np.isfinite(palm_frame(np.array([0.0, 0.0, -1.0]), np.array([0.0, 0.0, 1.0]))).all()
+
+
+def test_perturb_pivots_about_the_surface_point():
+    g = side_grasp("gripper")
+    pivot = np.array([SOUP_R, 0.0, 0.05])
+    same = perturb(g, pivot, d=0.0, alpha=0.0, beta=0.0, gamma=0.0)
+    assert np.allclose(same.position, g.position) and np.allclose(same.rotation, g.rotation)
+    turned = perturb(g, pivot, d=0.01, alpha=0.2, beta=-0.1, gamma=1.0)
+    # still facing the pivot, 1 cm further away
+    to_pivot = pivot - turned.position
+    assert np.allclose(to_pivot / np.linalg.norm(to_pivot), turned.rotation[:, 2])
+    assert np.linalg.norm(to_pivot) == pytest.approx(np.linalg.norm(pivot - g.position) + 0.01)
+    assert np.allclose(rotation_about(2, 0.3) @ rotation_about(2, -0.3), np.eye(3))
+
+
+def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
+    camera = Camera(width=320, height=240)
+    scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
+    renderer = SceneRenderer(scene)
+    try:
+        frame = renderer.render()
+    finally:
+        renderer.close()
+    body = frame["geom"] == scene.object_geoms[0]
+    ys, xs = np.nonzero(body)
+    centre = (int(np.median(xs)), int(np.median(ys)))
+    grasp, point = pregrasp(frame["depth"], centre, "large_wrap", camera, offset=0.01, region=body)
+    # p' lies on the mantle, the normal is horizontal and the palm axis vertical (the can's axis)
+    assert math.hypot(point[0], point[1]) == pytest.approx(SOUP_R, abs=0.003)
+    assert abs(grasp.rotation[2, 2]) < 0.1
+    assert abs(grasp.rotation[2, 1]) > 0.95
+    assert np.linalg.norm(grasp.position - point) == pytest.approx(0.01)
