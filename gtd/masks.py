@@ -109,30 +109,48 @@ def masks_from_shapes(
     return masks
 
 
+def _bridge(outer: np.ndarray, hole: np.ndarray) -> np.ndarray:
+    """Splice `hole` into `outer` through their closest vertices (a zero-width "keyhole" cut)."""
+    d = ((outer[:, None, :] - hole[None, :, :]) ** 2).sum(-1)  # (N, M)
+    i, j = np.unravel_index(int(np.argmin(d)), d.shape)
+    return np.concatenate([outer[: i + 1], hole[j:], hole[: j + 1], outer[i:]])
+
+
 def masks_to_polygons(
-    masks: np.ndarray, *, epsilon: float = 1.0, min_area: float = 4.0
+    masks: np.ndarray, *, epsilon: float = 1.0, min_area: float = 4.0, holes: bool = True
 ) -> list[tuple[str, np.ndarray]]:
-    """Trace each grasp type's mask into polygons (outer contours; holes are filled).
+    """Trace each grasp type's mask into polygons.
+
+    labelme polygons cannot have holes, so each hole (a mug handle's opening, a bowl's inside)
+    is joined to its outer contour by a zero-width cut; filling the polygon leaves the hole
+    empty except for the one-pixel cut.
 
     Args:
         masks: (6, H, W) bool.
         epsilon: Douglas-Peucker tolerance in pixels (0 keeps every contour vertex).
-        min_area: drop polygons whose area in pixels is smaller.
+        min_area: drop polygons and holes whose area in pixels is smaller.
+        holes: keep holes through keyhole cuts; False fills them.
 
     Returns:
         (label, points (N, 2) float64 (x, y)) pairs, N >= 3, in taxonomy order.
     """
+    mode = cv2.RETR_CCOMP if holes else cv2.RETR_EXTERNAL
     polygons: list[tuple[str, np.ndarray]] = []
     for name, mask in zip(GRASP_TYPES, masks, strict=True):
-        contours, _ = cv2.findContours(
-            mask.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE
-        )
-        for contour in contours:
-            if epsilon > 0:
-                contour = cv2.approxPolyDP(contour, epsilon, True)
-            if len(contour) < 3 or cv2.contourArea(contour) < min_area:
+        contours, hierarchy = cv2.findContours(mask.astype(np.uint8), mode, cv2.CHAIN_APPROX_SIMPLE)
+        if not contours:
+            continue
+        simplified = [cv2.approxPolyDP(c, epsilon, True) if epsilon > 0 else c for c in contours]
+        parents = hierarchy[0][:, 3]
+        for k, contour in enumerate(simplified):
+            if parents[k] != -1 or len(contour) < 3 or cv2.contourArea(contour) < min_area:
                 continue
-            polygons.append((name, contour[:, 0, :].astype(np.float64)))
+            points = contour[:, 0, :].astype(np.float64)
+            for h in np.flatnonzero(parents == k):
+                hole = simplified[h]
+                if len(hole) >= 3 and cv2.contourArea(hole) >= min_area:
+                    points = _bridge(points, hole[:, 0, :].astype(np.float64))
+            polygons.append((name, points))
     return polygons
 
 

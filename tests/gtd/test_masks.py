@@ -235,14 +235,18 @@ def test_masks_to_polygons_simplified_stays_close():
     assert sorted(map(tuple, rect.tolist())) == [(3, 2), (3, 8), (12, 2), (12, 8)]
 
 
-def test_masks_to_polygons_fills_holes_and_drops_specks():
+def test_masks_to_polygons_keeps_holes_and_drops_specks():
     masks = np.zeros((NUM_CLASSES, 12, 12), bool)
     masks[1, 1:10, 1:10] = True
-    masks[1, 4:7, 4:7] = False  # a hole: outer contour only
+    masks[1, 4:7, 4:7] = False  # a 3x3 hole
     masks[2, 11, 11] = True  # one pixel: area 0 < min_area
     polygons = masks_to_polygons(masks, epsilon=0)
     assert [n for n, _ in polygons] == ["small_wrap"]
     back = masks_from_shapes([(n, p, "polygon") for n, p in polygons], height=12, width=12)
+    # the keyhole cut runs along labelled pixels here, so the round trip is exact
+    np.testing.assert_array_equal(back[1], masks[1])
+    filled = masks_to_polygons(masks, epsilon=0, holes=False)
+    back = masks_from_shapes([(n, p, "polygon") for n, p in filled], height=12, width=12)
     assert back[1].sum() == 81
 
 
