@@ -56,7 +56,7 @@ def main() -> None:
     if not (root / "dataset.yaml").exists():
         from gtd.synth import ensure_synthetic
 
-        ensure_synthetic(root, n=max(args.images * 2, 120), seed=0, size=(240, 320))
+        ensure_synthetic(root, n=max(args.images * 2, 120), seed=0, size=(320, 240))
     dataset = GTDSegmentation(root, split="train", transforms=train_transforms((h, w)))
     subset = torch.utils.data.Subset(dataset, range(min(args.images, len(dataset))))
     loader = DataLoader(

@@ -31,7 +31,7 @@ class ModelConfig:
     options: dict[str, Any] = field(
         default_factory=dict
     )  # model keyword options, e.g. output_stride
-    weights: str | None = None  # local torchvision backbone weights file (never downloaded)
+    weights: str | None = None  # backbone init: a local torchvision weights file, or "imagenet" where bundled
 
 
 @dataclass

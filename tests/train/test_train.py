@@ -147,7 +147,9 @@ def test_shipped_configs_load() -> None:
         "step",
     )
     quick = load_config(TrainConfig, "quickstart", named=NAMED_CONFIGS)
-    assert quick.data.root == "data/synth"
+    assert quick.data.root == "data/synth" and quick.model.weights is None  # learns from scratch
+    finetune = load_config(TrainConfig, "finetune", named=NAMED_CONFIGS)
+    assert (finetune.model.name, finetune.model.weights) == ("lraspp_mobilenet_v2", "imagenet")
 
 
 def test_existing_run_is_not_overwritten(

@@ -1,5 +1,5 @@
 # Learns from scratch within minutes on a CPU: a small LR-ASPP MobileNetV3 on 160x120 images of a
-# 300-image synthetic set (rendered on first use), AdamW with poly decay.
+# 300-image synthetic set (rendered on first use), AdamW with poly decay, BCE + Dice.
 data:
   root: data/synth
   size: [120, 160]
@@ -16,6 +16,7 @@ schedule:
   power: 0.9
   warmup_epochs: 0.5
 loss:
-  pos_weight: auto
+  pos_weight: none
+  dice_weight: 1.0
 epochs: 8
 batch_size: 8
