@@ -5,8 +5,9 @@ PyTorch eager for the fast model(s), measured in the same run.
     python bench/bench_models.py --models lraspp_mobilenet_v3 --reps 10
 
 Prints one row per model: parameters, median seconds per image (batch 1, eval, no grad), and for
-the ONNX models the ORT time and the ratio ORT / PyTorch (< 1: ORT is faster). The heavy
-ResNet/VGG models run `--heavy-reps` times (default 1) after one warm-up call.
+the ONNX models the ORT time and the ratio ORT / PyTorch (< 1: ORT is faster), both timed in
+alternation so that they share whatever load the machine has. The heavy ResNet/VGG models run
+`--heavy-reps` times (default 1) after one warm-up call.
 """
 
 from __future__ import annotations
@@ -85,29 +86,57 @@ def main() -> None:
         torch.manual_seed(0)
         model = build_model(name, **options).eval()
         reps = args.heavy_reps if name in HEAVY else args.reps
-        with torch.inference_mode():
-            eager = time_call(lambda m=model: torch.sigmoid(m(x)), reps=reps)  # as exported
-        row = f"{label:<26} {count_parameters(model) / 1e6:>8.2f}M {eager:>10.3f}"
+
+        def eager(m: torch.nn.Module = model) -> object:
+            with torch.inference_mode():
+                return torch.sigmoid(m(x))  # as exported: probabilities
+
+        row = f"{label:<26} {count_parameters(model) / 1e6:>8.2f}M"
         if label in args.onnx:
-            ort_s = time_onnxruntime(model, x, threads=args.threads, reps=reps)
-            row += f" {ort_s:>8.3f} {ort_s / eager:>12.2f}"
+            with tempfile.TemporaryDirectory() as tmp:
+                run_ort = onnxruntime_runner(model, x, Path(tmp), threads=args.threads)
+                eager_s, ort_s, ratio = time_pair(eager, run_ort, reps=reps)
+            row += f" {eager_s:>10.3f} {ort_s:>8.3f} {ratio:>12.2f}"
+        else:
+            row += f" {time_call(eager, reps=reps):>10.3f}"
         print(row, flush=True)
 
 
-def time_onnxruntime(model: torch.nn.Module, x: torch.Tensor, *, threads: int, reps: int) -> float:
-    """Export `model` (static size, as gtd-export without --dynamic) and time ORT on `x`."""
+def time_pair(
+    a: Callable[[], object], b: Callable[[], object], *, reps: int
+) -> tuple[float, float, float]:
+    """Time `a` and `b` alternately (so both see the same load on a shared machine).
+
+    Returns:
+        Median seconds of `a`, of `b`, and the median of the per-round ratios b / a.
+    """
+    a()
+    b()
+    ta, tb = [], []
+    for _ in range(reps):
+        for fn, times in ((a, ta), (b, tb)):
+            t0 = time.perf_counter()
+            fn()
+            times.append(time.perf_counter() - t0)
+    ratios = [y / x for x, y in zip(ta, tb, strict=True)]
+    return statistics.median(ta), statistics.median(tb), statistics.median(ratios)
+
+
+def onnxruntime_runner(
+    model: torch.nn.Module, x: torch.Tensor, folder: Path, *, threads: int
+) -> Callable[[], object]:
+    """Export `model` (static size, as gtd-export without --dynamic); return a call running ORT on `x`."""
     import onnxruntime as ort
 
-    with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / "model.onnx"
-        export_onnx(model, path, sample=x.expand(2, -1, -1, -1).contiguous())
-        options = ort.SessionOptions()
-        options.intra_op_num_threads = threads
-        # no spin-waiting, like OMP_WAIT_POLICY=PASSIVE for torch: fair on shared CPUs
-        options.add_session_config_entry("session.intra_op.allow_spinning", "0")
-        session = ort.InferenceSession(str(path), options, providers=["CPUExecutionProvider"])
-        feed = {"input": x.numpy()}
-        return time_call(lambda: session.run(["probs"], feed), reps=reps)
+    path = folder / "model.onnx"
+    export_onnx(model, path, sample=x.expand(2, -1, -1, -1).contiguous())
+    options = ort.SessionOptions()
+    options.intra_op_num_threads = threads
+    # no spin-waiting, like OMP_WAIT_POLICY=PASSIVE for torch: fair on shared CPUs
+    options.add_session_config_entry("session.intra_op.allow_spinning", "0")
+    session = ort.InferenceSession(str(path), options, providers=["CPUExecutionProvider"])
+    feed = {"input": x.numpy()}
+    return lambda: session.run(["probs"], feed)
 
 
 if __name__ == "__main__":

@@ -422,9 +422,9 @@ def export_checkpoint(
             if noise > tolerance:
                 hint = (
                     f"; note that PyTorch's own output moves by {noise:.3g} when the input moves by "
-                    f"{NOISE_SCALE:g} (a model with max-unpooling, such as SegNet, jumps at pooling "
-                    "ties), so this check can only pass at a smaller --size (with --dynamic) or a "
-                    "larger --tolerance"
+                    f"{NOISE_SCALE:g} (SegNet's max-unpooling jumps at pooling ties; an untrained "
+                    "deep network amplifies rounding), so this check can only pass at a smaller "
+                    "--size (with --dynamic) or a larger --tolerance"
                 )
             raise ExportError(
                 f"exported model differs from PyTorch ({detail}; max abs diff of probabilities on a "

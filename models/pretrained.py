@@ -55,7 +55,8 @@ def bundled_mobilenet_v2_weights() -> Path:
 def _dilate_mobilenet_v2(features: nn.Sequential, *, first: int = 14) -> None:
     """Turn the last stride-2 stage into a stride-1, dilation-2 stage (output stride 16), in place."""
     for i, block in enumerate(features[first:18]):
-        dw = block.conv[1][0]  # the depthwise 3x3 of each inverted residual
+        dw = block.get_submodule("conv.1.0")  # the depthwise 3x3 of each inverted residual
+        assert isinstance(dw, nn.Conv2d)
         if i == 0:
             dw.stride = (1, 1)
         dw.dilation = (2, 2)

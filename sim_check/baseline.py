@@ -77,7 +77,7 @@ def baseline_candidates(scene: Scene, rng: np.random.Generator) -> Iterator[Gras
     while True:
         point, normal = sample_surface(scene, rng)
         rot = palm_frame(-normal)
-        base = grasp_at("power", point, rot, OFFSET)
+        base = grasp_at("power", point, rot, OFFSET, guarded=True)
         yield perturb(
             base,
             point,

@@ -62,12 +62,17 @@ class PreShape:
     Attributes:
         fingers: names of the hand's fingers that close (from the taxonomy's fingers).
         ctrl: open pose, (actuator name, ctrl) for every actuator of the hand.
-        offset: palm distance d (m) from the surface point at the pre-grasp, along the normal.
+        offset: palm distance d (m) of the palm contact point from the surface point at the
+            pre-grasp, along the normal.
+        shift: where on the palm the pre-shape closes on an object: metres along the palm's x
+            (towards the fingers) from the palm contact point; the pre-grasp puts that spot, not
+            the palm centre, in front of the surface point.
     """
 
     fingers: tuple[str, ...]
     ctrl: tuple[tuple[str, float], ...]
     offset: float
+    shift: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -164,6 +169,11 @@ def shadow_asset_dir() -> Path:
 
 
 _P = "robot0:"
+SHADOW_PALM_CONTACT = (0.0, -0.0111, 0.038)
+"""The Shadow palm's contact point in the palm body frame: the centre of the palm's contact surface,
+the face y = -0.0111 of its collision boxes (C_palm0, C_palm1 and the little-finger metacarpal span
+x -0.043..0.043 and z -0.011..0.087 from wrist to knuckles)."""
+_SHADOW_CLOSING_SHIFT = 0.05
 _SHADOW_PALM_SITE_QUAT = np.empty(4)
 # palm body frame: fingers extend along +z and curl towards -y (the palm face is at y = -0.0111);
 # the palm site has x = body z (along the fingers), y = -body x, z = -body y (out of the palm).
@@ -192,7 +202,7 @@ def _load_shadow() -> mujoco.MjSpec:
     mount.pos = [0.0, 0.0, 0.0]
     mount.quat = [1.0, 0.0, 0.0, 0.0]
     spec.body(f"{_P}palm").add_site(
-        name="palm_centre", pos=[0.011, -0.0125, 0.09], quat=_SHADOW_PALM_SITE_QUAT, group=3
+        name="palm_centre", pos=list(SHADOW_PALM_CONTACT), quat=_SHADOW_PALM_SITE_QUAT, group=3
     )
     # sizes that conflict with the scene on attach: let MuJoCo size them
     for attr in ("nuser_jnt", "nuser_site", "nuser_tendon", "nuser_actuator", "nuser_sensor"):
@@ -248,13 +258,16 @@ def _shadow_preshapes() -> dict[str, PreShape]:
     wrap = _shadow_ctrl(THJ4=0.5)
     tuck = {f"{k}{j}": v for k in ("RF", "LF") for j, v in _TUCK.items()}
     tuck_mf = {f"MF{j}": v for j, v in _TUCK.items()}
+    # the fingers close around the upper palm, just below the knuckles (body z 0.095): every
+    # pre-shape aims that spot, 5 cm above the palm contact point, at the surface point
+    up = _SHADOW_CLOSING_SHIFT
     pre = {
-        "large_wrap": PreShape((), wrap, 0.008),
-        "small_wrap": PreShape((), wrap, 0.008),
-        "power": PreShape((), wrap, 0.008),
-        "pinch": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03),
-        "precision": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, RFJ2=0.3), 0.03),
-        "tripod": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, **tuck), 0.03),
+        "large_wrap": PreShape((), wrap, 0.008, up),
+        "small_wrap": PreShape((), wrap, 0.008, up),
+        "power": PreShape((), wrap, 0.008, up),
+        "pinch": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up),
+        "precision": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, RFJ2=0.3), 0.03, up),
+        "tripod": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, **tuck), 0.03, up),
     }
     return _with_fingers(pre, _SHADOW_MAP, _SHADOW_FINGERS)
 
@@ -333,7 +346,7 @@ def _with_fingers(
 ) -> dict[str, PreShape]:
     """Fill each pre-shape's closing fingers from the taxonomy through the hand's finger map."""
     return {
-        t: PreShape(_closing(finger_map, fingers, t), pre[t].ctrl, pre[t].offset)
+        t: PreShape(_closing(finger_map, fingers, t), pre[t].ctrl, pre[t].offset, pre[t].shift)
         for t in GRASP_TYPES
     }
 

@@ -31,13 +31,17 @@ class Grasp:
 
     Attributes:
         grasp_type: name from `gtd.taxonomy.GRASP_TYPES` (pre-shape and fingers).
-        position: (3,) palm centre in world (m).
+        position: (3,) palm contact point (the hand's site `palm_centre`, the centre of the palm's
+            contact surface) in world (m) at the pre-grasp.
         rotation: (3, 3) palm orientation; column 2 is the approach direction (into the object).
+        target: (3,) where the guarded approach ends at the latest (the palm contact point on the
+            surface); None: at `position`.
     """
 
     grasp_type: str
     position: np.ndarray
     rotation: np.ndarray
+    target: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -154,11 +158,35 @@ def palm_frame(approach: np.ndarray, axis: np.ndarray | None = None) -> np.ndarr
     return np.stack([np.cross(y, z), y, z], axis=1)
 
 
-def grasp_at(grasp_type: str, point: np.ndarray, rotation: np.ndarray, offset: float) -> Grasp:
-    """The grasp whose palm faces `point` along rotation's z at distance `offset`."""
+def grasp_at(
+    grasp_type: str,
+    point: np.ndarray,
+    rotation: np.ndarray,
+    offset: float,
+    shift: float = 0.0,
+    *,
+    guarded: bool = False,
+) -> Grasp:
+    """The grasp whose palm faces `point` along rotation's z at distance `offset`.
+
+    Args:
+        grasp_type: the grasp type.
+        point: (3,) surface point.
+        rotation: (3, 3) palm orientation (column 2: approach direction).
+        offset: distance d of the palm contact point from the surface along the approach.
+        shift: where on the palm the point lands: `shift` metres along the palm's x (towards the
+            fingers) from the palm contact point (a pre-shape's `shift`; 0 for the baseline).
+        guarded: the approach goes on past the pre-grasp towards the surface point until the
+            first touch (the baseline's stand-off pre-grasp); False: it ends at the pre-grasp.
+    """
     point = np.asarray(point, dtype=np.float64)
+    rotation = np.asarray(rotation, dtype=np.float64)
+    on_surface = point - shift * rotation[:, 0]
     return Grasp(
-        grasp_type, point - offset * rotation[:, 2], np.asarray(rotation, dtype=np.float64)
+        grasp_type,
+        on_surface - offset * rotation[:, 2],
+        rotation,
+        on_surface if guarded else None,
     )
 
 
@@ -232,6 +260,7 @@ def pregrasp(
     camera: Camera,
     *,
     offset: float,
+    shift: float = 0.0,
     region: np.ndarray | None = None,
 ) -> tuple[Grasp, np.ndarray]:
     """The pre-grasp of Ω: palm at p' + d n facing the surface.
@@ -242,6 +271,7 @@ def pregrasp(
         grasp_type: Ω's s*.
         camera: camera of `depth`.
         offset: palm distance d along the normal (the hand's pre-shape offset).
+        shift: the pre-shape's closing spot on the palm (`sim_check.hands.PreShape.shift`).
         region: (H, W) bool, pixels of the s* region (sets the palm's y axis); optional.
 
     Returns:
@@ -250,7 +280,7 @@ def pregrasp(
     point, normal = surface_normal(depth, point_xy, camera)
     axis = region_axis(depth, region, camera) if region is not None else None
     rot = palm_frame(-normal, axis)
-    return grasp_at(grasp_type, point, rot, offset), point
+    return grasp_at(grasp_type, point, rot, offset, shift), point
 
 
 def perturb(
@@ -264,8 +294,10 @@ def perturb(
         @ rotation_about(1, beta)
         @ rotation_about(0, alpha)
     )
-    offset = float((pivot - grasp.position) @ grasp.rotation[:, 2]) + d
-    return grasp_at(grasp.grasp_type, pivot, rot, offset)
+    rel = np.asarray(pivot, dtype=np.float64) - grasp.position
+    offset = float(rel @ grasp.rotation[:, 2]) + d
+    shift = float(rel @ grasp.rotation[:, 0])
+    return grasp_at(grasp.grasp_type, pivot, rot, offset, shift, guarded=grasp.target is not None)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -345,6 +377,9 @@ def execute(
     open_ctrl = d.ctrl.copy()
     approach_dir = grasp.rotation[:, 2]
     start = grasp.position - cfg.approach * approach_dir
+    travel = cfg.approach
+    if grasp.target is not None:  # guarded move on towards the surface point, to the first touch
+        travel += max(0.0, float((grasp.target - grasp.position) @ approach_dir))
     _set_joints_to_ctrl(scene)
     scene.place_hand(start, grasp.rotation)
     steps = 0
@@ -356,12 +391,17 @@ def execute(
         steps += n
 
     # approach along the approach direction; stop early on a firm touch
-    n_app = max(1, int(cfg.approach_s / dt))
+    n_app = max(1, int(cfg.approach_s / dt * travel / cfg.approach))
     for i in range(1, n_app + 1):
-        pos = start + (i / n_app) * cfg.approach * approach_dir
+        pos = start + (i / n_app) * travel * approach_dir
         scene.move_mocap(pos, grasp.rotation)
         step()
-        if i % 5 == 0 and scene.contacts()["forces"].sum() > cfg.stop_force:
+        if (i / n_app) * travel <= cfg.approach:
+            if i % 5 == 0 and scene.contacts()["forces"].sum() > cfg.stop_force:
+                break
+        elif len(scene.contacts()["forces"]):
+            # past the pre-grasp the move is guarded: it ends at the first touch, held there
+            scene.move_mocap(*scene.palm_pose())
             break
     if on_phase:
         on_phase("approached")
@@ -466,43 +506,166 @@ def search(
     )
 
 
+def table_clearance(scene: Scene, grasp: Grasp, *, distmax: float = 0.05) -> float:
+    """Smallest distance (m) between the hand and the table at the grasp's pre-grasp pose.
+
+    A kinematic check (the hand is put there in its open pre-shape and `mj_forward` runs; no time
+    is simulated, so it is no attempt). The scene is reset afterwards.
+
+    Args:
+        scene: the scene.
+        grasp: the grasp.
+        distmax: distances beyond this are reported as `distmax`.
+
+    Returns:
+        The distance; negative when the hand would be inside the table.
+    """
+    m, d = scene.model, scene.data
+    scene.reset()
+    scene.set_ctrl_open(grasp.grasp_type)
+    _set_joints_to_ctrl(scene)
+    scene.place_hand(grasp.position, grasp.rotation)
+    gap = distmax
+    for g in np.flatnonzero(scene.geom_finger != -1):
+        gap = min(gap, mujoco.mj_geomDistance(m, d, int(g), scene.table_geom, distmax, None))
+    scene.reset()
+    return float(gap)
+
+
+def tilted_towards_table(grasp: Grasp, pivot: np.ndarray, angle: float) -> Grasp:
+    """The grasp with its approach direction turned by `angle` (radians) towards straight down,
+    pivoting about `pivot`; the palm's y axis keeps as close to its old direction as it can.
+
+    Used when the hand at the surface normal would reach into the table (a low side face):
+    approaching more from above keeps it clear."""
+    z = grasp.rotation[:, 2]
+    down = np.array([0.0, 0.0, -1.0])
+    axis = np.cross(z, down)
+    if np.linalg.norm(axis) < 1e-9 or angle == 0.0:
+        return grasp
+    axis /= np.linalg.norm(axis)
+    # Rodrigues rotation of the whole palm frame about `axis` (world)
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    turn_max = math.acos(float(np.clip(z @ down, -1.0, 1.0)))
+    a = min(angle, turn_max)
+    r = np.eye(3) + math.sin(a) * k + (1 - math.cos(a)) * (k @ k)
+    rot = r @ grasp.rotation
+    rel = np.asarray(pivot, dtype=np.float64) - grasp.position
+    offset = float(rel @ grasp.rotation[:, 2])
+    shift = float(rel @ grasp.rotation[:, 0])
+    return grasp_at(grasp.grasp_type, pivot, rot, offset, shift, guarded=grasp.target is not None)
+
+
+def clear_pregrasp(
+    scene: Scene,
+    grasp: Grasp,
+    pivot: np.ndarray,
+    *,
+    top: np.ndarray | None = None,
+    clearance: float = 0.005,
+    step: float = math.radians(15),
+) -> tuple[Grasp, np.ndarray]:
+    """The pre-grasp tilted (in `step`s, up to straight down) until the hand clears the table.
+
+    The approach along the surface normal is kept when it is clear; otherwise the first tilt
+    towards a top-down approach whose pre-grasp keeps `clearance` from the table, trying the palm
+    turned by 180 degrees about its normal as well (the thumb side then faces up). A tilted
+    approach aims at `top` (the top of the grasp region, `region_top`) when given: coming more
+    from above, the hand closes across the part rather than on its low side edge. When no tilt
+    is clear, the clearest one.
+
+    Returns:
+        (pre-grasp, the surface point it pivots about).
+    """
+    best, best_gap = (grasp, pivot), -math.inf
+    for k in range(int(math.pi / 2 / step) + 1):
+        tilted = tilted_towards_table(grasp, pivot, k * step)
+        aim = pivot
+        if k > 0 and top is not None:
+            rel = pivot - grasp.position
+            tilted = grasp_at(
+                grasp.grasp_type,
+                top,
+                tilted.rotation,
+                float(rel @ grasp.rotation[:, 2]),
+                float(rel @ grasp.rotation[:, 0]),
+                guarded=grasp.target is not None,
+            )
+            aim = np.asarray(top, dtype=np.float64)
+        for flip in (0.0, math.pi):
+            cand = perturb(tilted, aim, d=0.0, alpha=0.0, beta=0.0, gamma=flip)
+            gap = table_clearance(scene, cand)
+            if gap >= clearance:
+                return cand, aim
+            if gap > best_gap:
+                best, best_gap = (cand, aim), gap
+    return best
+
+
+def region_top(
+    depth: np.ndarray, region: np.ndarray, camera: Camera, *, band: float = 0.01
+) -> np.ndarray | None:
+    """Centre (3,) in world of the highest part of a region: the mean of its back-projected points
+    within `band` metres of its highest point (e.g. the visible lid of a can); None if empty."""
+    ys, xs = np.nonzero(region)
+    if len(xs) < 10:
+        return None
+    step = max(1, len(xs) // 3000)
+    pts = backproject(depth, np.stack([xs[::step], ys[::step]], axis=1), camera)
+    pts = pts[np.isfinite(pts).all(axis=1)]
+    if len(pts) < 10:
+        return None
+    return pts[pts[:, 2] >= pts[:, 2].max() - band].mean(axis=0)
+
+
+SEARCH_STEPS = (0.01, math.radians(15), math.radians(15), math.radians(45))
+"""Unit steps of the local search over S = (d, alpha, beta, gamma): metres, then radians."""
+
+
 def local_search_candidates(
     base: Grasp,
     pivot: np.ndarray,
     *,
     rng: np.random.Generator,
-    d_range: tuple[float, float] = (-0.015, 0.03),
-    tilt: float = math.radians(20),
-    twist: float = math.radians(90),
-    ramp: int = 10,
+    steps: tuple[float, float, float, float] = SEARCH_STEPS,
+    levels: tuple[int, int, int, int] = (2, 2, 2, 2),
+    accept: Callable[[Grasp], bool] | None = None,
 ) -> Iterator[Grasp]:
-    """The pre-grasp, then random neighbours whose spread grows over the first `ramp` attempts.
+    """The pre-grasp, then its neighbours on a grid over S = (d, alpha, beta, gamma), nearest first.
+
+    The grid has `levels[i]` steps of `steps[i]` either side of the pre-grasp in each coordinate
+    (gamma also 180 degrees: the palm turned about its normal); candidates come in order of their
+    L1 distance from the pre-grasp counted in steps, ties in random order (`rng`), so the search
+    tries small corrections before large ones and never repeats a pose.
 
     Args:
         base: the pre-grasp.
         pivot: (3,) surface point p' the palm rotates about.
-        rng: random generator (seeded by the caller).
-        d_range: offset change range (m) at full spread.
-        tilt: largest alpha and beta (radians) at full spread.
-        twist: largest gamma (radians) at full spread.
-        ramp: attempts until full spread.
+        rng: random generator (ties).
+        steps: unit step of d (m), alpha, beta, gamma (radians).
+        levels: steps either side per coordinate.
+        accept: optional filter (e.g. the hand clears the table); rejected poses are skipped
+            without an attempt.
 
     Yields:
-        `Grasp`s, forever.
+        `Grasp`s, the pre-grasp first.
     """
-    yield base
-    k = 1
-    while True:
-        scale = min(1.0, k / ramp)
-        yield perturb(
-            base,
-            pivot,
-            d=float(rng.uniform(*d_range)) * scale,
-            alpha=float(rng.uniform(-tilt, tilt)) * scale,
-            beta=float(rng.uniform(-tilt, tilt)) * scale,
-            gamma=float(rng.uniform(-twist, twist)) * scale,
+    axes = [np.arange(-n, n + 1) for n in levels]
+    grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 4).astype(np.float64)
+    values = grid * np.asarray(steps)
+    cost = np.abs(grid).sum(axis=1)
+    # the palm turned by 180 degrees about its normal (thumb side swapped), as far as gamma = 0
+    flip = values.copy()
+    flip[:, 3] += math.pi
+    values = np.concatenate([values, flip])
+    cost = np.concatenate([cost, cost + levels[3]])
+    order = np.lexsort((rng.random(len(cost)), cost))
+    for d, alpha, beta, gamma in values[order]:
+        cand = perturb(
+            base, pivot, d=float(d), alpha=float(alpha), beta=float(beta), gamma=float(gamma)
         )
-        k += 1
+        if accept is None or accept(cand):
+            yield cand
 
 
 def plan_from_prior(
@@ -516,8 +679,14 @@ def plan_from_prior(
     max_attempts: int = 40,
     n_feasible: int = 1,
     config: AttemptConfig | None = None,
+    clearance: float = 0.005,
 ) -> PlanResult:
     """Ours: the pre-grasp of Ω, then the local search over (d, alpha, beta, gamma).
+
+    The pre-grasp faces the surface along its normal unless the hand would then reach into the
+    table; it is then tilted towards a top-down approach (`clear_pregrasp`). The local search
+    tries the neighbours of the pre-grasp nearest first and skips poses whose hand would touch
+    the table (a kinematic check, not an attempt).
 
     Args:
         scene: the trial scene (its camera took `depth`).
@@ -525,17 +694,32 @@ def plan_from_prior(
         point_xy: Ω's grasp point p (x, y) in pixels.
         grasp_type: Ω's s*.
         region: (H, W) bool Ω region of s* (palm axis for wraps), optional.
-        rng: random generator of the local search.
+        rng: random generator of the local search (order of equally near neighbours).
         max_attempts: attempt budget (40 in the paper).
         n_feasible: feasible grasps to collect before stopping (ranked in the result).
         config: attempt settings.
+        clearance: hand-table distance (m) a candidate must keep at its pre-grasp.
     """
     t0 = time.perf_counter()
-    offset = scene.hand.preshape(grasp_type).offset
-    base, pivot = pregrasp(depth, point_xy, grasp_type, scene.camera, offset=offset, region=region)
+    pre = scene.hand.preshape(grasp_type)
+    base, pivot = pregrasp(
+        depth,
+        point_xy,
+        grasp_type,
+        scene.camera,
+        offset=pre.offset,
+        shift=pre.shift,
+        region=region,
+    )
+    top = region_top(depth, region, scene.camera) if region is not None else None
+    base, pivot = clear_pregrasp(scene, base, pivot, top=top, clearance=clearance)
+
+    def clear(g: Grasp) -> bool:
+        return table_clearance(scene, g) >= clearance
+
     return search(
         scene,
-        local_search_candidates(base, pivot, rng=rng),
+        local_search_candidates(base, pivot, rng=rng, accept=clear),
         method="prior",
         max_attempts=max_attempts,
         n_feasible=n_feasible,

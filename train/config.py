@@ -31,7 +31,9 @@ class ModelConfig:
     options: dict[str, Any] = field(
         default_factory=dict
     )  # model keyword options, e.g. output_stride
-    weights: str | None = None  # backbone init: a local torchvision weights file, or "imagenet" where bundled
+    weights: str | None = (
+        None  # backbone init: a local torchvision weights file, or "imagenet" where bundled
+    )
 
 
 @dataclass

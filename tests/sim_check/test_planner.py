@@ -29,7 +29,8 @@ def side_grasp(hand_name: str, shift=(0.0, 0.0, 0.0)):
     hand = get_hand(hand_name)
     rot = palm_frame(np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
     surface = np.array([SOUP_R, 0.0, 0.05]) + np.asarray(shift)
-    return grasp_at("large_wrap", surface, rot, hand.preshape("large_wrap").offset)
+    pre = hand.preshape("large_wrap")
+    return grasp_at("large_wrap", surface, rot, pre.offset, pre.shift)
 
 
 @pytest.mark.parametrize(
