@@ -507,10 +507,12 @@ def search(
 
 
 def table_clearance(scene: Scene, grasp: Grasp, *, distmax: float = 0.05) -> float:
-    """Smallest distance (m) between the hand and the table at the grasp's pre-grasp pose.
+    """Smallest distance (m) between the hand's palm and the table at the grasp's pre-grasp pose.
 
     A kinematic check (the hand is put there in its open pre-shape and `mj_forward` runs; no time
-    is simulated, so it is no attempt). The scene is reset afterwards.
+    is simulated, so it is no attempt). The scene is reset afterwards. Only the palm's geoms
+    count: fingers move while closing (and the Barrett-like fingers point along the approach),
+    the palm is what a side approach to a low part drives into the table.
 
     Args:
         scene: the scene.
@@ -526,7 +528,7 @@ def table_clearance(scene: Scene, grasp: Grasp, *, distmax: float = 0.05) -> flo
     _set_joints_to_ctrl(scene)
     scene.place_hand(grasp.position, grasp.rotation)
     gap = distmax
-    for g in np.flatnonzero(scene.geom_finger != -1):
+    for g in np.flatnonzero(scene.geom_finger == -2):
         gap = min(gap, mujoco.mj_geomDistance(m, d, int(g), scene.table_geom, distmax, None))
     scene.reset()
     return float(gap)
@@ -660,6 +662,11 @@ def local_search_candidates(
     values = np.concatenate([values, flip])
     cost = np.concatenate([cost, cost + levels[3]])
     order = np.lexsort((rng.random(len(cost)), cost))
+    # gamma +-180 degrees is reached from both sides: each pose once, at its lower cost
+    key = np.round(values, 9)
+    key[:, 3] = np.round(np.mod(values[:, 3], 2 * math.pi), 6) % round(2 * math.pi, 6)
+    _, first = np.unique(key[order], axis=0, return_index=True)
+    order = order[np.sort(first)]
     for d, alpha, beta, gamma in values[order]:
         cand = perturb(
             base, pivot, d=float(d), alpha=float(alpha), beta=float(beta), gamma=float(gamma)

@@ -86,3 +86,22 @@ def test_finger_table_lists_every_grasp_type():
     table = finger_table(get_hand("barrett"))
     assert list(table) == list(GRASP_TYPES)
     assert table["tripod"] == ("f3", "f1", "f2")
+
+
+@pytest.mark.parametrize("name", HANDS)
+def test_the_palm_contact_point_lies_on_the_palm_surface_facing_out(name):
+    """The site `palm_centre` (from which pre-grasp offsets are measured) sits on the palm's
+    collision surface, its z axis pointing away from the palm."""
+    scene = Scene(get_hand(name), OBJECTS["tomato_soup_can"])
+    scene.reset()
+    scene.place_hand(np.array([0.3, 0.3, 0.4]), np.eye(3))
+    pos, rot = scene.palm_pose()
+    m, d = scene.model, scene.data
+    geom = np.zeros(1, dtype=np.int32)
+    # from 5 mm in front of the site back along -z: the first thing hit is the palm, at 5 mm
+    dist = mujoco.mj_ray(m, d, pos + 0.005 * rot[:, 2], -rot[:, 2], None, 1, -1, geom, None)
+    assert scene.geom_finger[geom[0]] == -2
+    assert dist == pytest.approx(0.005, abs=0.0015)
+    # nothing of the palm in front of it
+    front = mujoco.mj_ray(m, d, pos + 0.0005 * rot[:, 2], rot[:, 2], None, 1, -1, geom, None)
+    assert front < 0 or scene.geom_finger[geom[0]] != -2

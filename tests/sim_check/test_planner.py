@@ -8,15 +8,19 @@ import pytest
 
 from gtd.objects import OBJECTS
 from sim_check.hands import get_hand
+from sim_check.baseline import OFFSET, baseline_candidates
 from sim_check.planner import (
     AttemptConfig,
+    clear_pregrasp,
     execute,
     grasp_at,
+    local_search_candidates,
     palm_frame,
     perturb,
     pregrasp,
     rotation_about,
     search,
+    table_clearance,
 )
 from sim_check.scene import Camera, Scene, SceneRenderer
 
@@ -109,3 +113,76 @@ def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
     assert abs(grasp.rotation[2, 2]) < 0.1
     assert abs(grasp.rotation[2, 1]) > 0.95
     assert np.linalg.norm(grasp.position - point) == pytest.approx(0.01)
+
+
+@pytest.mark.skipif(not HAS_SHADOW, reason="needs gymnasium-robotics")
+def test_the_baseline_stand_off_approaches_to_the_first_touch():
+    """The baseline's palm starts 7 cm off the surface and moves in until it touches; the same
+    pose without the guarded move closes the fingers on nothing."""
+    scene = Scene(get_hand("shadow"), OBJECTS["tomato_soup_can"])
+    rot = palm_frame(np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
+    point = np.array([SOUP_R, 0.0, 0.05])
+    guarded = grasp_at("power", point, rot, OFFSET, guarded=True)
+    fixed = grasp_at("power", point, rot, OFFSET)
+    assert fixed.target is None and np.allclose(guarded.target, point)
+    touching = []
+
+    def approached(phase: str) -> None:
+        if phase == "approached":
+            touching.append(len(scene.contacts()["forces"]))
+            touching.append(float(np.linalg.norm(scene.palm_pose()[0] - point)))
+
+    execute(scene, guarded, on_phase=approached)
+    execute(scene, fixed, on_phase=approached)
+    assert touching[0] > 0 and touching[1] < 0.02  # touching, the palm at the can
+    assert touching[2] == 0 and touching[3] == pytest.approx(OFFSET, abs=0.005)
+
+
+def test_baseline_grasps_stand_off_the_surface_from_the_palm_contact_point():
+    scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    for g in [next(it) for it in [baseline_candidates(scene, np.random.default_rng(1))] for _ in range(20)]:
+        assert g.grasp_type == "power" and g.target is not None
+        # the target is on the can (mantle or lid), the palm 7 +- 3 cm from it along the approach
+        radial = math.hypot(g.target[0], g.target[1])
+        assert radial == pytest.approx(SOUP_R, abs=1e-3) or g.target[2] == pytest.approx(0.101, abs=2e-3)
+        along = float((g.target - g.position) @ g.rotation[:, 2])
+        assert 0.04 - 1e-9 <= along <= 0.10 + 1e-9
+        assert np.linalg.norm(g.target - g.position) == pytest.approx(along)
+
+
+def test_a_side_pregrasp_on_a_low_can_is_tilted_until_the_palm_clears_the_table():
+    scene = Scene(get_hand("gripper"), OBJECTS["tuna_fish_can"])
+    point = np.array([0.0425, 0.0, 0.0165])  # the mantle of the 33 mm high can, from +x
+    side = grasp_at("precision", point, palm_frame(np.array([-1.0, 0.0, 0.0])), 0.03)
+    assert table_clearance(scene, side) < 0.0  # the palm would be in the table
+    top = np.array([0.0, 0.0, 0.033])
+    grasp, pivot = clear_pregrasp(scene, side, point, top=top)
+    assert table_clearance(scene, grasp) >= 0.005
+    assert grasp.rotation[2, 2] < -0.2  # approaching from higher up now
+    assert np.allclose(pivot, top)  # aimed at the lid
+    to_pivot = pivot - grasp.position
+    assert np.allclose(to_pivot / np.linalg.norm(to_pivot), grasp.rotation[:, 2])
+    # a clear pre-grasp is kept as it is
+    high = grasp_at("precision", np.array([0.0, 0.0, 0.033]), palm_frame(np.array([0, 0, -1.0])), 0.03)
+    same, p = clear_pregrasp(scene, high, np.array([0.0, 0.0, 0.033]))
+    assert np.allclose(same.position, high.position) and np.allclose(same.rotation, high.rotation)
+
+
+def test_local_search_tries_the_pregrasp_then_nearest_neighbours_without_repeats():
+    g = side_grasp("gripper")
+    pivot = np.array([SOUP_R, 0.0, 0.05])
+    cands = list(local_search_candidates(g, pivot, rng=np.random.default_rng(0)))
+    assert np.allclose(cands[0].position, g.position) and np.allclose(cands[0].rotation, g.rotation)
+    poses = {tuple(np.round(np.concatenate([c.position, c.rotation.ravel()]), 9)) for c in cands}
+    assert len(poses) == len(cands) == 2 * 5**4 - 2 * 5**3  # gamma -90 = 270 degrees once
+    # nearest first: the first 9 differ from the pre-grasp by one step in one coordinate
+    for c in cands[1:9]:
+        angle = math.acos(np.clip((np.trace(g.rotation.T @ c.rotation) - 1) / 2, -1, 1))
+        moved = np.linalg.norm(c.position - g.position)
+        assert angle == pytest.approx(0.0, abs=1e-9) and moved == pytest.approx(0.01) or (
+            angle == pytest.approx(math.radians(15)) or angle == pytest.approx(math.radians(45))
+        )
+    again = list(local_search_candidates(g, pivot, rng=np.random.default_rng(0)))
+    assert all(np.allclose(a.position, b.position) for a, b in zip(cands, again, strict=True))
+    kept = list(local_search_candidates(g, pivot, rng=np.random.default_rng(0), accept=lambda c: c.position[2] > 0.05))
+    assert kept and all(c.position[2] > 0.05 for c in kept) and len(kept) < len(cands)
