@@ -1,8 +1,12 @@
 """The baseline planner of Veres et al. (2017), as the paper ran it: random normal sampling.
 
-Each attempt samples a random point of the object's surface with its normal, puts the palm along the
-normal at 0.07 m from the surface with random jitter (+-3 cm along the normal, +-10 degrees about the
-palm's x and y axes, any angle about z) and tries the power grasp, up to 40 attempts. Unlike ours it
+Each attempt samples a random point of the object's surface with its normal, puts the palm (its
+contact point, the centre of the palm's contact surface: the site `palm_centre` of every hand) along
+the normal at 0.07 m from the surface with random jitter (+-3 cm along the normal, +-10 degrees about
+the palm's x and y axes, any angle about z) and tries the power grasp, up to 40 attempts. From that
+stand-off the hand approaches along the normal until it first touches the object (a guarded move:
+without it the Shadow hand's fingers, which curl in front of the palm, cannot reach an object 7 cm
+away and the baseline would close on air). Unlike ours it
 knows the object's geometry (the simulator's model), not the picture. Surface points come from rays
 cast at the object from random directions outside it; a ray that meets the table or misses is drawn
 again (those points cannot be reached by a hand), which does not count as an attempt.

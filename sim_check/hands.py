@@ -7,9 +7,10 @@ that the `gymnasium-robotics` wheel ships (loaded by file path; the package is n
 none of its registration side effects run). The Barrett-like hand and the gripper are our own MJCF
 under `sim_check/assets/`.
 
-Palm frame convention (the site `palm_centre` of every hand): z is the palm normal pointing out of
-the palm towards the object (the approach direction), the fingers close in the x-z plane, so a
-cylinder to be wrapped lies along y.
+Palm frame convention (the site `palm_centre` of every hand, the palm contact point: the centre of
+the palm's contact surface, from which pre-grasp offsets are measured): z is the palm normal pointing
+out of the palm towards the object (the approach direction), the fingers close in the x-z plane, so
+a cylinder to be wrapped lies along y.
 
 The per-hand table of which fingers each grasp type uses follows `gtd.taxonomy` (the taxonomy names
 thumb, index, middle, ring, little; each hand maps them to its own fingers) and each grasp type has

@@ -2,13 +2,19 @@
 
 DESIGN.md section 9. The grasp point p of Ω is back-projected with the depth image to the surface
 point p', the surface normal n is fitted to the depth around it, and the palm is put at p' + d n,
-facing the surface, with the grasp type's pre-shape and fingers. For wraps the palm's y axis (along
-which a wrapped cylinder lies, see `sim_check.hands`) follows the principal axis of the Ω region.
-A local search over S = {d, alpha, beta, gamma} (palm offset and rotations about the hand's x, y, z,
-pivoting about p') tries at most `max_attempts` grasps in simulation; an attempt approaches, closes
-each finger until its contact force passes the hand's threshold, squeezes, lifts by h and checks
-that the object is still held. Feasible grasps are ranked by the force-closure LP margin and the
-Ferrari-Canny epsilon of their contacts (`sim_check.quality`).
+facing the surface, with the grasp type's pre-shape and fingers. Offsets are measured from each
+hand's palm contact point (the site `palm_centre`, the centre of the palm's contact surface); a
+pre-shape's `shift` says which spot of the palm (e.g. the Shadow hand's upper palm, where its
+fingers close) faces p'. For wraps the palm's y axis (along which a wrapped cylinder lies, see
+`sim_check.hands`) follows the principal axis of the Ω region. When the palm would then reach into
+the table (a low side face), the approach is tilted towards top-down and aimed at the top of the Ω
+region (`clear_pregrasp`). A local search over S = {d, alpha, beta, gamma} (palm offset and rotations
+about the hand's x, y, z, pivoting about p') tries the pre-grasp's neighbours nearest first, skips
+poses whose palm would touch the table (a kinematic check, no attempt), and simulates at most
+`max_attempts` grasps; an attempt approaches, closes each finger until its contact force passes the
+hand's threshold, squeezes, lifts by h and checks that the object is still held. Feasible grasps are
+ranked by the force-closure LP margin and the Ferrari-Canny epsilon of their contacts
+(`sim_check.quality`).
 """
 
 from __future__ import annotations
@@ -355,6 +361,10 @@ def execute(
     on_phase: Callable[[str], None] | None = None,
 ) -> AttemptResult:
     """Run one attempt: approach, close until contact, squeeze, lift, check.
+
+    The approach runs from `config.approach` behind the pre-grasp to it and stops early on a firm
+    touch (`stop_force`); a grasp with a `target` (the baseline's stand-off pre-grasp) goes on
+    towards the target, guarded: it ends at the first touch.
 
     Args:
         scene: the scene; it is reset first, so attempts are independent.

@@ -357,11 +357,10 @@ def build_loaders(
             (size[0], size[1]), normalization=normalization, use_depth=cfg.data.use_depth
         ),
     )
-    per_rank = len(train_set) // world_size
-    if per_rank < max(2, cfg.batch_size) and per_rank < 2:
+    if len(train_set) // world_size < 2:  # BatchNorm needs two images per process and step
         raise DatasetError(
             train_set.root / "splits" / f"{cfg.data.train_split}.txt",
-            f"{len(train_set)} images cannot feed {world_size} process(es)",
+            f"{len(train_set)} images cannot feed {world_size} process(es) with at least 2 each",
         )
     generator = torch.Generator()
     workers = cfg.data.workers
@@ -395,6 +394,11 @@ def build_loaders(
             drop_last=len(train_set) > cfg.batch_size,
             generator=generator,
             **common,
+        )
+    if len(train_loader) == 0:
+        raise DatasetError(
+            train_set.root / "splits" / f"{cfg.data.train_split}.txt",
+            f"{len(train_set)} images give no full batch of {cfg.batch_size} per process; lower batch_size",
         )
     # every rank evaluates its own stride of the split without padding, so the reduced counts are exact
     val_part = Subset(val_set, list(range(rank, len(val_set), world_size)))

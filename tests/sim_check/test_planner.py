@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from gtd.objects import OBJECTS
-from sim_check.hands import get_hand
 from sim_check.baseline import OFFSET, baseline_candidates
+from sim_check.hands import get_hand
 from sim_check.planner import (
     AttemptConfig,
     clear_pregrasp,
@@ -140,11 +140,15 @@ def test_the_baseline_stand_off_approaches_to_the_first_touch():
 
 def test_baseline_grasps_stand_off_the_surface_from_the_palm_contact_point():
     scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
-    for g in [next(it) for it in [baseline_candidates(scene, np.random.default_rng(1))] for _ in range(20)]:
+    for g in [
+        next(it) for it in [baseline_candidates(scene, np.random.default_rng(1))] for _ in range(20)
+    ]:
         assert g.grasp_type == "power" and g.target is not None
         # the target is on the can (mantle or lid), the palm 7 +- 3 cm from it along the approach
         radial = math.hypot(g.target[0], g.target[1])
-        assert radial == pytest.approx(SOUP_R, abs=1e-3) or g.target[2] == pytest.approx(0.101, abs=2e-3)
+        assert radial == pytest.approx(SOUP_R, abs=1e-3) or g.target[2] == pytest.approx(
+            0.101, abs=2e-3
+        )
         along = float((g.target - g.position) @ g.rotation[:, 2])
         assert 0.04 - 1e-9 <= along <= 0.10 + 1e-9
         assert np.linalg.norm(g.target - g.position) == pytest.approx(along)
@@ -163,8 +167,10 @@ def test_a_side_pregrasp_on_a_low_can_is_tilted_until_the_palm_clears_the_table(
     to_pivot = pivot - grasp.position
     assert np.allclose(to_pivot / np.linalg.norm(to_pivot), grasp.rotation[:, 2])
     # a clear pre-grasp is kept as it is
-    high = grasp_at("precision", np.array([0.0, 0.0, 0.033]), palm_frame(np.array([0, 0, -1.0])), 0.03)
-    same, p = clear_pregrasp(scene, high, np.array([0.0, 0.0, 0.033]))
+    high = grasp_at(
+        "precision", np.array([0.0, 0.0, 0.033]), palm_frame(np.array([0, 0, -1.0])), 0.03
+    )
+    same, _ = clear_pregrasp(scene, high, np.array([0.0, 0.0, 0.033]))
     assert np.allclose(same.position, high.position) and np.allclose(same.rotation, high.rotation)
 
 
@@ -179,10 +185,16 @@ def test_local_search_tries_the_pregrasp_then_nearest_neighbours_without_repeats
     for c in cands[1:9]:
         angle = math.acos(np.clip((np.trace(g.rotation.T @ c.rotation) - 1) / 2, -1, 1))
         moved = np.linalg.norm(c.position - g.position)
-        assert angle == pytest.approx(0.0, abs=1e-9) and moved == pytest.approx(0.01) or (
-            angle == pytest.approx(math.radians(15)) or angle == pytest.approx(math.radians(45))
+        shifted = angle == pytest.approx(0.0, abs=1e-9) and moved == pytest.approx(0.01)
+        turned = angle == pytest.approx(math.radians(15)) or angle == pytest.approx(
+            math.radians(45)
         )
+        assert shifted or turned
     again = list(local_search_candidates(g, pivot, rng=np.random.default_rng(0)))
     assert all(np.allclose(a.position, b.position) for a, b in zip(cands, again, strict=True))
-    kept = list(local_search_candidates(g, pivot, rng=np.random.default_rng(0), accept=lambda c: c.position[2] > 0.05))
+    kept = list(
+        local_search_candidates(
+            g, pivot, rng=np.random.default_rng(0), accept=lambda c: c.position[2] > 0.05
+        )
+    )
     assert kept and all(c.position[2] > 0.05 for c in kept) and len(kept) < len(cands)
