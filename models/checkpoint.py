@@ -24,7 +24,6 @@ import dataclasses
 import datetime
 import os
 import pickle
-import tempfile
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -33,6 +32,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from gtd.io import atomic_open
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 from models.networks import build_model, list_models
 from models.predict import check_normalization, default_normalization
@@ -122,7 +122,8 @@ def save_checkpoint(
         "torch_version": str(torch.__version__),
         "created": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
     }
-    _atomic_torch_save(ckpt, Path(path))
+    with atomic_open(path) as f:  # streams: a ResNet-101 checkpoint is ~240 MB
+        torch.save(ckpt, f)
     return ckpt
 
 
@@ -273,24 +274,3 @@ def _plain(value: Any, where: str) -> Any:
         f"{where}: a {type(value).__name__} cannot be stored in a plain checkpoint "
         "(use None, bool, int, float, str, tensors, lists and dicts)"
     )
-
-
-def _atomic_torch_save(obj: Any, path: Path) -> None:
-    """torch.save into a temp file beside `path`, then os.replace: readers never see half a file.
-
-    Streams to disk (gtd.io.atomic_write_bytes would need the whole ~240 MB ResNet-101 checkpoint
-    in memory first).
-    """
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        umask = os.umask(0)
-        os.umask(umask)
-        os.fchmod(fd, 0o666 & ~umask)  # mkstemp makes 0600; a checkpoint is shared like any file
-        with os.fdopen(fd, "wb") as f:
-            torch.save(obj, f)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise

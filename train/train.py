@@ -10,7 +10,6 @@ needs), `metrics.json` (the best epoch's evaluation), `history.json` and `tb/` (
 from __future__ import annotations
 
 import argparse
-import io
 import json
 import math
 import os
@@ -34,7 +33,7 @@ from eval.metrics import MultiLabelMeter
 from eval.report import metrics_document
 from gtd.config import ConfigError, load_config, save_config, to_dict
 from gtd.data import GTDSegmentation
-from gtd.io import DatasetError, atomic_write_bytes, atomic_write_text
+from gtd.io import DatasetError, atomic_open, atomic_write_text
 from gtd.masks import overlay_masks
 from gtd.render import RenderError
 from gtd.stats import dataset_stats, pos_weight
@@ -271,12 +270,6 @@ def prediction_grid(
 
 
 # --------------------------------------------------------------------------- run setup
-
-
-def _state_bytes(obj: dict[str, Any]) -> bytes:
-    buf = io.BytesIO()
-    torch.save(obj, buf)
-    return buf.getvalue()
 
 
 def _load_state(path: Path) -> dict[str, Any]:
@@ -616,14 +609,11 @@ def _run(
                     atomic_write_text(out / "metrics.json", json.dumps(doc, indent=2) + "\n")
                     best_result = result
                 atomic_write_text(out / "history.json", json.dumps(history, indent=2) + "\n")
-                atomic_write_bytes(
-                    out / "state.pt",
-                    _state_bytes(
-                        _training_state(
-                            model, optimizer, scheduler, scaler, epoch, best_iou, stale, history
-                        )
-                    ),
+                state = _training_state(
+                    model, optimizer, scheduler, scaler, epoch, best_iou, stale, history
                 )
+                with atomic_open(out / "state.pt") as f:
+                    torch.save(state, f)
                 print(
                     f"epoch {epoch}: loss {loss:.4f} | {_summary(result)} | {history[-1]['seconds']:.1f} s",
                     flush=True,
