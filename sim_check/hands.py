@@ -308,10 +308,13 @@ def _barrett_ctrl(spread: float, j1: float = 0.0, j2: float = 0.3) -> tuple[tupl
 
 
 def _barrett_preshapes() -> dict[str, PreShape]:
+    # wraps and power open the fingers as far as their joints allow (j1 = -0.2 rad): the 12.5 cm
+    # fingers point along the approach and must straddle the object, not stub into it
+    wide = _barrett_ctrl(0.0, -0.2)
     pre = {
-        "large_wrap": PreShape((), _barrett_ctrl(0.0), 0.005),
-        "small_wrap": PreShape((), _barrett_ctrl(0.0), 0.005),
-        "power": PreShape((), _barrett_ctrl(0.0), 0.005),
+        "large_wrap": PreShape((), wide, 0.005),
+        "small_wrap": PreShape((), wide, 0.005),
+        "power": PreShape((), wide, 0.005),
         # precision types: fingertips first, slightly curled; f1 and f2 spread a little (pinch:
         # f3 against f1) or to a three-way star (tripod: 60 degrees each)
         "pinch": PreShape((), _barrett_ctrl(0.5, 0.3), 0.05),
