@@ -3,8 +3,8 @@
 The loop follows torchvision's segmentation reference: `train_one_epoch`, `evaluate`, `main`.
 One process, or `torchrun --nproc_per_node=N gtd-train ...` for DDP (NCCL on GPUs, gloo on CPUs).
 A run folder holds `config.yaml` (resolved), `last.pt` and `best.pt` (model checkpoints, see
-`models.save_checkpoint`), `state.pt` (optimiser, scheduler, scaler, epoch, RNG: what `--resume`
-needs), `metrics.json` (the best epoch's evaluation), `history.json` and `tb/` (TensorBoard).
+`models.save_checkpoint`), `state.pt` (optimiser, scheduler, scaler, epoch, history: what `--resume`
+needs; random streams are reseeded from (seed, epoch, rank)), `metrics.json` (the best epoch's evaluation), `history.json` and `tb/` (TensorBoard).
 """
 
 from __future__ import annotations
@@ -50,11 +50,11 @@ class TrainingError(RuntimeError):
 # --------------------------------------------------------------------------- distributed helpers
 
 
-def init_distributed() -> tuple[int, int, int]:
+def init_distributed(*, use_cuda: bool) -> tuple[int, int, int]:
     """Start the process group when launched by torchrun; returns (rank, world_size, local_rank)."""
     if int(os.environ.get("WORLD_SIZE", "1")) <= 1:
         return 0, 1, 0
-    backend = "nccl" if torch.cuda.is_available() else "gloo"
+    backend = "nccl" if use_cuda else "gloo"
     dist.init_process_group(backend=backend)
     local_rank = int(os.environ.get("LOCAL_RANK", "0"))
     if backend == "nccl":
@@ -429,7 +429,9 @@ def run(
     Returns:
         {"out", "best_mean_iou", "history", "best" (the best epoch's `MultiLabelMeter.compute()`)}.
     """
-    rank, world_size, local_rank = init_distributed()
+    rank, world_size, local_rank = init_distributed(
+        use_cuda=cfg.device != "cpu" and torch.cuda.is_available()
+    )
     is_main = rank == 0
     try:
         return _run(
