@@ -112,12 +112,19 @@ def _groups(items: Sequence[dict[str, Any]], key: str) -> Iterable[list[dict[str
         yield run
 
 
-def _loader(
-    dataset: Dataset[Any], *, batch_size: int, workers: int, device: torch.device
-) -> DataLoader[Any]:
+def _batches(
+    dataset: Dataset[Any],
+    *,
+    batch_size: int,
+    workers: int,
+    device: torch.device,
+    desc: str,
+    progress: bool | None,
+) -> Iterable[list[dict[str, Any]]]:
+    """Batches of `dataset` in order (lists of items, not collated), behind a tqdm bar."""
     if batch_size < 1:
         raise ValueError(f"batch size must be at least 1; got {batch_size}")
-    return DataLoader(
+    loader = DataLoader(
         dataset,
         batch_size=batch_size,
         shuffle=False,
@@ -126,6 +133,7 @@ def _loader(
         pin_memory=device.type == "cuda",
         persistent_workers=False,
     )
+    return tqdm(loader, desc=desc, unit="batch", disable=None if progress is None else not progress)
 
 
 def evaluate_model(
@@ -176,13 +184,9 @@ def evaluate_model(
         dataset.ids = list(ids)
     model = model.to(device).eval()
     count = 0
-    bar = tqdm(
-        _loader(dataset, batch_size=batch_size, workers=workers, device=device),
-        desc=desc,
-        unit="batch",
-        disable=None if progress is None else not progress,
-    )
-    for batch in bar:
+    for batch in _batches(
+        dataset, batch_size=batch_size, workers=workers, device=device, desc=desc, progress=progress
+    ):
         for group in _groups(batch, "image"):
             images = torch.stack([it["image"] for it in group]).to(device, non_blocking=True)
             # Images are at full resolution here (read_sample checks masks match), so the
@@ -318,13 +322,9 @@ def evaluate_predictions(
     """Feed saved predictions and their ground truth to every sink; returns the image count."""
     device = torch.device("cpu")
     count = 0
-    bar = tqdm(
-        _loader(dataset, batch_size=batch_size, workers=workers, device=device),
-        desc=desc,
-        unit="batch",
-        disable=None if progress is None else not progress,
-    )
-    for batch in bar:
+    for batch in _batches(
+        dataset, batch_size=batch_size, workers=workers, device=device, desc=desc, progress=progress
+    ):
         for group in _groups(batch, "probs"):
             probs = torch.stack([it["probs"] for it in group])
             masks = torch.stack([it["masks"] for it in group])

@@ -197,30 +197,24 @@ class MultiLabelMeter:
         self.none_pos = torch.zeros((), dtype=torch.int64, device=dev)
         self._updated = False
 
+    _STATE = (
+        "tp",
+        "pred_pos",
+        "gt_pos",
+        "valid",
+        "images",
+        "prob_sum",
+        "prob_sum_none",
+        "none_pos",
+    )
+
     def _state(self) -> list[torch.Tensor]:
-        return [
-            self.tp,
-            self.pred_pos,
-            self.gt_pos,
-            self.valid,
-            self.images,
-            self.prob_sum,
-            self.prob_sum_none,
-            self.none_pos,
-        ]
+        return [getattr(self, name) for name in self._STATE]
 
     def _to(self, device: torch.device) -> None:
         self._device = device
-        (
-            self.tp,
-            self.pred_pos,
-            self.gt_pos,
-            self.valid,
-            self.images,
-            self.prob_sum,
-            self.prob_sum_none,
-            self.none_pos,
-        ) = (t.to(device) for t in self._state())
+        for name in self._STATE:
+            setattr(self, name, getattr(self, name).to(device))
 
     @torch.no_grad()
     def update(
