@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from gtd.io import DatasetError, atomic_write_text, decode_image, encode_png
-from gtd.masks import rasterize_shape
+from gtd.masks import masks_to_polygons, rasterize_shape
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES, class_index
 
 LABELME_VERSION = "5.5.0"
@@ -297,3 +297,25 @@ def check_points_in_image(
                 f"shape {i} ({s.label}) has points outside the {doc.image_width}x{doc.image_height} image"
             )
     return problems
+
+
+def labelme_from_masks(
+    masks: np.ndarray, *, image_path: str, extra: dict[str, Any] | None = None, epsilon: float = 1.0
+) -> LabelmeDoc:
+    """labelme polygons traced from the mask contours, one polygon per connected region and type.
+
+    Polygons fill holes and simplify outlines by `epsilon` pixels (labelme has no holes), so they
+    approximate the masks; the mask PNG keeps the exact labels.
+
+    Args:
+        masks: (6, H, W) bool.
+        image_path: labelme `imagePath`, relative to the JSON.
+        extra: additional top-level keys (kept by labelme readers).
+    """
+    _, h, w = masks.shape
+    doc = doc_from_polygons(
+        masks_to_polygons(masks, epsilon=epsilon), image_path=image_path, height=h, width=w
+    )
+    if extra:
+        doc.extra.update(extra)
+    return doc

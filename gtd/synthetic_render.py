@@ -1,0 +1,370 @@
+"""Synthetic labelled samples: the MJCF scene template, compiled once, and its renderer.
+
+One scene template (table, floor, lights, a camera, a pool of object instances and distractor slots)
+is compiled once per process, together with one OpenGL context. Each sample then draws a random
+scene (`gtd.synthetic_scene.sample_scene`) and writes it into the model's runtime fields (poses,
+colours, materials, textures, lights, camera, geom visibility), so no recompilation or GL context
+creation happens per image and every sample depends only on (seed, index, config), whichever
+process renders it.
+
+Labels come from MuJoCo's segmentation rendering: every pixel shows one geom, and a geom named
+`{instance}/{part}` carries its part's grasp-type bits (`gtd.objects.part_grasp_bits`). Masks are
+therefore exact for the visible surface; multisampling is off so RGB, depth and segmentation agree
+pixel for pixel, and mask bit 7 (ignore) is never set. Distractors, the table and the floor carry no
+label.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from gtd.objects import OBJECTS, object_body_xml, part_grasp_bits
+from gtd.offscreen import OffscreenRenderer, masks_from_geom_ids
+from gtd.synthetic_scene import N_TEXTURES, Look, Scene, SceneConfig, sample_rng, sample_scene
+
+_PARK = np.array([30.0, 30.0, 1.0])  # where unused instances wait, far outside any view
+_TABLE_THICKNESS = 0.03
+_TABLE_HEIGHT = 0.75
+_N_LIGHTS = 4
+_HIDDEN_GROUP = 5  # geom group the default mjvOption does not draw
+
+
+def _texture_bank_xml() -> str:
+    """A fixed bank of MuJoCo builtin 2-D textures (checker, gradient, flat; some with edge, cross
+    or random-speckle marks). Per image a material picks one, with a random repetition per metre,
+    and the geom colour tints it, so appearance varies without recompiling the model."""
+    rng = np.random.default_rng(
+        20190060
+    )  # fixed: the bank is part of the renderer, not of a dataset
+    lines = []
+    builtins = ["checker", "gradient", "flat"]
+    for i in range(N_TEXTURES):
+        kind = builtins[i % 3]
+        rgb1, rgb2 = _bank_colours(rng)
+        mark = ["none", "none", "edge", "cross", "random"][int(rng.integers(5))]
+        marks = ""
+        if mark != "none":
+            markrgb = " ".join(f"{v:.3f}" for v in rng.uniform(0, 1, 3))
+            marks = f' mark="{mark}" markrgb="{markrgb}"'
+            if mark == "random":
+                marks += f' random="{rng.uniform(0.02, 0.3):.3f}"'
+        lines.append(
+            f'<texture name="tex_{i}" type="2d" builtin="{kind}" rgb1="{rgb1}" rgb2="{rgb2}"{marks} '
+            f'width="128" height="128"/>'
+        )
+    lines.append(
+        '<texture name="sky" type="skybox" builtin="gradient" rgb1="0.6 0.65 0.7" rgb2="0.15 0.15 0.18" '
+        'width="256" height="256"/>'
+    )
+    return "\n".join(lines)
+
+
+def _bank_colours(rng: np.random.Generator) -> tuple[str, str]:
+    # mostly light greys so the geom colour shows through the tint; some coloured patterns
+    if rng.uniform() < 0.6:
+        a, b = rng.uniform(0.75, 1.0), rng.uniform(0.2, 0.8)
+        c1, c2 = np.full(3, a), np.full(3, b)
+    else:
+        c1, c2 = rng.uniform(0.3, 1.0, 3), rng.uniform(0.0, 0.7, 3)
+    return " ".join(f"{v:.3f}" for v in c1), " ".join(f"{v:.3f}" for v in c2)
+
+
+def template_xml(config: SceneConfig) -> str:
+    """MJCF of the scene template: floor, table, lights, camera, object pool, distractor slots.
+
+    Every object in `config.objects` has `instances_per_object` instances (bodies `{object}_{k}`
+    with free joints, geoms `{object}_{k}/{part}`), parked far away until a scene uses them.
+    """
+    w, h = config.width, config.height
+    instances = [
+        (f"{n}_{k}", n) for n in config.objects for k in range(config.instances_per_object)
+    ]
+    assets = [_texture_bank_xml()]
+    mats = ["table", "floor", *(i for i, _ in instances)]
+    mats += [f"distractor_{j}" for j in range(config.max_distractors)]
+    for m in mats:
+        assets.append(
+            f'<material name="mat_{m}" texture="tex_0" texuniform="true" rgba="1 1 1 1"/>'
+        )
+    bodies = []
+    for k, (inst, name) in enumerate(instances):
+        park = _PARK + np.array([0.6 * k, 0.0, 0.0])
+        bodies.append(
+            object_body_xml(OBJECTS[name], name=inst, pos=_t3(park), material=f"mat_{inst}")
+        )
+    for j in range(config.max_distractors):
+        park = _PARK + np.array([0.0, 0.6 * (j + 1), 0.0])
+        bodies.append(
+            f'<body name="distractor_{j}" pos="{park[0]} {park[1]} {park[2]}">'
+            f'<geom name="distractor_{j}/geom" type="box" size="0.05 0.05 0.05" '
+            f'material="mat_distractor_{j}" rgba="0.6 0.6 0.6 1"/></body>'
+        )
+    lights = "\n".join(
+        f'<light name="light_{i}" pos="0 0 2" dir="0 0 -1" type="spot" castshadow="false"/>'
+        for i in range(_N_LIGHTS)
+    )
+    leg = 0.025
+    legs = "\n".join(
+        f'<geom name="table/leg_{i}" type="box" size="{leg} {leg} {(_TABLE_HEIGHT - _TABLE_THICKNESS) / 2}" '
+        f'pos="0 0 {-_TABLE_THICKNESS - (_TABLE_HEIGHT - _TABLE_THICKNESS) / 2}" material="mat_table" rgba="0.6 0.6 0.6 1"/>'
+        for i in range(4)
+    )
+    # extent fixes znear/zfar (fractions of it): 1 cm to 50 m, whatever the parked bodies span
+    return f"""<mujoco model="gtd_synth">
+  <compiler angle="radian"/>
+  <option timestep="0.002"/>
+  <size memory="20M"/>
+  <statistic extent="2" center="0 0 0.2"/>
+  <visual>
+    <global offwidth="{w}" offheight="{h}" fovy="{config.fovy}"/>
+    <quality offsamples="0" shadowsize="{1024 if config.shadow_probability > 0 else 0}"/>
+    <map znear="0.005" zfar="25" shadowclip="1.5"/>
+    <headlight ambient="0.2 0.2 0.2" diffuse="0.2 0.2 0.2" specular="0 0 0"/>
+  </visual>
+  <asset>
+{chr(10).join(assets)}
+  </asset>
+  <worldbody>
+{lights}
+    <camera name="cam" pos="0 -1 1" quat="1 0 0 0" fovy="{config.fovy}"/>
+    <geom name="floor" type="plane" size="6 6 0.1" pos="0 0 {-_TABLE_HEIGHT}" material="mat_floor" rgba="0.6 0.6 0.6 1"/>
+    <body name="table">
+      <geom name="table/top" type="box" size="0.6 0.5 {_TABLE_THICKNESS / 2}" pos="0 0 {-_TABLE_THICKNESS / 2}" material="mat_table" rgba="0.6 0.6 0.6 1"/>
+{legs}
+    </body>
+{chr(10).join(bodies)}
+  </worldbody>
+</mujoco>
+"""
+
+
+class SceneModel:
+    """The compiled template and the mapping from geoms to grasp-type bits.
+
+    Attributes:
+        config: the scene configuration.
+        model: the MjModel (its runtime fields are rewritten by `apply`).
+        data: the MjData.
+        geom_bits: (ngeom,) uint8, the grasp-type bits of each geom (0 = unlabelled).
+    """
+
+    def __init__(self, config: SceneConfig) -> None:
+        self.config = config
+        self.xml = template_xml(config)
+        self.model = mujoco.MjModel.from_xml_string(self.xml)
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        self.geom_bits = np.zeros(m.ngeom, np.uint8)
+        self._instance_geoms: dict[str, list[tuple[int, str]]] = {}
+        self._instance_qpos: dict[str, int] = {}
+        for name in config.objects:
+            bits = part_grasp_bits(OBJECTS[name])
+            for k in range(config.instances_per_object):
+                inst = f"{name}_{k}"
+                geoms = []
+                for part, b in bits.items():
+                    gid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"{inst}/{part}")
+                    self.geom_bits[gid] = b
+                    geoms.append((gid, part))
+                self._instance_geoms[inst] = geoms
+                jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"{inst}/joint")
+                self._instance_qpos[inst] = int(m.jnt_qposadr[jid])
+        self._mat = {
+            mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_MATERIAL, i)[4:]: i for i in range(m.nmat)
+        }
+        self._tex = [
+            mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_TEXTURE, f"tex_{i}") for i in range(N_TEXTURES)
+        ]
+        self._table_geoms = [
+            mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n)
+            for n in ("table/top", *(f"table/leg_{i}" for i in range(4)))
+        ]
+        self._floor_geom = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "floor")
+        self._distractor_body = [
+            mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"distractor_{j}")
+            for j in range(config.max_distractors)
+        ]
+        self._distractor_geom = [
+            mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"distractor_{j}/geom")
+            for j in range(config.max_distractors)
+        ]
+        # template values that `apply` restores before each scene, so no state leaks between images
+        self._defaults = {
+            name: getattr(m, name).copy()
+            for name in (
+                "geom_group",
+                "geom_rgba",
+                "geom_type",
+                "geom_size",
+                "geom_pos",
+                "body_pos",
+                "body_quat",
+                "mat_texid",
+                "mat_texrepeat",
+                "mat_specular",
+                "mat_shininess",
+                "light_active",
+                "light_pos",
+                "light_dir",
+                "light_diffuse",
+                "light_ambient",
+                "light_specular",
+                "light_cutoff",
+                "light_exponent",
+                "light_castshadow",
+                "cam_pos",
+                "cam_quat",
+            )
+        }
+
+    def apply(self, scene: Scene) -> None:
+        """Show `scene`: write its poses, colours, materials, lights and camera into the model and
+        run forward kinematics. Unused instances and distractor slots are hidden."""
+        m, d = self.model, self.data
+        for name, value in self._defaults.items():
+            getattr(m, name)[:] = value
+        mujoco.mj_resetData(m, d)
+        hidden = set(self._instance_geoms)
+        for p in scene.placements:
+            hidden.discard(p.instance)
+            adr = self._instance_qpos[p.instance]
+            d.qpos[adr : adr + 3] = p.pos
+            d.qpos[adr + 3 : adr + 7] = p.quat
+            for gid, part in self._instance_geoms[p.instance]:
+                m.geom_rgba[gid] = p.rgba[part]
+            self._set_look(self._mat[p.instance], p.look, self._tex)
+        for inst in hidden:
+            for gid, _ in self._instance_geoms[inst]:
+                m.geom_group[gid] = _HIDDEN_GROUP
+        for j, (bid, gid) in enumerate(
+            zip(self._distractor_body, self._distractor_geom, strict=True)
+        ):
+            if j >= len(scene.distractors):
+                m.geom_group[gid] = _HIDDEN_GROUP
+                continue
+            dis = scene.distractors[j]
+            m.body_pos[bid] = dis.pos
+            m.body_quat[bid] = dis.quat
+            m.geom_type[gid] = (
+                mujoco.mjtGeom.mjGEOM_BOX if dis.geom == "box" else mujoco.mjtGeom.mjGEOM_CYLINDER
+            )
+            m.geom_size[gid] = dis.size
+            m.geom_rgba[gid] = dis.rgba
+            self._set_look(self._mat[f"distractor_{j}"], dis.look, self._tex)
+        # table: top resized, legs moved under its corners
+        tx, ty = scene.table_size
+        top, legs = self._table_geoms[0], self._table_geoms[1:]
+        m.geom_size[top, :2] = (tx, ty)
+        for gid, (sx, sy) in zip(legs, ((1, 1), (1, -1), (-1, 1), (-1, -1)), strict=True):
+            m.geom_pos[gid, :2] = (sx * (tx - 0.06), sy * (ty - 0.06))
+        for gid in self._table_geoms:
+            m.geom_rgba[gid] = scene.table_rgba
+        self._set_look(self._mat["table"], scene.table_look, self._tex)
+        m.geom_rgba[self._floor_geom] = scene.floor_rgba
+        self._set_look(self._mat["floor"], scene.floor_look, self._tex)
+        for i, light in enumerate(scene.lights[:_N_LIGHTS]):
+            m.light_active[i] = 1
+            m.light_pos[i] = light.pos
+            m.light_dir[i] = light.dir
+            m.light_diffuse[i] = light.diffuse
+            m.light_ambient[i] = light.ambient
+            m.light_specular[i] = light.specular
+            m.light_cutoff[i] = light.cutoff
+            m.light_exponent[i] = light.exponent
+            m.light_castshadow[i] = int(i == 0 and scene.shadows)
+        m.light_active[len(scene.lights) :] = 0
+        m.vis.headlight.ambient[:] = scene.headlight[0]
+        m.vis.headlight.diffuse[:] = scene.headlight[1]
+        m.cam_pos[0] = scene.camera_pos
+        m.cam_quat[0] = scene.camera_quat
+        mujoco.mj_forward(m, d)
+
+    def _set_look(self, mat: int, look: Look, bank: list[int]) -> None:
+        m = self.model
+        m.mat_texid[mat, mujoco.mjtTextureRole.mjTEXROLE_RGB] = (
+            bank[look.texture] if look.texture >= 0 else -1
+        )
+        m.mat_texrepeat[mat] = (look.repeat, look.repeat)
+        m.mat_specular[mat] = look.specular
+        m.mat_shininess[mat] = look.shininess
+
+
+@dataclass(frozen=True)
+class RenderedSample:
+    """One rendered, labelled image.
+
+    Attributes:
+        image: (H, W, 3) uint8 RGB (with sensor noise).
+        depth: (H, W) float32 metres along the optical axis, 0 = nothing hit.
+        masks: (6, H, W) bool grasp-type masks of the visible surface.
+        geom_ids: (H, W) int32 model geom id per pixel, -1 for none.
+        scene: the random scene it shows.
+    """
+
+    image: np.ndarray
+    depth: np.ndarray
+    masks: np.ndarray
+    geom_ids: np.ndarray
+    scene: Scene
+
+
+class SceneRenderer:
+    """Renders labelled samples for one `SceneConfig`: template model + offscreen renderer.
+
+    Example:
+        with SceneRenderer(SceneConfig(width=64, height=48)) as r:
+            sample = r.render(seed=0, index=3)
+    """
+
+    def __init__(self, config: SceneConfig) -> None:
+        self.config = config
+        self.scene_model = SceneModel(config)
+        self.renderer = OffscreenRenderer(
+            self.scene_model.model, width=config.width, height=config.height
+        )
+
+    def render_scene(
+        self, scene: Scene, *, rng: np.random.Generator | None = None
+    ) -> RenderedSample:
+        """Render a given scene; `rng` draws the sensor noise (none without it)."""
+        self.scene_model.apply(scene)
+        image, depth, geom_ids = self.renderer.render(self.scene_model.data)
+        masks = masks_from_geom_ids(geom_ids, self.scene_model.geom_bits)
+        if rng is not None and scene.noise > 0:
+            # luminance noise, one draw per pixel for all channels (a third of the cost of per-channel)
+            noise = np.rint(
+                np.float32(scene.noise) * rng.standard_normal(image.shape[:2], dtype=np.float32)
+            )
+            image = np.clip(image + noise.astype(np.int16)[..., None], 0, 255).astype(np.uint8)
+        return RenderedSample(image, depth, masks, geom_ids, scene)
+
+    def render(self, *, seed: int, index: int) -> RenderedSample:
+        """Render sample `index` of the dataset with `seed` (the same pixels in any process).
+
+        A scene in which no labelled pixel is visible is redrawn (up to 5 times) from the same
+        generator, so the result stays a function of (seed, index).
+        """
+        rng = sample_rng(seed, index)
+        for _ in range(5):
+            scene = sample_scene(rng, self.config)
+            sample = self.render_scene(scene, rng=rng)
+            if sample.masks.any():
+                break
+        return sample
+
+    def close(self) -> None:
+        """Free the GL resources."""
+        self.renderer.close()
+
+    def __enter__(self) -> SceneRenderer:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def _t3(v: np.ndarray) -> tuple[float, float, float]:
+    return (float(v[0]), float(v[1]), float(v[2]))

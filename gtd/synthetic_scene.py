@@ -1,0 +1,505 @@
+"""Random synthetic tabletop scenes: what may appear (`SceneConfig`) and one draw of it.
+
+`sample_scene(sample_rng(seed, index), config)` describes everything random about one image of a
+synthetic dataset: labelled object instances and their poses on the table, unlabelled distractors,
+colours and materials, lights, the table, the floor, the camera and the sensor noise. The
+description depends only on (seed, index, config), whichever process draws it;
+`gtd.synthetic_render` shows it in the compiled scene template and renders it.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from gtd.objects import OBJECTS, ObjectSpec, Part, part_bounds
+
+N_TEXTURES = 40
+"""Size of the scene template's texture bank; a `Look` picks one of them."""
+_LIE_DOWN = frozenset({"bottle", "soda_can", "mug", "tomato_soup_can", "chips_can", "pen"})
+"""Objects that also appear lying on their side (the others rest in their own frame's pose)."""
+
+
+@dataclass(frozen=True)
+class SceneConfig:
+    """What scenes may contain; fixed for a dataset (it goes into dataset.yaml).
+
+    Attributes:
+        width, height: image size in pixels.
+        objects: names from `gtd.objects.OBJECTS` that may appear.
+        min_objects, max_objects: labelled objects per image (uniform); fewer when they do not fit.
+        instances_per_object: how often one object may appear in an image.
+        max_distractors: unlabelled clutter per image (uniform from 0).
+        fovy: vertical field of view in degrees (the intrinsics follow from it).
+        shadow_probability: share of images in which the key light casts shadows (a shadow pass
+            costs about as much CPU as the colour pass).
+        max_noise: largest standard deviation of the RGB sensor noise, in 8-bit levels.
+    """
+
+    width: int = 640
+    height: int = 480
+    objects: tuple[str, ...] = tuple(OBJECTS)
+    min_objects: int = 1
+    max_objects: int = 6
+    instances_per_object: int = 2
+    max_distractors: int = 4
+    fovy: float = 45.0
+    shadow_probability: float = 0.5
+    max_noise: float = 3.0
+
+    def __post_init__(self) -> None:
+        unknown = [n for n in self.objects if n not in OBJECTS]
+        if unknown or not self.objects:
+            raise ValueError(
+                f"unknown objects {unknown}; choose from {', '.join(OBJECTS)}"
+                if unknown
+                else "objects must not be empty"
+            )
+        if len(set(self.objects)) != len(self.objects):
+            raise ValueError(f"objects listed twice: {list(self.objects)}")
+        if self.width < 8 or self.height < 8:
+            raise ValueError(f"image size {self.width}x{self.height} is too small (>= 8x8)")
+        if not 1 <= self.min_objects <= self.max_objects:
+            raise ValueError("need 1 <= min_objects <= max_objects")
+        if self.instances_per_object < 1 or self.max_distractors < 0:
+            raise ValueError("instances_per_object must be >= 1 and max_distractors >= 0")
+        if not 10.0 <= self.fovy <= 120.0:
+            raise ValueError(f"fovy {self.fovy} must be in [10, 120] degrees")
+        if self.max_noise < 0:
+            raise ValueError("max_noise must be >= 0")
+        if not 0.0 <= self.shadow_probability <= 1.0:
+            raise ValueError("shadow_probability must be in [0, 1]")
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain-YAML form (lists, not tuples)."""
+        return {
+            "width": self.width,
+            "height": self.height,
+            "objects": list(self.objects),
+            "min_objects": self.min_objects,
+            "max_objects": self.max_objects,
+            "instances_per_object": self.instances_per_object,
+            "max_distractors": self.max_distractors,
+            "fovy": self.fovy,
+            "shadow_probability": self.shadow_probability,
+            "max_noise": self.max_noise,
+        }
+
+
+def intrinsics(config: SceneConfig) -> dict[str, float]:
+    """Pinhole intrinsics of the rendered images, in pixels, pixel centres at integers.
+
+    MuJoCo's `fovy` is vertical and pixels are square, so fx = fy = (H / 2) / tan(fovy / 2) and the
+    principal point is the image centre ((W - 1) / 2, (H - 1) / 2).
+    """
+    f = config.height / 2 / math.tan(math.radians(config.fovy) / 2)
+    return {"fx": f, "fy": f, "cx": (config.width - 1) / 2, "cy": (config.height - 1) / 2}
+
+
+def sample_rng(seed: int, index: int) -> np.random.Generator:
+    """The random generator of sample `index` of a dataset made with `seed`."""
+    return np.random.default_rng(np.random.SeedSequence([seed, index]))
+
+
+@dataclass(frozen=True)
+class Look:
+    """Surface appearance of one geom or group of geoms.
+
+    Attributes:
+        texture: index into the template's texture bank (cube textures for solids, 2-D textures
+            for the floor), or -1 for none.
+        repeat: texture repetitions per metre.
+        specular, shininess: material highlights in [0, 1].
+    """
+
+    texture: int
+    repeat: float
+    specular: float
+    shininess: float
+
+
+@dataclass(frozen=True)
+class Placement:
+    """One labelled object instance in a scene.
+
+    Attributes:
+        instance: body name in the template (e.g. "mug_0").
+        object: object name in `gtd.objects.OBJECTS`.
+        pos: body position (x, y, z) in metres, world frame (table top at z = 0).
+        quat: body orientation (w, x, y, z).
+        rgba: colour per part name.
+        look: material of all its parts.
+    """
+
+    instance: str
+    object: str
+    pos: tuple[float, float, float]
+    quat: tuple[float, float, float, float]
+    rgba: dict[str, tuple[float, float, float, float]]
+    look: Look
+
+
+@dataclass(frozen=True)
+class Distractor:
+    """An unlabelled clutter primitive: geom type, MuJoCo size, pose, colour and material."""
+
+    geom: str
+    size: tuple[float, float, float]
+    pos: tuple[float, float, float]
+    quat: tuple[float, float, float, float]
+    rgba: tuple[float, float, float, float]
+    look: Look
+
+
+@dataclass(frozen=True)
+class Light:
+    """A spot light: position, unit direction, colours (diffuse, ambient, specular) and cone."""
+
+    pos: tuple[float, float, float]
+    dir: tuple[float, float, float]
+    diffuse: tuple[float, float, float]
+    ambient: tuple[float, float, float]
+    specular: tuple[float, float, float]
+    cutoff: float
+    exponent: float
+
+
+@dataclass(frozen=True)
+class Scene:
+    """Everything random about one image; `sample_scene` draws it, `SceneModel.apply` shows it.
+
+    Camera: position and orientation (w, x, y, z) of a MuJoCo camera (it looks along its -z axis,
+    y up, x right) in the world frame.
+    """
+
+    placements: tuple[Placement, ...]
+    distractors: tuple[Distractor, ...]
+    lights: tuple[Light, ...]
+    headlight: tuple[float, float]  # (ambient, diffuse) grey levels
+    camera_pos: tuple[float, float, float]
+    camera_quat: tuple[float, float, float, float]
+    table_size: tuple[float, float]  # half extents (x, y) of the table top
+    table_rgba: tuple[float, float, float, float]
+    table_look: Look
+    floor_rgba: tuple[float, float, float, float]
+    floor_look: Look
+    noise: float  # RGB noise standard deviation in 8-bit levels
+    shadows: bool = False  # the key light casts shadows
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+def _rand_colour(rng: np.random.Generator) -> tuple[float, float, float, float]:
+    """A random opaque colour, uniform in HSV with saturation and value kept away from 0."""
+    h, s, v = rng.uniform(0, 1), rng.uniform(0.0, 1.0) ** 0.7, rng.uniform(0.15, 1.0)
+    i, f = int(h * 6) % 6, h * 6 - int(h * 6)
+    p, q, t = v * (1 - s), v * (1 - s * f), v * (1 - s * (1 - f))
+    r, g, b = [(v, t, p), (q, v, p), (p, v, t), (p, q, v), (t, p, v), (v, p, q)][i]
+    return (round(r, 4), round(g, 4), round(b, 4), 1.0)
+
+
+def _jitter_colour(
+    rng: np.random.Generator, rgba: tuple[float, ...]
+) -> tuple[float, float, float, float]:
+    r, g, b = (
+        float(np.clip(c * rng.uniform(0.75, 1.15) + rng.normal(0, 0.04), 0.02, 1.0))
+        for c in rgba[:3]
+    )
+    return (round(r, 4), round(g, 4), round(b, 4), 1.0)
+
+
+def _rand_look(rng: np.random.Generator, *, p_plain: float, repeat: tuple[float, float]) -> Look:
+    texture = -1 if rng.uniform() < p_plain else int(rng.integers(N_TEXTURES))
+    return Look(
+        texture=texture,
+        repeat=float(np.exp(rng.uniform(math.log(repeat[0]), math.log(repeat[1])))),
+        specular=float(rng.uniform(0.0, 0.6)),
+        shininess=float(rng.uniform(0.0, 0.8)),
+    )
+
+
+def _yaw_quat(yaw: float) -> tuple[float, float, float, float]:
+    return (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+
+
+def _quat_mul(a: tuple[float, ...], b: tuple[float, ...]) -> tuple[float, float, float, float]:
+    res = np.zeros(4)
+    mujoco.mju_mulQuat(res, np.asarray(a, np.float64), np.asarray(b, np.float64))
+    return (float(res[0]), float(res[1]), float(res[2]), float(res[3]))
+
+
+@functools.cache
+def _rotated_bounds(spec: ObjectSpec, quat: tuple[float, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """Axis-aligned bounds (lo, hi) of the object rotated by `quat` about its origin (cached:
+    callers must not modify the arrays)."""
+    rot = np.zeros(9)
+    mujoco.mju_quat2Mat(rot, np.asarray(quat, np.float64))
+    r = rot.reshape(3, 3)
+    los, his = [], []
+    for p in spec.parts:
+        moved = Part(
+            p.name,
+            p.geom,
+            p.size,
+            tuple(float(v) for v in r @ np.asarray(p.pos)),  # type: ignore[arg-type]
+            _quat_mul(quat, p.quat),
+            p.grasp_types,
+        )
+        lo, hi = part_bounds(moved)
+        los.append(lo)
+        his.append(hi)
+    return np.min(los, axis=0), np.max(his, axis=0)
+
+
+class _Rect:
+    """A rotated rectangle on the table (x, y), for overlap tests during placement."""
+
+    __slots__ = ("axes", "corners", "cx", "cy", "radius")
+
+    def __init__(self, cx: float, cy: float, hx: float, hy: float, yaw: float) -> None:
+        c, s = math.cos(yaw), math.sin(yaw)
+        self.cx, self.cy = cx, cy
+        self.radius = math.hypot(hx, hy)
+        self.corners = [
+            (cx + c * x - s * y, cy + s * x + c * y)
+            for x, y in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))
+        ]
+        self.axes = [(c, s), (-s, c)]
+
+    def overlaps(self, other: _Rect) -> bool:
+        """Separating-axis test (exact for two rectangles)."""
+        if math.hypot(self.cx - other.cx, self.cy - other.cy) > self.radius + other.radius:
+            return False
+        for ax, ay in self.axes + other.axes:
+            pa = [x * ax + y * ay for x, y in self.corners]
+            pb = [x * ax + y * ay for x, y in other.corners]
+            if max(pa) < min(pb) or max(pb) < min(pa):
+                return False
+        return True
+
+
+def look_at_quat(
+    pos: np.ndarray, target: np.ndarray, *, roll: float = 0.0
+) -> tuple[float, float, float, float]:
+    """Orientation (w, x, y, z) of a MuJoCo camera at `pos` looking at `target`.
+
+    The camera looks along its -z axis with y up (world z up, then turned by `roll` radians about
+    the viewing direction); `pos` and `target` are (3,) world points, not straight above each other.
+    """
+    forward = np.asarray(target, np.float64) - np.asarray(pos, np.float64)
+    forward /= np.linalg.norm(forward)
+    right = np.cross(forward, np.array([0.0, 0.0, 1.0]))
+    right /= np.linalg.norm(right)
+    up = np.cross(right, forward)
+    c, s = math.cos(roll), math.sin(roll)
+    right, up = c * right + s * up, -s * right + c * up
+    mat = np.column_stack([right, up, -forward]).reshape(-1)
+    quat = np.zeros(4)
+    mujoco.mju_mat2Quat(quat, mat)
+    return (float(quat[0]), float(quat[1]), float(quat[2]), float(quat[3]))
+
+
+def sample_scene(rng: np.random.Generator, config: SceneConfig) -> Scene:
+    """Draw a random scene: objects, clutter, distractors, materials, lights, table, camera.
+
+    Objects stand (or, for a few, lie) on the table at random yaw without overlapping each other;
+    a smaller spread gives denser clutter. The camera looks at the group from 30-85 degrees
+    elevation, any azimuth, a little roll, from a distance that keeps the group in view.
+
+    Args:
+        rng: source of all randomness (see `sample_rng`).
+        config: what may appear.
+
+    Returns:
+        The scene; it does not depend on anything but `rng`'s state and `config`.
+    """
+    n_objects = int(rng.integers(config.min_objects, config.max_objects + 1))
+    spread = float(rng.uniform(0.10, 0.25))  # radius of the placement disc
+    centre = rng.uniform(-0.06, 0.06, 2)
+    placed_rects: list[_Rect] = []
+    placements: list[Placement] = []
+    used: dict[str, int] = {}
+    for _ in range(n_objects):
+        name = config.objects[int(rng.integers(len(config.objects)))]
+        if used.get(name, 0) >= config.instances_per_object:
+            continue
+        spec = OBJECTS[name]
+        lying = name in _LIE_DOWN and rng.uniform() < 0.25
+        tilt = (
+            (math.cos(math.pi / 4), math.sin(math.pi / 4), 0.0, 0.0)
+            if lying
+            else (1.0, 0.0, 0.0, 0.0)
+        )
+        lo, hi = _rotated_bounds(spec, tilt)
+        for _attempt in range(25):
+            yaw = float(rng.uniform(0, 2 * math.pi))
+            r = spread * math.sqrt(rng.uniform())
+            a = rng.uniform(0, 2 * math.pi)
+            xy = centre + r * np.array([math.cos(a), math.sin(a)])
+            # the rectangle of the tilted object's footprint, turned by yaw about the body origin
+            rc = xy + _rotate2d((lo[:2] + hi[:2]) / 2, yaw)
+            half = (hi[:2] - lo[:2]) / 2 + 0.003
+            rect = _Rect(float(rc[0]), float(rc[1]), float(half[0]), float(half[1]), yaw)
+            if not any(rect.overlaps(other) for other in placed_rects):
+                break
+        else:
+            continue  # no free spot: the image gets fewer objects
+        placed_rects.append(rect)
+        copy = used.get(name, 0)
+        used[name] = copy + 1
+        quat = _quat_mul(_yaw_quat(yaw), tilt)
+        base = _rand_colour(rng) if rng.uniform() < 0.7 else _jitter_colour(rng, spec.rgba)
+        per_part = rng.uniform() < 0.4 and len(spec.parts) > 1
+        colours = {}
+        for p in spec.parts:
+            colours[p.name] = _rand_colour(rng) if per_part and rng.uniform() < 0.5 else base
+        placements.append(
+            Placement(
+                instance=f"{name}_{copy}",
+                object=name,
+                pos=(float(xy[0]), float(xy[1]), float(-lo[2])),
+                quat=quat,
+                rgba=colours,
+                look=_rand_look(rng, p_plain=0.4, repeat=(4.0, 40.0)),
+            )
+        )
+
+    distractors = []
+    for _ in range(int(rng.integers(0, config.max_distractors + 1))):
+        d = _sample_distractor(rng, centre, spread, placed_rects)
+        if d is not None:
+            distractors.append(d)
+
+    # camera
+    elevation = math.radians(rng.uniform(30, 85))
+    azimuth = rng.uniform(0, 2 * math.pi)
+    half_fov = math.radians(config.fovy) / 2
+    aspect = min(1.0, config.width / config.height)
+    distance = (spread + 0.06) * rng.uniform(0.85, 1.35) / (math.tan(half_fov) * aspect)
+    target = np.array([centre[0], centre[1], rng.uniform(0.0, 0.06)]) + np.append(
+        rng.normal(0, 0.02, 2), 0.0
+    )
+    offset = distance * np.array(
+        [
+            math.cos(elevation) * math.cos(azimuth),
+            math.cos(elevation) * math.sin(azimuth),
+            math.sin(elevation),
+        ]
+    )
+    cam_pos = target + offset
+    cam_quat = look_at_quat(cam_pos, target, roll=math.radians(rng.normal(0, 5)))
+
+    # lights: one key light that may cast shadows, up to two more
+    lights = []
+    for i in range(int(rng.integers(1, 4))):
+        la = rng.uniform(0, 2 * math.pi)
+        le = math.radians(rng.uniform(35, 90))
+        ld = rng.uniform(1.0, 2.5)
+        lpos = target + ld * np.array(
+            [math.cos(le) * math.cos(la), math.cos(le) * math.sin(la), math.sin(le)]
+        )
+        ldir = (target - lpos) / np.linalg.norm(target - lpos)
+        warmth = rng.uniform(-0.1, 0.1)
+        level = rng.uniform(0.5, 1.0) if i == 0 else rng.uniform(0.1, 0.5)
+        lights.append(
+            Light(
+                pos=_t3(lpos),
+                dir=_t3(ldir),
+                diffuse=_t3(level * np.array([1 + warmth, 1.0, 1 - warmth])),
+                ambient=_t3(np.full(3, rng.uniform(0.0, 0.15))),
+                specular=_t3(np.full(3, rng.uniform(0.0, 0.4))),
+                cutoff=float(rng.uniform(40, 80)),
+                exponent=float(rng.uniform(0.0, 8.0)),
+            )
+        )
+
+    return Scene(
+        placements=tuple(placements),
+        distractors=tuple(distractors),
+        lights=tuple(lights),
+        headlight=(float(rng.uniform(0.1, 0.4)), float(rng.uniform(0.0, 0.3))),
+        camera_pos=_t3(cam_pos),
+        camera_quat=cam_quat,
+        table_size=(float(rng.uniform(0.5, 0.9)), float(rng.uniform(0.45, 0.7))),
+        table_rgba=_rand_colour(rng),
+        table_look=_rand_look(rng, p_plain=0.2, repeat=(1.5, 20.0)),
+        floor_rgba=_rand_colour(rng),
+        floor_look=_rand_look(rng, p_plain=0.2, repeat=(0.5, 8.0)),
+        noise=float(rng.uniform(0.0, config.max_noise)),
+        shadows=bool(rng.uniform() < config.shadow_probability),
+    )
+
+
+def _t3(v: np.ndarray) -> tuple[float, float, float]:
+    return (float(v[0]), float(v[1]), float(v[2]))
+
+
+def _rotate2d(v: np.ndarray, angle: float) -> np.ndarray:
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([c * v[0] - s * v[1], s * v[0] + c * v[1]])
+
+
+def _sample_distractor(
+    rng: np.random.Generator, centre: np.ndarray, spread: float, placed: list[_Rect]
+) -> Distractor | None:
+    """Unlabelled clutter shaped unlike the labelled objects: flat slabs (books, boards, paper),
+    discs (plates, coasters) and blocks too big for one hand, so no shape is labelled in one image
+    and unlabelled in another."""
+    kind = ["slab", "disc", "block"][int(rng.integers(3))]
+    if kind == "slab":
+        half = np.array(
+            [rng.uniform(0.05, 0.14), rng.uniform(0.04, 0.1), rng.uniform(0.002, 0.015)]
+        )
+        geom, size, footprint = "box", half, half[:2]
+    elif kind == "disc":
+        r, hh = rng.uniform(0.06, 0.13), rng.uniform(0.003, 0.012)
+        geom, size, footprint = "cylinder", np.array([r, hh, 0.0]), np.array([r, r])
+        half = np.array([r, r, hh])
+    else:
+        half = np.array([rng.uniform(0.1, 0.16), rng.uniform(0.1, 0.16), rng.uniform(0.06, 0.14)])
+        geom, size, footprint = "box", half, half[:2]
+    for _ in range(20):
+        yaw = float(rng.uniform(0, 2 * math.pi))
+        r = rng.uniform(0.3, 1.6) * spread + 0.05
+        a = rng.uniform(0, 2 * math.pi)
+        xy = centre + r * np.array([math.cos(a), math.sin(a)])
+        rect = _Rect(
+            float(xy[0]),
+            float(xy[1]),
+            float(footprint[0]) + 0.003,
+            float(footprint[1]) + 0.003,
+            yaw,
+        )
+        if not any(rect.overlaps(other) for other in placed):
+            placed.append(rect)
+            return Distractor(
+                geom=geom,
+                size=_t3(size),
+                pos=(float(xy[0]), float(xy[1]), float(half[2])),
+                quat=_yaw_quat(yaw),
+                rgba=_rand_colour(rng),
+                look=_rand_look(rng, p_plain=0.3, repeat=(2.0, 30.0)),
+            )
+    return None
+
+
+def scene_record(scene: Scene) -> dict[str, Any]:
+    """A JSON-friendly summary of a scene: the camera pose and every object's instance, pose and
+    part colours (kept in the labelme JSON so a sample can be traced and reproduced)."""
+    return {
+        "camera": {
+            "pos": list(scene.camera_pos),
+            "quat": list(scene.camera_quat),
+            "convention": "mujoco: looks along -z, y up",
+        },
+        "objects": [
+            {"instance": p.instance, "object": p.object, "pos": list(p.pos), "quat": list(p.quat)}
+            for p in scene.placements
+        ],
+        "distractors": len(scene.distractors),
+        "lights": len(scene.lights),
+    }
