@@ -26,8 +26,10 @@ os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 os.environ.setdefault("MUJOCO_GL", "egl")  # the baseline uses mujoco.Renderer, bound at import
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from gtd.render import SceneConfig, SceneModel, gl_backend, sample_rng, sample_scene
+from gtd.offscreen import gl_backend
 from gtd.synth import parse_size, synthesize
+from gtd.synthetic_render import SceneModel
+from gtd.synthetic_scene import SceneConfig, sample_rng, sample_scene
 
 TARGET = 10.0  # images/s on 2 cores
 

@@ -1,6 +1,6 @@
 """`gtd-synth`: render a synthetic, labelled grasp-type dataset in the `gtd-v1` format.
 
-Each sample `i` of a dataset made with `seed` comes from `gtd.render.sample_rng(seed, i)` alone, so
+Each sample `i` of a dataset made with `seed` comes from `gtd.synthetic_scene.sample_rng(seed, i)` alone, so
 re-running, resuming or changing the number of workers writes byte-identical files. A sample is
 complete once its image exists (`gtd.dataset.write_sample` writes it last); a re-run renders only
 the missing ones, then rewrites the train/test split over all samples.
@@ -34,17 +34,12 @@ from gtd.dataset import (
     write_splits,
 )
 from gtd.io import DatasetError, write_png
+from gtd.labelme import labelme_from_masks
 from gtd.masks import overlay_masks
 from gtd.objects import HOUSEHOLD, OBJECTS, YCB6
-from gtd.render import (
-    RenderError,
-    SceneConfig,
-    SceneRenderer,
-    gl_backend,
-    intrinsics,
-    labelme_from_masks,
-    scene_record,
-)
+from gtd.offscreen import RenderError, gl_backend
+from gtd.synthetic_render import SceneRenderer
+from gtd.synthetic_scene import SceneConfig, intrinsics, scene_record
 from gtd.taxonomy import COLOURS, GRASP_TYPES
 
 SYNTH_VERSION = 1

@@ -488,7 +488,7 @@ def run_experiment(args: argparse.Namespace) -> Row:
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of `gtd-sim-check`; returns the exit status."""
     args = build_parser().parse_args(argv)
-    from gtd.render import RenderError
+    from gtd.offscreen import RenderError
     from sim_check.hands import HandError
 
     try:

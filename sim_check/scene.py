@@ -24,7 +24,7 @@ import mujoco
 import numpy as np
 
 from gtd.objects import ObjectSpec, object_body_xml, part_grasp_bits
-from gtd.render import OffscreenRenderer, masks_from_geom_ids
+from gtd.offscreen import OffscreenRenderer, masks_from_geom_ids
 from sim_check.hands import Hand, hand_spec
 
 TIMESTEP = 0.002
@@ -56,7 +56,7 @@ class Camera:
     height: int = 480
 
     def intrinsics(self) -> np.ndarray:
-        """(3, 3) float64 K, the renderer's convention (`gtd.render.intrinsics`): fx = fy from
+        """(3, 3) float64 K, the renderer's convention (`gtd.synthetic_scene.intrinsics`): fx = fy from
         `fovy`, pixel centres at integers, principal point ((W - 1) / 2, (H - 1) / 2)."""
         f = 0.5 * self.height / math.tan(math.radians(self.fovy) / 2)
         return np.array([[f, 0, (self.width - 1) / 2], [0, f, (self.height - 1) / 2], [0, 0, 1]])
@@ -319,7 +319,7 @@ class Scene:
 class SceneRenderer:
     """Offscreen RGB, depth and segmentation of a scene from its camera.
 
-    The renderer's own `gtd.render.OffscreenRenderer` (EGL or OSMesa, chosen and probed there)
+    The renderer's own `gtd.offscreen.OffscreenRenderer` (EGL or OSMesa, chosen and probed there)
     draws the scene's camera, which is the model's camera 0.
     """
 

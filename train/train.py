@@ -35,7 +35,7 @@ from gtd.config import ConfigError, load_config, save_config, to_dict
 from gtd.data import GTDSegmentation
 from gtd.io import DatasetError, atomic_open, atomic_write_text
 from gtd.masks import overlay_masks
-from gtd.render import RenderError
+from gtd.offscreen import RenderError
 from gtd.stats import dataset_stats, pos_weight
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 from gtd.transforms import default_normalization, eval_transforms, train_transforms

@@ -1,4 +1,4 @@
-"""Tests for gtd.render: exact masks from segmentation, determinism, geometry, physics sanity."""
+"""Tests for the synthetic renderer (gtd.synthetic_scene, gtd.synthetic_render, gtd.offscreen): exact masks from segmentation, determinism, geometry, physics sanity."""
 
 import dataclasses
 import math
@@ -7,20 +7,16 @@ import mujoco
 import numpy as np
 import pytest
 
-from gtd.labelme import doc_masks
+from gtd.labelme import doc_masks, labelme_from_masks
 from gtd.objects import OBJECTS, part_grasp_bits
-from gtd.render import (
-    SYSTEM_PACKAGES,
+from gtd.offscreen import SYSTEM_PACKAGES, RenderError, choose_backend, masks_from_geom_ids
+from gtd.synthetic_render import SceneRenderer
+from gtd.synthetic_scene import (
     Look,
     Placement,
-    RenderError,
     SceneConfig,
-    SceneRenderer,
-    choose_backend,
     intrinsics,
-    labelme_from_masks,
     look_at_quat,
-    masks_from_geom_ids,
     sample_rng,
     sample_scene,
 )

@@ -11,7 +11,6 @@ from gtd import cli
 from gtd.dataset import list_ids, read_sample, read_split, validate_dataset
 from gtd.io import DatasetError
 from gtd.objects import HOUSEHOLD, YCB6
-from gtd.render import SceneConfig, SceneRenderer, intrinsics
 from gtd.synth import (
     ensure_synthetic,
     main,
@@ -20,6 +19,8 @@ from gtd.synth import (
     sample_id,
     synthesize,
 )
+from gtd.synthetic_render import SceneRenderer
+from gtd.synthetic_scene import SceneConfig, intrinsics
 
 TINY = SceneConfig(width=64, height=48)
 
