@@ -278,8 +278,8 @@ class SceneModel:
         m.light_active[len(scene.lights) :] = 0
         m.vis.headlight.ambient[:] = scene.headlight[0]
         m.vis.headlight.diffuse[:] = scene.headlight[1]
-        m.cam_pos[0] = scene.camera_pos
-        m.cam_quat[0] = scene.camera_quat
+        m.cam_pos[0] = scene.camera.pos
+        m.cam_quat[0] = scene.camera.quat
         mujoco.mj_forward(m, d)
 
     def _set_look(self, mat: int, look: Look, bank: list[int]) -> None:

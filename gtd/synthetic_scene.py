@@ -17,6 +17,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from gtd.camera import Camera, pinhole_intrinsics
 from gtd.objects import OBJECTS, ObjectSpec, Part, part_bounds
 
 N_TEXTURES = 40
@@ -92,13 +93,8 @@ class SceneConfig:
 
 
 def intrinsics(config: SceneConfig) -> dict[str, float]:
-    """Pinhole intrinsics of the rendered images, in pixels, pixel centres at integers.
-
-    MuJoCo's `fovy` is vertical and pixels are square, so fx = fy = (H / 2) / tan(fovy / 2) and the
-    principal point is the image centre ((W - 1) / 2, (H - 1) / 2).
-    """
-    f = config.height / 2 / math.tan(math.radians(config.fovy) / 2)
-    return {"fx": f, "fy": f, "cx": (config.width - 1) / 2, "cy": (config.height - 1) / 2}
+    """Pinhole intrinsics {fx, fy, cx, cy} of the rendered images (`gtd.camera.pinhole_intrinsics`)."""
+    return pinhole_intrinsics(width=config.width, height=config.height, fovy=config.fovy)
 
 
 def sample_rng(seed: int, index: int) -> np.random.Generator:
@@ -173,16 +169,14 @@ class Light:
 class Scene:
     """Everything random about one image; `sample_scene` draws it, `SceneModel.apply` shows it.
 
-    Camera: position and orientation (w, x, y, z) of a MuJoCo camera (it looks along its -z axis,
-    y up, x right) in the world frame.
+    The camera sees the config's image size and field of view; its pose is random.
     """
 
     placements: tuple[Placement, ...]
     distractors: tuple[Distractor, ...]
     lights: tuple[Light, ...]
     headlight: tuple[float, float]  # (ambient, diffuse) grey levels
-    camera_pos: tuple[float, float, float]
-    camera_quat: tuple[float, float, float, float]
+    camera: Camera
     table_size: tuple[float, float]  # half extents (x, y) of the table top
     table_rgba: tuple[float, float, float, float]
     table_look: Look
@@ -282,27 +276,6 @@ class _Rect:
         return True
 
 
-def look_at_quat(
-    pos: np.ndarray, target: np.ndarray, *, roll: float = 0.0
-) -> tuple[float, float, float, float]:
-    """Orientation (w, x, y, z) of a MuJoCo camera at `pos` looking at `target`.
-
-    The camera looks along its -z axis with y up (world z up, then turned by `roll` radians about
-    the viewing direction); `pos` and `target` are (3,) world points, not straight above each other.
-    """
-    forward = np.asarray(target, np.float64) - np.asarray(pos, np.float64)
-    forward /= np.linalg.norm(forward)
-    right = np.cross(forward, np.array([0.0, 0.0, 1.0]))
-    right /= np.linalg.norm(right)
-    up = np.cross(right, forward)
-    c, s = math.cos(roll), math.sin(roll)
-    right, up = c * right + s * up, -s * right + c * up
-    mat = np.column_stack([right, up, -forward]).reshape(-1)
-    quat = np.zeros(4)
-    mujoco.mju_mat2Quat(quat, mat)
-    return (float(quat[0]), float(quat[1]), float(quat[2]), float(quat[3]))
-
-
 def sample_scene(rng: np.random.Generator, config: SceneConfig) -> Scene:
     """Draw a random scene: objects, clutter, distractors, materials, lights, table, camera.
 
@@ -390,8 +363,14 @@ def sample_scene(rng: np.random.Generator, config: SceneConfig) -> Scene:
             math.sin(elevation),
         ]
     )
-    cam_pos = target + offset
-    cam_quat = look_at_quat(cam_pos, target, roll=math.radians(rng.normal(0, 5)))
+    camera = Camera.look_at(
+        target + offset,
+        target,
+        roll=math.radians(rng.normal(0, 5)),
+        fovy=config.fovy,
+        width=config.width,
+        height=config.height,
+    )
 
     # lights: one key light that may cast shadows, up to two more
     lights = []
@@ -422,8 +401,7 @@ def sample_scene(rng: np.random.Generator, config: SceneConfig) -> Scene:
         distractors=tuple(distractors),
         lights=tuple(lights),
         headlight=(float(rng.uniform(0.1, 0.4)), float(rng.uniform(0.0, 0.3))),
-        camera_pos=_t3(cam_pos),
-        camera_quat=cam_quat,
+        camera=camera,
         table_size=(float(rng.uniform(0.5, 0.9)), float(rng.uniform(0.45, 0.7))),
         table_rgba=_rand_colour(rng),
         table_look=_rand_look(rng, p_plain=0.2, repeat=(1.5, 20.0)),
@@ -492,8 +470,8 @@ def scene_record(scene: Scene) -> dict[str, Any]:
     part colours (kept in the labelme JSON so a sample can be traced and reproduced)."""
     return {
         "camera": {
-            "pos": list(scene.camera_pos),
-            "quat": list(scene.camera_quat),
+            "pos": list(scene.camera.pos),
+            "quat": list(scene.camera.quat),
             "convention": "mujoco: looks along -z, y up",
         },
         "objects": [

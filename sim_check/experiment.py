@@ -132,12 +132,12 @@ def run_trial(spec: TrialSpec) -> list[Row]:
     from sim_check.baseline import plan_baseline
     from sim_check.hands import get_hand
     from sim_check.planner import plan_from_prior
-    from sim_check.scene import Camera, Scene, SceneRenderer
+    from sim_check.scene import Scene, SceneRenderer, trial_camera
 
     # torch (with its own LLVM, via triton) must load before Mesa's EGL/llvmpipe or it crashes
     network = None if spec.oracle else _network(str(spec.checkpoint))
     xy, yaw = placement(spec.seed, spec.object, spec.trial)
-    camera = Camera(width=spec.width, height=spec.height)
+    camera = trial_camera(width=spec.width, height=spec.height)
     scene = Scene(get_hand(spec.hand), OBJECTS[spec.object], xy=xy, yaw=yaw, camera=camera)
     renderer = SceneRenderer(scene)
     try:

@@ -27,8 +27,9 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
+from gtd.camera import Camera
 from sim_check.quality import grasp_quality
-from sim_check.scene import Camera, Scene, backproject
+from sim_check.scene import Scene
 
 
 @dataclass(frozen=True)
@@ -221,7 +222,7 @@ def surface_normal(
     ys, xs = np.mgrid[
         max(0, y0 - radius) : min(h, y0 + radius + 1), max(0, x0 - radius) : min(w, x0 + radius + 1)
     ]
-    pts = backproject(depth, np.stack([xs.ravel(), ys.ravel()], axis=1), camera)
+    pts = camera.backproject(depth, np.stack([xs.ravel(), ys.ravel()], axis=1))
     valid = np.isfinite(pts).all(axis=1)
     if not valid.any():
         raise ValueError(f"no valid depth within {radius} px of pixel {xy}")
@@ -251,7 +252,7 @@ def region_axis(depth: np.ndarray, region: np.ndarray, camera: Camera) -> np.nda
     if len(xs) < 10:
         return None
     step = max(1, len(xs) // 3000)
-    pts = backproject(depth, np.stack([xs[::step], ys[::step]], axis=1), camera)
+    pts = camera.backproject(depth, np.stack([xs[::step], ys[::step]], axis=1))
     pts = pts[np.isfinite(pts).all(axis=1)]
     if len(pts) < 10:
         return None
@@ -623,7 +624,7 @@ def region_top(
     if len(xs) < 10:
         return None
     step = max(1, len(xs) // 3000)
-    pts = backproject(depth, np.stack([xs[::step], ys[::step]], axis=1), camera)
+    pts = camera.backproject(depth, np.stack([xs[::step], ys[::step]], axis=1))
     pts = pts[np.isfinite(pts).all(axis=1)]
     if len(pts) < 10:
         return None

@@ -2,27 +2,27 @@
 
 One MuJoCo model serves both the picture and the physics, so a rendered RGB-D frame and the scene the
 planner acts in agree exactly: the object has its real size and mass from `gtd.objects`, the camera
-has the pinhole intrinsics `Camera.intrinsics()` returns (MuJoCo's square-pixel camera with vertical
-field of view `fovy`), and depth is the z distance along the optical axis in metres.
+is a `gtd.camera.Camera` (the synthetic renderer's pinhole conventions: MuJoCo's square-pixel camera
+with vertical field of view `fovy`), and depth is the z distance along the optical axis in metres.
 
 Contact settings follow DESIGN.md section 9: elliptic friction cones, `impratio` 10, and the object's
 friction wins every contact through `geom_priority` (MuJoCo otherwise takes the larger friction of a
 pair). The hand waits out of view until an attempt places it.
 
-Camera conventions: the renderer's camera is a MuJoCo camera looking at `lookat` from `distance`,
-`azimuth` and `elevation` (degrees, as `mjvCamera`). Image coordinates are (x, y) = (column, row);
-`backproject` maps them with depth to world points.
+The trial's camera (`trial_camera`) looks at the table from `distance`, `azimuth` and `elevation`
+(degrees, as `mjvCamera`). Image coordinates are (x, y) = (column, row); `Camera.backproject` maps
+them with depth to world points.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import Any
 
 import mujoco
 import numpy as np
 
+from gtd.camera import Camera
 from gtd.objects import ObjectSpec, object_body_xml, part_grasp_bits
 from gtd.offscreen import OffscreenRenderer, masks_from_geom_ids
 from sim_check.hands import Hand, hand_spec
@@ -33,84 +33,21 @@ PARK = (0.0, 0.0, 1.5)
 TABLE_HALF = (0.8, 0.8, 0.02)
 
 
-@dataclass(frozen=True)
-class Camera:
-    """A pinhole camera looking at the table.
-
-    Attributes:
-        lookat: (x, y, z) world point at the image centre (m).
-        distance: from `lookat` to the camera (m).
-        azimuth: degrees about world z (MuJoCo's `mjvCamera` convention).
-        elevation: degrees; negative looks down.
-        fovy: vertical field of view in degrees.
-        width: image width in pixels.
-        height: image height in pixels.
-    """
-
-    lookat: tuple[float, float, float] = (0.0, 0.0, 0.04)
-    distance: float = 0.5
-    azimuth: float = 180.0
-    elevation: float = -50.0
-    fovy: float = 45.0
-    width: int = 640
-    height: int = 480
-
-    def intrinsics(self) -> np.ndarray:
-        """(3, 3) float64 K, the renderer's convention (`gtd.synthetic_scene.intrinsics`): fx = fy from
-        `fovy`, pixel centres at integers, principal point ((W - 1) / 2, (H - 1) / 2)."""
-        f = 0.5 * self.height / math.tan(math.radians(self.fovy) / 2)
-        return np.array([[f, 0, (self.width - 1) / 2], [0, f, (self.height - 1) / 2], [0, 0, 1]])
-
-    def pose(self) -> tuple[np.ndarray, np.ndarray]:
-        """Camera position (3,) and rotation (3, 3) in world; columns = camera x (right), y (up),
-        z (backwards), as MuJoCo cameras."""
-        az, el = math.radians(self.azimuth), math.radians(self.elevation)
-        forward = np.array([math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el)])
-        pos = np.asarray(self.lookat, dtype=np.float64) - self.distance * forward
-        right = np.cross(forward, [0.0, 0.0, 1.0])
-        right /= np.linalg.norm(right)
-        up = np.cross(right, forward)
-        return pos, np.stack([right, up, -forward], axis=1)
-
-
-def backproject(depth: np.ndarray, xy: np.ndarray, camera: Camera) -> np.ndarray:
-    """World points of image pixels from depth.
-
-    Args:
-        depth: (H, W) float32 depth in metres (z along the optical axis); 0 = unknown.
-        xy: (N, 2) pixel coordinates (x = column, y = row), integers or floats.
-        camera: the camera that took `depth`.
-
-    Returns:
-        (N, 3) float64 world points; rows with unknown depth are NaN.
-    """
-    xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
-    cols = np.clip(np.rint(xy[:, 0]).astype(int), 0, depth.shape[1] - 1)
-    rows = np.clip(np.rint(xy[:, 1]).astype(int), 0, depth.shape[0] - 1)
-    z = depth[rows, cols].astype(np.float64)
-    k = camera.intrinsics()
-    # OpenCV camera frame (x right, y down, z forward) -> MuJoCo camera frame (y up, z backwards)
-    x = (xy[:, 0] - k[0, 2]) * z / k[0, 0]
-    y = (xy[:, 1] - k[1, 2]) * z / k[1, 1]
-    pts_cam = np.stack([x, -y, -z], axis=1)
-    pos, rot = camera.pose()
-    out = pos + pts_cam @ rot.T
-    out[~(z > 0)] = np.nan
-    return out
-
-
-def project(points: np.ndarray, camera: Camera) -> np.ndarray:
-    """Pixel coordinates (N, 2) as (x, y) of world points (N, 3) (inverse of `backproject`)."""
-    pos, rot = camera.pose()
-    cam = (np.asarray(points, dtype=np.float64).reshape(-1, 3) - pos) @ rot
-    z = -cam[:, 2]
-    k = camera.intrinsics()
-    return np.stack([k[0, 0] * cam[:, 0] / z + k[0, 2], -k[1, 1] * cam[:, 1] / z + k[1, 2]], axis=1)
+def trial_camera(*, width: int = 640, height: int = 480, fovy: float = 45.0) -> Camera:
+    """The trial's camera: 0.5 m from a point 4 cm above the table centre, looking along -x and
+    50 degrees down (`Camera.orbit` with azimuth 180, elevation -50)."""
+    return Camera.orbit(
+        (0.0, 0.0, 0.04),
+        distance=0.5,
+        azimuth=180.0,
+        elevation=-50.0,
+        fovy=fovy,
+        width=width,
+        height=height,
+    )
 
 
 def _scene_xml(obj: ObjectSpec, *, xy: tuple[float, float], yaw: float, camera: Camera) -> str:
-    pos, rot = camera.pose()
-    cam_xy = " ".join(f"{v:.6g}" for v in (*rot[:, 0], *rot[:, 1]))
     quat = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
     body = object_body_xml(obj, name="object", pos=(xy[0], xy[1], 0.0), quat=quat)
     tx, ty, tz = TABLE_HALF
@@ -128,7 +65,7 @@ def _scene_xml(obj: ObjectSpec, *, xy: tuple[float, float], yaw: float, camera: 
   <worldbody>
     <light pos="0.3 0.3 1.2" dir="-0.3 -0.3 -1" diffuse="0.6 0.6 0.6" castshadow="false"/>
     <geom name="table" type="box" size="{tx} {ty} {tz}" pos="0 0 {-tz}" material="table" friction="0.5 0.005 0.0001"/>
-    <camera name="cam" pos="{pos[0]:.6g} {pos[1]:.6g} {pos[2]:.6g}" xyaxes="{cam_xy}" fovy="{camera.fovy:.6g}"/>
+    {camera.mjcf(name="cam")}
     {body}
   </worldbody>
 </mujoco>
@@ -161,7 +98,7 @@ class Scene:
     ) -> None:
         self.hand = hand
         self.obj = obj
-        self.camera = camera or Camera()
+        self.camera = camera or trial_camera()
         self.placement = (float(xy[0]), float(xy[1]), float(yaw))
         spec = mujoco.MjSpec.from_string(_scene_xml(obj, xy=xy, yaw=yaw, camera=self.camera))
         for p in obj.parts:

@@ -1,12 +1,12 @@
 """Tests for the synthetic renderer (gtd.synthetic_scene, gtd.synthetic_render, gtd.offscreen): exact masks from segmentation, determinism, geometry, physics sanity."""
 
 import dataclasses
-import math
 
 import mujoco
 import numpy as np
 import pytest
 
+from gtd.camera import Camera
 from gtd.labelme import doc_masks, labelme_from_masks
 from gtd.objects import OBJECTS, part_grasp_bits
 from gtd.offscreen import SYSTEM_PACKAGES, RenderError, choose_backend, masks_from_geom_ids
@@ -16,7 +16,6 @@ from gtd.synthetic_scene import (
     Placement,
     SceneConfig,
     intrinsics,
-    look_at_quat,
     sample_rng,
     sample_scene,
 )
@@ -122,13 +121,13 @@ def test_every_object_renders_with_its_labels(small, name):
         rgba={p.name: (0.8, 0.5, 0.3, 1.0) for p in spec.parts},
         look=Look(-1, 1.0, 0.2, 0.2),
     )
-    cam = np.array([0.3, -0.3, 0.45])
     scene = dataclasses.replace(
         base,
         placements=(placement,),
         distractors=(),
-        camera_pos=tuple(cam),
-        camera_quat=look_at_quat(cam, np.array([0.0, 0.0, 0.03])),
+        camera=dataclasses.replace(
+            base.camera, **_pose(Camera.look_at((0.3, -0.3, 0.45), (0.0, 0.0, 0.03)))
+        ),
     )
     s = small.render_scene(scene)
     allowed = 0
@@ -140,6 +139,10 @@ def test_every_object_renders_with_its_labels(small, name):
             seen |= 1 << k
     assert seen != 0 and seen & ~allowed == 0
     assert s.masks.any(axis=0).sum() >= 20
+
+
+def _pose(camera):
+    return {"pos": camera.pos, "forward": camera.forward, "roll": camera.roll}
 
 
 def test_depth_and_intrinsics_back_project_onto_the_table(small):
@@ -154,9 +157,12 @@ def test_depth_and_intrinsics_back_project_onto_the_table(small):
     z = s.depth[rows, cols].astype(np.float64)
     cam_xyz = np.stack([(cols - k["cx"]) / k["fx"] * z, -(rows - k["cy"]) / k["fy"] * z, -z])
     rot = np.zeros(9)
-    mujoco.mju_quat2Mat(rot, np.asarray(s.scene.camera_quat, np.float64))
-    world = rot.reshape(3, 3) @ cam_xyz + np.asarray(s.scene.camera_pos)[:, None]
+    mujoco.mju_quat2Mat(rot, np.asarray(s.scene.camera.quat, np.float64))
+    world = rot.reshape(3, 3) @ cam_xyz + np.asarray(s.scene.camera.pos)[:, None]
     np.testing.assert_allclose(world[2], 0.0, atol=1e-5)
+    # the scene's own Camera back-projects the same way
+    points = s.scene.camera.backproject(s.depth, np.stack([cols, rows], axis=1))
+    np.testing.assert_allclose(points, world.T, atol=1e-9)
 
 
 def test_intrinsics_follow_fovy():
@@ -191,7 +197,7 @@ def test_scenes_vary_and_respect_the_config():
         assert 1 <= len(s.placements) <= 2 and not s.distractors
         assert {p.object for p in s.placements} <= {"mug", "banana"}
         assert len({p.instance for p in s.placements}) == len(s.placements)
-    assert len({s.camera_pos for s in scenes}) == 30
+    assert len({s.camera.pos for s in scenes}) == 30
     assert any(s.shadows for s in scenes) and not all(s.shadows for s in scenes)
 
 
@@ -240,12 +246,3 @@ def test_backend_choice_falls_back_and_explains_failure():
     assert "egl: egl missing" in message and "osmesa: osmesa missing" in message
     for pkg in SYSTEM_PACKAGES.values():
         assert pkg in message
-
-
-def test_look_at_points_the_camera_axis_at_the_target():
-    pos, target = np.array([1.0, -2.0, 1.5]), np.array([0.1, 0.2, 0.0])
-    rot = np.zeros(9)
-    mujoco.mju_quat2Mat(rot, np.asarray(look_at_quat(pos, target, roll=0.3), np.float64))
-    forward = -rot.reshape(3, 3)[:, 2]
-    np.testing.assert_allclose(forward, (target - pos) / np.linalg.norm(target - pos), atol=1e-12)
-    assert math.isclose(np.linalg.det(rot.reshape(3, 3)), 1.0, rel_tol=1e-9)

@@ -22,7 +22,7 @@ from sim_check.planner import (
     search,
     table_clearance,
 )
-from sim_check.scene import Camera, Scene, SceneRenderer
+from sim_check.scene import Scene, SceneRenderer, trial_camera
 
 HAS_SHADOW = importlib.util.find_spec("gymnasium_robotics") is not None
 SOUP_R = 0.033
@@ -97,7 +97,7 @@ def test_perturb_pivots_about_the_surface_point():
 
 
 def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
-    camera = Camera(width=320, height=240)
+    camera = trial_camera(width=320, height=240)
     scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
     renderer = SceneRenderer(scene)
     try:
