@@ -38,7 +38,7 @@ from gtd.labelme import labelme_from_masks
 from gtd.masks import overlay_masks
 from gtd.objects import HOUSEHOLD, OBJECTS, YCB6
 from gtd.offscreen import RenderError, gl_backend
-from gtd.synthetic_render import SceneRenderer
+from gtd.synthetic_render import SyntheticRenderer
 from gtd.synthetic_scene import SceneConfig, intrinsics, scene_record
 from gtd.taxonomy import COLOURS, GRASP_TYPES
 
@@ -128,7 +128,7 @@ def is_complete(root: Path, index: int) -> bool:
 
 
 def render_and_write(
-    renderer: SceneRenderer, root: Path, *, seed: int, index: int
+    renderer: SyntheticRenderer, root: Path, *, seed: int, index: int
 ) -> tuple[float, float, float]:
     """Render sample `index` and write its image, depth, masks and labelme JSON.
 
@@ -159,7 +159,7 @@ _WORKER: dict[str, Any] = {}
 
 
 def _worker_init(config: SceneConfig, root: str, seed: int) -> None:
-    _WORKER["renderer"] = SceneRenderer(config)
+    _WORKER["renderer"] = SyntheticRenderer(config)
     _WORKER["root"] = Path(root)
     _WORKER["seed"] = seed
 
@@ -212,7 +212,7 @@ def synthesize(
         total=len(todo), desc=f"gtd-synth {root}", unit="img", disable=not progress or not todo
     )
     if todo and workers == 1:
-        with SceneRenderer(config) as renderer:
+        with SyntheticRenderer(config) as renderer:
             for i in todo:
                 totals += render_and_write(renderer, root, seed=seed, index=i)
                 bar.update()

@@ -23,7 +23,14 @@ import numpy as np
 
 from gtd.objects import OBJECTS, object_body_xml, part_grasp_bits
 from gtd.offscreen import OffscreenRenderer, masks_from_geom_ids
-from gtd.synthetic_scene import N_TEXTURES, Look, Scene, SceneConfig, sample_rng, sample_scene
+from gtd.synthetic_scene import (
+    N_TEXTURES,
+    Look,
+    SceneConfig,
+    SyntheticScene,
+    sample_rng,
+    sample_scene,
+)
 
 _PARK = np.array([30.0, 30.0, 1.0])  # where unused instances wait, far outside any view
 _TABLE_THICKNESS = 0.03
@@ -220,7 +227,7 @@ class SceneModel:
             )
         }
 
-    def apply(self, scene: Scene) -> None:
+    def apply(self, scene: SyntheticScene) -> None:
         """Show `scene`: write its poses, colours, materials, lights and camera into the model and
         run forward kinematics. Unused instances and distractor slots are hidden."""
         m, d = self.model, self.data
@@ -308,14 +315,14 @@ class RenderedSample:
     depth: np.ndarray
     masks: np.ndarray
     geom_ids: np.ndarray
-    scene: Scene
+    scene: SyntheticScene
 
 
-class SceneRenderer:
+class SyntheticRenderer:
     """Renders labelled samples for one `SceneConfig`: template model + offscreen renderer.
 
     Example:
-        with SceneRenderer(SceneConfig(width=64, height=48)) as r:
+        with SyntheticRenderer(SceneConfig(width=64, height=48)) as r:
             sample = r.render(seed=0, index=3)
     """
 
@@ -327,7 +334,7 @@ class SceneRenderer:
         )
 
     def render_scene(
-        self, scene: Scene, *, rng: np.random.Generator | None = None
+        self, scene: SyntheticScene, *, rng: np.random.Generator | None = None
     ) -> RenderedSample:
         """Render a given scene; `rng` draws the sensor noise (none without it)."""
         self.scene_model.apply(scene)
@@ -359,7 +366,7 @@ class SceneRenderer:
         """Free the GL resources."""
         self.renderer.close()
 
-    def __enter__(self) -> SceneRenderer:
+    def __enter__(self) -> SyntheticRenderer:
         return self
 
     def __exit__(self, *exc: object) -> None:

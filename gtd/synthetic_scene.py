@@ -166,7 +166,7 @@ class Light:
 
 
 @dataclass(frozen=True)
-class Scene:
+class SyntheticScene:
     """Everything random about one image; `sample_scene` draws it, `SceneModel.apply` shows it.
 
     The camera sees the config's image size and field of view; its pose is random.
@@ -276,7 +276,7 @@ class _Rect:
         return True
 
 
-def sample_scene(rng: np.random.Generator, config: SceneConfig) -> Scene:
+def sample_scene(rng: np.random.Generator, config: SceneConfig) -> SyntheticScene:
     """Draw a random scene: objects, clutter, distractors, materials, lights, table, camera.
 
     Objects stand (or, for a few, lie) on the table at random yaw without overlapping each other;
@@ -396,7 +396,7 @@ def sample_scene(rng: np.random.Generator, config: SceneConfig) -> Scene:
             )
         )
 
-    return Scene(
+    return SyntheticScene(
         placements=tuple(placements),
         distractors=tuple(distractors),
         lights=tuple(lights),
@@ -465,7 +465,7 @@ def _sample_distractor(
     return None
 
 
-def scene_record(scene: Scene) -> dict[str, Any]:
+def scene_record(scene: SyntheticScene) -> dict[str, Any]:
     """A JSON-friendly summary of a scene: the camera pose and every object's instance, pose and
     part colours (kept in the labelme JSON so a sample can be traced and reproduced)."""
     return {

@@ -10,7 +10,7 @@ from gtd.camera import Camera
 from gtd.labelme import doc_masks, labelme_from_masks
 from gtd.objects import OBJECTS, part_grasp_bits
 from gtd.offscreen import SYSTEM_PACKAGES, RenderError, choose_backend, masks_from_geom_ids
-from gtd.synthetic_render import SceneRenderer
+from gtd.synthetic_render import SyntheticRenderer
 from gtd.synthetic_scene import (
     Look,
     Placement,
@@ -26,13 +26,13 @@ TINY = SceneConfig(width=64, height=48)
 
 @pytest.fixture(scope="module")
 def tiny():
-    with SceneRenderer(TINY) as r:
+    with SyntheticRenderer(TINY) as r:
         yield r
 
 
 @pytest.fixture(scope="module")
 def small():
-    with SceneRenderer(SceneConfig(width=160, height=120)) as r:
+    with SyntheticRenderer(SceneConfig(width=160, height=120)) as r:
         yield r
 
 

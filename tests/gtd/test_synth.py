@@ -19,7 +19,7 @@ from gtd.synth import (
     sample_id,
     synthesize,
 )
-from gtd.synthetic_render import SceneRenderer
+from gtd.synthetic_render import SyntheticRenderer
 from gtd.synthetic_scene import SceneConfig, intrinsics
 
 TINY = SceneConfig(width=64, height=48)
@@ -57,7 +57,7 @@ def test_output_is_a_valid_gtd_dataset(made):
 def test_written_files_equal_the_rendered_sample(made):
     """Mask PNGs hold exactly the segmentation-derived masks; the image and depth round-trip."""
     root, _ = made
-    with SceneRenderer(TINY) as r:
+    with SyntheticRenderer(TINY) as r:
         for i in range(2):
             rendered = r.render(seed=0, index=i)
             disk = read_sample(root, sample_id(i))
