@@ -471,12 +471,7 @@ def _run(
             f"{out}: already holds a run; continue it with --resume {out} or choose another --out"
         )
     _ensure_data(cfg, is_main=is_main)
-    if cfg.deterministic:
-        torch.use_deterministic_algorithms(True, warn_only=True)
-        torch.backends.cudnn.benchmark = False
-        os.environ.setdefault("CUBLAS_WORKSPACE_CONFIG", ":4096:8")
-    elif device.type == "cuda":
-        torch.backends.cudnn.benchmark = True
+    _set_determinism(cfg, device)
     _seed_everything(cfg.seed + rank)
 
     in_channels = 4 if cfg.data.use_depth else 3
@@ -484,20 +479,7 @@ def _run(
     train_loader, val_loader, generator = build_loaders(
         cfg, rank=rank, world_size=world_size, normalization=normalization
     )
-    model_kwargs = {
-        **cfg.model.options,
-        **({"weights": cfg.model.weights} if cfg.model.weights else {}),
-    }
-    model = build_model(
-        cfg.model.name, num_classes=NUM_CLASSES, in_channels=in_channels, **model_kwargs
-    ).to(device)
-    if world_size > 1 and device.type == "cuda":
-        model = nn.SyncBatchNorm.convert_sync_batchnorm(model)
-    net = model
-    if world_size > 1:
-        net = nn.parallel.DistributedDataParallel(
-            model, device_ids=[device.index] if device.type == "cuda" else None
-        )
+    model, net = _build_model(cfg, in_channels, device, world_size)
     optimizer = build_optimizer(cfg, model)
     steps_per_epoch = math.ceil(len(train_loader) / cfg.accumulate)
     scheduler = torch.optim.lr_scheduler.LambdaLR(
@@ -514,36 +496,21 @@ def _run(
     start_epoch, best_iou, stale = 0, -1.0, 0
     history: list[dict[str, Any]] = []
     if state is not None:
-        model.load_state_dict(state["model"])
-        optimizer.load_state_dict(state["optimizer"])
-        scheduler.load_state_dict(state["scheduler"])
-        if scaler is not None and state.get("scaler"):
-            scaler.load_state_dict(state["scaler"])
-        start_epoch, best_iou, stale = state["epoch"] + 1, state["best_iou"], state["stale"]
-        history = json.loads(state["history"])
+        start_epoch, best_iou, stale, history = _restore_state(
+            state, model, optimizer, scheduler, scaler
+        )
     elif initial_weights is not None:
         _load_initial_weights(model, initial_weights, cfg.model.name)
 
-    writer = None
+    folder: RunFolder | None = None  # only the main process writes
     if is_main:
-        out.mkdir(parents=True, exist_ok=True)
-        save_config(out / "config.yaml", replace(cfg, out=str(out)))
-        from torch.utils.tensorboard import SummaryWriter
-
-        writer = SummaryWriter(log_dir=str(out / "tb"))
+        folder = RunFolder(out, cfg, in_channels=in_channels, normalization=normalization)
         print(
             f"gtd-train: {cfg.model.name} on {cfg.data.root} ({len(train_loader.sampler)} train / "  # type: ignore[arg-type]
             f"{len(val_loader.dataset)} val images per process), {cfg.epochs} epochs, device {device}, "  # type: ignore[arg-type]
             f"{world_size} process(es); run folder {out}",
             flush=True,
         )
-    ckpt_common: dict[str, Any] = {
-        "model_name": cfg.model.name,
-        "model_kwargs": {**cfg.model.options, "in_channels": in_channels},
-        "config": to_dict(replace(cfg, out=str(out))),
-        "normalization": normalization,
-        "thresholds": [cfg.threshold] * NUM_CLASSES,
-    }
     best_result: dict[str, Any] | None = None
     try:
         for epoch in range(start_epoch, cfg.epochs):
@@ -563,7 +530,7 @@ def _run(
                 epoch,
                 scaler=scaler,
                 accumulate=cfg.accumulate,
-                writer=writer,
+                writer=folder.writer if folder is not None else None,
                 show_progress=is_main,
             )
             loss = _all_mean(loss, device)
@@ -587,50 +554,79 @@ def _run(
                     "seconds": time.perf_counter() - t0,
                 }
             )
-            if is_main:
-                _log_epoch(writer, epoch, loss, result, samples, normalization, cfg.threshold)
-                metrics = {
-                    "epoch": epoch,
-                    "loss": loss,
-                    "mean_iou": float(result["mean_iou"]),
-                    "per_class_iou": dict(zip(GRASP_TYPES, map(float, result["iou"]), strict=True)),
-                }
-                save_checkpoint(out / "last.pt", model=model, metrics=metrics, **ckpt_common)
+            if folder is not None:
+                folder.write_epoch(
+                    epoch,
+                    loss,
+                    result,
+                    samples,
+                    model=model,
+                    improved=improved,
+                    history=history,
+                    state=_training_state(
+                        model, optimizer, scheduler, scaler, epoch, best_iou, stale, history
+                    ),
+                )
                 if improved:
-                    save_checkpoint(out / "best.pt", model=model, metrics=metrics, **ckpt_common)
-                    doc = metrics_document(
-                        {cfg.model.name: result},
-                        meta={
-                            cfg.model.name: {
-                                "epoch": epoch,
-                                "split": cfg.data.val_split,
-                                "data": cfg.data.root,
-                            }
-                        },
-                    )
-                    atomic_write_text(out / "metrics.json", json.dumps(doc, indent=2) + "\n")
                     best_result = result
-                atomic_write_text(out / "history.json", json.dumps(history, indent=2) + "\n")
-                state = _training_state(
-                    model, optimizer, scheduler, scaler, epoch, best_iou, stale, history
-                )
-                with atomic_open(out / "state.pt") as f:
-                    torch.save(state, f)
-                print(
-                    f"epoch {epoch}: loss {loss:.4f} | {_summary(result)} | {history[-1]['seconds']:.1f} s",
-                    flush=True,
-                )
             if cfg.early_stopping and stale >= cfg.early_stopping:
                 if is_main:
                     print(f"early stopping: no better mean IoU for {stale} epochs", flush=True)
                 break
     finally:
-        if writer is not None:
-            writer.close()
+        if folder is not None:
+            folder.close()
     if is_main:
         print(f"checkpoints: {out / 'best.pt'} (best mean IoU {best_iou:.4f}), {out / 'last.pt'}")
         print(f"evaluation: {out / 'metrics.json'}; TensorBoard: tensorboard --logdir {out / 'tb'}")
     return {"out": str(out), "best_mean_iou": best_iou, "history": history, "best": best_result}
+
+
+def _set_determinism(cfg: TrainConfig, device: torch.device) -> None:
+    if cfg.deterministic:
+        torch.use_deterministic_algorithms(True, warn_only=True)
+        torch.backends.cudnn.benchmark = False
+        os.environ.setdefault("CUBLAS_WORKSPACE_CONFIG", ":4096:8")
+    elif device.type == "cuda":
+        torch.backends.cudnn.benchmark = True
+
+
+def _build_model(
+    cfg: TrainConfig, in_channels: int, device: torch.device, world_size: int
+) -> tuple[nn.Module, nn.Module]:
+    """The model on `device`, and the module to call in training (the DDP wrapper when distributed)."""
+    model_kwargs = {
+        **cfg.model.options,
+        **({"weights": cfg.model.weights} if cfg.model.weights else {}),
+    }
+    model = build_model(
+        cfg.model.name, num_classes=NUM_CLASSES, in_channels=in_channels, **model_kwargs
+    ).to(device)
+    if world_size > 1 and device.type == "cuda":
+        model = nn.SyncBatchNorm.convert_sync_batchnorm(model)
+    net = model
+    if world_size > 1:
+        net = nn.parallel.DistributedDataParallel(
+            model, device_ids=[device.index] if device.type == "cuda" else None
+        )
+    return model, net
+
+
+def _restore_state(
+    state: dict[str, Any],
+    model: nn.Module,
+    optimizer: torch.optim.Optimizer,
+    scheduler: Any,
+    scaler: Any,
+) -> tuple[int, float, int, list[dict[str, Any]]]:
+    """Load a `_training_state` into the model, optimiser, scheduler and scaler; returns the epoch
+    to start at, the best mean IoU so far, the epochs since it and the history."""
+    model.load_state_dict(state["model"])
+    optimizer.load_state_dict(state["optimizer"])
+    scheduler.load_state_dict(state["scheduler"])
+    if scaler is not None and state.get("scaler"):
+        scaler.load_state_dict(state["scaler"])
+    return state["epoch"] + 1, state["best_iou"], state["stale"], json.loads(state["history"])
 
 
 def _training_state(
@@ -678,6 +674,83 @@ def _log_epoch(
             epoch,
             dataformats="HWC",
         )
+
+
+class RunFolder:
+    """What the main process writes into a run folder: the resolved config once, then per epoch
+    TensorBoard scalars and images, `last.pt`, `best.pt` and `metrics.json` (when the epoch is the
+    best so far), `history.json` and `state.pt` (what `--resume` needs), each written atomically.
+    """
+
+    def __init__(
+        self,
+        out: Path,
+        cfg: TrainConfig,
+        *,
+        in_channels: int,
+        normalization: dict[str, list[float]],
+    ) -> None:
+        self.out, self.cfg, self.normalization = out, cfg, normalization
+        out.mkdir(parents=True, exist_ok=True)
+        save_config(out / "config.yaml", replace(cfg, out=str(out)))
+        from torch.utils.tensorboard import SummaryWriter
+
+        self.writer = SummaryWriter(log_dir=str(out / "tb"))
+        self._ckpt_common: dict[str, Any] = {
+            "model_name": cfg.model.name,
+            "model_kwargs": {**cfg.model.options, "in_channels": in_channels},
+            "config": to_dict(replace(cfg, out=str(out))),
+            "normalization": normalization,
+            "thresholds": [cfg.threshold] * NUM_CLASSES,
+        }
+
+    def write_epoch(
+        self,
+        epoch: int,
+        loss: float,
+        result: dict[str, Any],
+        samples: list[dict[str, Tensor]],
+        *,
+        model: nn.Module,
+        improved: bool,
+        history: list[dict[str, Any]],
+        state: dict[str, Any],
+    ) -> None:
+        """Write and report epoch `epoch`: `result` is its `MultiLabelMeter.compute()`, `samples`
+        the validation images to show, `state` its `_training_state`."""
+        cfg, out = self.cfg, self.out
+        _log_epoch(self.writer, epoch, loss, result, samples, self.normalization, cfg.threshold)
+        metrics = {
+            "epoch": epoch,
+            "loss": loss,
+            "mean_iou": float(result["mean_iou"]),
+            "per_class_iou": dict(zip(GRASP_TYPES, map(float, result["iou"]), strict=True)),
+        }
+        save_checkpoint(out / "last.pt", model=model, metrics=metrics, **self._ckpt_common)
+        if improved:
+            save_checkpoint(out / "best.pt", model=model, metrics=metrics, **self._ckpt_common)
+            doc = metrics_document(
+                {cfg.model.name: result},
+                meta={
+                    cfg.model.name: {
+                        "epoch": epoch,
+                        "split": cfg.data.val_split,
+                        "data": cfg.data.root,
+                    }
+                },
+            )
+            atomic_write_text(out / "metrics.json", json.dumps(doc, indent=2) + "\n")
+        atomic_write_text(out / "history.json", json.dumps(history, indent=2) + "\n")
+        with atomic_open(out / "state.pt") as f:
+            torch.save(state, f)
+        print(
+            f"epoch {epoch}: loss {loss:.4f} | {_summary(result)} | {history[-1]['seconds']:.1f} s",
+            flush=True,
+        )
+
+    def close(self) -> None:
+        """Flush and close TensorBoard."""
+        self.writer.close()
 
 
 # --------------------------------------------------------------------------- command line
