@@ -19,8 +19,8 @@ from annotate.server import Preannotation
 from gtd.io import read_raw
 from gtd.masks import unpack_masks
 from gtd.taxonomy import class_index
-from tests.annotate.conftest import Live, make_dataset, serving
-from tests.annotate.test_server import RECT_A, RECT_B, square_predictor
+from tests.annotate.live_server import RECT_A, RECT_B, Live, serving, square_predictor
+from tests.tiny_data import make_image_dataset
 
 pytestmark = pytest.mark.browser
 
@@ -59,7 +59,7 @@ def preannotation() -> Preannotation | None:
 
 @pytest.fixture
 def server(tmp_path: Path, preannotation: Preannotation | None) -> Iterator[Live]:
-    with serving(make_dataset(tmp_path / "ds"), preannotation=preannotation) as live:
+    with serving(make_image_dataset(tmp_path / "ds"), preannotation=preannotation) as live:
         yield live
 
 

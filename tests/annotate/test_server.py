@@ -22,10 +22,10 @@ from gtd.io import encode_png, read_raw, write_png
 from gtd.labelme import doc_masks, read_labelme
 from gtd.masks import unpack_masks
 from gtd.taxonomy import GRASP_TYPES, IGNORE_BIT, class_index
-from tests.annotate.conftest import HEIGHT, WIDTH, Live, make_dataset, make_image, serving
-
-RECT_A = [[10, 10], [40, 10], [40, 30], [10, 30]]  # 31 x 21 pixels, centres on integers
-RECT_B = [[30, 20], [60, 20], [60, 50], [30, 50]]  # 31 x 31, overlaps RECT_A in 11 x 11
+from tests.annotate.live_server import RECT_A, RECT_B, Live, serving, square_predictor
+from tests.tiny_data import IMAGE_HEIGHT as HEIGHT
+from tests.tiny_data import IMAGE_WIDTH as WIDTH
+from tests.tiny_data import make_image, make_image_dataset
 
 
 def doc(*shapes: tuple[str, Any], **extra: Any) -> dict[str, Any]:
@@ -463,14 +463,6 @@ def test_symlinked_label_folder_out_of_root_is_not_written(live: Live, tmp_path:
 
 
 # ------------------------------------------------------------------ pre-annotation
-def square_predictor(image: np.ndarray, depth: np.ndarray | None = None) -> np.ndarray:
-    """probs (6, H, W): pinch 0.9 in rows 10..29, cols 20..49; large_wrap 0.3 everywhere."""
-    probs = np.zeros((6, *image.shape[:2]), np.float32)
-    probs[class_index("pinch"), 10:30, 20:50] = 0.9
-    probs[class_index("large_wrap")] = 0.3
-    return probs
-
-
 def test_preannotate_proposes_thresholded_polygons(dataset: Path) -> None:
     with serving(
         dataset, preannotation=Preannotation(predictor=square_predictor, threshold=0.5)
@@ -549,7 +541,7 @@ def test_preannotate_without_checkpoint_is_not_found(live: Live) -> None:
 
 
 def test_dataset_with_existing_yaml_is_used_as_is(tmp_path: Path) -> None:
-    root = make_dataset(tmp_path / "ds", ids=("x",))
+    root = make_image_dataset(tmp_path / "ds", ids=("x",))
     text = (root / "dataset.yaml").read_text()
     assert prepare_root(root) == (root, [])
     assert (root / "dataset.yaml").read_text() == text

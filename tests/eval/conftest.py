@@ -6,9 +6,9 @@ from pathlib import Path
 
 import pytest
 
-from tests.eval.tiny_data import make_dataset
+from tests.tiny_data import make_mask_dataset
 
 
 @pytest.fixture
 def tiny_dataset(tmp_path: Path) -> Path:
-    return make_dataset(tmp_path / "data")
+    return make_mask_dataset(tmp_path / "data")

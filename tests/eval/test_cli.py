@@ -16,7 +16,8 @@ from eval.metrics import MultiLabelMeter, ThresholdSweep
 from gtd.dataset import read_sample, write_splits
 from gtd.io import write_png
 from gtd.masks import pack_masks
-from tests.eval.tiny_data import TEST_IDS, TRAIN_IDS
+from tests.tiny_data import MASK_TEST_IDS as TEST_IDS
+from tests.tiny_data import MASK_TRAIN_IDS as TRAIN_IDS
 
 
 def _noisy_probs(masks: np.ndarray, rng: np.random.Generator) -> np.ndarray:

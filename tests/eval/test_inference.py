@@ -18,7 +18,8 @@ from eval.inference import (
 from eval.metrics import MultiLabelMeter
 from gtd.dataset import read_sample
 from gtd.io import DatasetError
-from tests.eval.tiny_data import TEST_IDS, TRAIN_IDS
+from tests.tiny_data import MASK_TEST_IDS as TEST_IDS
+from tests.tiny_data import MASK_TRAIN_IDS as TRAIN_IDS
 
 NORM = {"mean": [0.5, 0.4, 0.3], "std": [0.2, 0.25, 0.3]}
 

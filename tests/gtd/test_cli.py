@@ -9,7 +9,7 @@ import pytest
 from gtd.cli import main
 from gtd.dataset import list_ids, read_masks, read_split
 from gtd.io import write_png
-from tests.conftest import make_tiny_dataset
+from tests.tiny_data import make_tiny_dataset
 
 
 @pytest.fixture

@@ -10,7 +10,7 @@ from gtd.dataset import create_dataset, read_split, write_sample, write_splits
 from gtd.io import DatasetError
 from gtd.taxonomy import NUM_CLASSES, class_index
 from gtd.transforms import eval_transforms, train_transforms
-from tests.conftest import make_tiny_dataset
+from tests.tiny_data import make_tiny_dataset
 
 
 @pytest.fixture(scope="module")

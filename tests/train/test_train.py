@@ -12,7 +12,7 @@ import pytest
 import torch
 
 from gtd.config import ConfigError, load_config
-from tests.conftest import make_tiny_dataset
+from tests.tiny_data import make_tiny_dataset
 from train.config import NAMED_CONFIGS, TrainConfig
 from train.train import TrainingError, lr_factor, main, multilabel_loss, run, train_one_epoch
 
