@@ -18,6 +18,7 @@ from gtd.labelme import (
     check_points_in_image,
     doc_from_polygons,
     doc_masks,
+    labelme_from_masks,
     parse_labelme,
     read_labelme,
     to_dict,
@@ -429,3 +430,16 @@ def test_doc_from_polygons_and_write_read(tmp_path):
     assert [s.label for s in back.shapes] == ["power", "tripod"]
     np.testing.assert_array_equal(doc_masks(back), doc_masks(doc))
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a.json"]
+
+
+def test_labelme_polygons_trace_the_masks():
+    masks = np.zeros((len(GRASP_TYPES), 30, 40), bool)
+    masks[0, 5:20, 5:25] = True
+    masks[4, 10:28, 15:35] = True  # overlaps type 0
+    doc = labelme_from_masks(masks, image_path="../images/x.png", extra={"note": 1})
+    assert {s.label for s in doc.shapes} == {"large_wrap", "precision"}
+    assert doc.extra["note"] == 1 and (doc.image_height, doc.image_width) == (30, 40)
+    back = doc_masks(doc)
+    for k in (0, 4):
+        inter = (back[k] & masks[k]).sum()
+        assert inter / (back[k] | masks[k]).sum() > 0.95

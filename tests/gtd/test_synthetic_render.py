@@ -1,4 +1,4 @@
-"""Tests for the synthetic renderer (gtd.synthetic_scene, gtd.synthetic_render, gtd.offscreen): exact masks from segmentation, determinism, geometry, physics sanity."""
+"""Tests for gtd.synthetic_scene and gtd.synthetic_render: exact masks, determinism, geometry, physics."""
 
 import dataclasses
 
@@ -7,9 +7,7 @@ import numpy as np
 import pytest
 
 from gtd.camera import Camera
-from gtd.labelme import doc_masks, labelme_from_masks
 from gtd.objects import OBJECTS, part_grasp_bits
-from gtd.offscreen import SYSTEM_PACKAGES, RenderError, choose_backend, masks_from_geom_ids
 from gtd.synthetic_render import SyntheticRenderer
 from gtd.synthetic_scene import (
     Look,
@@ -208,41 +206,3 @@ def test_config_is_validated():
         SceneConfig(min_objects=3, max_objects=2)
     with pytest.raises(ValueError, match="too small"):
         SceneConfig(width=4)
-
-
-def test_masks_from_geom_ids_on_a_hand_made_image():
-    ids = np.array([[-1, 0, 1], [2, 2, -1]])
-    bits = np.array([0b000001, 0b101000, 0], np.uint8)
-    masks = masks_from_geom_ids(ids, bits)
-    assert masks.shape == (NUM_CLASSES, 2, 3)
-    np.testing.assert_array_equal(masks[0], [[0, 1, 0], [0, 0, 0]])
-    np.testing.assert_array_equal(masks[3], [[0, 0, 1], [0, 0, 0]])
-    np.testing.assert_array_equal(masks[5], [[0, 0, 1], [0, 0, 0]])
-    assert masks.sum() == 3
-    np.testing.assert_array_equal(ids, [[-1, 0, 1], [2, 2, -1]])  # input untouched
-
-
-def test_labelme_polygons_trace_the_masks():
-    masks = np.zeros((NUM_CLASSES, 30, 40), bool)
-    masks[0, 5:20, 5:25] = True
-    masks[4, 10:28, 15:35] = True  # overlaps type 0
-    doc = labelme_from_masks(masks, image_path="../images/x.png", extra={"note": 1})
-    assert {s.label for s in doc.shapes} == {"large_wrap", "precision"}
-    assert doc.extra["note"] == 1 and (doc.image_height, doc.image_width) == (30, 40)
-    back = doc_masks(doc)
-    for k in (0, 4):
-        inter = (back[k] & masks[k]).sum()
-        assert inter / (back[k] | masks[k]).sum() > 0.95
-
-
-def test_backend_choice_falls_back_and_explains_failure():
-    assert (
-        choose_backend(["egl", "osmesa"], probe=lambda b: None if b == "osmesa" else "no display")
-        == "osmesa"
-    )
-    with pytest.raises(RenderError) as err:
-        choose_backend(["egl", "osmesa"], probe=lambda b: f"{b} missing")
-    message = str(err.value)
-    assert "egl: egl missing" in message and "osmesa: osmesa missing" in message
-    for pkg in SYSTEM_PACKAGES.values():
-        assert pkg in message
