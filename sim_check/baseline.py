@@ -32,7 +32,7 @@ from sim_check.planner import (
     perturb,
     search,
 )
-from sim_check.scene import Scene
+from sim_check.scene import TrialScene
 
 OFFSET = 0.07
 JITTER = 0.03
@@ -40,7 +40,7 @@ TILT = math.radians(10)
 
 
 def sample_surface(
-    scene: Scene, rng: np.random.Generator, *, tries: int = 1000
+    scene: TrialScene, rng: np.random.Generator, *, tries: int = 1000
 ) -> tuple[np.ndarray, np.ndarray]:
     """A random surface point of the object with its outward unit normal.
 
@@ -70,7 +70,7 @@ def sample_surface(
     raise RuntimeError(f"no ray of {tries} hit the object")
 
 
-def baseline_candidates(scene: Scene, rng: np.random.Generator) -> Iterator[Grasp]:
+def baseline_candidates(scene: TrialScene, rng: np.random.Generator) -> Iterator[Grasp]:
     """Random-normal grasps, forever: power pre-shape, palm along the normal at 0.07 m +- jitter.
 
     Args:
@@ -93,7 +93,7 @@ def baseline_candidates(scene: Scene, rng: np.random.Generator) -> Iterator[Gras
 
 
 def plan_baseline(
-    scene: Scene,
+    scene: TrialScene,
     *,
     rng: np.random.Generator,
     max_attempts: int = 40,

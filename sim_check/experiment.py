@@ -60,7 +60,7 @@ if TYPE_CHECKING:
     from sim_check.analysis import Omega
     from sim_check.analyze import Network
     from sim_check.planner import PlanResult
-    from sim_check.scene import Scene, SceneRenderer
+    from sim_check.scene import TrialRenderer, TrialScene
 
 
 class ExperimentError(ValueError):
@@ -111,7 +111,7 @@ def _network(path: str) -> Network:
 
 
 def _probs(
-    frame: dict[str, np.ndarray], scene: Scene, network: Network | None
+    frame: dict[str, np.ndarray], scene: TrialScene, network: Network | None
 ) -> tuple[np.ndarray, list[float] | None]:
     """Grasp-type maps of a frame and their thresholds: the network's, or ground truth if None."""
     from sim_check.analyze import network_probs
@@ -132,14 +132,14 @@ def run_trial(spec: TrialSpec) -> list[Row]:
     from sim_check.baseline import plan_baseline
     from sim_check.hands import get_hand
     from sim_check.planner import plan_from_prior
-    from sim_check.scene import Scene, SceneRenderer, trial_camera
+    from sim_check.scene import TrialRenderer, TrialScene, trial_camera
 
     # torch (with its own LLVM, via triton) must load before Mesa's EGL/llvmpipe or it crashes
     network = None if spec.oracle else _network(str(spec.checkpoint))
     xy, yaw = placement(spec.seed, spec.object, spec.trial)
     camera = trial_camera(width=spec.width, height=spec.height)
-    scene = Scene(get_hand(spec.hand), OBJECTS[spec.object], xy=xy, yaw=yaw, camera=camera)
-    renderer = SceneRenderer(scene)
+    scene = TrialScene(get_hand(spec.hand), OBJECTS[spec.object], xy=xy, yaw=yaw, camera=camera)
+    renderer = TrialRenderer(scene)
     try:
         scene.reset()
         frame = renderer.render()
@@ -196,8 +196,8 @@ def run_trial(spec: TrialSpec) -> list[Row]:
 
 def _snapshot(
     spec: TrialSpec,
-    scene: Scene,
-    renderer: SceneRenderer,
+    scene: TrialScene,
+    renderer: TrialRenderer,
     frame: dict[str, np.ndarray],
     omega: Omega,
     results: tuple[PlanResult, PlanResult],

@@ -29,7 +29,7 @@ import numpy as np
 
 from gtd.camera import Camera
 from sim_check.quality import grasp_quality
-from sim_check.scene import Scene
+from sim_check.scene import TrialScene
 
 
 @dataclass(frozen=True)
@@ -312,7 +312,7 @@ def perturb(
 
 
 def _set_finger_ctrl(
-    scene: Scene, closing: list[int], s: np.ndarray, open_ctrl: np.ndarray
+    scene: TrialScene, closing: list[int], s: np.ndarray, open_ctrl: np.ndarray
 ) -> None:
     for k, fi in enumerate(closing):
         finger = scene.hand.fingers[fi]
@@ -321,7 +321,7 @@ def _set_finger_ctrl(
         scene.data.ctrl[ids] = target
 
 
-def _set_joints_to_ctrl(scene: Scene) -> None:
+def _set_joints_to_ctrl(scene: TrialScene) -> None:
     """Start the fingers at their pre-shape (position actuators on joints: qpos = ctrl)."""
     m, d = scene.model, scene.data
     for a in range(m.nu):
@@ -355,7 +355,7 @@ def _merged_contacts(c: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
 
 
 def execute(
-    scene: Scene,
+    scene: TrialScene,
     grasp: Grasp,
     *,
     config: AttemptConfig | None = None,
@@ -470,7 +470,7 @@ def _rank(feasible: list[AttemptResult]) -> tuple[AttemptResult, ...]:
 
 
 def search(
-    scene: Scene,
+    scene: TrialScene,
     candidates: Iterable[Grasp],
     *,
     method: str,
@@ -517,7 +517,7 @@ def search(
     )
 
 
-def table_clearance(scene: Scene, grasp: Grasp, *, distmax: float = 0.05) -> float:
+def table_clearance(scene: TrialScene, grasp: Grasp, *, distmax: float = 0.05) -> float:
     """Smallest distance (m) between the hand's palm and the table at the grasp's pre-grasp pose.
 
     A kinematic check (the hand is put there in its open pre-shape and `mj_forward` runs; no time
@@ -570,7 +570,7 @@ def tilted_towards_table(grasp: Grasp, pivot: np.ndarray, angle: float) -> Grasp
 
 
 def clear_pregrasp(
-    scene: Scene,
+    scene: TrialScene,
     grasp: Grasp,
     pivot: np.ndarray,
     *,
@@ -687,7 +687,7 @@ def local_search_candidates(
 
 
 def plan_from_prior(
-    scene: Scene,
+    scene: TrialScene,
     depth: np.ndarray,
     point_xy: tuple[float, float],
     grasp_type: str,

@@ -72,7 +72,7 @@ def _scene_xml(obj: ObjectSpec, *, xy: tuple[float, float], yaw: float, camera: 
 """
 
 
-class Scene:
+class TrialScene:
     """A compiled trial scene with its bookkeeping; `reset()` returns it to the settled start.
 
     Attributes:
@@ -253,14 +253,14 @@ class Scene:
         return tuple(np.round(self._qpos0[adr : adr + 7], 9).tolist())
 
 
-class SceneRenderer:
+class TrialRenderer:
     """Offscreen RGB, depth and segmentation of a scene from its camera.
 
     The renderer's own `gtd.offscreen.OffscreenRenderer` (EGL or OSMesa, chosen and probed there)
     draws the scene's camera, which is the model's camera 0.
     """
 
-    def __init__(self, scene: Scene) -> None:
+    def __init__(self, scene: TrialScene) -> None:
         if scene.model.camera("cam").id != 0:
             raise ValueError("the scene camera must be the model's camera 0")
         self.scene = scene
@@ -282,11 +282,11 @@ class SceneRenderer:
         return {"image": image, "depth": depth, "geom": geom}
 
 
-def oracle_masks(geom: np.ndarray, scene: Scene) -> np.ndarray:
+def oracle_masks(geom: np.ndarray, scene: TrialScene) -> np.ndarray:
     """Ground-truth grasp-type masks of the object from a segmentation frame.
 
     Args:
-        geom: (H, W) int32 geom id per pixel, as `SceneRenderer.render()["geom"]`.
+        geom: (H, W) int32 geom id per pixel, as `TrialRenderer.render()["geom"]`.
         scene: the scene it was rendered from.
 
     Returns:

@@ -10,7 +10,7 @@ import pytest
 from gtd.objects import OBJECTS
 from gtd.taxonomy import GRASP_TYPES
 from sim_check.hands import HAND_NAMES, finger_table, fingers_for, get_hand
-from sim_check.scene import Scene
+from sim_check.scene import TrialScene
 
 HAS_SHADOW = importlib.util.find_spec("gymnasium_robotics") is not None
 HANDS = [
@@ -26,7 +26,7 @@ HANDS = [
 
 @pytest.mark.parametrize("name", HANDS)
 def test_scene_steps_without_warnings_while_fingers_close(name):
-    scene = Scene(get_hand(name), OBJECTS["tomato_soup_can"], xy=(0.02, -0.01), yaw=0.5)
+    scene = TrialScene(get_hand(name), OBJECTS["tomato_soup_can"], xy=(0.02, -0.01), yaw=0.5)
     m, d = scene.model, scene.data
     scene.reset()
     # the hand in the air beside the can, then every finger driven to full closure
@@ -92,7 +92,7 @@ def test_finger_table_lists_every_grasp_type():
 def test_the_palm_contact_point_lies_on_the_palm_surface_facing_out(name):
     """The site `palm_centre` (from which pre-grasp offsets are measured) sits on the palm's
     collision surface, its z axis pointing away from the palm."""
-    scene = Scene(get_hand(name), OBJECTS["tomato_soup_can"])
+    scene = TrialScene(get_hand(name), OBJECTS["tomato_soup_can"])
     scene.reset()
     scene.place_hand(np.array([0.3, 0.3, 0.4]), np.eye(3))
     pos, rot = scene.palm_pose()

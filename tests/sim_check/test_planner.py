@@ -22,7 +22,7 @@ from sim_check.planner import (
     search,
     table_clearance,
 )
-from sim_check.scene import Scene, SceneRenderer, trial_camera
+from sim_check.scene import TrialRenderer, TrialScene, trial_camera
 
 HAS_SHADOW = importlib.util.find_spec("gymnasium_robotics") is not None
 SOUP_R = 0.033
@@ -47,7 +47,7 @@ def side_grasp(hand_name: str, shift=(0.0, 0.0, 0.0)):
     ],
 )
 def test_known_good_grasp_lifts_the_soup_can_and_the_same_grasp_in_the_air_fails(hand_name):
-    scene = Scene(get_hand(hand_name), OBJECTS["tomato_soup_can"])
+    scene = TrialScene(get_hand(hand_name), OBJECTS["tomato_soup_can"])
     good = execute(scene, side_grasp(hand_name))
     assert good.success
     assert good.rise > 0.08
@@ -61,7 +61,7 @@ def test_known_good_grasp_lifts_the_soup_can_and_the_same_grasp_in_the_air_fails
 
 
 def test_search_stops_at_the_first_feasible_grasp_and_counts_attempts():
-    scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
     air = side_grasp("gripper", shift=(0.0, 0.12, 0.0))
     good = side_grasp("gripper")
     cfg = AttemptConfig()
@@ -98,8 +98,8 @@ def test_perturb_pivots_about_the_surface_point():
 
 def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
     camera = trial_camera(width=320, height=240)
-    scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
-    renderer = SceneRenderer(scene)
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
+    renderer = TrialRenderer(scene)
     try:
         frame = renderer.render()
     finally:
@@ -119,7 +119,7 @@ def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
 def test_the_baseline_stand_off_approaches_to_the_first_touch():
     """The baseline's palm starts 7 cm off the surface and moves in until it touches; the same
     pose without the guarded move closes the fingers on nothing."""
-    scene = Scene(get_hand("shadow"), OBJECTS["tomato_soup_can"])
+    scene = TrialScene(get_hand("shadow"), OBJECTS["tomato_soup_can"])
     rot = palm_frame(np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
     point = np.array([SOUP_R, 0.0, 0.05])
     guarded = grasp_at("power", point, rot, OFFSET, guarded=True)
@@ -139,7 +139,7 @@ def test_the_baseline_stand_off_approaches_to_the_first_touch():
 
 
 def test_baseline_grasps_stand_off_the_surface_from_the_palm_contact_point():
-    scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
     for g in [
         next(it) for it in [baseline_candidates(scene, np.random.default_rng(1))] for _ in range(20)
     ]:
@@ -155,7 +155,7 @@ def test_baseline_grasps_stand_off_the_surface_from_the_palm_contact_point():
 
 
 def test_a_side_pregrasp_on_a_low_can_is_tilted_until_the_palm_clears_the_table():
-    scene = Scene(get_hand("gripper"), OBJECTS["tuna_fish_can"])
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tuna_fish_can"])
     point = np.array([0.0425, 0.0, 0.0165])  # the mantle of the 33 mm high can, from +x
     side = grasp_at("precision", point, palm_frame(np.array([-1.0, 0.0, 0.0])), 0.03)
     assert table_clearance(scene, side) < 0.0  # the palm would be in the table

@@ -7,20 +7,20 @@ import pytest
 
 from gtd.objects import OBJECTS, YCB6, part_grasp_bits
 from sim_check.hands import get_hand
-from sim_check.scene import PARK, Scene, SceneRenderer, oracle_masks, trial_camera
+from sim_check.scene import PARK, TrialRenderer, TrialScene, oracle_masks, trial_camera
 
 
 @pytest.fixture(scope="module")
 def can_frame():
     """The gripper's soup-can scene and one 160x120 frame of it."""
-    scene = Scene(
+    scene = TrialScene(
         get_hand("gripper"),
         OBJECTS["tomato_soup_can"],
         xy=(0.03, -0.02),
         yaw=0.4,
         camera=trial_camera(width=160, height=120),
     )
-    renderer = SceneRenderer(scene)
+    renderer = TrialRenderer(scene)
     try:
         frame = renderer.render()
     finally:
@@ -78,7 +78,7 @@ def test_oracle_masks_label_the_object_parts_only(can_frame):
 
 @pytest.mark.parametrize("name", YCB6)
 def test_a_settled_scene_steps_without_warnings_and_the_object_stays(name):
-    scene = Scene(get_hand("gripper"), OBJECTS[name], xy=(0.01, 0.02), yaw=1.0)
+    scene = TrialScene(get_hand("gripper"), OBJECTS[name], xy=(0.01, 0.02), yaw=1.0)
     m, d = scene.model, scene.data
     scene.reset()
     for _ in range(250):
@@ -90,7 +90,7 @@ def test_a_settled_scene_steps_without_warnings_and_the_object_stays(name):
 
 
 def test_reset_restores_the_object_pose_and_parks_the_hand():
-    scene = Scene(get_hand("gripper"), OBJECTS["chips_can"], xy=(-0.02, 0.01), yaw=-0.3)
+    scene = TrialScene(get_hand("gripper"), OBJECTS["chips_can"], xy=(-0.02, 0.01), yaw=-0.3)
     m, d = scene.model, scene.data
     start = scene.state_key()
     qpos0 = d.qpos.copy()
