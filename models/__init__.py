@@ -1,40 +1,106 @@
 """Networks (DeepLab, SegNet, a small fast model) behind one `build_model`, checkpoints as plain
-dicts, and export to ONNX / TorchScript with a model card. Imports `gtd` only."""
+dicts, export to ONNX / TorchScript with a model card, and `load_predictor`, the one way every
+consumer runs a trained model. Imports `gtd` only.
 
-from models.checkpoint import (
-    FORMAT_VERSION,
-    CheckpointError,
-    load_checkpoint,
-    model_from_checkpoint,
-    read_checkpoint,
-    save_checkpoint,
-)
-from models.networks import (
-    WeightsError,
-    build_model,
-    count_parameters,
-    list_models,
-    load_backbone_weights,
-    model_options,
-)
-from models.predict import default_normalization, predict_probs, to_input
-from models.pretrained import bundled_mobilenet_v2_weights  # also registers lraspp_mobilenet_v2
+Names load on first use (PEP 562), so `models.load_predictor` of an ONNX export, or the threshold
+parser, do not import torch.
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING, Any
+
+_EXPORTS = {
+    "FORMAT_VERSION": "models.checkpoint",
+    "CheckpointError": "models.checkpoint",
+    "load_checkpoint": "models.checkpoint",
+    "model_from_checkpoint": "models.checkpoint",
+    "read_checkpoint": "models.checkpoint",
+    "save_checkpoint": "models.checkpoint",
+    "WeightsError": "models.networks",
+    "build_model": "models.networks",
+    "count_parameters": "models.networks",
+    "list_models": "models.networks",
+    "load_backbone_weights": "models.networks",
+    "model_options": "models.networks",
+    "default_normalization": "models.predict",
+    "predict_probs": "models.predict",
+    "to_input": "models.predict",
+    "bundled_mobilenet_v2_weights": "models.pretrained",
+    "Predictor": "models.predictor",
+    "PredictorError": "models.predictor",
+    "Size": "models.predictor",
+    "input_size_of": "models.predictor",
+    "load_predictor": "models.predictor",
+    "predictor_from_model": "models.predictor",
+    "resolve_thresholds": "models.thresholds",
+}
 
 __all__ = [
     "FORMAT_VERSION",
     "CheckpointError",
+    "Predictor",
+    "PredictorError",
+    "Size",
     "WeightsError",
     "build_model",
     "bundled_mobilenet_v2_weights",
     "count_parameters",
     "default_normalization",
+    "input_size_of",
     "list_models",
     "load_backbone_weights",
     "load_checkpoint",
+    "load_predictor",
     "model_from_checkpoint",
     "model_options",
     "predict_probs",
+    "predictor_from_model",
     "read_checkpoint",
+    "resolve_thresholds",
     "save_checkpoint",
     "to_input",
 ]
+
+if TYPE_CHECKING:
+    from models.checkpoint import (
+        FORMAT_VERSION,
+        CheckpointError,
+        load_checkpoint,
+        model_from_checkpoint,
+        read_checkpoint,
+        save_checkpoint,
+    )
+    from models.networks import (
+        WeightsError,
+        build_model,
+        count_parameters,
+        list_models,
+        load_backbone_weights,
+        model_options,
+    )
+    from models.predict import default_normalization, predict_probs, to_input
+    from models.predictor import (
+        Predictor,
+        PredictorError,
+        Size,
+        input_size_of,
+        load_predictor,
+        predictor_from_model,
+    )
+    from models.pretrained import bundled_mobilenet_v2_weights
+    from models.thresholds import resolve_thresholds
+
+
+def __getattr__(name: str) -> Any:
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module 'models' has no attribute {name!r}")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value  # later lookups skip this function
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *_EXPORTS])

@@ -14,6 +14,8 @@ Keys (format version 1):
     config, metrics the training config and results (plain dicts) or None
     extra           plain values/tensors for the caller, or None
     backbone_weights  name of the weights file the backbone started from, or None
+    input_size      [h, w] the network was trained at, or None (optional key; older files have
+                    the gtd-train config's data.size)
     torch_version, created (UTC ISO time)
 Optimizer and scheduler state belong in the trainer's own file, not here.
 """
@@ -34,8 +36,10 @@ from torch import nn
 
 from gtd.io import atomic_open
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
+from gtd.transforms import default_normalization
 from models.networks import build_model, list_models
-from models.predict import check_normalization, default_normalization
+from models.predictor import check_normalization
+from models.thresholds import resolve_thresholds
 
 FORMAT_VERSION = 1
 REQUIRED_KEYS = (
@@ -72,9 +76,10 @@ def save_checkpoint(
     model_kwargs: Mapping[str, Any],
     config: Any = None,
     metrics: Mapping[str, Any] | None = None,
-    thresholds: Sequence[float] | None = None,
+    thresholds: float | Sequence[float] | None = None,
     normalization: Mapping[str, Sequence[float]] | None = None,
     extra: Mapping[str, Any] | None = None,
+    input_size: Sequence[int] | None = None,
 ) -> dict[str, Any]:
     """Write a model checkpoint atomically (temp file + os.replace) and return the dict written.
 
@@ -85,9 +90,11 @@ def save_checkpoint(
         model_kwargs: the `build_model` options it was built with (num_classes, in_channels, ...).
         config: the training config, a dict or dataclass of plain values.
         metrics: evaluation results, plain values.
-        thresholds: per-class thresholds, default 0.5 each.
+        thresholds: per-class thresholds (one number for all), default 0.5 each.
         normalization: {"mean", "std"}, default `default_normalization(in_channels)`.
         extra: more plain values or tensors.
+        input_size: (h, w) the network was trained at, stored as "input_size" (what
+            `models.load_predictor` resizes frames to); None records none.
 
     Raises:
         ValueError: unknown model, inconsistent thresholds/normalization.
@@ -119,6 +126,7 @@ def save_checkpoint(
         "metrics": _plain(metrics, "metrics"),
         "extra": _plain(extra, "extra"),
         "backbone_weights": Path(weights).name if weights is not None else None,
+        "input_size": _input_size(input_size),
         "torch_version": str(torch.__version__),
         "created": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
     }
@@ -228,12 +236,16 @@ def _unwrap(model: nn.Module) -> nn.Module:
     return model
 
 
-def _thresholds(thresholds: Sequence[float] | None, num_classes: int) -> list[float]:
-    if thresholds is None:
-        return [0.5] * num_classes
-    values = [float(t) for t in thresholds]
-    if len(values) != num_classes or not all(0.0 <= t <= 1.0 for t in values):
-        raise ValueError(f"thresholds must be {num_classes} numbers in [0, 1], got {values}")
+def _thresholds(thresholds: float | Sequence[float] | None, num_classes: int) -> list[float]:
+    return [float(t) for t in resolve_thresholds(thresholds, num_classes=num_classes)]
+
+
+def _input_size(size: Sequence[int] | None) -> list[int] | None:
+    if size is None:
+        return None
+    values = [int(v) for v in size]
+    if len(values) != 2 or min(values) < 1:
+        raise ValueError(f"input_size must be (height, width) of positive integers, got {size!r}")
     return values
 
 

@@ -37,6 +37,7 @@ from torch import Tensor, nn
 from gtd.io import atomic_write_text
 from models.checkpoint import CheckpointError, load_checkpoint
 from models.networks import WeightsError, count_parameters
+from models.predictor import input_size_of
 
 FORMATS = ("onnx", "torchscript")
 FILENAMES = {"onnx": "model.onnx", "torchscript": "model.ts"}
@@ -309,6 +310,8 @@ def model_card(
             )
             + "then (x - mean) / std per channel",
             "normalization": _jsonable(ckpt["normalization"]),
+            # the size the network was trained at: `models.load_predictor` resizes frames to it
+            "trained_size": list(trained) if (trained := input_size_of(ckpt)) else None,
         },
         "output": {
             "name": OUTPUT_NAME,

@@ -472,3 +472,8 @@ def segnet_vgg16(
         load_backbone_weights(holder, weights)
     _adapt_first_conv(encoder[0], "0", in_channels, pretrained=weights is not None)
     return SegNet(encoder, num_classes)
+
+
+# The offline-ImageNet variants register themselves; importing them here keeps `list_models()`
+# complete whichever module is imported first.
+import models.pretrained  # noqa: E402, F401  (circular on purpose: it needs `register` above)

@@ -16,32 +16,9 @@ import torch
 from torch import nn
 
 from gtd.transforms import ToTensor, default_normalization
+from models.predictor import check_normalization
 
 __all__ = ["check_normalization", "default_normalization", "predict_probs", "to_input"]
-
-
-def check_normalization(
-    normalization: Mapping[str, Sequence[float]], *, in_channels: int
-) -> dict[str, list[float]]:
-    """Validate a {"mean": [...], "std": [...]} dict and return it as plain float lists.
-
-    Raises:
-        ValueError: missing keys, wrong lengths, non-finite values or std <= 0.
-    """
-    try:
-        mean = [float(v) for v in normalization["mean"]]
-        std = [float(v) for v in normalization["std"]]
-    except (KeyError, TypeError, ValueError) as exc:
-        raise ValueError(
-            f"normalization must be {{'mean': [...], 'std': [...]}} of numbers: {exc}"
-        ) from None
-    if len(mean) != in_channels or len(std) != in_channels:
-        raise ValueError(
-            f"normalization has {len(mean)} means and {len(std)} stds for {in_channels} input channels"
-        )
-    if not all(np.isfinite(mean)) or not all(np.isfinite(s) and s > 0 for s in std):
-        raise ValueError(f"normalization needs finite means and positive stds, got {mean}, {std}")
-    return {"mean": mean, "std": std}
 
 
 def to_input(

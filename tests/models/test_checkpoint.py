@@ -154,7 +154,7 @@ def test_save_rejects_values_that_would_not_load(tmp_path):
             **kwargs,
             config={"optimizer": torch.optim.SGD([nn.Parameter(torch.ones(1))], lr=1)},
         )
-    with pytest.raises(ValueError, match="thresholds must be 6 numbers"):
+    with pytest.raises(ValueError, match="thresholds must be one number or 6 numbers"):
         save_checkpoint(tmp_path / "a.pt", **kwargs, thresholds=[0.5] * 5)
     with pytest.raises(ValueError, match="normalization has 4 means"):
         save_checkpoint(

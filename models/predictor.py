@@ -1,0 +1,603 @@
+"""One contract for a loaded model: `load_predictor(path)` -> `Predictor`.
+
+A `Predictor` holds a network (a PyTorch module rebuilt from a `gtd-train` checkpoint, or an ONNX
+Runtime session of a `gtd-export` folder) with everything its output depends on: the registry
+name, input channels, normalisation, per-class thresholds, class names and the input size it was
+trained at, all checked once when it is loaded. Every model consumer (gtd-eval, gtd-analyze,
+gtd-sim-check, gtd-annotate, train's evaluation) goes through it:
+
+    predictor = models.load_predictor("runs/quickstart/best.pt")   # or an export folder
+    probs = predictor.probs(image, depth)                          # (6, H, W) float32
+
+`probs` runs the network at the size it was trained at (the normalised input resized to it,
+colour bilinear and depth nearest; the output resized back to the frame bilinearly), or at the
+frame's own size with `size="native"`, or at any (h, w). PyTorch resizes the logits, ONNX Runtime
+the probabilities (the sigmoid is inside the exported graph). This module imports neither torch
+nor onnxruntime until a model of that kind is loaded, so light commands stay light.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Literal
+
+import numpy as np
+
+from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
+from models.thresholds import resolve_thresholds
+
+if TYPE_CHECKING:
+    import torch
+    from torch import nn
+
+__all__ = [
+    "CARD_FORMAT",
+    "Predictor",
+    "PredictorError",
+    "Size",
+    "check_normalization",
+    "input_size_of",
+    "load_predictor",
+    "predictor_from_model",
+]
+
+Size = Literal["trained", "native"] | tuple[int, int]
+"""Network input size: "trained" (the training input size, else the frame's), "native" (the
+frame's own size), or (h, w)."""
+CARD_FORMAT = "gtd-model-card-v1"
+_BACKENDS = ("torch", "onnx")
+
+
+class PredictorError(ValueError):
+    """A model file or folder that cannot be used, or an input it cannot take; names the file.
+
+    Attributes:
+        path: the checkpoint or export folder (None when the problem is not a file's).
+        reason: the problem, without the path.
+    """
+
+    def __init__(self, path: str | os.PathLike[str] | None, reason: str) -> None:
+        self.path = None if path is None else os.fspath(path)
+        self.reason = reason
+        super().__init__(reason if path is None else f"{self.path}: {reason}")
+
+
+def check_normalization(
+    normalization: Mapping[str, Sequence[float]], *, in_channels: int
+) -> dict[str, list[float]]:
+    """Validate a {"mean": [...], "std": [...]} dict and return it as plain float lists.
+
+    Raises:
+        ValueError: missing keys, wrong lengths, non-finite values or std <= 0.
+    """
+    try:
+        mean = [float(v) for v in normalization["mean"]]
+        std = [float(v) for v in normalization["std"]]
+    except (KeyError, TypeError, ValueError) as exc:
+        raise ValueError(
+            f"normalization must be {{'mean': [...], 'std': [...]}} of numbers: {exc}"
+        ) from None
+    if len(mean) != in_channels or len(std) != in_channels:
+        raise ValueError(
+            f"normalization has {len(mean)} means and {len(std)} stds for {in_channels} input channels"
+        )
+    if not all(math.isfinite(m) for m in mean) or not all(math.isfinite(s) and s > 0 for s in std):
+        raise ValueError(f"normalization needs finite means and positive stds, got {mean}, {std}")
+    return {"mean": mean, "std": std}
+
+
+def input_size_of(record: Mapping[str, Any]) -> tuple[int, int] | None:
+    """The (h, w) a checkpoint's (or model card's) network was trained at, if it records one.
+
+    Looks at "input_size", then the gtd-train config's data.size (a card keeps it under
+    training.config).
+
+    Raises:
+        ValueError: a recorded size that is not two positive integers.
+    """
+    size = record.get("input_size")
+    if size is None:
+        config = record.get("config")
+        if config is None and isinstance(record.get("training"), Mapping):
+            config = record["training"].get("config")
+        data = config.get("data") if isinstance(config, Mapping) else None
+        size = data.get("size") if isinstance(data, Mapping) else None
+    if size is None:
+        return None
+    try:
+        h, w = (int(v) for v in size)
+    except (TypeError, ValueError):
+        raise ValueError(f"input size {size!r} is not (height, width)") from None
+    if h < 1 or w < 1:
+        raise ValueError(f"input size {size!r} must be positive")
+    return h, w
+
+
+class Predictor:
+    """A loaded grasp-type model and what its output depends on (see the module docstring).
+
+    Attributes:
+        name: registry model name (`models.list_models()`).
+        in_channels: 3 (RGB) or 4 (RGB-D, depth in metres as the 4th channel).
+        class_names: channel order, `gtd.taxonomy.GRASP_TYPES`.
+        thresholds: (6,) float32, what counts as a high probability per class.
+        normalization: {"mean": [C], "std": [C]} applied to RGB/255 (+ depth).
+        input_size: (h, w) the model was trained at, or None when not recorded.
+        backend: "torch" or "onnx".
+        source: the file or folder it came from.
+        device: where it runs ("cpu", "cuda:0", ...).
+        fixed_size: (h, w) of a static-size ONNX graph (the only size it runs at), else None.
+    """
+
+    def __init__(
+        self,
+        *,
+        name: str,
+        in_channels: int,
+        normalization: Mapping[str, Sequence[float]],
+        thresholds: Any = None,
+        class_names: Sequence[str] = GRASP_TYPES,
+        input_size: tuple[int, int] | None = None,
+        backend: str,
+        runner: Any,
+        source: str = "<model>",
+        device: str = "cpu",
+        fixed_size: tuple[int, int] | None = None,
+    ) -> None:
+        if backend not in _BACKENDS:
+            raise PredictorError(source, f"unknown backend {backend!r}")
+        if list(class_names) != list(GRASP_TYPES):
+            raise PredictorError(
+                source,
+                f"the model's classes {list(class_names)} are not the grasp types {list(GRASP_TYPES)}",
+            )
+        if in_channels not in (3, 4):
+            raise PredictorError(
+                source, f"the model takes {in_channels} channels; expected 3 (RGB) or 4 (RGB-D)"
+            )
+        try:
+            self.normalization = check_normalization(normalization, in_channels=in_channels)
+            self.thresholds = resolve_thresholds(thresholds).astype(np.float32)
+        except ValueError as exc:
+            raise PredictorError(source, str(exc)) from None
+        if input_size is not None and (len(input_size) != 2 or min(input_size) < 1):
+            raise PredictorError(source, f"input size {input_size} is not (height, width)")
+        self.name = str(name)
+        self.in_channels = int(in_channels)
+        self.class_names = tuple(class_names)
+        self.input_size = None if input_size is None else (int(input_size[0]), int(input_size[1]))
+        self.backend = backend
+        self.source = source
+        self.device = device
+        self.fixed_size = fixed_size
+        self._runner = runner
+        self._mean = np.asarray(self.normalization["mean"], np.float32)[:, None, None]
+        self._std = np.asarray(self.normalization["std"], np.float32)[:, None, None]
+
+    def __repr__(self) -> str:
+        return (
+            f"Predictor({self.name!r}, backend={self.backend!r}, in_channels={self.in_channels}, "
+            f"input_size={self.input_size}, source={self.source!r})"
+        )
+
+    @property
+    def module(self) -> nn.Module:
+        """The PyTorch network (backend "torch" only).
+
+        Raises:
+            PredictorError: an ONNX model.
+        """
+        if self.backend != "torch":
+            raise PredictorError(self.source, "an ONNX model has no PyTorch module")
+        return self._runner
+
+    def describe(self) -> dict[str, Any]:
+        """JSON-safe summary for reports."""
+        return {
+            "model_name": self.name,
+            "backend": self.backend,
+            "source": self.source,
+            "in_channels": self.in_channels,
+            "input_size": None if self.input_size is None else list(self.input_size),
+            "device": self.device,
+            "thresholds": [float(t) for t in self.thresholds],
+        }
+
+    # ------------------------------------------------------------------ preprocessing and size
+
+    def preprocess(self, image: np.ndarray, depth: np.ndarray | None = None) -> np.ndarray:
+        """The normalised network input of one frame at its own size.
+
+        Args:
+            image: (H, W, 3) uint8 RGB.
+            depth: (H, W) float32 metres (0 = unknown); needed by RGB-D models, ignored by RGB ones.
+
+        Returns:
+            (C, H, W) float32, `(x - mean) / std` with x = RGB/255 (+ depth): what
+            `gtd.transforms.ToTensor` gives training and gtd-eval, bit for bit.
+
+        Raises:
+            PredictorError: a bad image, or depth missing or of another size for an RGB-D model.
+        """
+        if not isinstance(image, np.ndarray) or image.ndim != 3 or image.shape[2] != 3:
+            shape = getattr(image, "shape", None)
+            raise PredictorError(None, f"image must be (H, W, 3) uint8 RGB, got shape {shape}")
+        if image.dtype != np.uint8:
+            raise PredictorError(None, f"image must be uint8 RGB, got {image.dtype}")
+        planes = image.transpose(2, 0, 1).astype(np.float32) / np.float32(255.0)  # (3, H, W)
+        if self.in_channels == 4:
+            if depth is None:
+                raise PredictorError(
+                    self.source, "this model takes RGB-D input: pass depth (H, W) float32 metres"
+                )
+            depth = np.asarray(depth)
+            if depth.shape != image.shape[:2]:
+                raise PredictorError(
+                    None, f"depth shape {depth.shape} does not match image {image.shape[:2]}"
+                )
+            planes = np.concatenate([planes, depth.astype(np.float32, copy=False)[None]])
+        return (planes - self._mean) / self._std
+
+    def run_size(self, frame: tuple[int, int], size: Size = "trained") -> tuple[int, int]:
+        """The (h, w) the network runs at for a frame of size `frame` (h, w).
+
+        Raises:
+            PredictorError: an unknown size, or one a static-size ONNX graph cannot take.
+        """
+        if size == "native":
+            run = (int(frame[0]), int(frame[1]))
+        elif size == "trained":
+            if self.fixed_size is not None:
+                return self.fixed_size
+            run = self.input_size or (int(frame[0]), int(frame[1]))
+        elif (
+            isinstance(size, tuple | list)
+            and len(size) == 2
+            and all(isinstance(v, int | np.integer) and v >= 1 for v in size)
+        ):
+            run = (int(size[0]), int(size[1]))
+        else:
+            raise PredictorError(
+                None, f"size must be 'trained', 'native' or (height, width), got {size!r}"
+            )
+        if self.fixed_size is not None and run != self.fixed_size:
+            raise PredictorError(
+                self.source,
+                f"this ONNX graph has a fixed input size of {self.fixed_size[1]}x{self.fixed_size[0]} "
+                f"and cannot run at {run[1]}x{run[0]}; export with --dynamic or at that --size",
+            )
+        return run
+
+    # ------------------------------------------------------------------ inference
+
+    def probs(
+        self, image: np.ndarray, depth: np.ndarray | None = None, *, size: Size = "trained"
+    ) -> np.ndarray:
+        """Grasp-type probabilities of one frame at the frame's size.
+
+        Args:
+            image: (H, W, 3) uint8 RGB.
+            depth: (H, W) float32 metres for RGB-D models (ignored by RGB models).
+            size: where the network runs, see `Size` (default: its training input size).
+
+        Returns:
+            (6, H, W) float32 in [0, 1].
+
+        Raises:
+            PredictorError: bad input, or an output of the wrong shape.
+        """
+        x = self.preprocess(image, depth)[None]  # (1, C, H, W)
+        run = self.run_size(image.shape[:2], size)
+        if self.backend == "torch":
+            import torch
+
+            with torch.inference_mode():
+                t = torch.from_numpy(x).to(self.device)
+                out = self._torch_batch(t, run, tuple(image.shape[:2]))
+                return out[0].float().cpu().numpy()
+        return self._onnx_batch(x, run, tuple(image.shape[:2]))[0]
+
+    def probs_batch(
+        self,
+        images: torch.Tensor,
+        *,
+        size: Size = "trained",
+        out_size: tuple[int, int] | None = None,
+    ) -> torch.Tensor:
+        """Probabilities of a normalised batch (what `preprocess` or gtd's `ToTensor` gives).
+
+        Args:
+            images: (B, C, H, W) float32 on the predictor's device.
+            size: where the network runs, see `Size`.
+            out_size: (H', W') of the returned maps; None gives (H, W).
+
+        Returns:
+            (B, 6, H', W') float32 probabilities (a torch tensor on the input's device).
+
+        Raises:
+            PredictorError: channels that do not fit, or an output of the wrong shape.
+        """
+        import torch
+
+        if images.ndim != 4 or images.shape[1] != self.in_channels:
+            raise PredictorError(
+                self.source,
+                f"input batch {tuple(images.shape)} is not (B, {self.in_channels}, H, W)",
+            )
+        frame = (int(images.shape[-2]), int(images.shape[-1]))
+        run = self.run_size(frame, size)
+        target = tuple(out_size) if out_size is not None else frame
+        with torch.inference_mode():
+            if self.backend == "torch":
+                return self._torch_batch(images, run, target)
+            x = images.detach().float().cpu().numpy()
+            return torch.from_numpy(self._onnx_batch(x, run, target)).to(images.device)
+
+    def _torch_batch(
+        self, images: torch.Tensor, run: tuple[int, int], target: tuple[int, ...]
+    ) -> torch.Tensor:
+        import torch
+        import torch.nn.functional as F
+
+        x = _resize_input_torch(images, run)
+        out = self._runner(x)
+        if isinstance(out, dict):
+            out = out["out"]
+        if out.ndim != 4 or out.shape[0] != x.shape[0] or out.shape[1] != NUM_CLASSES:
+            raise PredictorError(
+                self.source,
+                f"the model returned shape {tuple(out.shape)}; expected ({x.shape[0]}, {NUM_CLASSES}, h, w) logits",
+            )
+        if tuple(out.shape[-2:]) != tuple(target):
+            out = F.interpolate(out.float(), size=target, mode="bilinear", align_corners=False)
+        return torch.sigmoid(out.float())
+
+    def _onnx_batch(
+        self, x: np.ndarray, run: tuple[int, int], target: tuple[int, ...]
+    ) -> np.ndarray:
+        import cv2
+
+        h, w = run
+        if tuple(x.shape[-2:]) != run:
+            resized = []
+            for (
+                planes
+            ) in x:  # (C, H, W): colour bilinear, depth nearest, as `gtd.transforms.Resize`
+                hwc = planes.transpose(1, 2, 0)
+                rgb = cv2.resize(
+                    np.ascontiguousarray(hwc[..., :3]), (w, h), interpolation=cv2.INTER_LINEAR
+                )
+                chans = [rgb.transpose(2, 0, 1)]
+                if planes.shape[0] > 3:
+                    rest = cv2.resize(
+                        np.ascontiguousarray(hwc[..., 3]), (w, h), interpolation=cv2.INTER_NEAREST
+                    )
+                    chans.append(rest[None])
+                resized.append(np.concatenate(chans))
+            x = np.stack(resized)
+        session, input_name, output_name = self._runner
+        try:
+            out = session.run([output_name], {input_name: np.ascontiguousarray(x, np.float32)})[0]
+        except Exception as exc:  # onnxruntime raises its own Fail/InvalidArgument types
+            first = str(exc).strip().splitlines()
+            raise PredictorError(
+                self.source, f"ONNX Runtime could not run the model: {first[0] if first else exc}"
+            ) from None
+        if out.ndim != 4 or out.shape[:2] != (x.shape[0], NUM_CLASSES):
+            raise PredictorError(
+                self.source,
+                f"the model returned shape {out.shape}; expected ({x.shape[0]}, {NUM_CLASSES}, h, w)",
+            )
+        out = out.astype(np.float32, copy=False)
+        th, tw = int(target[0]), int(target[1])
+        if out.shape[-2:] != (th, tw):
+            out = np.stack(
+                [
+                    cv2.resize(p.transpose(1, 2, 0), (tw, th), interpolation=cv2.INTER_LINEAR)
+                    .reshape(th, tw, -1)
+                    .transpose(2, 0, 1)
+                    for p in out
+                ]
+            )
+        return np.clip(out, 0.0, 1.0)
+
+
+def _resize_input_torch(images: torch.Tensor, size: tuple[int, int]) -> torch.Tensor:
+    """Resize a normalised (B, C, H, W) batch to `size` (h, w) as `gtd.transforms.Resize` does:
+    colour bilinear, a 4th (depth) channel nearest so unknown depth stays unmixed."""
+    import torch
+    import torch.nn.functional as F
+
+    if tuple(images.shape[-2:]) == tuple(size):
+        return images
+    rgb = F.interpolate(images[:, :3], size=size, mode="bilinear", align_corners=False)
+    if images.shape[1] == 3:
+        return rgb
+    rest = F.interpolate(images[:, 3:], size=size, mode="nearest")
+    return torch.cat([rgb, rest], dim=1)
+
+
+def predictor_from_model(
+    model: nn.Module,
+    *,
+    name: str,
+    in_channels: int,
+    normalization: Mapping[str, Sequence[float]],
+    thresholds: Any = None,
+    input_size: tuple[int, int] | None = None,
+    class_names: Sequence[str] = GRASP_TYPES,
+    source: str = "<model>",
+) -> Predictor:
+    """A `Predictor` around a network in memory (training's evaluation, tests).
+
+    The model is used as it is (its device, its train/eval mode: put it in eval mode first).
+    """
+    param = next(iter(model.parameters()), None)
+    device = str(param.device) if param is not None else "cpu"
+    return Predictor(
+        name=name,
+        in_channels=in_channels,
+        normalization=normalization,
+        thresholds=thresholds,
+        class_names=class_names,
+        input_size=input_size,
+        backend="torch",
+        runner=model,
+        source=source,
+        device=device,
+    )
+
+
+def load_predictor(
+    path: str | os.PathLike[str], *, device: str = "cpu", threads: int | None = None
+) -> Predictor:
+    """Load a `gtd-train` checkpoint (.pt) or a `gtd-export` folder (model.onnx + model.json).
+
+    Args:
+        path: the checkpoint file; or the export folder, its model.json or its model.onnx.
+        device: "cpu", "cuda", "cuda:1", ... (ONNX: CPU, or CUDA where onnxruntime has it).
+        threads: ONNX Runtime intra-op threads (default: its own choice); PyTorch's are the
+            caller's (`torch.set_num_threads`).
+
+    Returns:
+        the predictor; a PyTorch network is in eval mode on `device`.
+
+    Raises:
+        PredictorError: a missing, unsafe or malformed file, classes other than the grasp types,
+            inconsistent channels/normalisation/thresholds, or an unavailable device; the
+            message names the file.
+    """
+    p = Path(path)
+    if p.is_dir() or p.suffix in (".json", ".onnx"):
+        return _load_onnx(p, device=device, threads=threads)
+    if not p.exists():
+        raise PredictorError(p, "checkpoint file not found")
+    return _load_torch(p, device=device)
+
+
+def _load_torch(path: Path, *, device: str) -> Predictor:
+    import torch
+
+    from models.checkpoint import CheckpointError, model_from_checkpoint, read_checkpoint
+
+    try:
+        dev = torch.device(device)
+    except (RuntimeError, TypeError) as exc:
+        raise PredictorError(path, f"device {device!r}: {exc}") from None
+    if dev.type == "cuda" and not torch.cuda.is_available():
+        raise PredictorError(path, f"device {device}: CUDA is not available on this machine")
+    try:
+        ckpt = read_checkpoint(path, map_location="cpu")
+        model = model_from_checkpoint(ckpt, source=str(path))
+    except CheckpointError as exc:  # already names the file
+        raise PredictorError(None, str(exc)) from None
+    try:
+        input_size = input_size_of(ckpt)
+        in_channels = int(ckpt["in_channels"])
+    except (TypeError, ValueError) as exc:
+        raise PredictorError(path, str(exc)) from None
+    return Predictor(
+        name=str(ckpt["model_name"]),
+        in_channels=in_channels,
+        normalization=ckpt["normalization"] or {},
+        thresholds=ckpt["thresholds"],
+        class_names=list(ckpt["class_names"]),
+        input_size=input_size,
+        backend="torch",
+        runner=model.to(dev).eval(),
+        source=str(path),
+        device=str(dev),
+    )
+
+
+def _load_onnx(path: Path, *, device: str, threads: int | None) -> Predictor:
+    folder = path if path.is_dir() else path.parent
+    card_path = folder / "model.json"
+    if not card_path.is_file():
+        raise PredictorError(
+            folder, "no model.json (a gtd-export folder holds model.onnx + model.json)"
+        )
+    try:
+        card = json.loads(card_path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, ValueError) as exc:
+        raise PredictorError(card_path, f"not a readable model card: {exc}") from None
+    if not isinstance(card, dict) or card.get("format") != CARD_FORMAT:
+        raise PredictorError(card_path, f"not a gtd-export model card (format {CARD_FORMAT})")
+    try:
+        files = card["files"]
+        onnx_name = files["onnx"]
+        name = card["model"]["name"]
+        spec = card["input"]
+        normalization = spec["normalization"]
+        in_channels = len(normalization["mean"])
+        classes = card["classes"]
+        thresholds = card["thresholds"]
+        input_size = (
+            input_size_of({"input_size": spec["trained_size"]})
+            if spec.get("trained_size") is not None
+            else input_size_of(card)
+        )
+    except (KeyError, TypeError, ValueError) as exc:
+        raise PredictorError(card_path, f"model card lacks or mangles {exc}") from None
+    if not isinstance(onnx_name, str) or "/" in onnx_name or "\\" in onnx_name:
+        raise PredictorError(card_path, f"files.onnx must be a file name, got {onnx_name!r}")
+    onnx_path = folder / onnx_name
+    if path.suffix == ".onnx" and path.name != onnx_name:
+        raise PredictorError(path, f"the model card beside it describes {onnx_name}")
+    if not onnx_path.is_file():
+        raise PredictorError(onnx_path, "ONNX file not found (the model card names it)")
+    try:
+        import onnxruntime as ort
+    except ImportError:
+        raise PredictorError(
+            folder, "running an exported model needs onnxruntime: pip install 'gtd-toolkit[export]'"
+        ) from None
+    if device == "cpu":
+        providers = ["CPUExecutionProvider"]
+    elif device.startswith("cuda") and "CUDAExecutionProvider" in ort.get_available_providers():
+        providers = ["CUDAExecutionProvider", "CPUExecutionProvider"]
+    else:
+        raise PredictorError(
+            folder, f"device {device!r}: this onnxruntime has {ort.get_available_providers()}"
+        )
+    options = ort.SessionOptions()
+    options.log_severity_level = 3
+    if threads is not None:
+        options.intra_op_num_threads = int(threads)
+    options.add_session_config_entry("session.intra_op.allow_spinning", "0")  # shared CPUs
+    try:
+        session = ort.InferenceSession(os.fspath(onnx_path), options, providers=providers)
+    except Exception as exc:  # onnxruntime's own error types
+        first = str(exc).strip().splitlines()
+        raise PredictorError(
+            onnx_path, f"ONNX Runtime cannot load it: {first[0] if first else exc}"
+        ) from None
+    inputs, outputs = session.get_inputs(), session.get_outputs()
+    if len(inputs) != 1 or len(outputs) < 1:
+        raise PredictorError(onnx_path, "expected one input and a probabilities output")
+    shape = list(inputs[0].shape)
+    if len(shape) != 4 or shape[1] != in_channels:
+        raise PredictorError(
+            onnx_path, f"input shape {shape} does not take the card's {in_channels} channels"
+        )
+    fixed = (int(shape[2]), int(shape[3])) if all(isinstance(v, int) for v in shape[2:]) else None
+    if isinstance(classes, list) and isinstance(thresholds, Mapping):
+        thresholds = [thresholds.get(c) for c in classes]
+    out_name = next((o.name for o in outputs if o.name == "probs"), outputs[0].name)
+    return Predictor(
+        name=str(name),
+        in_channels=in_channels,
+        normalization=normalization,
+        thresholds=thresholds,
+        class_names=list(classes) if isinstance(classes, list) else [],
+        input_size=input_size,
+        backend="onnx",
+        runner=(session, inputs[0].name, out_name),
+        source=os.fspath(folder),
+        device=device,
+        fixed_size=fixed,
+    )
