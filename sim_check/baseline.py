@@ -9,9 +9,15 @@ without it the Shadow hand's fingers, which curl in front of the palm, cannot re
 away and the baseline would close on air). Unlike ours it
 knows the object's geometry (the simulator's model), not the picture. Surface points come from rays
 cast at the object from random directions outside it; a ray that meets the table or misses is drawn
-again (those points cannot be reached by a hand), which does not count as an attempt.
+again (those points cannot be reached by a hand), which does not count as an attempt. Every
+candidate is sampled on the freshly reset scene (the object at rest where the trial put it, the hand
+parked out of the way), never on the state a previous attempt left.
 
-It shares `sim_check.planner.search` and `execute` with ours: the same scene, attempt and budget.
+It shares `sim_check.planner.search`, `execute` and the kinematic pre-filter (`TableFilter`: a pose
+whose palm would touch the table is skipped without an attempt) with ours: the same scene, attempt,
+budget and counting rule. What it does not get is ours' palm `shift` (the Shadow pre-shapes' 5 cm
+towards the fingers): that is part of our method, the baseline's palm contact point faces the
+surface point as Veres et al. place it.
 """
 
 from __future__ import annotations
@@ -27,6 +33,7 @@ from sim_check.planner import (
     AttemptConfig,
     Grasp,
     PlanResult,
+    TableFilter,
     grasp_at,
     palm_frame,
     perturb,
@@ -74,11 +81,12 @@ def baseline_candidates(scene: Scene, rng: np.random.Generator) -> Iterator[Gras
     """Random-normal grasps, forever: power pre-shape, palm along the normal at 0.07 m +- jitter.
 
     Args:
-        scene: the scene (reset before sampling; sampling uses its settled start).
+        scene: the scene; it is reset before every sample, so each candidate comes from the settled
+            start whatever the attempts in between did to the scene.
         rng: random generator.
     """
-    scene.reset()
     while True:
+        scene.reset()
         point, normal = sample_surface(scene, rng)
         rot = palm_frame(-normal)
         base = grasp_at("power", point, rot, OFFSET, guarded=True)
@@ -99,6 +107,7 @@ def plan_baseline(
     max_attempts: int = 40,
     n_feasible: int = 1,
     config: AttemptConfig | None = None,
+    clearance: float = 0.005,
 ) -> PlanResult:
     """The baseline's search on a scene.
 
@@ -106,9 +115,11 @@ def plan_baseline(
         scene: the trial scene (the same one ours plans in).
         rng: random generator of the samples.
         max_attempts: attempt budget (40, as ours).
-        n_feasible: feasible grasps to collect before stopping.
+        n_feasible: feasible grasps to collect before stopping (ranked as ours).
         config: attempt settings (the same as ours).
+        clearance: palm-table distance (m) of the shared pre-filter (the same as ours).
     """
+    t0 = time.perf_counter()
     return search(
         scene,
         baseline_candidates(scene, rng),
@@ -116,5 +127,6 @@ def plan_baseline(
         max_attempts=max_attempts,
         n_feasible=n_feasible,
         config=config,
-        started=time.perf_counter(),
+        started=t0,
+        prefilter=TableFilter(scene, clearance=clearance),
     )

@@ -4,15 +4,23 @@ For each object and trial: place the object at a random pose on the table, rende
 from the scene's camera, find the ROI with VOCUS2 saliency, get the grasp-type maps (a model
 checkpoint, or with `--oracle-prior` the ground-truth masks from segmentation, which separates vision
 errors from planning errors), compute Ω, plan from it, and run the baseline on the same scene with
-the same attempt budget. Writes to `--out`:
+the same attempt budget, kinematic pre-filter and counting rule. Writes to `--out`:
 
 - `results.csv`: one row per trial and method (`method` prior|baseline, `object`, `trial`,
-  `success`, `attempts`, `seconds`, and details); trials already there are skipped (resumable);
-- `table2.md`: success rate and mean attempts per object and method, the paper's Table 2 layout,
-  with seconds per plan;
+  `success`, `success_strict`, `attempts`, `seconds`, and details); trials already there are
+  skipped (resumable);
+- `table2.md`: success rates (lift-and-hold and strict, with 95 % Wilson intervals) and mean
+  attempts (over successful trials and over all trials) per object and method, the paper's
+  Table 2 layout, with seconds per plan and what ranking changed;
+- `summary.json`: the same numbers, per method and per object;
 - `timing.json`: seconds per plan and per attempt;
 - `snapshots/`: PNGs of the frame with Ω and the grasps found (the first `--snapshots` trials);
 - `config.json`: the resolved options.
+
+With `--shard I/N` a process runs every N-th trial (from the I-th, 0-based) and writes its rows to
+`--out`/shards/I-of-N/results.csv, so N processes or machines can share one `--out` folder;
+`--merge DIR` then writes results.csv, table2.md, summary.json and timing.json of the union, the
+same bytes as one process running every trial.
 """
 
 from __future__ import annotations
@@ -42,7 +50,11 @@ FIELDS = (
     "object",
     "trial",
     "success",
+    "success_strict",
     "attempts",
+    "attempts_total",
+    "feasible",
+    "checks",
     "seconds",
     "seconds_per_attempt",
     "vision_seconds",
@@ -51,8 +63,18 @@ FIELDS = (
     "point_y",
     "fc_margin",
     "epsilon",
+    "moved_mm",
+    "turned_deg",
+    "first_strict",
+    "ranked_changed",
 )
 OBJECT_SETS = {"ycb6": YCB6}
+DEVELOPMENT_SEEDS = range(0, 10)
+"""Seeds the planner may be tuned on (the development seeds)."""
+REPORT_SEED_MIN = 100
+"""Report seeds are this and above: Table 2 runs use them, no tuning ever looks at them."""
+PUSH_K = 2.0
+"""Strict test: the external force is this many times the object's weight."""
 Row = dict[str, Any]
 """One results.csv row (values as written, or as read back: strings)."""
 
@@ -81,6 +103,8 @@ class TrialSpec:
         max_attempts: attempt budget of both methods.
         snapshot_dir: folder for this trial's PNGs, or None.
         width, height: frame size.
+        n_feasible: both methods search on to this many held grasps and execute the best-ranked.
+        push_k: strict test force in object weights.
     """
 
     hand: str
@@ -93,6 +117,8 @@ class TrialSpec:
     snapshot_dir: str | None
     width: int = 640
     height: int = 480
+    n_feasible: int = 1
+    push_k: float = PUSH_K
 
 
 def placement(seed: int, obj: str, trial: int) -> tuple[tuple[float, float], float]:
@@ -122,6 +148,13 @@ def _probs(
     return network_probs(network, frame["image"], depth=frame["depth"]), network.thresholds
 
 
+def seed_kind(seed: int) -> str:
+    """ "development" (0-9, tuning allowed), "report" (100 and up, never tuned on) or "other"."""
+    if seed in DEVELOPMENT_SEEDS:
+        return "development"
+    return "report" if seed >= REPORT_SEED_MIN else "other"
+
+
 def run_trial(spec: TrialSpec) -> list[Row]:
     """One trial: frame, saliency, maps, Ω, our plan and the baseline on the same scene.
 
@@ -131,9 +164,10 @@ def run_trial(spec: TrialSpec) -> list[Row]:
     from sim_check.analysis import visual_analysis
     from sim_check.baseline import plan_baseline
     from sim_check.hands import get_hand
-    from sim_check.planner import plan_from_prior
+    from sim_check.planner import AttemptConfig, plan_from_prior
     from sim_check.scene import Camera, Scene, SceneRenderer
 
+    config = AttemptConfig(push_k=spec.push_k)
     # torch (with its own LLVM, via triton) must load before Mesa's EGL/llvmpipe or it crashes
     network = None if spec.oracle else _network(str(spec.checkpoint))
     xy, yaw = placement(spec.seed, spec.object, spec.trial)
@@ -163,9 +197,15 @@ def run_trial(spec: TrialSpec) -> list[Row]:
             region=region,
             rng=np.random.default_rng([*base, 1]),
             max_attempts=spec.max_attempts,
+            n_feasible=spec.n_feasible,
+            config=config,
         )
         theirs = plan_baseline(
-            scene, rng=np.random.default_rng([*base, 2]), max_attempts=spec.max_attempts
+            scene,
+            rng=np.random.default_rng([*base, 2]),
+            max_attempts=spec.max_attempts,
+            n_feasible=spec.n_feasible,
+            config=config,
         )
         if spec.snapshot_dir is not None:
             _snapshot(spec, scene, renderer, frame, omega, (ours, theirs))
@@ -173,14 +213,18 @@ def run_trial(spec: TrialSpec) -> list[Row]:
         renderer.close()
     rows = []
     for res, vis in ((ours, vision_s), (theirs, 0.0)):
-        best = res.best
+        best, first = res.best, res.first
         rows.append(
             {
                 "method": res.method,
                 "object": spec.object,
                 "trial": spec.trial,
                 "success": int(res.success),
+                "success_strict": int(best.strict) if best else 0,
                 "attempts": res.attempts,
+                "attempts_total": len(res.tried),
+                "feasible": len(res.feasible),
+                "checks": res.checks,
                 "seconds": round(res.seconds + vis, 4),
                 "seconds_per_attempt": round(res.seconds / max(1, len(res.tried)), 4),
                 "vision_seconds": round(vis, 4),
@@ -189,6 +233,10 @@ def run_trial(spec: TrialSpec) -> list[Row]:
                 "point_y": omega.point[1] if res.method == "prior" else "",
                 "fc_margin": round(best.fc_margin, 5) if best else "",
                 "epsilon": round(best.epsilon, 5) if best else "",
+                "moved_mm": round(1000 * best.moved, 2) if best else "",
+                "turned_deg": round(math.degrees(best.turned), 2) if best else "",
+                "first_strict": int(first.strict) if first else "",
+                "ranked_changed": int(best is not first) if best else "",
             }
         )
     return rows
@@ -224,7 +272,7 @@ def _snapshot(
                 shot[phase] = renderer.render()["image"]
 
         if res.best is not None:
-            execute(scene, res.best.grasp, on_phase=keep)
+            execute(scene, res.best.grasp, on_phase=keep, strict=False)
         img = shot.get("lifted", frame["image"] // 3)
         label = f"{res.method}: {'held' if res.success else 'no grasp'} after {res.attempts}"
         cv2.putText(img, label, (10, 30), cv2.FONT_HERSHEY_SIMPLEX, 0.9, (0, 0, 0), 2)
@@ -265,70 +313,158 @@ def _write_results(path: Path, rows: list[Row]) -> None:
     atomic_write_text(path, buf.getvalue())
 
 
-def summarise(
-    rows: Sequence[Row], objects: Sequence[str]
-) -> dict[str, dict[str, dict[str, float]]]:
-    """Per method and object (and "mean"): success rate, mean attempts and seconds.
+def wilson(successes: int, trials: int) -> tuple[float, float]:
+    """The 95 % Wilson score interval [low, high] of a success rate (`scipy.stats.binomtest`)."""
+    from scipy.stats import binomtest
 
-    Attempts: the mean number of attempts until the first feasible grasp over the trials that
-    found one (failed trials spent the whole budget; `attempts_all` counts them at the budget).
+    ci = binomtest(successes, trials).proportion_ci(confidence_level=0.95, method="wilson")
+    return float(ci.low), float(ci.high)
+
+
+def _ints(rows: Sequence[Row], key: str) -> list[int]:
+    """A column as ints, blanks (no grasp found) left out."""
+    return [int(r[key]) for r in rows if str(r.get(key, "")) != ""]
+
+
+def _mean(values: Sequence[float]) -> float:
+    return float(np.mean(values)) if len(values) else float("nan")
+
+
+def summarise(rows: Sequence[Row], objects: Sequence[str]) -> dict[str, dict[str, dict[str, Any]]]:
+    """Per method and object (and "mean"): success rates with 95 % Wilson intervals, attempts,
+    seconds and what the ranking changed.
+
+    Keys of each entry:
+        trials: number of trials.
+        success, success_ci95: a grasp lifted the object 10 cm and held it (the paper's test),
+            rate and [low, high].
+        success_strict, success_strict_ci95: the executed grasp (the best-ranked held one) also
+            passed the strict push test.
+        attempts_success: mean attempts until the first feasible grasp over the trials that
+            found one (the paper's definition); NaN when none did.
+        attempts_all: the same over all trials, a failed trial counting its whole budget.
+        attempts_total: mean attempts spent, the search on to `n_feasible` held grasps included.
+        checks: mean kinematic pre-filter checks (no attempts).
+        seconds: mean seconds per plan.
+        first_strict: the strict rate had the first held grasp been executed instead.
+        ranked_changed: fraction of the successful trials whose executed grasp is not the first
+            held one (the ranking chose another).
 
     Returns:
-        {method: {object or "mean": {"trials", "success", "attempts", "attempts_all", "seconds"}}}.
+        {method: {object or "mean": {key: value}}}.
     """
-    out: dict[str, dict[str, dict[str, float]]] = {}
+    out: dict[str, dict[str, dict[str, Any]]] = {}
     for method in ("prior", "baseline"):
-        per: dict[str, dict[str, float]] = {}
+        per: dict[str, dict[str, Any]] = {}
         for obj in [*objects, "mean"]:
             sel = [
                 r for r in rows if r["method"] == method and (obj == "mean" or r["object"] == obj)
             ]
             if not sel:
                 continue
+            n = len(sel)
             ok = [r for r in sel if int(r["success"])]
+            strict = sum(_ints(sel, "success_strict"))
             per[obj] = {
-                "trials": float(len(sel)),
-                "success": len(ok) / len(sel),
-                "attempts": float(np.mean([float(r["attempts"]) for r in ok]))
-                if ok
-                else float("nan"),
-                "attempts_all": float(np.mean([float(r["attempts"]) for r in sel])),
-                "seconds": float(np.mean([float(r["seconds"]) for r in sel])),
+                "trials": n,
+                "success": len(ok) / n,
+                "success_ci95": list(wilson(len(ok), n)),
+                "success_strict": strict / n,
+                "success_strict_ci95": list(wilson(strict, n)),
+                "attempts_success": _mean([float(r["attempts"]) for r in ok]),
+                "attempts_all": _mean([float(r["attempts"]) for r in sel]),
+                "attempts_total": _mean([float(r["attempts_total"]) for r in sel]),
+                "checks": _mean([float(r["checks"]) for r in sel]),
+                "seconds": _mean([float(r["seconds"]) for r in sel]),
+                "first_strict": sum(_ints(sel, "first_strict")) / n,
+                "ranked_changed": _mean([float(v) for v in _ints(ok, "ranked_changed")]),
             }
         out[method] = per
     return out
 
 
-def table2_markdown(
-    summary: dict[str, dict[str, dict[str, float]]], *, hand: str, prior: str, budget: int = 40
-) -> str:
-    """The paper's Table 2 layout: success rate and mean attempts per object, ours and baseline."""
+def _pct(v: float | None) -> str:
+    return "-" if v is None or math.isnan(v) else f"{100 * v:.1f} %"
 
-    def cell(method: str, obj: str, key: str) -> str:
-        v = summary.get(method, {}).get(obj, {}).get(key)
-        if v is None or (isinstance(v, float) and math.isnan(v)):
+
+def _num(v: float | None) -> str:
+    return "-" if v is None or math.isnan(v) else f"{v:.1f}"
+
+
+def table2_markdown(
+    summary: dict[str, dict[str, dict[str, Any]]],
+    *,
+    hand: str,
+    prior: str,
+    budget: int = 40,
+    seed: int | None = None,
+    n_feasible: int = 1,
+    push_k: float = PUSH_K,
+) -> str:
+    """The paper's Table 2 layout, both success tests with 95 % Wilson intervals and both attempt
+    definitions, then what ranking the held grasps changed."""
+
+    def get(method: str, obj: str) -> dict[str, Any]:
+        return summary.get(method, {}).get(obj, {})
+
+    def rate(method: str, obj: str, key: str) -> str:
+        e = get(method, obj)
+        if key not in e:
             return "-"
-        return f"{100 * v:.1f} %" if key == "success" else f"{v:.1f}"
+        lo, hi = e[f"{key}_ci95"]
+        return f"{_pct(e[key])} [{100 * lo:.0f}, {100 * hi:.0f}]"
+
+    def attempts(method: str, obj: str) -> str:
+        e = get(method, obj)
+        return f"{_num(e.get('attempts_success'))} / {_num(e.get('attempts_all'))}"
 
     objs = [o for o in summary.get("prior", {}) if o != "mean"]
+    where = "" if seed is None else f"; seed {seed} ({seed_kind(seed)} seed)"
     lines = [
-        f"Hand: {hand}; prior: {prior}.",
+        f"Hand: {hand}; prior: {prior}{where}; budget {budget} attempts per method and trial; "
+        f"each method searches on to {n_feasible} held grasp(s) and executes the best-ranked.",
         "",
-        "| Object | Trials | Success (ours) | Success (baseline) | Attempts (ours) | Attempts (baseline) | s/plan (ours) | s/plan (baseline) |",
-        "|---|---|---|---|---|---|---|---|",
+        "| Object | Trials | Success ours | Success baseline | Strict ours | Strict baseline "
+        "| Attempts ours | Attempts baseline | s/plan ours | s/plan baseline |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for obj in [*objs, "mean"]:
         name = "**Mean**" if obj == "mean" else obj
-        trials = int(summary.get("prior", {}).get(obj, {}).get("trials", 0))
+        trials = int(get("prior", obj).get("trials", 0))
         lines.append(
-            f"| {name} | {trials} | {cell('prior', obj, 'success')} | {cell('baseline', obj, 'success')} | "
-            f"{cell('prior', obj, 'attempts')} | {cell('baseline', obj, 'attempts')} | "
-            f"{cell('prior', obj, 'seconds')} | {cell('baseline', obj, 'seconds')} |"
+            f"| {name} | {trials} | {rate('prior', obj, 'success')} | "
+            f"{rate('baseline', obj, 'success')} | {rate('prior', obj, 'success_strict')} | "
+            f"{rate('baseline', obj, 'success_strict')} | {attempts('prior', obj)} | "
+            f"{attempts('baseline', obj)} | {_num(get('prior', obj).get('seconds'))} | "
+            f"{_num(get('baseline', obj).get('seconds'))} |"
         )
     lines += [
         "",
-        "Attempts: mean number of simulated attempts until the first feasible grasp, over the trials "
-        f"that found one (budget {budget} each). Paper (Shadow hand): ours 88.3 % / 3.5, baseline 71.6 % / 20.5.",
+        "| Method | Trials with a held grasp | Executed grasp is not the first held one | "
+        "Strict, first held grasp executed | Strict, best-ranked executed | "
+        "Attempts spent (all trials) | Kinematic checks |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for method, label in (("prior", "ours"), ("baseline", "baseline")):
+        e = get(method, "mean")
+        if not e:
+            continue
+        held = round(e["success"] * e["trials"])
+        lines.append(
+            f"| {label} | {held} of {e['trials']} | {_pct(e['ranked_changed'])} | "
+            f"{_pct(e['first_strict'])} | {_pct(e['success_strict'])} | "
+            f"{_num(e['attempts_total'])} | {_num(e['checks'])} |"
+        )
+    lines += [
+        "",
+        "Success: lifted 10 cm and held 0.3 s (the paper's test). Strict: the executed grasp also "
+        f"holds against an external force of {push_k:g} x the object's weight along +x, -x, +y, "
+        "-y, +z, -z in turn, 1 s each, the object moving < 2 cm and turning < 15 deg in the palm's "
+        "frame (as DexGraspBench / DexGraspNet). [low, high]: 95 % Wilson interval. Attempts: mean "
+        "attempts until the first feasible grasp over the successful trials / over all trials (a "
+        "failed trial counts the whole budget). Both methods skip poses whose palm would touch "
+        "the table without an attempt (kinematic checks). Paper (Shadow hand): ours 88.3 % / 3.5, "
+        "baseline 71.6 % / 20.5.",
         "",
     ]
     return "\n".join(lines)
@@ -351,6 +487,145 @@ def timing(rows: Sequence[Row]) -> dict[str, dict[str, float]]:
     return out
 
 
+def _json_safe(value: Any) -> Any:
+    """NaN as null, so summary.json is strict JSON."""
+    if isinstance(value, float) and math.isnan(value):
+        return None
+    if isinstance(value, dict):
+        return {k: _json_safe(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_json_safe(v) for v in value]
+    return value
+
+
+def write_reports(out: Path, config: dict[str, Any]) -> dict[str, dict[str, dict[str, Any]]]:
+    """Write table2.md, summary.json and timing.json from `out`/results.csv and the run's config.
+
+    The one-process run and `--merge` both end here, reading the rows back from the file, so the
+    same rows give the same bytes.
+
+    Returns:
+        the summary (`summarise`).
+    """
+    rows = read_results(out / "results.csv")
+    objects = list(config["objects"])
+    summary = summarise(rows, objects)
+    budget = int(config["max_attempts"])
+    seed = int(config["seed"])
+    n_feasible = int(config.get("n_feasible", 1))
+    push_k = float(config.get("push_k", PUSH_K))
+    atomic_write_text(
+        out / "table2.md",
+        table2_markdown(
+            summary,
+            hand=config["hand"],
+            prior=config["prior"],
+            budget=budget,
+            seed=seed,
+            n_feasible=n_feasible,
+            push_k=push_k,
+        ),
+    )
+    doc = {
+        "config": {**config, "seed_kind": seed_kind(seed)},
+        "methods": {
+            method: {**per.get("mean", {}), "objects": {o: per[o] for o in objects if o in per}}
+            for method, per in summary.items()
+        },
+    }
+    atomic_write_text(out / "summary.json", json.dumps(_json_safe(doc), indent=2) + "\n")
+    atomic_write_text(out / "timing.json", json.dumps(timing(rows), indent=2) + "\n")
+    return summary
+
+
+# ---------------------------------------------------------------------------------------------
+# shards
+
+
+def parse_shard(text: str) -> tuple[int, int]:
+    """`I/N` (0 <= I < N) as (I, N).
+
+    Raises:
+        ExperimentError: not of that form.
+    """
+    try:
+        i, n = (int(v) for v in text.split("/"))
+    except ValueError:
+        raise ExperimentError(f"--shard {text!r}: expected I/N, e.g. 0/4") from None
+    if not 0 <= i < n:
+        raise ExperimentError(f"--shard {text!r}: need 0 <= I < N")
+    return i, n
+
+
+def shard_trials(
+    objects: Sequence[str], trials: int, shard: tuple[int, int] | None
+) -> list[tuple[str, int]]:
+    """The (object, trial) pairs one shard runs: every N-th of the experiment's trials in order
+    (objects, then trials), from the I-th; all of them when `shard` is None."""
+    pairs = [(obj, t) for obj in objects for t in range(trials)]
+    if shard is None:
+        return pairs
+    i, n = shard
+    return pairs[i::n]
+
+
+def _shard_dir(out: Path, shard: tuple[int, int]) -> Path:
+    return out / "shards" / f"{shard[0]}-of-{shard[1]}"
+
+
+def _complete(rows: Sequence[Row]) -> set[tuple[str, int]]:
+    """(object, trial) pairs with a row for both methods."""
+    done = {(str(r["object"]), int(r["trial"])) for r in rows if r["method"] == "prior"}
+    return done & {(str(r["object"]), int(r["trial"])) for r in rows if r["method"] == "baseline"}
+
+
+def merge_shards(out: Path) -> Row:
+    """`--merge DIR`: results.csv, table2.md, summary.json and timing.json of all shards' rows.
+
+    Raises:
+        ExperimentError: no config.json, no shards, shards of different N or a missing one,
+            a trial in two shards, or trials of the experiment that no shard has finished.
+    """
+    cfg_path = out / "config.json"
+    if not cfg_path.is_file():
+        raise ExperimentError(f"{out}: no config.json, not a gtd-sim-check folder")
+    config = json.loads(cfg_path.read_text())
+    found: dict[int, set[int]] = {}
+    for d in sorted((out / "shards").glob("*-of-*")):
+        index, _, count = d.name.partition("-of-")
+        if index.isdigit() and count.isdigit():
+            found.setdefault(int(count), set()).add(int(index))
+    if not found:
+        raise ExperimentError(f"{out}: no shards/I-of-N folders to merge")
+    if len(found) > 1:
+        raise ExperimentError(f"{out}: shards of different N {sorted(found)}; keep one")
+    n, have = next(iter(found.items()))
+    missing_shards = sorted(set(range(n)) - have)
+    if missing_shards:
+        raise ExperimentError(f"{out}: shards {missing_shards} of {n} are missing")
+    rows: list[Row] = []
+    owner: dict[tuple[str, int], int] = {}
+    for i in range(n):
+        part = read_results(_shard_dir(out, (i, n)) / "results.csv")
+        finished = _complete(part)
+        part = [r for r in part if (r["object"], int(r["trial"])) in finished]
+        for key in finished:
+            if key in owner:
+                raise ExperimentError(f"{out}: trial {key} is in shards {owner[key]} and {i}")
+            owner[key] = i
+        rows += part
+    wanted = shard_trials(config["objects"], int(config["trials"]), None)
+    missing = [k for k in wanted if k not in owner]
+    if missing:
+        raise ExperimentError(
+            f"{out}: {len(missing)} trials not finished in any shard (first: {missing[0]}); "
+            "run the shards again, they resume"
+        )
+    _write_results(out / "results.csv", rows)
+    summary = write_reports(out, config)
+    return {"summary": summary, "trials_run": 0, "rows": len(rows), "shards": n}
+
+
 # ---------------------------------------------------------------------------------------------
 # CLI
 
@@ -363,18 +638,39 @@ def build_parser() -> argparse.ArgumentParser:
         "--objects", default="ycb6", help="ycb6 or a comma-separated list of object names"
     )
     p.add_argument("--trials", type=int, default=10, help="trials per object (random placements)")
-    src = p.add_mutually_exclusive_group(required=True)
+    src = p.add_mutually_exclusive_group()
     src.add_argument("--checkpoint", help="model checkpoint giving the grasp-type maps")
     src.add_argument(
         "--oracle-prior", action="store_true", help="ground-truth masks instead of a model"
     )
-    p.add_argument("--out", required=True, help="output folder (resumes what is there)")
+    p.add_argument("--out", help="output folder (resumes what is there)")
     p.add_argument("--workers", type=int, default=1, help="worker processes (one trial each)")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument(
+        "--seed",
+        type=int,
+        default=0,
+        help="experiment seed: 0-9 development (tuning allowed), 100 and up report seeds",
+    )
     p.add_argument("--max-attempts", type=int, default=40, help="attempt budget of both methods")
+    p.add_argument(
+        "--n-feasible",
+        type=int,
+        default=3,
+        help="both methods search on to this many held grasps (attempts counted) and execute "
+        "the best-ranked",
+    )
+    p.add_argument(
+        "--push-k", type=float, default=PUSH_K, help="strict test force, times the weight"
+    )
     p.add_argument("--snapshots", type=int, default=1, help="trials per object with PNG snapshots")
     p.add_argument("--width", type=int, default=640)
     p.add_argument("--height", type=int, default=480)
+    p.add_argument(
+        "--shard", help="I/N: run every N-th trial from the I-th (0-based) into --out/shards/"
+    )
+    p.add_argument(
+        "--merge", metavar="DIR", help="write the reports of the union of DIR's shards and stop"
+    )
     return p
 
 
@@ -402,24 +698,37 @@ def _worker_init() -> None:
 
 
 def run_experiment(args: argparse.Namespace) -> Row:
-    """Run (or resume) the experiment the parsed options describe; returns the summary."""
+    """Run (or resume) the experiment (or its `--shard`) the parsed options describe.
+
+    Returns:
+        dict with `summary` (None for a shard), `trials_run`, `rows`.
+    """
     from tqdm import tqdm
 
+    if not args.checkpoint and not args.oracle_prior:
+        raise ExperimentError("one of --checkpoint or --oracle-prior is required")
+    if not args.out:
+        raise ExperimentError("--out is required")
     objects = _objects(args.objects)
     for name in objects:
         footprint_radius(OBJECTS[name])  # validates the spec early
-    if args.trials < 1 or args.max_attempts < 1 or args.workers < 1:
-        raise ExperimentError("--trials, --max-attempts and --workers must be >= 1")
+    if min(args.trials, args.max_attempts, args.workers, args.n_feasible) < 1:
+        raise ExperimentError("--trials, --max-attempts, --workers and --n-feasible must be >= 1")
+    if not args.push_k > 0:
+        raise ExperimentError("--push-k must be > 0")
+    shard = parse_shard(args.shard) if args.shard else None
     if args.checkpoint and not Path(args.checkpoint).is_file():
         raise ExperimentError(f"{args.checkpoint}: no such checkpoint file")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     prior = "oracle" if args.oracle_prior else f"checkpoint {args.checkpoint}"
-    config = {
+    config: dict[str, Any] = {
         "hand": args.hand,
         "prior": prior,
         "seed": args.seed,
         "max_attempts": args.max_attempts,
+        "n_feasible": args.n_feasible,
+        "push_k": args.push_k,
         "width": args.width,
         "height": args.height,
     }
@@ -431,13 +740,12 @@ def run_experiment(args: argparse.Namespace) -> Row:
             raise ExperimentError(
                 f"{out} holds results of another experiment (differs in {diff}); use a new --out"
             )
-    atomic_write_text(
-        cfg_path,
-        json.dumps({**config, "objects": list(objects), "trials": args.trials}, indent=2) + "\n",
-    )
-    rows: list[Row] = list(read_results(out / "results.csv"))
-    done = {(r["object"], int(r["trial"])) for r in rows if r["method"] == "prior"}
-    done &= {(r["object"], int(r["trial"])) for r in rows if r["method"] == "baseline"}
+    config = {**config, "objects": list(objects), "trials": args.trials}
+    atomic_write_text(cfg_path, json.dumps(config, indent=2) + "\n")
+    results = (out if shard is None else _shard_dir(out, shard)) / "results.csv"
+    results.parent.mkdir(parents=True, exist_ok=True)
+    rows: list[Row] = list(read_results(results))
+    done = _complete(rows)
     rows = [r for r in rows if (r["object"], int(r["trial"])) in done]
     snap = out / "snapshots"
     specs = [
@@ -452,9 +760,10 @@ def run_experiment(args: argparse.Namespace) -> Row:
             str(snap) if t < args.snapshots else None,
             args.width,
             args.height,
+            args.n_feasible,
+            args.push_k,
         )
-        for obj in objects
-        for t in range(args.trials)
+        for obj, t in shard_trials(objects, args.trials, shard)
         if (obj, t) not in done
     ]
     if specs and args.snapshots > 0:
@@ -462,9 +771,12 @@ def run_experiment(args: argparse.Namespace) -> Row:
 
     def finish(new_rows: list[Row]) -> None:
         rows.extend(new_rows)
-        _write_results(out / "results.csv", rows)
+        _write_results(results, rows)
 
-    bar = tqdm(total=len(specs), desc=f"{args.hand} trials", unit="trial", disable=None)
+    if not results.exists():
+        _write_results(results, rows)
+    label = args.hand if shard is None else f"{args.hand} shard {shard[0]}/{shard[1]}"
+    bar = tqdm(total=len(specs), desc=f"{label} trials", unit="trial", disable=None)
     if args.workers == 1 or len(specs) <= 1:
         for s in specs:
             finish(run_trial(s))
@@ -476,13 +788,8 @@ def run_experiment(args: argparse.Namespace) -> Row:
                 finish(new)
                 bar.update()
     bar.close()
-    summary = summarise(rows, objects)
-    atomic_write_text(
-        out / "table2.md",
-        table2_markdown(summary, hand=args.hand, prior=prior, budget=args.max_attempts),
-    )
-    atomic_write_text(out / "timing.json", json.dumps(timing(rows), indent=2) + "\n")
-    return {"summary": summary, "trials_run": len(specs), "rows": len(rows)}
+    summary = write_reports(out, config) if shard is None else None
+    return {"summary": summary, "trials_run": len(specs), "rows": len(rows), "results": results}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -492,13 +799,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     from sim_check.hands import HandError
 
     try:
-        result = run_experiment(args)
+        result = merge_shards(Path(args.merge)) if args.merge else run_experiment(args)
     except (ValueError, HandError, RenderError, OSError) as e:  # ExperimentError, AnalyzeError, ...
         print(f"error: {e}", file=sys.stderr)
         return 2
-    out = Path(args.out)
+    out = Path(args.merge or args.out)
+    if result["summary"] is None:
+        print(f"{result['trials_run']} trials run, results in {result['results']}")
+        print(f"when every shard is done: gtd-sim-check --merge {out}")
+        return 0
     print((out / "table2.md").read_text(), end="")
-    print(f"{result['trials_run']} trials run, results in {out / 'results.csv'}")
+    if args.merge:
+        print(f"merged {result['shards']} shards, results in {out / 'results.csv'}")
+    else:
+        print(f"{result['trials_run']} trials run, results in {out / 'results.csv'}")
     return 0
 
 

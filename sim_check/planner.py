@@ -10,11 +10,14 @@ fingers close) faces p'. For wraps the palm's y axis (along which a wrapped cyli
 the table (a low side face), the approach is tilted towards top-down and aimed at the top of the Ω
 region (`clear_pregrasp`). A local search over S = {d, alpha, beta, gamma} (palm offset and rotations
 about the hand's x, y, z, pivoting about p') tries the pre-grasp's neighbours nearest first, skips
-poses whose palm would touch the table (a kinematic check, no attempt), and simulates at most
-`max_attempts` grasps; an attempt approaches, closes each finger until its contact force passes the
-hand's threshold, squeezes, lifts by h and checks that the object is still held. Feasible grasps are
-ranked by the force-closure LP margin and the Ferrari-Canny epsilon of their contacts
-(`sim_check.quality`).
+poses whose palm would touch the table (`TableFilter`: a kinematic check, no attempt; the baseline
+uses the same filter under the same rule), and simulates at most `max_attempts` grasps; an attempt
+approaches, closes each finger until its contact force passes the hand's threshold, squeezes, lifts
+by h and checks that the object is still held. A held grasp then gets the strict test (`push_test`,
+as DexGraspBench and DexGraspNet): an external force of k times the object's weight along +x, -x,
++y, -y, +z, -z in turn. The search goes on to `n_feasible` held grasps (each attempt counted) and
+ranks them by the force-closure LP margin and the Ferrari-Canny epsilon of their contacts
+(`sim_check.quality`); the best-ranked one is the grasp executed.
 """
 
 from __future__ import annotations
@@ -64,6 +67,11 @@ class AttemptConfig:
         lift_s: time of the lift.
         hold_s: time held at the top before the check.
         held_fraction: the object must have risen by this fraction of h.
+        push_k: strict test: the external force is `push_k` times the object's weight.
+        push_s: strict test: seconds per direction (+x, -x, +y, -y, +z, -z in turn).
+        push_move: strict test: the object must stay within this distance (m) of where it was held
+            (in the palm's frame).
+        push_turn: strict test: and turn less than this (radians).
     """
 
     approach: float = 0.08
@@ -75,6 +83,10 @@ class AttemptConfig:
     lift_s: float = 0.5
     hold_s: float = 0.3
     held_fraction: float = 0.7
+    push_k: float = 2.0
+    push_s: float = 1.0
+    push_move: float = 0.02
+    push_turn: float = math.radians(15)
 
 
 @dataclass(frozen=True)
@@ -89,6 +101,11 @@ class AttemptResult:
         epsilon: Ferrari-Canny epsilon of those contacts.
         contacts: number of hand-object contacts after the squeeze.
         steps: simulation steps used.
+        strict: the held object also withstood the strict test (`push_test`); False when not held
+            or not tested.
+        moved: strict test: largest displacement (m) of the object in the palm's frame (NaN: not
+            tested).
+        turned: strict test: largest rotation (radians) of the object in the palm's frame.
     """
 
     grasp: Grasp
@@ -98,6 +115,9 @@ class AttemptResult:
     epsilon: float
     contacts: int
     steps: int
+    strict: bool = False
+    moved: float = math.nan
+    turned: float = math.nan
 
 
 @dataclass(frozen=True)
@@ -111,6 +131,9 @@ class PlanResult:
         seconds: wall time of the search.
         feasible: the feasible attempts ranked best first by (fc_margin, epsilon).
         tried: every attempt in order.
+        checks: kinematic pre-filter checks made (`TableFilter`; no attempt, not counted in
+            `attempts`).
+        rejected: candidates the pre-filter skipped.
     """
 
     method: str
@@ -119,11 +142,18 @@ class PlanResult:
     seconds: float
     feasible: tuple[AttemptResult, ...] = field(default=())
     tried: tuple[AttemptResult, ...] = field(default=())
+    checks: int = 0
+    rejected: int = 0
 
     @property
     def best(self) -> AttemptResult | None:
-        """The best-ranked feasible grasp, if any."""
+        """The best-ranked feasible grasp, if any: the one executed."""
         return self.feasible[0] if self.feasible else None
+
+    @property
+    def first(self) -> AttemptResult | None:
+        """The first feasible grasp found, if any (what an unranked search would execute)."""
+        return next((r for r in self.tried if r.success), None)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -359,8 +389,10 @@ def execute(
     *,
     config: AttemptConfig | None = None,
     on_phase: Callable[[str], None] | None = None,
+    strict: bool = True,
 ) -> AttemptResult:
-    """Run one attempt: approach, close until contact, squeeze, lift, check.
+    """Run one attempt: approach, close until contact, squeeze, lift, check, and if held the
+    strict test (`push_test`).
 
     The approach runs from `config.approach` behind the pre-grasp to it and stops early on a firm
     touch (`stop_force`); a grasp with a `target` (the baseline's stand-off pre-grasp) goes on
@@ -372,6 +404,7 @@ def execute(
         config: timing and thresholds.
         on_phase: called with "approached", "squeezed" and "lifted" at the end of each phase
             (e.g. to render snapshots from `scene`).
+        strict: run the strict test on a held grasp.
 
     Returns:
         The attempt's outcome and the quality of its contacts after the squeeze.
@@ -461,7 +494,69 @@ def execute(
         and len(final["forces"]) > 0
         and final["table"] == 0.0
     )
-    return AttemptResult(grasp, success, rise, fc, eps, len(pts), steps)
+    held, moved, turned = False, math.nan, math.nan
+    if success and strict:
+        held, moved, turned, n = push_test(scene, config=cfg)
+        steps += n
+    return AttemptResult(grasp, success, rise, fc, eps, len(pts), steps, held, moved, turned)
+
+
+PUSH_DIRECTIONS = ((1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1))
+"""The strict test's force directions (world), in the order applied."""
+
+
+def push_test(
+    scene: Scene, *, config: AttemptConfig | None = None
+) -> tuple[bool, float, float, int]:
+    """The strict success test of DexGraspBench / DexGraspNet, on a lifted, held object.
+
+    With the hand held where it is, an external force of `push_k` times the object's weight
+    (gravity stays on) pushes the object's centre of mass along +x, -x, +y, -y, +z, -z in turn,
+    `push_s` seconds each, one direction after the other without re-grasping. The grasp holds if,
+    throughout, the object stays within `push_move` of its pose in the palm's frame at the start
+    and turns less than `push_turn`. Stops at the first violation.
+
+    Args:
+        scene: the scene right after a held lift (`execute`).
+        config: thresholds and timing.
+
+    Returns:
+        (held, largest displacement (m), largest rotation (radians), simulation steps used).
+    """
+    cfg = config or AttemptConfig()
+    m, d = scene.model, scene.data
+    body = scene.object_body
+    weight = float(m.body_subtreemass[body]) * float(np.linalg.norm(m.opt.gravity))
+
+    def relative() -> tuple[np.ndarray, np.ndarray]:
+        p, r = scene.palm_pose()
+        return r.T @ (d.xpos[body] - p), r.T @ d.xmat[body].reshape(3, 3)
+
+    pos0, rot0 = relative()
+    n = max(1, int(cfg.push_s / m.opt.timestep))
+    moved = turned = 0.0
+    steps = 0
+    held = True
+    try:
+        for direction in PUSH_DIRECTIONS:
+            d.xfrc_applied[body, :3] = cfg.push_k * weight * np.asarray(direction, dtype=np.float64)
+            for i in range(n):
+                mujoco.mj_step(m, d)
+                steps += 1
+                if i % 10 and i != n - 1:
+                    continue
+                pos, rot = relative()
+                moved = max(moved, float(np.linalg.norm(pos - pos0)))
+                cos = (np.trace(rot0.T @ rot) - 1) / 2
+                turned = max(turned, math.acos(float(np.clip(cos, -1.0, 1.0))))
+                if moved >= cfg.push_move or turned >= cfg.push_turn:
+                    held = False
+                    break
+            if not held:
+                break
+    finally:
+        d.xfrc_applied[body] = 0.0
+    return held, moved, turned, steps
 
 
 def _rank(feasible: list[AttemptResult]) -> tuple[AttemptResult, ...]:
@@ -477,17 +572,26 @@ def search(
     n_feasible: int = 1,
     config: AttemptConfig | None = None,
     started: float | None = None,
+    prefilter: TableFilter | None = None,
+    max_rejected: int = 2000,
 ) -> PlanResult:
     """Try grasps from an iterator until `n_feasible` are feasible or the budget is spent.
 
+    Every candidate the pre-filter passes is an attempt and counts against the budget; those it
+    rejects are skipped without an attempt (the same rule for every method).
+
     Args:
         scene: the trial scene.
-        candidates: iterator of `Grasp`s, one per attempt.
+        candidates: iterator of `Grasp`s.
         method: label of the result ("prior" or "baseline").
         max_attempts: attempt budget.
-        n_feasible: stop after this many feasible grasps (1: the first, as the paper counts).
+        n_feasible: go on until this many feasible grasps (1: stop at the first, as the paper
+            counts); every attempt after the first feasible one counts too (`len(tried)`).
         config: attempt settings.
         started: `time.perf_counter()` when planning began (default: now), for `seconds`.
+        prefilter: the kinematic check (`TableFilter`); None: every candidate is attempted.
+        max_rejected: stop after this many rejected candidates in a row (an endless generator
+            whose every pose is rejected).
 
     Returns:
         The plan result; `attempts` counts attempts up to the first feasible grasp.
@@ -496,14 +600,19 @@ def search(
     tried: list[AttemptResult] = []
     feasible: list[AttemptResult] = []
     first = None
-    for k, grasp in enumerate(candidates):
-        if k >= max_attempts:
+    streak = 0
+    for grasp in candidates:
+        if len(tried) >= max_attempts or streak >= max_rejected:
             break
+        if prefilter is not None and not prefilter(grasp):
+            streak += 1
+            continue
+        streak = 0
         res = execute(scene, grasp, config=config)
         tried.append(res)
         if res.success:
             feasible.append(res)
-            first = k + 1 if first is None else first
+            first = len(tried) if first is None else first
             if len(feasible) >= n_feasible:
                 break
     return PlanResult(
@@ -513,6 +622,8 @@ def search(
         time.perf_counter() - t0,
         _rank(feasible),
         tuple(tried),
+        prefilter.checks if prefilter is not None else 0,
+        prefilter.rejected if prefilter is not None else 0,
     )
 
 
@@ -542,6 +653,32 @@ def table_clearance(scene: Scene, grasp: Grasp, *, distmax: float = 0.05) -> flo
         gap = min(gap, mujoco.mj_geomDistance(m, d, int(g), scene.table_geom, distmax, None))
     scene.reset()
     return float(gap)
+
+
+class TableFilter:
+    """The kinematic pre-filter both methods share: a candidate whose palm, at its pre-grasp in
+    the open pre-shape, comes closer than `clearance` to the table is skipped, without an attempt.
+
+    It counts every check (`checks`, also those `clear_pregrasp` makes while choosing our tilt)
+    and every rejection (`rejected`), which results.csv reports per method.
+    """
+
+    def __init__(self, scene: Scene, *, clearance: float = 0.005) -> None:
+        self.scene = scene
+        self.clearance = clearance
+        self.checks = 0
+        self.rejected = 0
+
+    def gap(self, grasp: Grasp) -> float:
+        """The palm-table distance of a grasp (`table_clearance`), counted as a check."""
+        self.checks += 1
+        return table_clearance(self.scene, grasp)
+
+    def __call__(self, grasp: Grasp) -> bool:
+        """True if the grasp clears the table (an attempt may run)."""
+        ok = self.gap(grasp) >= self.clearance
+        self.rejected += not ok
+        return ok
 
 
 def tilted_towards_table(grasp: Grasp, pivot: np.ndarray, angle: float) -> Grasp:
@@ -576,6 +713,7 @@ def clear_pregrasp(
     top: np.ndarray | None = None,
     clearance: float = 0.005,
     step: float = math.radians(15),
+    gap: Callable[[Grasp], float] | None = None,
 ) -> tuple[Grasp, np.ndarray]:
     """The pre-grasp tilted (in `step`s, up to straight down) until the hand clears the table.
 
@@ -584,7 +722,8 @@ def clear_pregrasp(
     turned by 180 degrees about its normal as well (the thumb side then faces up). A tilted
     approach aims at `top` (the top of the grasp region, `region_top`) when given: coming more
     from above, the hand closes across the part rather than on its low side edge. When no tilt
-    is clear, the clearest one.
+    is clear, the clearest one. `gap` measures a candidate's clearance (default `table_clearance`;
+    `TableFilter.gap` counts the checks).
 
     Returns:
         (pre-grasp, the surface point it pivots about).
@@ -606,11 +745,11 @@ def clear_pregrasp(
             aim = np.asarray(top, dtype=np.float64)
         for flip in (0.0, math.pi):
             cand = perturb(tilted, aim, d=0.0, alpha=0.0, beta=0.0, gamma=flip)
-            gap = table_clearance(scene, cand)
-            if gap >= clearance:
+            g = gap(cand) if gap is not None else table_clearance(scene, cand)
+            if g >= clearance:
                 return cand, aim
-            if gap > best_gap:
-                best, best_gap = (cand, aim), gap
+            if g > best_gap:
+                best, best_gap = (cand, aim), g
     return best
 
 
@@ -703,7 +842,8 @@ def plan_from_prior(
     The pre-grasp faces the surface along its normal unless the hand would then reach into the
     table; it is then tilted towards a top-down approach (`clear_pregrasp`). The local search
     tries the neighbours of the pre-grasp nearest first and skips poses whose hand would touch
-    the table (a kinematic check, not an attempt).
+    the table (`TableFilter`, the baseline's filter too: a kinematic check, not an attempt; the
+    tilt's checks are counted in `checks` as well).
 
     Args:
         scene: the trial scene (its camera took `depth`).
@@ -729,17 +869,17 @@ def plan_from_prior(
         region=region,
     )
     top = region_top(depth, region, scene.camera) if region is not None else None
-    base, pivot = clear_pregrasp(scene, base, pivot, top=top, clearance=clearance)
-
-    def clear(g: Grasp) -> bool:
-        return table_clearance(scene, g) >= clearance
-
+    prefilter = TableFilter(scene, clearance=clearance)
+    base, pivot = clear_pregrasp(
+        scene, base, pivot, top=top, clearance=clearance, gap=prefilter.gap
+    )
     return search(
         scene,
-        local_search_candidates(base, pivot, rng=rng, accept=clear),
+        local_search_candidates(base, pivot, rng=rng),
         method="prior",
         max_attempts=max_attempts,
         n_feasible=n_feasible,
         config=config,
         started=t0,
+        prefilter=prefilter,
     )

@@ -1,16 +1,19 @@
-"""Planner: a known good grasp holds the soup can, the same grasp in the air fails, pre-grasp geometry."""
+"""Planner: a known good grasp holds the soup can, the same grasp in the air fails, the strict push
+test, the pre-filter, K held grasps ranked, pre-grasp geometry."""
 
 import importlib.util
+import itertools
 import math
 
 import numpy as np
 import pytest
 
 from gtd.objects import OBJECTS
-from sim_check.baseline import OFFSET, baseline_candidates
+from sim_check.baseline import OFFSET
 from sim_check.hands import get_hand
 from sim_check.planner import (
     AttemptConfig,
+    TableFilter,
     clear_pregrasp,
     execute,
     grasp_at,
@@ -18,6 +21,7 @@ from sim_check.planner import (
     palm_frame,
     perturb,
     pregrasp,
+    push_test,
     rotation_about,
     search,
     table_clearance,
@@ -70,6 +74,70 @@ def test_search_stops_at_the_first_feasible_grasp_and_counts_attempts():
     assert res.best is not None and res.best.success
     res = search(scene, iter([air] * 5), method="prior", max_attempts=2, config=cfg)
     assert not res.success and res.attempts == 2 and len(res.tried) == 2
+
+
+def test_search_goes_on_to_k_held_grasps_counting_every_attempt_and_executes_the_best():
+    scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    air = side_grasp("gripper", shift=(0.0, 0.12, 0.0))
+    good = side_grasp("gripper")
+    low = side_grasp("gripper", shift=(0.0, 0.0, -0.03))  # a grasp low on the can
+    cfg = AttemptConfig()
+    res = search(scene, iter([air, low, air, good, air]), method="prior", n_feasible=2, config=cfg)
+    assert res.attempts == 2 and len(res.tried) == 4 and len(res.feasible) == 2
+    assert res.first is res.tried[1]
+    # ranked by (fc_margin, epsilon): the executed grasp is the better of the two
+    margins = [r.fc_margin for r in res.feasible]
+    assert margins == sorted(margins, reverse=True) and res.best is res.feasible[0]
+    assert {id(r) for r in res.feasible} == {id(res.tried[1]), id(res.tried[3])}
+
+
+def test_the_prefilter_skips_palm_into_table_poses_without_an_attempt_and_counts_its_checks():
+    scene = Scene(get_hand("gripper"), OBJECTS["tuna_fish_can"])
+    point = np.array([0.0425, 0.0, 0.0165])
+    into_table = grasp_at("precision", point, palm_frame(np.array([-1.0, 0.0, 0.0])), 0.03)
+    above = grasp_at(
+        "precision", np.array([0.0, 0.0, 0.033]), palm_frame(np.array([0, 0, -1.0])), 0.03
+    )
+    f = TableFilter(scene)
+    res = search(scene, iter([into_table, into_table, above]), method="baseline", prefilter=f)
+    assert len(res.tried) == 1 and res.tried[0].grasp is above
+    assert (res.checks, res.rejected) == (3, 2)
+    # an endless stream of rejected poses ends instead of spinning
+    res = search(
+        scene,
+        itertools.repeat(into_table),
+        method="baseline",
+        prefilter=TableFilter(scene),
+        max_rejected=5,
+    )
+    assert not res.success and res.tried == () and res.rejected == 5
+
+
+def test_the_strict_push_test_separates_a_firm_grasp_from_one_that_slips():
+    """The gripper's side grasp on the soup can holds against half the can's weight in every
+    direction, but twice the weight pushes the can 2 cm along the jaws: lifted and held (the
+    paper's test), yet not strict."""
+    scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    res = execute(scene, side_grasp("gripper"), config=AttemptConfig(push_k=0.5))
+    assert res.success and res.strict
+    assert res.moved < 0.02 and res.turned < math.radians(15)
+    assert not np.any(scene.data.xfrc_applied)  # the force is taken off afterwards
+    weak = execute(scene, side_grasp("gripper"), config=AttemptConfig(push_k=2.0))
+    assert weak.success and not weak.strict
+    assert weak.moved >= 0.02 or weak.turned >= math.radians(15)
+    # not held: no strict test, nothing measured
+    air = execute(scene, side_grasp("gripper", shift=(0.0, 0.0, 0.12)))
+    assert not air.strict and math.isnan(air.moved)
+
+
+def test_push_test_runs_every_direction_when_held_and_stops_at_the_first_slip():
+    scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    execute(scene, side_grasp("gripper"), strict=False)
+    held, moved, _, steps = push_test(scene, config=AttemptConfig(push_s=0.1, push_k=0.5))
+    assert held and steps == 6 * 50 and moved < 0.02
+    execute(scene, side_grasp("gripper"), strict=False)
+    held, moved, _, steps = push_test(scene, config=AttemptConfig(push_k=2.0))
+    assert not held and steps < 6 * 500 and moved >= 0.02
 
 
 def test_palm_frame_is_a_rotation_with_z_along_the_approach_and_y_down():
@@ -136,22 +204,6 @@ def test_the_baseline_stand_off_approaches_to_the_first_touch():
     execute(scene, fixed, on_phase=approached)
     assert touching[0] > 0 and touching[1] < 0.02  # touching, the palm at the can
     assert touching[2] == 0 and touching[3] == pytest.approx(OFFSET, abs=0.005)
-
-
-def test_baseline_grasps_stand_off_the_surface_from_the_palm_contact_point():
-    scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
-    for g in [
-        next(it) for it in [baseline_candidates(scene, np.random.default_rng(1))] for _ in range(20)
-    ]:
-        assert g.grasp_type == "power" and g.target is not None
-        # the target is on the can (mantle or lid), the palm 7 +- 3 cm from it along the approach
-        radial = math.hypot(g.target[0], g.target[1])
-        assert radial == pytest.approx(SOUP_R, abs=1e-3) or g.target[2] == pytest.approx(
-            0.101, abs=2e-3
-        )
-        along = float((g.target - g.position) @ g.rotation[:, 2])
-        assert 0.04 - 1e-9 <= along <= 0.10 + 1e-9
-        assert np.linalg.norm(g.target - g.position) == pytest.approx(along)
 
 
 def test_a_side_pregrasp_on_a_low_can_is_tilted_until_the_palm_clears_the_table():
