@@ -1,10 +1,13 @@
 """Planning benchmark: ours (oracle prior) against the random-normal baseline in the same run.
 
-Runs a few `gtd-sim-check` trials (same scenes, same 40-attempt budget for both methods) and prints
-success, attempts until the first feasible grasp and seconds per plan, with the ratios baseline/ours
-(DESIGN.md section 11: fewer attempts and higher success than the baseline, and seconds per plan).
+Runs `gtd-sim-check` trials on all six YCB objects (same scenes, same 40-attempt budget, the same
+kinematic pre-filter and the same search on to K held grasps for both methods) and prints, with the
+definitions of Table 2 (`sim_check.experiment.summarise`): success with its 95 % Wilson interval,
+strict success (push test), attempts until the first feasible grasp over the successful trials and
+over all trials (a failed trial counts its budget), and seconds per plan, then the ratios
+baseline/ours measured in this run.
 
-    OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 python bench/bench_planning.py --hand shadow --trials 2
+    OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 python bench/bench_planning.py --hand gripper --trials 1
 """
 
 from __future__ import annotations
@@ -12,41 +15,42 @@ from __future__ import annotations
 import argparse
 import time
 
-import numpy as np
-
-from sim_check.experiment import TrialSpec, run_trial
+from gtd.objects import YCB6
+from sim_check.experiment import PUSH_K, TrialSpec, run_trial, seed_kind, summarise
 
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--hand", default="gripper", choices=("shadow", "barrett", "gripper"))
-    p.add_argument("--objects", default="tomato_soup_can,apple")
-    p.add_argument("--trials", type=int, default=2)
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--objects", default=",".join(YCB6), help="comma list (default: the six YCB)")
+    p.add_argument("--trials", type=int, default=1, help="trials per object")
+    p.add_argument("--seed", type=int, default=0, help="0-9 development, 100+ report seeds")
+    p.add_argument("--max-attempts", type=int, default=40)
+    p.add_argument("--n-feasible", type=int, default=3)
     args = p.parse_args()
+    objects = args.objects.split(",")
     rows = []
     t0 = time.perf_counter()
-    for obj in args.objects.split(","):
+    for obj in objects:
         for t in range(args.trials):
-            rows += run_trial(TrialSpec(args.hand, obj, t, args.seed, True, None, 40, None))
+            spec = TrialSpec(args.hand, obj, t, args.seed, True, None, args.max_attempts, None,
+                             n_feasible=args.n_feasible, push_k=PUSH_K)  # fmt: skip
+            rows += run_trial(spec)
     wall = time.perf_counter() - t0
-    stats = {}
-    for m in ("prior", "baseline"):
-        sel = [r for r in rows if r["method"] == m]
-        ok = [r for r in sel if r["success"]]
-        stats[m] = {
-            "success": len(ok) / len(sel),
-            "attempts": float(np.mean([r["attempts"] for r in ok])) if ok else float("nan"),
-            "attempts_all": float(np.mean([r["attempts"] for r in sel])),
-            "seconds": float(np.mean([r["seconds"] for r in sel])),
-        }
-        s = stats[m]
-        print(f"{m:9s} success {100 * s['success']:5.1f} %  attempts {s['attempts']:5.1f} "
-              f"(all trials {s['attempts_all']:5.1f})  seconds/plan {s['seconds']:6.2f}")  # fmt: skip
+    stats = {m: per["mean"] for m, per in summarise(rows, objects).items()}
+    print(f"{args.hand}, {len(objects)} objects x {args.trials} trials, seed {args.seed} "
+          f"({seed_kind(args.seed)}), budget {args.max_attempts}, K = {args.n_feasible}")  # fmt: skip
+    for m, s in stats.items():
+        lo, hi = s["success_ci95"]
+        print(f"{m:9s} success {100 * s['success']:5.1f} % [{100 * lo:.0f}, {100 * hi:.0f}]  "
+              f"strict {100 * s['success_strict']:5.1f} %  attempts {s['attempts_success']:5.1f} "
+              f"(all trials {s['attempts_all']:5.1f}, spent {s['attempts_total']:5.1f})  "
+              f"seconds/plan {s['seconds']:6.2f}")  # fmt: skip
     b, o = stats["baseline"], stats["prior"]
     print(f"ratio baseline/ours: attempts (all trials) {b['attempts_all'] / o['attempts_all']:.2f}x, "
           f"seconds/plan {b['seconds'] / o['seconds']:.2f}x; success ours - baseline "
-          f"{100 * (o['success'] - b['success']):+.1f} points; {len(rows) // 2} trials in {wall:.1f} s")  # fmt: skip
+          f"{100 * (o['success'] - b['success']):+.1f} points, strict "
+          f"{100 * (o['success_strict'] - b['success_strict']):+.1f}; {len(rows) // 2} trials in {wall:.1f} s")  # fmt: skip
 
 
 if __name__ == "__main__":
