@@ -109,3 +109,29 @@ def test_reset_restores_the_object_pose_and_parks_the_hand():
     np.testing.assert_allclose(scene.object_pos(), scene.object_pos0, atol=1e-6)
     np.testing.assert_array_equal(d.mocap_pos[scene.mocap], PARK)
     assert not d.qvel.any()
+
+
+def test_place_hand_puts_the_palm_contact_point_where_asked():
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    rot = np.array([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]])  # approach along -x
+    target = np.array([0.1, 0.02, 0.05])
+    scene.place_hand(target, rot)
+    pos, got = scene.palm_pose()
+    assert np.allclose(pos, target, atol=1e-9) and np.allclose(got, rot, atol=1e-9)
+    # the mocap body follows, so the weld holds the hand there
+    p_root, q_root = scene.root_pose_for_palm(target, rot)
+    assert np.allclose(scene.data.mocap_pos[scene.mocap], p_root)
+    assert np.allclose(scene.data.mocap_quat[scene.mocap], q_root)
+
+
+def test_state_key_names_the_placement():
+    hand = get_hand("gripper")
+    a = TrialScene(hand, OBJECTS["tomato_soup_can"], xy=(0.01, 0.0), yaw=0.5)
+    assert (
+        a.state_key()
+        == TrialScene(hand, OBJECTS["tomato_soup_can"], xy=(0.01, 0.0), yaw=0.5).state_key()
+    )
+    assert (
+        a.state_key()
+        != TrialScene(hand, OBJECTS["tomato_soup_can"], xy=(0.0, 0.01), yaw=0.5).state_key()
+    )
