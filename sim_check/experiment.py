@@ -35,6 +35,7 @@ import multiprocessing
 import os
 import sys
 import time
+from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -43,7 +44,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from gtd.io import atomic_write_text, write_png
-from gtd.objects import OBJECTS, YCB6, footprint_radius
+from gtd.objects import HOUSEHOLD, OBJECTS, YCB6, footprint_radius
 
 FIELDS = (
     "method",
@@ -68,7 +69,13 @@ FIELDS = (
     "first_strict",
     "ranked_changed",
 )
-OBJECT_SETS = {"ycb6": YCB6}
+EXTRA_FIELDS = ("cause", "causes", "roi_on_target", "phase_steps")
+"""Columns written since issue 14, optional when reading (older folders resume without them):
+`cause` of the trial (`sim_check.planner.CAUSES`: the executed grasp's, or for a trial without a
+held grasp the best attempt's), `causes` (every attempt's cause, `name=count;...`),
+`roi_on_target` (ours: Ω's grasp point lies on the intended object; blank for the baseline) and
+`phase_steps` (simulation steps per attempt phase summed over the trial, `name=steps;...`)."""
+OBJECT_SETS = {"ycb6": YCB6, "household": HOUSEHOLD}
 DEVELOPMENT_SEEDS = range(0, 10)
 """Seeds the planner may be tuned on (the development seeds)."""
 REPORT_SEED_MIN = 100
@@ -81,7 +88,7 @@ Row = dict[str, Any]
 if TYPE_CHECKING:
     from sim_check.analysis import Omega
     from sim_check.analyze import Network
-    from sim_check.planner import PlanResult
+    from sim_check.planner import AttemptConfig, AttemptResult, PlanResult
     from sim_check.scene import TrialRenderer, TrialScene
 
 
@@ -105,6 +112,10 @@ class TrialSpec:
         width, height: frame size.
         n_feasible: both methods search on to this many held grasps and execute the best-ranked.
         push_k: strict test force in object weights.
+        clutter: K, the number of objects on the table (the target and K - 1 others, `clutter`).
+        pool: the object set the other objects come from.
+        failure_dir: folder for the snapshots of failed trials (the best attempt and why it
+            failed), or None.
     """
 
     hand: str
@@ -119,6 +130,9 @@ class TrialSpec:
     height: int = 480
     n_feasible: int = 1
     push_k: float = PUSH_K
+    clutter: int = 1
+    pool: tuple[str, ...] = ()
+    failure_dir: str | None = None
 
 
 def placement(seed: int, obj: str, trial: int) -> tuple[tuple[float, float], float]:
@@ -126,6 +140,52 @@ def placement(seed: int, obj: str, trial: int) -> tuple[tuple[float, float], flo
     rng = np.random.default_rng([seed, sorted(OBJECTS).index(obj), trial, 0])
     xy = rng.uniform(-0.06, 0.06, size=2)
     return (float(xy[0]), float(xy[1])), float(rng.uniform(0, 2 * math.pi))
+
+
+CLUTTER_GAP = (0.02, 0.05)
+"""Free space (m) between the footprint discs of the target and each clutter object."""
+CLUTTER_SECTOR = math.radians(60)
+"""Clutter objects keep out of this half-angle about the target-to-camera direction (+x): they
+stand beside or behind the target, never hiding it from the camera."""
+
+
+def clutter(
+    seed: int, obj: str, trial: int, k: int, pool: Sequence[str]
+) -> tuple[tuple[str, tuple[float, float], float], ...]:
+    """The K - 1 other objects of a cluttered trial: (name, (x, y), yaw) each.
+
+    Drawn from `pool` without the target (without repeats while the pool lasts), each at a random
+    bearing from the target outside the camera's sector (`CLUTTER_SECTOR`), its footprint disc
+    `CLUTTER_GAP` from the target's and clear of the others' (`gtd.objects.footprint_radius`): no
+    object touches another at the start.
+
+    Raises:
+        ExperimentError: no free spot after many draws.
+    """
+    if k <= 1:
+        return ()
+    rng = np.random.default_rng([seed, sorted(OBJECTS).index(obj), trial, 3])
+    names = [n for n in pool if n != obj] or [n for n in OBJECTS if n != obj]
+    picks = list(rng.permutation(names))
+    while len(picks) < k - 1:
+        picks += list(rng.permutation(names))
+    (x0, y0), _ = placement(seed, obj, trial)
+    r0 = footprint_radius(OBJECTS[obj])
+    placed: list[tuple[str, tuple[float, float], float]] = []
+    discs = [(x0, y0, r0)]
+    for name in picks[: k - 1]:
+        r = footprint_radius(OBJECTS[str(name)])
+        for _ in range(500):
+            bearing = rng.uniform(CLUTTER_SECTOR, 2 * math.pi - CLUTTER_SECTOR)
+            dist = r0 + r + rng.uniform(*CLUTTER_GAP)
+            x, y = x0 + dist * math.cos(bearing), y0 + dist * math.sin(bearing)
+            if all(math.hypot(x - a, y - b) > c + r + CLUTTER_GAP[0] for a, b, c in discs[1:]):
+                break
+        else:
+            raise ExperimentError(f"no free spot for clutter object {name} around {obj}")
+        discs.append((x, y, r))
+        placed.append((str(name), (float(x), float(y)), float(rng.uniform(0, 2 * math.pi))))
+    return tuple(placed)
 
 
 @functools.lru_cache(maxsize=2)
@@ -158,8 +218,12 @@ def seed_kind(seed: int) -> str:
 def run_trial(spec: TrialSpec) -> list[Row]:
     """One trial: frame, saliency, maps, Ω, our plan and the baseline on the same scene.
 
+    With `spec.clutter` K > 1 the K - 1 other objects (`clutter`) stand around the target; the
+    saliency ROI picks one of them (`roi_on_target` says whether it is the target) and an attempt
+    succeeds only if the target alone is lifted and held.
+
     Returns:
-        two result rows (prior, baseline) with the `FIELDS` keys.
+        two result rows (prior, baseline) with the `FIELDS` and `EXTRA_FIELDS` keys.
     """
     from sim_check.analysis import visual_analysis
     from sim_check.baseline import plan_baseline
@@ -171,8 +235,14 @@ def run_trial(spec: TrialSpec) -> list[Row]:
     # torch (with its own LLVM, via triton) must load before Mesa's EGL/llvmpipe or it crashes
     network = None if spec.oracle else _network(str(spec.checkpoint))
     xy, yaw = placement(spec.seed, spec.object, spec.trial)
+    others = tuple(
+        (OBJECTS[n], oxy, oyaw)
+        for n, oxy, oyaw in clutter(spec.seed, spec.object, spec.trial, spec.clutter, spec.pool)
+    )
     camera = trial_camera(width=spec.width, height=spec.height)
-    scene = TrialScene(get_hand(spec.hand), OBJECTS[spec.object], xy=xy, yaw=yaw, camera=camera)
+    scene = TrialScene(
+        get_hand(spec.hand), OBJECTS[spec.object], xy=xy, yaw=yaw, camera=camera, others=others
+    )
     renderer = TrialRenderer(scene)
     try:
         scene.reset()
@@ -188,6 +258,13 @@ def run_trial(spec: TrialSpec) -> list[Row]:
         region = np.zeros(probs.shape[1:], dtype=bool)
         level = 0.5 if thresholds is None else thresholds[omega.grasp_index]
         region[y : y + h, x : x + w] = probs[omega.grasp_index, y : y + h, x : x + w] >= level
+        px, py = (round(float(v)) for v in omega.point)
+        on_target = int(
+            np.isin(
+                frame["geom"][min(max(py, 0), spec.height - 1), min(max(px, 0), spec.width - 1)],
+                scene.object_geoms,
+            )
+        )
         base = [spec.seed, sorted(OBJECTS).index(spec.object), spec.trial]
         ours = plan_from_prior(
             scene,
@@ -209,6 +286,10 @@ def run_trial(spec: TrialSpec) -> list[Row]:
         )
         if spec.snapshot_dir is not None:
             _snapshot(spec, scene, renderer, frame, omega, (ours, theirs))
+        if spec.failure_dir is not None:
+            for res in (ours, theirs):
+                if not (res.success and res.best is not None and res.best.strict):
+                    _failure_snapshot(spec, scene, renderer, frame, omega, res, config)
     finally:
         renderer.close()
     rows = []
@@ -237,9 +318,127 @@ def run_trial(spec: TrialSpec) -> list[Row]:
                 "turned_deg": round(math.degrees(best.turned), 2) if best else "",
                 "first_strict": int(first.strict) if first else "",
                 "ranked_changed": int(best is not first) if best else "",
+                "cause": trial_cause(res),
+                "causes": _pairs(Counter(r.cause for r in res.tried)),
+                "roi_on_target": on_target if res.method == "prior" else "",
+                "phase_steps": _pairs(sum((Counter(r.phase_steps) for r in res.tried), Counter())),
             }
         )
     return rows
+
+
+CAUSE_RANK = {"no_contact": 0, "slipped": 1, "other_lifted": 2, "strict": 3, "held": 4}
+"""How close an attempt came: a failed trial's best attempt is the highest-ranked, then the one
+that rose most."""
+
+
+def best_attempt(res: PlanResult) -> AttemptResult | None:
+    """The attempt that explains a trial: the executed grasp when one held, otherwise the failed
+    attempt that came closest (`CAUSE_RANK`, then the rise); None when nothing was tried."""
+    if res.best is not None:
+        return res.best
+    if not res.tried:
+        return None
+    return max(res.tried, key=lambda r: (CAUSE_RANK.get(r.cause, -1), r.rise))
+
+
+def trial_cause(res: PlanResult) -> str:
+    """Why a trial ended as it did: `held` (strict test passed), `strict` (held, failed the strict
+    test), or the best failed attempt's cause; `no_attempt` when the pre-filter left none."""
+    best = best_attempt(res)
+    return "no_attempt" if best is None else best.cause
+
+
+def _pairs(counts: Counter[str]) -> str:
+    """`name=count;...` in name order (results.csv cells)."""
+    return ";".join(f"{k}={v}" for k, v in sorted(counts.items()) if v)
+
+
+def parse_pairs(text: str) -> Counter[str]:
+    """A `name=count;...` cell back as a Counter (blank: empty)."""
+    out: Counter[str] = Counter()
+    for item in str(text or "").split(";"):
+        if "=" in item:
+            k, v = item.split("=", 1)
+            out[k] += int(v)
+    return out
+
+
+def _label(img: np.ndarray, lines: Sequence[str]) -> np.ndarray:
+    import cv2
+
+    img = np.ascontiguousarray(img)
+    for i, text in enumerate(lines):
+        org = (10, 28 + 26 * i)
+        cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, 0.7, (255, 255, 255), 4)
+        cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, 0.7, (0, 0, 0), 2)
+    return img
+
+
+def _omega_panel(frame: dict[str, np.ndarray], omega: Omega) -> np.ndarray:
+    import cv2
+
+    pic = frame["image"].copy()
+    x, y, w, h = omega.roi
+    cv2.rectangle(pic, (x, y), (x + w - 1, y + h - 1), (255, 255, 0), 2)
+    cv2.circle(pic, tuple(int(v) for v in omega.point), 6, (255, 0, 255), -1)
+    return _label(pic, [f"s* = {omega.grasp_type}"])
+
+
+CAUSE_TEXT = {
+    "no_contact": "no contact: the fingers closed on nothing",
+    "slipped": "slipped: touched, but did not come up with the hand",
+    "strict": "held, failed the strict push test",
+    "other_lifted": "another object came up with it",
+    "held": "held, passed the strict test",
+}
+
+
+def _failure_snapshot(
+    spec: TrialSpec,
+    scene: TrialScene,
+    renderer: TrialRenderer,
+    frame: dict[str, np.ndarray],
+    omega: Omega,
+    res: PlanResult,
+    config: AttemptConfig,
+) -> None:
+    """PNG of a failed trial: the frame with Ω, then the best attempt (`best_attempt`) after the
+    squeeze and at its end (after the lift, or where the strict test stopped), labelled with why
+    it failed and the trial's histogram of attempt causes."""
+    from sim_check.planner import execute
+
+    best = best_attempt(res)
+    panels = [_omega_panel(frame, omega)]
+    if best is None:
+        blank = frame["image"] // 3
+        panels += [_label(blank.copy(), [f"{res.method}: no attempt passed the pre-filter"])] * 2
+    else:
+        shot: dict[str, np.ndarray] = {}
+
+        def keep(phase: str) -> None:
+            shot[phase] = renderer.render()["image"]
+
+        again = execute(scene, best.grasp, config=config, on_phase=keep, strict=best.tested)
+        end = shot.get("pushed", shot.get("lifted", shot.get("squeezed", frame["image"] // 3)))
+        hist = ", ".join(f"{k} {v}" for k, v in sorted(Counter(r.cause for r in res.tried).items()))
+        panels.append(
+            _label(
+                shot.get("squeezed", frame["image"] // 3),
+                [
+                    f"{res.method}: best of {len(res.tried)} attempts",
+                    f"after the squeeze: {best.grasp.grasp_type}",
+                ],
+            )
+        )
+        lines = [CAUSE_TEXT.get(again.cause, again.cause), f"rise {1000 * again.rise:.0f} mm"]
+        if again.tested:
+            lines.append(
+                f"push: moved {1000 * again.moved:.0f} mm, turned {math.degrees(again.turned):.0f} deg"
+            )
+        panels.append(_label(end, [*lines, hist]))
+    name = f"{res.method}_{spec.hand}_{spec.object}_{spec.trial:02d}.png"
+    write_png(Path(str(spec.failure_dir)) / name, np.concatenate(panels, axis=1))
 
 
 def _snapshot(
@@ -250,20 +449,12 @@ def _snapshot(
     omega: Omega,
     results: tuple[PlanResult, PlanResult],
 ) -> None:
-    """PNG: the frame with Ω's ROI and point, then each method's first feasible grasp, lifted."""
+    """PNG: the frame with Ω's ROI and point, then each method's executed grasp, lifted."""
     import cv2
 
     from sim_check.planner import execute
 
-    panels = []
-    pic = frame["image"].copy()
-    x, y, w, h = omega.roi
-    cv2.rectangle(pic, (x, y), (x + w - 1, y + h - 1), (255, 255, 0), 2)
-    cv2.circle(pic, tuple(int(v) for v in omega.point), 6, (255, 0, 255), -1)
-    cv2.putText(
-        pic, f"s* = {omega.grasp_type}", (10, 30), cv2.FONT_HERSHEY_SIMPLEX, 0.9, (0, 0, 0), 2
-    )
-    panels.append(pic)
+    panels = [_omega_panel(frame, omega)]
     for res in results:
         shot: dict[str, np.ndarray] = {}
 
@@ -303,7 +494,9 @@ def read_results(path: Path) -> list[dict[str, str]]:
 
 def _write_results(path: Path, rows: list[Row]) -> None:
     buf = io.StringIO()
-    writer = csv.DictWriter(buf, fieldnames=FIELDS, lineterminator="\n")
+    writer = csv.DictWriter(
+        buf, fieldnames=(*FIELDS, *EXTRA_FIELDS), lineterminator="\n", restval=""
+    )
     writer.writeheader()
     key = {"prior": 0, "baseline": 1}
     for r in sorted(
@@ -349,6 +542,10 @@ def summarise(rows: Sequence[Row], objects: Sequence[str]) -> dict[str, dict[str
         first_strict: the strict rate had the first held grasp been executed instead.
         ranked_changed: fraction of the successful trials whose executed grasp is not the first
             held one (the ranking chose another).
+        causes: trials per `trial_cause` (held, strict, slipped, no_contact, other_lifted).
+        attempt_causes: attempts per cause (`sim_check.planner.CAUSES`), over all the trials.
+        roi_on_target: fraction of the trials whose Ω grasp point lies on the intended object
+            (ours; NaN for the baseline, which knows the object).
 
     Returns:
         {method: {object or "mean": {key: value}}}.
@@ -378,7 +575,13 @@ def summarise(rows: Sequence[Row], objects: Sequence[str]) -> dict[str, dict[str
                 "seconds": _mean([float(r["seconds"]) for r in sel]),
                 "first_strict": sum(_ints(sel, "first_strict")) / n,
                 "ranked_changed": _mean([float(v) for v in _ints(ok, "ranked_changed")]),
+                "causes": dict(sorted(Counter(str(r.get("cause", "")) for r in sel).items())),
+                "attempt_causes": dict(
+                    sorted(sum((parse_pairs(r.get("causes", "")) for r in sel), Counter()).items())
+                ),
+                "roi_on_target": _mean([float(v) for v in _ints(sel, "roi_on_target")]),
             }
+            per[obj]["causes"].pop("", None)
         out[method] = per
     return out
 
@@ -400,6 +603,7 @@ def table2_markdown(
     seed: int | None = None,
     n_feasible: int = 1,
     push_k: float = PUSH_K,
+    clutter: int = 1,
 ) -> str:
     """The paper's Table 2 layout, both success tests with 95 % Wilson intervals and both attempt
     definitions, then what ranking the held grasps changed."""
@@ -420,6 +624,8 @@ def table2_markdown(
 
     objs = [o for o in summary.get("prior", {}) if o != "mean"]
     where = "" if seed is None else f"; seed {seed} ({seed_kind(seed)} seed)"
+    if clutter > 1:
+        where += f"; clutter K = {clutter} (the target and {clutter - 1} other objects)"
     lines = [
         f"Hand: {hand}; prior: {prior}{where}; budget {budget} attempts per method and trial; "
         f"each method searches on to {n_feasible} held grasp(s) and executes the best-ranked.",
@@ -467,12 +673,59 @@ def table2_markdown(
         "baseline 71.6 % / 20.5.",
         "",
     ]
-    return "\n".join(lines)
+    return "\n".join(lines + _causes_markdown(summary, objs, clutter=clutter))
 
 
-def timing(rows: Sequence[Row]) -> dict[str, dict[str, float]]:
-    """Seconds per plan (mean, median, max) and per attempt, per method."""
-    out = {}
+def _causes_markdown(
+    summary: dict[str, dict[str, dict[str, Any]]], objs: Sequence[str], *, clutter: int = 1
+) -> list[str]:
+    """Where the attempts go: per object and method, how the trials ended and every attempt's
+    cause; in clutter also how often Ω's point lay on the intended object. Empty for rows
+    written before these columns existed."""
+    have = any(
+        summary.get(m, {}).get("mean", {}).get("attempt_causes") for m in ("prior", "baseline")
+    )
+    if not have:
+        return []
+
+    def fmt(counts: dict[str, int]) -> str:
+        return ", ".join(f"{k} {v}" for k, v in counts.items()) or "-"
+
+    roi = clutter > 1
+    lines = [
+        f"Where the attempts go ({'clutter K = ' + str(clutter) + '; ' if roi else ''}trial: "
+        "how each trial ended, its executed grasp's outcome or its best attempt's failure; "
+        "attempts: the cause of every attempt):",
+        "",
+        "| Object | Method |" + (" Ω on target |" if roi else "") + " Trials | Attempts |",
+        "|---|---|" + ("---|" if roi else "") + "---|---|",
+    ]
+    for obj in [*objs, "mean"]:
+        for method, label in (("prior", "ours"), ("baseline", "baseline")):
+            e = summary.get(method, {}).get(obj)
+            if not e:
+                continue
+            name = "**Mean**" if obj == "mean" else obj
+            cell = f" {_pct(e.get('roi_on_target'))} |" if roi else ""
+            lines.append(
+                f"| {name} | {label} |{cell} {fmt(e.get('causes', {}))} | "
+                f"{fmt(e.get('attempt_causes', {}))} |"
+            )
+    lines += [
+        "",
+        "held: passed the strict test; strict: held, failed the strict test; slipped: touched "
+        "but did not come up with the hand; no_contact: closed on nothing; other_lifted: another "
+        "object came up too (clutter).",
+        "",
+    ]
+    return lines
+
+
+def timing(rows: Sequence[Row]) -> dict[str, dict[str, Any]]:
+    """Seconds per plan (mean, median, max) and per attempt, per method, and the mean simulation
+    steps per attempt in each phase (approach, close, squeeze, lift, hold, push) where the rows
+    have them."""
+    out: dict[str, dict[str, Any]] = {}
     for method in ("prior", "baseline"):
         s = np.array([float(r["seconds"]) for r in rows if r["method"] == method])
         a = np.array([float(r["seconds_per_attempt"]) for r in rows if r["method"] == method])
@@ -484,6 +737,13 @@ def timing(rows: Sequence[Row]) -> dict[str, dict[str, float]]:
                 "seconds_per_plan_max": float(s.max()),
                 "seconds_per_attempt_mean": float(a.mean()),
             }
+            sel = [r for r in rows if r["method"] == method]
+            steps = sum((parse_pairs(r.get("phase_steps", "")) for r in sel), Counter())
+            n_att = sum(int(r["attempts_total"]) for r in sel if r.get("phase_steps"))
+            if steps and n_att:
+                out[method]["steps_per_attempt"] = {
+                    k: round(v / n_att, 1) for k, v in sorted(steps.items())
+                }
     return out
 
 
@@ -524,6 +784,7 @@ def write_reports(out: Path, config: dict[str, Any]) -> dict[str, dict[str, dict
             seed=seed,
             n_feasible=n_feasible,
             push_k=push_k,
+            clutter=int(config.get("clutter", 1)),
         ),
     )
     doc = {
@@ -635,7 +896,26 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="gtd-sim-check", description=__doc__.split("\n")[0])
     p.add_argument("--hand", choices=("shadow", "barrett", "gripper"), default="shadow")
     p.add_argument(
-        "--objects", default="ycb6", help="ycb6 or a comma-separated list of object names"
+        "--objects",
+        default="ycb6",
+        help="ycb6, household (the 12 household objects, unseen by the YCB tuning) or a "
+        "comma-separated list of object names",
+    )
+    p.add_argument(
+        "--clutter",
+        type=int,
+        default=1,
+        metavar="K",
+        help="K objects on the table: the target and K-1 others from the object set around it, "
+        "not touching; only the target may be lifted (default 1: the target alone)",
+    )
+    p.add_argument(
+        "--failure-snapshots",
+        type=int,
+        default=1,
+        choices=(0, 1),
+        help="1: a PNG per failed trial and method in snapshots/failures/ (the best attempt and "
+        "why it failed); 0: none",
     )
     p.add_argument("--trials", type=int, default=10, help="trials per object (random placements)")
     src = p.add_mutually_exclusive_group()
@@ -681,7 +961,7 @@ def _objects(arg: str) -> tuple[str, ...]:
     unknown = [n for n in names if n not in OBJECTS]
     if not names or unknown:
         raise ExperimentError(
-            f"unknown objects {unknown}; use ycb6 or names from {', '.join(OBJECTS)}"
+            f"unknown objects {unknown}; use ycb6, household or names from {', '.join(OBJECTS)}"
         )
     return names
 
@@ -712,8 +992,10 @@ def run_experiment(args: argparse.Namespace) -> Row:
     objects = _objects(args.objects)
     for name in objects:
         footprint_radius(OBJECTS[name])  # validates the spec early
-    if min(args.trials, args.max_attempts, args.workers, args.n_feasible) < 1:
-        raise ExperimentError("--trials, --max-attempts, --workers and --n-feasible must be >= 1")
+    if min(args.trials, args.max_attempts, args.workers, args.n_feasible, args.clutter) < 1:
+        raise ExperimentError(
+            "--trials, --max-attempts, --workers, --n-feasible and --clutter must be >= 1"
+        )
     if not args.push_k > 0:
         raise ExperimentError("--push-k must be > 0")
     shard = parse_shard(args.shard) if args.shard else None
@@ -732,6 +1014,8 @@ def run_experiment(args: argparse.Namespace) -> Row:
         "width": args.width,
         "height": args.height,
     }
+    if args.clutter > 1:  # absent for K = 1, so folders from before --clutter still resume
+        config["clutter"] = args.clutter
     cfg_path = out / "config.json"
     if cfg_path.exists():
         old = json.loads(cfg_path.read_text())
@@ -762,12 +1046,17 @@ def run_experiment(args: argparse.Namespace) -> Row:
             args.height,
             args.n_feasible,
             args.push_k,
+            args.clutter,
+            objects,
+            str(snap / "failures") if args.failure_snapshots else None,
         )
         for obj, t in shard_trials(objects, args.trials, shard)
         if (obj, t) not in done
     ]
     if specs and args.snapshots > 0:
         snap.mkdir(exist_ok=True)
+    if specs and args.failure_snapshots:
+        (snap / "failures").mkdir(parents=True, exist_ok=True)
 
     def finish(new_rows: list[Row]) -> None:
         rows.extend(new_rows)

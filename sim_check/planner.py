@@ -22,6 +22,7 @@ ranks them by the force-closure LP margin and the Ferrari-Canny epsilon of their
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Callable, Iterable, Iterator
@@ -73,6 +74,14 @@ class AttemptConfig:
         push_move: strict test: the object must stay within this distance (m) of where it was held
             (in the palm's frame).
         push_turn: strict test: and turn less than this (radians).
+        early_exit: end a lift as soon as its outcome is decided: the object has lost every hand
+            contact, or lags the hand by more than the held fraction allows plus `slip_margin`
+            (it cannot then rise `held_fraction` x h any more); checked every `check_every`
+            steps. Both methods share the attempt, so both get it.
+        slip_margin: extra lag (m) tolerated before the early exit calls a slip.
+        check_every: steps between the early-exit checks.
+        other_rise: in clutter, an attempt fails when any other object ends this much (m) above
+            its start: only the intended object may be lifted.
     """
 
     approach: float = 0.08
@@ -88,6 +97,17 @@ class AttemptConfig:
     push_s: float = 1.0
     push_move: float = 0.02
     push_turn: float = math.radians(15)
+    early_exit: bool = True
+    slip_margin: float = 0.01
+    check_every: int = 10
+    other_rise: float = 0.02
+
+
+CAUSES = ("held", "strict", "no_contact", "slipped", "other_lifted")
+"""Outcome of an attempt (`AttemptResult.cause`): held and passed the strict test; held but failed
+the strict test; the fingers closed without touching the object; touched it but the object did not
+come up with the hand (slipped, dropped or still on the table after the lift); in clutter, another
+object rose with the hand (`AttemptConfig.other_rise`)."""
 
 
 @dataclass(frozen=True)
@@ -96,7 +116,8 @@ class AttemptResult:
 
     Attributes:
         grasp: what was tried.
-        success: the object rose with the hand and is held without touching the table.
+        success: the object rose with the hand and is held without touching the table (and, in
+            clutter, no other object rose with it).
         rise: how far the object rose (m).
         fc_margin: force-closure LP margin of the contacts after the squeeze.
         epsilon: Ferrari-Canny epsilon of those contacts.
@@ -107,6 +128,11 @@ class AttemptResult:
         moved: strict test: largest displacement (m) of the object in the palm's frame (NaN: not
             tested).
         turned: strict test: largest rotation (radians) of the object in the palm's frame.
+        cause: one of `CAUSES`; "strict" also when the strict test was not run (`tested` False).
+        tested: the strict test ran on this attempt.
+        phase_steps: simulation steps per phase (approach, close, squeeze, lift, hold, push).
+        state: the physics state right after a held lift (`mujoco.mj_getState`, `mjSTATE_INTEGRATION`: positions, velocities, controls, mocap, warm start),
+            so that the strict test can run later on the grasps that need it (`search`).
     """
 
     grasp: Grasp
@@ -119,6 +145,10 @@ class AttemptResult:
     strict: bool = False
     moved: float = math.nan
     turned: float = math.nan
+    cause: str = "no_contact"
+    tested: bool = False
+    phase_steps: dict[str, int] = field(default_factory=dict, compare=False)
+    state: np.ndarray | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -403,8 +433,9 @@ def execute(
         scene: the scene; it is reset first, so attempts are independent.
         grasp: palm pose and grasp type.
         config: timing and thresholds.
-        on_phase: called with "approached", "squeezed" and "lifted" at the end of each phase
-            (e.g. to render snapshots from `scene`).
+        on_phase: called with "approached", "squeezed", "lifted" (also when the early exit ends
+            the lift) and "pushed" (after the strict test) at the end of each phase (e.g. to
+            render snapshots from `scene`).
         strict: run the strict test on a held grasp.
 
     Returns:
@@ -426,13 +457,13 @@ def execute(
         travel += max(0.0, float((grasp.target - grasp.position) @ approach_dir))
     _set_joints_to_ctrl(scene)
     scene.place_hand(start, grasp.rotation)
-    steps = 0
+    phases = dict.fromkeys(("approach", "close", "squeeze", "lift", "hold", "push"), 0)
+    phase = "approach"
 
     def step(n: int = 1) -> None:
-        nonlocal steps
         for _ in range(n):
             mujoco.mj_step(m, d)
-        steps += n
+        phases[phase] += n
 
     # approach along the approach direction; stop early on a firm touch
     n_app = max(1, int(cfg.approach_s / dt * travel / cfg.approach))
@@ -450,6 +481,7 @@ def execute(
     if on_phase:
         on_phase("approached")
     # close: every closing finger advances until its own contact force passes the threshold
+    phase = "close"
     s = np.zeros(len(closing))
     moving = np.ones(len(closing), dtype=bool)
     rate = dt / cfg.close_s
@@ -457,9 +489,10 @@ def execute(
         s = np.where(moving, np.minimum(s + rate, 1.0), s)
         _set_finger_ctrl(scene, closing, s, open_ctrl)
         step()
-        force = scene.contacts()["finger_force"]
+        force = scene.finger_forces()
         moving &= (s < 1.0) & (force[closing] < hand.force_threshold)
     # squeeze: a little more closure than where contact was made
+    phase = "squeeze"
     _set_finger_ctrl(scene, closing, s + hand.squeeze, open_ctrl)
     step(int(cfg.squeeze_s / dt))
     if on_phase:
@@ -478,28 +511,115 @@ def execute(
     # lift straight up by h from where the base is held, then hold
     z0 = scene.object_pos()[2]
     lifted = len(contacts["forces"]) > 0
+    need = cfg.held_fraction * cfg.lift
+    decided = False  # the early exit found the lift lost
+
+    def lost(raised: float) -> bool:
+        """The lift can no longer succeed: no hand contact, or the object lags the hand by more
+        than a held lift allows (the hand has risen `raised` so far)."""
+        if not cfg.early_exit:
+            return False
+        if len(scene.contacts()["forces"]) == 0:
+            return True
+        lag = raised - float(scene.object_pos()[2] - z0)
+        return lag > cfg.lift - need + cfg.slip_margin
+
     if lifted:
+        phase = "lift"
         hold_pos = d.mocap_pos[scene.mocap].copy()
         n_lift = max(1, int(cfg.lift_s / dt))
         for i in range(1, n_lift + 1):
             d.mocap_pos[scene.mocap] = hold_pos + np.array([0.0, 0.0, cfg.lift * i / n_lift])
             step()
-        step(int(cfg.hold_s / dt))
+            if i % cfg.check_every == 0 and lost(cfg.lift * i / n_lift):
+                decided = True
+                break
+        if not decided:
+            phase = "hold"
+            for i in range(1, int(cfg.hold_s / dt) + 1):
+                step()
+                if i % cfg.check_every == 0 and lost(cfg.lift):
+                    decided = True
+                    break
         if on_phase:
             on_phase("lifted")
     rise = float(scene.object_pos()[2] - z0)
     final = scene.contacts()
-    success = bool(
+    held = bool(
         lifted
-        and rise > cfg.held_fraction * cfg.lift
+        and not decided
+        and rise > need
         and len(final["forces"]) > 0
         and final["table"] == 0.0
     )
-    held, moved, turned = False, math.nan, math.nan
-    if success and strict:
-        held, moved, turned, n = push_test(scene, config=cfg)
-        steps += n
-    return AttemptResult(grasp, success, rise, fc, eps, len(pts), steps, held, moved, turned)
+    # in clutter the intended object must come up alone
+    other = lifted and scene.others_rise() > cfg.other_rise
+    success = held and not other
+    cause = (
+        "other_lifted"
+        if other
+        else "strict"
+        if success
+        else ("slipped" if lifted else "no_contact")
+    )
+    state = None
+    if success:
+        state = np.empty(mujoco.mj_stateSize(m, mujoco.mjtState.mjSTATE_INTEGRATION))
+        mujoco.mj_getState(m, d, state, mujoco.mjtState.mjSTATE_INTEGRATION)
+    res = AttemptResult(
+        grasp,
+        success,
+        rise,
+        fc,
+        eps,
+        len(pts),
+        sum(phases.values()),
+        cause=cause,
+        phase_steps=phases,
+        state=state,
+    )
+    if not (success and strict):
+        return res
+    res = strict_test(scene, res, config=cfg)
+    if on_phase:
+        on_phase("pushed")
+    return res
+
+
+def strict_test(
+    scene: TrialScene, result: AttemptResult, *, config: AttemptConfig | None = None
+) -> AttemptResult:
+    """The attempt with the strict test (`push_test`) run from its held state.
+
+    Restores the physics state `execute` kept right after the held lift, so the test can run
+    after the search, on the grasps that need it (the executed one and the first held one).
+
+    Args:
+        scene: the scene the attempt ran in.
+        result: a held attempt (`success` True, `state` kept).
+        config: thresholds and timing.
+
+    Returns:
+        A copy with `strict`, `moved`, `turned`, `cause`, `tested` and the push steps filled in.
+    """
+    if not result.success or result.state is None:
+        return result
+    if result.tested:
+        return result
+    m, d = scene.model, scene.data
+    mujoco.mj_setState(m, d, result.state, mujoco.mjtState.mjSTATE_INTEGRATION)
+    mujoco.mj_forward(m, d)
+    held, moved, turned, n = push_test(scene, config=config)
+    return dataclasses.replace(
+        result,
+        strict=held,
+        moved=moved,
+        turned=turned,
+        cause="held" if held else "strict",
+        tested=True,
+        steps=result.steps + n,
+        phase_steps={**result.phase_steps, "push": n},
+    )
 
 
 PUSH_DIRECTIONS = ((1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1))
@@ -575,6 +695,7 @@ def search(
     started: float | None = None,
     prefilter: TableFilter | None = None,
     max_rejected: int = 2000,
+    strict: bool = True,
 ) -> PlanResult:
     """Try grasps from an iterator until `n_feasible` are feasible or the budget is spent.
 
@@ -593,6 +714,9 @@ def search(
         prefilter: the kinematic check (`TableFilter`); None: every candidate is attempted.
         max_rejected: stop after this many rejected candidates in a row (an endless generator
             whose every pose is rejected).
+        strict: run the strict test on the executed (best-ranked) grasp and on the first held
+            one, from their kept held states; the other held grasps are not pushed (nothing
+            reported depends on them).
 
     Returns:
         The plan result; `attempts` counts attempts up to the first feasible grasp.
@@ -609,19 +733,29 @@ def search(
             streak += 1
             continue
         streak = 0
-        res = execute(scene, grasp, config=config)
+        res = execute(scene, grasp, config=config, strict=False)
         tried.append(res)
         if res.success:
             feasible.append(res)
             first = len(tried) if first is None else first
             if len(feasible) >= n_feasible:
                 break
+    ranked = _rank(feasible)
+    if strict and ranked:
+        # the strict test only decides something for the executed grasp and the first held one
+        # (`first_strict`); each runs from its kept held state, the others are not pushed
+        tested = {
+            id(r): strict_test(scene, r, config=config)
+            for r in (ranked[0], feasible[0])
+        }
+        ranked = tuple(tested.get(id(r), r) for r in ranked)
+        tried = [tested.get(id(r), r) for r in tried]
     return PlanResult(
         method,
         bool(feasible),
         first if first is not None else max_attempts,
         time.perf_counter() - t0,
-        _rank(feasible),
+        ranked,
         tuple(tried),
         prefilter.checks if prefilter is not None else 0,
         prefilter.rejected if prefilter is not None else 0,

@@ -47,9 +47,27 @@ def trial_camera(*, width: int = 640, height: int = 480, fovy: float = 45.0) -> 
     )
 
 
-def _scene_xml(obj: ObjectSpec, *, xy: tuple[float, float], yaw: float, camera: Camera) -> str:
-    quat = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
-    body = object_body_xml(obj, name="object", pos=(xy[0], xy[1], 0.0), quat=quat)
+Clutter = tuple[tuple[ObjectSpec, tuple[float, float], float], ...]
+"""Other objects of a cluttered trial: (spec, (x, y), yaw) each."""
+
+
+def _yaw_quat(yaw: float) -> tuple[float, float, float, float]:
+    return (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+
+
+def _scene_xml(
+    obj: ObjectSpec,
+    *,
+    xy: tuple[float, float],
+    yaw: float,
+    camera: Camera,
+    others: Clutter = (),
+) -> str:
+    body = object_body_xml(obj, name="object", pos=(xy[0], xy[1], 0.0), quat=_yaw_quat(yaw))
+    for i, (spec, oxy, oyaw) in enumerate(others):
+        body += "\n" + object_body_xml(
+            spec, name=f"other{i}", pos=(oxy[0], oxy[1], 0.0), quat=_yaw_quat(oyaw)
+        )
     tx, ty, tz = TABLE_HALF
     return f"""
 <mujoco model="grasp_scene">
@@ -82,6 +100,10 @@ class TrialScene:
         camera: the camera of the frame.
         object_body: body id of the object.
         object_geoms: (G,) geom ids of the object's parts, in `obj.parts` order.
+        others: the clutter objects around it, (spec, (x, y), yaw) each (bodies `other0`, ...;
+            `--clutter`): the object is the target, the others must stay on the table.
+        other_bodies: (K-1,) body ids of the clutter objects.
+        other_geoms: per clutter object, its geom ids in part order.
         geom_finger: (ngeom,) int, finger index of each geom (-2 palm, -1 not the hand).
         finger_actuators: per finger, (A,) actuator ids of its closing actuators.
     """
@@ -95,16 +117,22 @@ class TrialScene:
         yaw: float = 0.0,
         camera: Camera | None = None,
         settle_s: float = 0.3,
+        others: Clutter = (),
     ) -> None:
         self.hand = hand
         self.obj = obj
         self.camera = camera or trial_camera()
         self.placement = (float(xy[0]), float(xy[1]), float(yaw))
-        spec = mujoco.MjSpec.from_string(_scene_xml(obj, xy=xy, yaw=yaw, camera=self.camera))
-        for p in obj.parts:
-            g = spec.geom(f"object/{p.name}")
-            g.priority = 1  # the object's friction governs its contacts
-            g.condim = 4  # torsional friction: soft fingertips can hold against twisting
+        self.others = tuple(others)
+        spec = mujoco.MjSpec.from_string(
+            _scene_xml(obj, xy=xy, yaw=yaw, camera=self.camera, others=self.others)
+        )
+        named = [("object", obj), *((f"other{i}", o[0]) for i, o in enumerate(self.others))]
+        for body, o in named:
+            for p in o.parts:
+                g = spec.geom(f"{body}/{p.name}")
+                g.priority = 1  # the object's friction governs its contacts
+                g.condim = 4  # torsional friction: soft fingertips can hold against twisting
         frame = spec.worldbody.add_frame(pos=list(PARK))
         spec.attach(hand_spec(hand), prefix="hand/", frame=frame)
         self.model = spec.compile()
@@ -112,7 +140,16 @@ class TrialScene:
         m = self.model
         self.object_body = m.body("object").id
         self.object_geoms = np.array([m.geom(f"object/{p.name}").id for p in obj.parts])
+        self.other_bodies = np.array(
+            [m.body(f"other{i}").id for i in range(len(self.others))], dtype=np.int64
+        )
+        self.other_geoms = [
+            np.array([m.geom(f"other{i}/{p.name}").id for p in o[0].parts])
+            for i, o in enumerate(self.others)
+        ]
         self.table_geom = m.geom("table").id
+        self._is_object = np.zeros(m.ngeom, dtype=bool)
+        self._is_object[self.object_geoms] = True
         self.mocap = int(m.body_mocapid[m.body("hand/mocap").id])
         root = m.body(f"hand/{hand.root_body}").id
         self.root_qpos = int(m.jnt_qposadr[m.body_jntadr[root]])
@@ -152,6 +189,13 @@ class TrialScene:
         d.qvel[:] = 0
         self._qpos0 = d.qpos.copy()
         self.object_pos0 = d.xpos[self.object_body].copy()
+        self.other_pos0 = d.xpos[self.other_bodies].copy()
+
+    def others_rise(self) -> float:
+        """Largest rise (m) of a clutter object above its settled start (0 without clutter)."""
+        if not len(self.other_bodies):
+            return 0.0
+        return float((self.data.xpos[self.other_bodies, 2] - self.other_pos0[:, 2]).max())
 
     def reset(self) -> None:
         """Back to the settled start: object at rest on the table, the hand parked and open."""
@@ -208,40 +252,64 @@ class TrialScene:
             `finger_force` (F,) summed normal force per finger, and `table` (float) the normal
             force between object and table.
         """
-        m, d = self.model, self.data
-        obj = set(self.object_geoms.tolist())
-        pts, nrm, frc, fin = [], [], [], []
-        table = 0.0
-        wrench = np.zeros(6)
-        for i in range(d.ncon):
-            c = d.contact[i]
-            g1, g2 = int(c.geom1), int(c.geom2)
-            if (g1 in obj) == (g2 in obj):
-                continue
-            other, sign = (g2, 1.0) if g1 in obj else (g1, -1.0)
-            mujoco.mj_contactForce(m, d, i, wrench)
-            if other == self.table_geom:
-                table += wrench[0]
-                continue
-            if self.geom_finger[other] == -1:
-                continue
-            # the contact frame's x axis points from geom1 to geom2; we want into the object
-            normal = -sign * c.frame[:3]
-            pts.append(c.pos.copy())
-            nrm.append(normal)
-            frc.append(wrench[0])
-            fin.append(self.geom_finger[other])
-        finger = np.array(fin, dtype=np.int64)
-        forces = np.array(frc, dtype=np.float64)
-        per_finger = np.array([forces[finger == k].sum() for k in range(len(self.hand.fingers))])
+        d = self.data
+        n_fingers = len(self.hand.fingers)
+        if d.ncon == 0:
+            return {
+                "points": np.zeros((0, 3)),
+                "normals": np.zeros((0, 3)),
+                "forces": np.zeros(0),
+                "finger": np.zeros(0, dtype=np.int64),
+                "finger_force": np.zeros(n_fingers),
+                "table": 0.0,
+            }
+        # vectorised over the contact arrays: this runs every simulation step of an attempt
+        con = d.contact
+        g1, g2 = con.geom1, con.geom2
+        in1, in2 = self._is_object[g1], self._is_object[g2]
+        keep = in1 != in2
+        other = np.where(in1, g2, g1)
+        sign = np.where(in1, 1.0, -1.0)
+        # the normal force of a contact (what `mj_contactForce` gives for elliptic cones: the
+        # first constraint row, in the contact frame); excluded contacts carry none
+        adr = con.efc_address
+        normal_force = np.where(adr >= 0, d.efc_force[np.maximum(adr, 0)], 0.0)
+        on_table = keep & (other == self.table_geom)
+        table = float(normal_force[on_table].sum())
+        fingers = self.geom_finger[other]
+        hand = keep & ~on_table & (fingers != -1)
+        finger = fingers[hand].astype(np.int64)
+        forces = normal_force[hand].astype(np.float64)
+        # the contact frame's x axis points from geom1 to geom2; we want into the object
+        normals = -sign[hand, None] * con.frame[hand, :3]
+        per_finger = np.bincount(finger[finger >= 0], forces[finger >= 0], minlength=n_fingers)
         return {
-            "points": np.array(pts, dtype=np.float64).reshape(-1, 3),
-            "normals": np.array(nrm, dtype=np.float64).reshape(-1, 3),
+            "points": con.pos[hand].astype(np.float64).reshape(-1, 3),
+            "normals": normals.astype(np.float64).reshape(-1, 3),
             "forces": forces,
             "finger": finger,
-            "finger_force": per_finger,
+            "finger_force": per_finger[:n_fingers].astype(np.float64),
             "table": table,
         }
+
+    def finger_forces(self) -> np.ndarray:
+        """Summed hand-object normal force per finger (F,), as `contacts()["finger_force"]`, with
+        less work (the closing loop asks every step)."""
+        d = self.data
+        n_fingers = len(self.hand.fingers)
+        if d.ncon == 0:
+            return np.zeros(n_fingers)
+        geom = d.contact.geom
+        in_obj = self._is_object[geom]
+        keep = in_obj[:, 0] != in_obj[:, 1]
+        if not keep.any():
+            return np.zeros(n_fingers)
+        other = np.where(in_obj[keep, 0], geom[keep, 1], geom[keep, 0])
+        finger = self.geom_finger[other]
+        adr = d.contact.efc_address[keep]
+        force = np.where(adr >= 0, d.efc_force[np.maximum(adr, 0)], 0.0)
+        sel = finger >= 0
+        return np.bincount(finger[sel], force[sel], minlength=n_fingers)[:n_fingers]
 
     def object_pos(self) -> np.ndarray:
         """Current world position (3,) of the object body."""
@@ -290,10 +358,14 @@ def oracle_masks(geom: np.ndarray, scene: TrialScene) -> np.ndarray:
         scene: the scene it was rendered from.
 
     Returns:
-        (6, H, W) bool, channel k true on the object's parts that afford grasp type k.
+        (6, H, W) bool, channel k true on the parts that afford grasp type k, of the object and
+        of any clutter objects (what a perfect network would see).
     """
     bits = np.zeros(scene.model.ngeom, dtype=np.uint8)
-    part_bits = part_grasp_bits(scene.obj)
-    for part, gid in zip(scene.obj.parts, scene.object_geoms, strict=True):
-        bits[gid] = part_bits[part.name]
+    objects = [(scene.obj, scene.object_geoms)]
+    objects += [(o[0], g) for o, g in zip(scene.others, scene.other_geoms, strict=True)]
+    for spec, geoms in objects:
+        part_bits = part_grasp_bits(spec)
+        for part, gid in zip(spec.parts, geoms, strict=True):
+            bits[gid] = part_bits[part.name]
     return masks_from_geom_ids(geom, bits)

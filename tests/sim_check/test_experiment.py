@@ -17,6 +17,7 @@ import sim_check.planner as planner
 # importing it here, at collection, keeps it ahead of the rendering tests
 from models import build_model, save_checkpoint
 from sim_check.experiment import (
+    EXTRA_FIELDS,
     FIELDS,
     TrialSpec,
     main,
@@ -60,7 +61,7 @@ def test_baseline_and_ours_share_the_scene_budget_prefilter_and_ranking(monkeypa
     assert calls[0][3:5] == (2, 2) and calls[0][6] is planner.TableFilter
     assert [r["method"] for r in rows] == ["prior", "baseline"]
     for r in rows:
-        assert set(r) == set(FIELDS)
+        assert set(r) == set(FIELDS) | set(EXTRA_FIELDS)
         assert 1 <= int(r["attempts"]) <= 2 and r["success"] in (0, 1)
         assert r["attempts_total"] <= 2 and r["feasible"] <= 2
         assert r["success_strict"] <= r["success"]
@@ -93,7 +94,9 @@ def test_cli_writes_results_resumes_and_refuses_another_experiment(tmp_path, cap
         rows = list(csv.DictReader(f))
     assert [r["method"] for r in rows] == ["prior", "baseline"]
     table = (out / "table2.md").read_text()
-    assert table.count("tomato_soup_can") == 1 and "seed 100 (report seed)" in table
+    table2, causes = table.split("Where the attempts go")
+    assert table2.count("tomato_soup_can") == 1 and "seed 100 (report seed)" in table
+    assert causes.count("tomato_soup_can") == 2  # one row per method
     summary = json.loads((out / "summary.json").read_text())
     assert summary["config"]["seed_kind"] == "report"
     for m in ("prior", "baseline"):
