@@ -13,6 +13,7 @@ from gtd.config import ConfigError
 from gtd.convert import import_labelme, rebuild_masks
 from gtd.dataset import Problem, list_ids, random_split, read_info, validate_dataset, write_splits
 from gtd.io import DatasetError
+from gtd.review import REVIEW_STATES, filter_by_status
 from gtd.stats import dataset_stats, pos_weight
 
 
@@ -57,7 +58,10 @@ def _export_coco(args: argparse.Namespace) -> int:
 
 def _split(args: argparse.Namespace) -> int:
     read_info(args.root)
-    splits = random_split(list_ids(args.root), test_fraction=args.test_fraction, seed=args.seed)
+    ids = list_ids(args.root)
+    if args.status:
+        ids = filter_by_status(args.root, ids, args.status)
+    splits = random_split(ids, test_fraction=args.test_fraction, seed=args.seed)
     write_splits(args.root, splits)
     print(
         f"{args.root}: train {len(splits['train'])}, test {len(splits['test'])} (seed {args.seed})"
@@ -74,7 +78,7 @@ def _masks(args: argparse.Namespace) -> int:
 
 def _stats(args: argparse.Namespace) -> int:
     read_info(args.root)
-    stats = dataset_stats(args.root, split=args.split)
+    stats = dataset_stats(args.root, split=args.split, status=args.status)
     stats["pos_weight"] = pos_weight(stats)
     if args.json:
         print(json.dumps(stats, indent=2))
@@ -90,6 +94,15 @@ def _stats(args: argparse.Namespace) -> int:
             f"{name:<12} {row['pixels']:>12} {row['frequency']:>10.4f} {row['images']:>8} {row['polygons']:>9} {w:>11.2f}"
         )
     return 0
+
+
+def _add_status_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--status",
+        action="append",
+        choices=REVIEW_STATES,
+        help="only images of this review status (gtd-annotate's flags.review; repeatable)",
+    )
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -123,6 +136,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("root", type=Path)
     p.add_argument("--test-fraction", type=float, default=0.1)
     p.add_argument("--seed", type=int, default=0)
+    _add_status_option(p)
     p.set_defaults(func=_split)
     p = sub.add_parser("masks", help="re-derive mask PNGs from the labelme labels")
     p.add_argument("root", type=Path)
@@ -132,6 +146,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("root", type=Path)
     p.add_argument("--split", default=None)
+    _add_status_option(p)
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
     p.set_defaults(func=_stats)
     return parser

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -11,11 +12,21 @@ import numpy as np
 from gtd.dataset import list_ids, read_masks, read_split
 from gtd.labelme import read_labelme
 from gtd.masks import class_pixel_counts
+from gtd.review import filter_by_status
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 
 
-def dataset_stats(root: str | os.PathLike[str], *, split: str | None = None) -> dict[str, Any]:
+def dataset_stats(
+    root: str | os.PathLike[str],
+    *,
+    split: str | None = None,
+    status: Sequence[str] | None = None,
+) -> dict[str, Any]:
     """Count images, labelled images, pixels and polygons per grasp type.
+
+    Args:
+        split: only the IDs of this split.
+        status: only images of these review states (`gtd.review`), e.g. ("accepted",).
 
     Returns:
         {"images", "labelled_images", "pixels" (valid pixels of labelled images),
@@ -24,6 +35,8 @@ def dataset_stats(root: str | os.PathLike[str], *, split: str | None = None) -> 
     """
     root = Path(root)
     ids = read_split(root, split) if split else list_ids(root)
+    if status:
+        ids = filter_by_status(root, ids, status)
     pixels = np.zeros(NUM_CLASSES, np.int64)
     images_with = np.zeros(NUM_CLASSES, np.int64)
     polygons = np.zeros(NUM_CLASSES, np.int64)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import http.client
 import json
 import threading
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -76,13 +76,36 @@ class Live:
         status, data = self.request("PUT", path, body, {"Content-Type": "application/json"})
         return status, json.loads(data)
 
+    def post_json(self, path: str, obj: Any) -> tuple[int, Any]:
+        body = json.dumps(obj).encode()
+        status, data = self.request("POST", path, body, {"Content-Type": "application/json"})
+        return status, json.loads(data)
+
+
+class FakePredictor:
+    """A predictor as `models.load_predictor` returns one, computing probs with `fn`."""
+
+    def __init__(self, fn: Callable[[np.ndarray], np.ndarray], *, in_channels: int = 3) -> None:
+        self.fn = fn
+        self.calls = 0
+        self.in_channels = in_channels
+
+    def probs(self, image: np.ndarray, depth: np.ndarray | None = None) -> np.ndarray:
+        self.calls += 1
+        return self.fn(image)
+
 
 @contextmanager
 def serving(
-    root: Path, *, preannotation: Preannotation | None = None, max_body: int = 1 << 20
+    root: Path,
+    *,
+    preannotation: Preannotation | None = None,
+    max_body: int = 1 << 20,
+    **options: Any,
 ) -> Iterator[Live]:
-    """Run the annotation server over `root` in a thread on a free port."""
-    server = make_server(root, port=0, preannotation=preannotation, max_body=max_body)
+    """Run the annotation server over `root` in a thread on a free port (`options` go to
+    `make_server`)."""
+    server = make_server(root, port=0, preannotation=preannotation, max_body=max_body, **options)
     thread = threading.Thread(
         target=server.serve_forever, kwargs={"poll_interval": 0.02}, daemon=True
     )

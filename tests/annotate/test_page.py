@@ -19,7 +19,7 @@ from annotate.server import Preannotation
 from gtd.io import read_raw
 from gtd.masks import unpack_masks
 from gtd.taxonomy import class_index
-from tests.annotate.conftest import Live, make_dataset, serving
+from tests.annotate.conftest import FakePredictor, Live, make_dataset, serving
 from tests.annotate.test_server import RECT_A, RECT_B, square_predictor
 
 pytestmark = pytest.mark.browser
@@ -276,7 +276,7 @@ def test_refused_save_shows_the_server_message(page: Any, server: Live) -> None:
     assert not (server.root / "masks" / "img_a.png").exists()
 
 
-@pytest.mark.parametrize("preannotation", [Preannotation(predictor=square_predictor)])
+@pytest.mark.parametrize("preannotation", [Preannotation(predictor=FakePredictor(square_predictor))])
 def test_preannotate_button_proposes_and_accepts(page: Any, server: Live) -> None:
     page.click("#preannotate")
     page.wait_for_function("() => gtdAnnotate.state.proposals.length > 0")

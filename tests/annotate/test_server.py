@@ -22,7 +22,15 @@ from gtd.io import encode_png, read_raw, write_png
 from gtd.labelme import doc_masks, read_labelme
 from gtd.masks import unpack_masks
 from gtd.taxonomy import GRASP_TYPES, IGNORE_BIT, class_index
-from tests.annotate.conftest import HEIGHT, WIDTH, Live, make_dataset, make_image, serving
+from tests.annotate.conftest import (
+    HEIGHT,
+    WIDTH,
+    FakePredictor,
+    Live,
+    make_dataset,
+    make_image,
+    serving,
+)
 
 RECT_A = [[10, 10], [40, 10], [40, 30], [10, 30]]  # 31 x 21 pixels, centres on integers
 RECT_B = [[30, 20], [60, 20], [60, 50], [30, 50]]  # 31 x 31, overlaps RECT_A in 11 x 11
@@ -96,16 +104,22 @@ def test_prepare_root_refuses_folders_without_images(tmp_path: Path) -> None:
 
     with pytest.raises(DatasetError, match="no images"):
         prepare_root(tmp_path)
-    with pytest.raises(DatasetError, match="not a folder"):
+    with pytest.raises(DatasetError, match="does not exist"):
         prepare_root(tmp_path / "missing")
+    (tmp_path / "file.png").write_bytes(b"x")
+    with pytest.raises(DatasetError, match="not a folder"):
+        prepare_root(tmp_path / "file.png")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["file.png"]  # nothing created
 
 
 def test_main_reports_errors_without_traceback(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    assert main([str(tmp_path / "missing")]) == 1
+    missing = tmp_path / "data" / "sytnh"
+    assert main([str(missing)]) == 2
     err = capsys.readouterr().err
-    assert err.startswith("error: ") and "not a folder" in err and "Traceback" not in err
+    assert err == f"error: {missing}: does not exist\n"
+    assert not (tmp_path / "data").exists()  # a typo creates nothing
 
 
 def test_cli_warns_when_listening_beyond_loopback(dataset: Path) -> None:
@@ -335,11 +349,13 @@ def test_concurrent_saves_leave_valid_files(live: Live, monkeypatch: pytest.Monk
     """Many tabs saving one image at once: every file read meanwhile, and the last, is whole and valid."""
     import annotate.server
 
-    def slow_write_png(path: Any, array: np.ndarray) -> None:
-        time.sleep(0.003)  # widen the window between the JSON and the mask write
-        write_png(path, array)
+    real_stage = annotate.server._stage
 
-    monkeypatch.setattr(annotate.server, "write_png", slow_write_png)
+    def slow_stage(path: Path, data: bytes) -> Path:
+        time.sleep(0.003)  # widen the window between the mask and the label write
+        return real_stage(path, data)
+
+    monkeypatch.setattr(annotate.server, "_stage", slow_stage)
     docs = [doc((GRASP_TYPES[i % 6], RECT_A if i % 2 else RECT_B)) for i in range(12)]
     path = live.root / "labels" / "img_a.json"
     statuses: list[int] = []
@@ -463,7 +479,7 @@ def test_symlinked_label_folder_out_of_root_is_not_written(live: Live, tmp_path:
 
 
 # ------------------------------------------------------------------ pre-annotation
-def square_predictor(image: np.ndarray, depth: np.ndarray | None = None) -> np.ndarray:
+def square_predictor(image: np.ndarray) -> np.ndarray:
     """probs (6, H, W): pinch 0.9 in rows 10..29, cols 20..49; large_wrap 0.3 everywhere."""
     probs = np.zeros((6, *image.shape[:2]), np.float32)
     probs[class_index("pinch"), 10:30, 20:50] = 0.9
@@ -473,7 +489,7 @@ def square_predictor(image: np.ndarray, depth: np.ndarray | None = None) -> np.n
 
 def test_preannotate_proposes_thresholded_polygons(dataset: Path) -> None:
     with serving(
-        dataset, preannotation=Preannotation(predictor=square_predictor, threshold=0.5)
+        dataset, preannotation=Preannotation(predictor=FakePredictor(square_predictor), threshold=0.5)
     ) as live:
         assert live.get_json("/api/config")[1]["preannotate"] is True
         status, body = live.request(
@@ -532,11 +548,11 @@ def test_main_refuses_a_bad_checkpoint(
     dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     missing = tmp_path / "missing.pt"
-    assert main([str(dataset), "--checkpoint", str(missing)]) == 1
+    assert main([str(dataset), "--checkpoint", str(missing)]) == 2
     assert capsys.readouterr().err == f"error: {missing}: checkpoint file not found\n"
     bad = tmp_path / "bad.pt"
     bad.write_bytes(b"not a checkpoint")
-    assert main([str(dataset), "--checkpoint", str(bad)]) == 1
+    assert main([str(dataset), "--checkpoint", str(bad)]) == 2
     err = capsys.readouterr().err
     assert err.startswith(f"error: {bad}: ") and "Traceback" not in err
 
