@@ -40,6 +40,7 @@ import ipaddress
 import json
 import os
 import re
+import struct
 import sys
 import tempfile
 import threading
@@ -282,19 +283,39 @@ def prepare_root(root: str | os.PathLike[str]) -> tuple[Path, list[str]]:
 
 
 # ---------------------------------------------------------------------- embedded images
+class ImageTooLarge(ValueError):
+    """An encoded image declares more pixels than any reader here will decode."""
+
+
+_PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+
 def declared_image_size(data: bytes) -> tuple[int, int]:
     """(height, width) that encoded image bytes declare in their header; nothing is decoded.
 
+    PNG headers are read directly (the IHDR chunk comes first, by the format's rules); other
+    formats through Pillow, which reads only the header here (matplotlib depends on it).
+
     Raises:
-        ValueError: not an image Pillow can identify.
+        ImageTooLarge: Pillow's own decompression-bomb limit was hit while reading the header.
+        ValueError: not an image that can be identified.
     """
-    from PIL import Image  # Pillow reads only the header here (matplotlib depends on it)
+    if data[:8] == _PNG_SIGNATURE:
+        if len(data) < 24 or data[12:16] != b"IHDR":
+            raise ValueError("not a readable image (PNG without IHDR)")
+        width, height = struct.unpack(">II", data[16:24])
+        return int(height), int(width)
+    from PIL import Image
 
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # DecompressionBombWarning: we check sizes ourselves
             with Image.open(io.BytesIO(data)) as im:
                 width, height = im.size
+    except Image.DecompressionBombError:
+        raise ImageTooLarge(
+            f"declares more than {2 * (Image.MAX_IMAGE_PIXELS or 0)} pixels"
+        ) from None
     except Exception as e:  # Pillow raises many kinds for broken headers
         raise ValueError(f"not a readable image ({type(e).__name__})") from None
     return int(height), int(width)
@@ -316,7 +337,7 @@ def check_embedded_images(
         return
     data = obj.get("imageData")
     if isinstance(data, str) and data:
-        h, w = _declared_b64(data)
+        h, w = _declared_b64(data, "imageData")
         if h is not None and w is not None and (h > height or w > width or h * w > max_pixels):
             raise HttpError(
                 413,
@@ -332,7 +353,7 @@ def check_embedded_images(
         mask = s.get("mask")
         if not isinstance(mask, str):
             continue
-        h, w = _declared_b64(mask)
+        h, w = _declared_b64(mask, f"shape {i}: its mask PNG")
         if h is None or w is None:
             continue
         try:
@@ -352,19 +373,24 @@ def check_embedded_images(
             )
 
 
-def _declared_b64(text: str) -> tuple[int | None, int | None]:
+def _declared_b64(text: str, what: str) -> tuple[int | None, int | None]:
     # Only the first bytes are needed for the header; base64 decodes in 4-character groups.
     head = text[: 64 * 1024]
     head = head[: len(head) - len(head) % 4]
     try:
-        raw = base64.b64decode(head)
-        return declared_image_size(raw)
-    except (ValueError, binascii.Error):
-        pass
-    try:  # a header beyond the first 64 KiB (JPEG with large metadata): decode all of it
-        return declared_image_size(base64.b64decode(text))
-    except (ValueError, binascii.Error):
-        return None, None  # not an image: the reader says so
+        try:
+            return declared_image_size(base64.b64decode(head))
+        except (ValueError, binascii.Error) as e:
+            if isinstance(e, ImageTooLarge):
+                raise
+        try:  # a header beyond the first 64 KiB (JPEG with large metadata): decode all of it
+            return declared_image_size(base64.b64decode(text))
+        except (ValueError, binascii.Error) as e:
+            if isinstance(e, ImageTooLarge):
+                raise
+            return None, None  # not an image: the reader says so
+    except ImageTooLarge as e:
+        raise HttpError(413, f"{what} {e}: not decoded") from None
 
 
 # ---------------------------------------------------------------------- the store
@@ -727,9 +753,11 @@ class AnnotationStore:
         return True
 
     def _write_error(self, e: OSError, target: Path, *, changed: bool) -> HttpError:
-        where = self.rel(e.filename) if e.filename else self.rel(target)
+        # os.replace names the temporary file first; the page needs the file it was saving.
+        named = e.filename2 or e.filename
+        where = self.rel(named) if named else self.rel(target)
         if _TEMP_RE.match(Path(where).name):
-            where = self.rel(Path(where).parent / target.name)
+            where = self.rel(target)
         reason = e.strerror or type(e).__name__
         state = (
             "the mask was written but the label was not, and the old mask could not be put back"
@@ -1489,6 +1517,7 @@ __all__ = [
     "DEFAULT_TIMEOUT",
     "AnnotationStore",
     "HttpError",
+    "ImageTooLarge",
     "Preannotation",
     "ProbsPredictor",
     "allowed_netlocs",

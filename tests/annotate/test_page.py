@@ -276,7 +276,9 @@ def test_refused_save_shows_the_server_message(page: Any, server: Live) -> None:
     assert not (server.root / "masks" / "img_a.png").exists()
 
 
-@pytest.mark.parametrize("preannotation", [Preannotation(predictor=FakePredictor(square_predictor))])
+@pytest.mark.parametrize(
+    "preannotation", [Preannotation(predictor=FakePredictor(square_predictor))]
+)
 def test_preannotate_button_proposes_and_accepts(page: Any, server: Live) -> None:
     page.click("#preannotate")
     page.wait_for_function("() => gtdAnnotate.state.proposals.length > 0")

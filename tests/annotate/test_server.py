@@ -489,7 +489,8 @@ def square_predictor(image: np.ndarray) -> np.ndarray:
 
 def test_preannotate_proposes_thresholded_polygons(dataset: Path) -> None:
     with serving(
-        dataset, preannotation=Preannotation(predictor=FakePredictor(square_predictor), threshold=0.5)
+        dataset,
+        preannotation=Preannotation(predictor=FakePredictor(square_predictor), threshold=0.5),
     ) as live:
         assert live.get_json("/api/config")[1]["preannotate"] is True
         status, body = live.request(
