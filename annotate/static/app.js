@@ -13,6 +13,11 @@
   const SAME_POINT_PX = 2; // a click this close to the last point adds nothing
   const AUTOSAVE_MS = 300; // delay after the last change before saving
   const HISTORY_LIMIT = 300;
+  const HISTORY_CHARS = 40e6; // undo snapshots kept in all (1,000 polygons are ~0.3 MB each)
+  const TAG_LIMIT = 150; // above this many visible polygons only the selected one has a name tag
+  const DRAG_PX = 4; // a press that moves less than this is a click
+  const REVIEW_STATES = ["todo", "labelled", "needs_review", "accepted"];
+  const VIEW_MODES = ["rgb", "depth", "blend"];
   const POLY_MIN_POINTS = { polygon: 3, linestrip: 2, points: 1 };
 
   const state = {
@@ -48,6 +53,19 @@
     saveCount: 0,
     lastError: null,
     openSeq: 0,
+    shapesVersion: 0, // bumped on every change of the shapes: the cached layer's key
+    options: { layerCache: true },
+    renderStats: { frames: 0, full: 0, lastMs: 0, maxMs: 0, totalMs: 0 },
+    tagsTaken: [],
+    status: "todo", // review status of the open image (gtd.review)
+    hasDepth: false,
+    viewMode: "rgb",
+    depthImage: null,
+    assist: null, // {box, positive, negative, shape, type, seq} while an assisted polygon is refined
+    assistSeq: 0,
+    brushRadius: 6, // image pixels
+    shiftDown: false,
+    replace: false, // the next save may replace a label file that does not open
   };
 
   // ---------------------------------------------------------------- server
@@ -225,6 +243,9 @@
   }
 
   // ---------------------------------------------------------------- drawing
+  const layer = { canvas: document.createElement("canvas"), ctx: null, key: null };
+  layer.ctx = layer.canvas.getContext("2d");
+  let g = ctx; // the context the drawing functions paint on: the screen, or the cached layer
   let renderQueued = false;
   function requestRender() {
     if (renderQueued) return;
@@ -244,26 +265,26 @@
   function tracePath(s) {
     const pts = s.points.map(toScreen);
     const type = s.shape_type || "polygon";
-    ctx.beginPath();
+    g.beginPath();
     if (type === "rectangle" || type === "mask") {
       const [a, b] = pts;
-      ctx.rect(Math.min(a[0], b[0]), Math.min(a[1], b[1]), Math.abs(b[0] - a[0]), Math.abs(b[1] - a[1]));
+      g.rect(Math.min(a[0], b[0]), Math.min(a[1], b[1]), Math.abs(b[0] - a[0]), Math.abs(b[1] - a[1]));
       return true;
     }
     if (type === "circle") {
-      ctx.arc(pts[0][0], pts[0][1], dist(pts[0], pts[1]), 0, 2 * Math.PI);
+      g.arc(pts[0][0], pts[0][1], dist(pts[0], pts[1]), 0, 2 * Math.PI);
       return true;
     }
     if (type === "point" || type === "points") {
       for (const p of pts) {
-        ctx.moveTo(p[0] + 5, p[1]);
-        ctx.arc(p[0], p[1], 5, 0, 2 * Math.PI);
+        g.moveTo(p[0] + 5, p[1]);
+        g.arc(p[0], p[1], 5, 0, 2 * Math.PI);
       }
       return true;
     }
-    pts.forEach((p, k) => (k === 0 ? ctx.moveTo(p[0], p[1]) : ctx.lineTo(p[0], p[1])));
+    pts.forEach((p, k) => (k === 0 ? g.moveTo(p[0], p[1]) : g.lineTo(p[0], p[1])));
     if (type === "polygon") {
-      ctx.closePath();
+      g.closePath();
       return true;
     }
     return false; // line, linestrip: stroke only
@@ -272,29 +293,29 @@
   function drawShape(s, { selected = false, proposal = false } = {}) {
     const filled = tracePath(s);
     if (filled) {
-      ctx.fillStyle = typeColour(s.label, selected ? 0.5 : proposal ? 0.18 : 0.32);
-      ctx.fill();
+      g.fillStyle = typeColour(s.label, selected ? 0.5 : proposal ? 0.18 : 0.32);
+      g.fill();
     }
-    ctx.setLineDash(proposal ? [6, 4] : []);
-    ctx.lineWidth = selected ? 3 : 2;
-    ctx.strokeStyle = typeColour(s.label, 1);
-    ctx.stroke();
+    g.setLineDash(proposal ? [6, 4] : []);
+    g.lineWidth = selected ? 3 : 2;
+    g.strokeStyle = typeColour(s.label, 1);
+    g.stroke();
     if (selected) {
-      ctx.lineWidth = 1;
-      ctx.strokeStyle = "rgba(255, 255, 255, 0.9)";
-      ctx.stroke();
+      g.lineWidth = 1;
+      g.strokeStyle = "rgba(255, 255, 255, 0.9)";
+      g.stroke();
     }
-    ctx.setLineDash([]);
+    g.setLineDash([]);
   }
 
   function drawVertices(s, selectedVertex) {
     s.points.forEach((p, k) => {
       const [x, y] = toScreen(p);
-      ctx.fillStyle = k === selectedVertex ? "#ffffff" : typeColour(s.label, 1);
-      ctx.strokeStyle = "#000";
-      ctx.lineWidth = 1;
-      ctx.fillRect(x - 4, y - 4, 8, 8);
-      ctx.strokeRect(x - 4, y - 4, 8, 8);
+      g.fillStyle = k === selectedVertex ? "#ffffff" : typeColour(s.label, 1);
+      g.strokeStyle = "#000";
+      g.lineWidth = 1;
+      g.fillRect(x - 4, y - 4, 8, 8);
+      g.strokeRect(x - 4, y - 4, 8, 8);
     });
   }
 
@@ -303,61 +324,187 @@
     let top = s.points[0];
     for (const p of s.points) if (p[1] < top[1]) top = p;
     const [x, y0] = toScreen(top);
-    ctx.font = "12px system-ui, sans-serif";
-    const w = ctx.measureText(s.label).width + 8;
+    g.font = "12px system-ui, sans-serif";
+    const w = g.measureText(s.label).width + 8;
     const overlaps = (y) => taken.some((r) => Math.abs(r.x - x) < (r.w + w) / 2 && Math.abs(r.y - y) < 16);
     let y = y0 - 20;
     for (let k = 0; k < 6 && overlaps(y); k++) y += 17;
     taken.push({ x, y, w });
-    ctx.fillStyle = typeColour(s.label, 0.85);
-    ctx.fillRect(x - w / 2, y, w, 16);
-    ctx.fillStyle = "#fff";
-    ctx.textAlign = "center";
-    ctx.textBaseline = "middle";
-    ctx.fillText(s.label, x, y + 8);
+    g.fillStyle = typeColour(s.label, 0.85);
+    g.fillRect(x - w / 2, y, w, 16);
+    g.fillStyle = "#fff";
+    g.textAlign = "center";
+    g.textBaseline = "middle";
+    g.fillText(s.label, x, y + 8);
   }
 
   function render() {
+    const t0 = performance.now();
     const dpr = window.devicePixelRatio || 1;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    g = ctx;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, canvas.width, canvas.height);
     if (!state.image) return;
+    // Everything but the selected polygon and the live overlays lies on a cached layer, drawn
+    // again only when the view, the shapes or the selection change: dragging a vertex among
+    // 1,000 polygons repaints one polygon per frame, not 1,000.
+    const key = layerKey();
+    if (!state.options.layerCache) {
+      ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      drawBase();
+      state.renderStats.full += 1;
+    } else {
+      if (layer.key !== key) {
+        if (layer.canvas.width !== canvas.width || layer.canvas.height !== canvas.height) {
+          layer.canvas.width = canvas.width;
+          layer.canvas.height = canvas.height;
+        }
+        g = layer.ctx;
+        g.setTransform(1, 0, 0, 1, 0, 0);
+        g.clearRect(0, 0, layer.canvas.width, layer.canvas.height);
+        g.setTransform(dpr, 0, 0, dpr, 0, 0);
+        drawBase();
+        g = ctx;
+        layer.key = key;
+        state.renderStats.full += 1;
+      }
+      ctx.drawImage(layer.canvas, 0, 0);
+    }
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    drawOverlays();
+    const ms = performance.now() - t0;
+    const st = state.renderStats;
+    st.frames += 1;
+    st.lastMs = ms;
+    st.totalMs += ms;
+    st.maxMs = Math.max(st.maxMs, ms);
+  }
+
+  function layerKey() {
     const v = state.view;
-    ctx.imageSmoothingEnabled = v.scale < 3;
-    ctx.drawImage(state.image, v.ox - 0.5 * v.scale, v.oy - 0.5 * v.scale, state.width * v.scale, state.height * v.scale);
+    return [
+      canvas.width, canvas.height, v.scale, v.ox, v.oy, state.shapesVersion, state.selected,
+      [...state.hidden].join(","), state.viewMode, !!state.depthImage, state.proposals.length,
+      state.currentId,
+    ].join("|");
+  }
+
+  function drawBase() {
+    const v = state.view;
+    g.imageSmoothingEnabled = v.scale < 3;
+    const x = v.ox - 0.5 * v.scale;
+    const y = v.oy - 0.5 * v.scale;
+    const w = state.width * v.scale;
+    const h = state.height * v.scale;
+    const depth = state.depthImage;
+    if (state.viewMode === "depth" && depth) {
+      g.drawImage(depth, x, y, w, h);
+    } else {
+      g.drawImage(state.image, x, y, w, h);
+      if (state.viewMode === "blend" && depth) {
+        g.globalAlpha = 0.5;
+        g.drawImage(depth, x, y, w, h);
+        g.globalAlpha = 1;
+      }
+    }
+    const visible = [];
     state.shapes.forEach((s, i) => {
-      if (visibleShape(i)) drawShape(s, { selected: i === state.selected });
+      if (i !== state.selected && visibleShape(i)) {
+        drawShape(s);
+        visible.push(s);
+      }
     });
     state.proposals.forEach((s) => {
       if (!state.hidden.has(s.label)) drawShape(s, { proposal: true });
     });
-    const taken = [];
-    state.shapes.forEach((s, i) => {
-      if (visibleShape(i)) drawTag(s, taken);
-    });
-    if (state.selected >= 0 && visibleShape(state.selected)) {
-      drawVertices(state.shapes[state.selected], state.selectedVertex);
+    // Name tags help with a few dozen polygons; with hundreds they only hide the image.
+    if (visible.length <= TAG_LIMIT) {
+      state.tagsTaken = [];
+      visible.forEach((s) => drawTag(s, state.tagsTaken));
+    } else state.tagsTaken = [];
+  }
+
+  function drawOverlays() {
+    if (state.selected >= 0 && state.selected < state.shapes.length && visibleShape(state.selected)) {
+      const s = state.shapes[state.selected];
+      drawShape(s, { selected: true });
+      drawTag(s, state.tagsTaken.slice());
+      drawVertices(s, state.selectedVertex);
     }
     if (state.drawing) drawInProgress();
+    if (state.assist) drawAssist();
+    if (state.drag && state.drag.type === "box") drawBox(state.drag.start, state.drag.end);
+    if (state.mode === "brush") drawBrush();
+  }
+
+  function drawBox(a, b) {
+    if (!a || !b) return;
+    const [x0, y0] = toScreen(a);
+    const [x1, y1] = toScreen(b);
+    g.setLineDash([5, 4]);
+    g.lineWidth = 1.5;
+    g.strokeStyle = "#fff";
+    g.strokeRect(Math.min(x0, x1), Math.min(y0, y1), Math.abs(x1 - x0), Math.abs(y1 - y0));
+    g.setLineDash([]);
+  }
+
+  function drawAssist() {
+    const a = state.assist;
+    const [x, y, w, h] = a.box;
+    drawBox([x, y], [x + w, y + h]);
+    const dot = (p, colour) => {
+      const [sx, sy] = toScreen(p);
+      g.beginPath();
+      g.arc(sx, sy, 5, 0, 2 * Math.PI);
+      g.fillStyle = colour;
+      g.fill();
+      g.lineWidth = 1.5;
+      g.strokeStyle = "#000";
+      g.stroke();
+    };
+    a.positive.forEach((p) => dot(p, "#3ddc84"));
+    a.negative.forEach((p) => dot(p, "#ff4d4d"));
+  }
+
+  function drawBrush() {
+    const d = state.drag;
+    const r = state.brushRadius * state.view.scale;
+    if (d && d.type === "brush") {
+      g.fillStyle = d.erase ? "rgba(0, 0, 0, 0.45)" : typeColour(d.label, 0.45);
+      for (const p of d.path) {
+        const [sx, sy] = toScreen(p);
+        g.beginPath();
+        g.arc(sx, sy, r, 0, 2 * Math.PI);
+        g.fill();
+      }
+    }
+    if (state.mouse) {
+      const [sx, sy] = toScreen(state.mouse);
+      g.beginPath();
+      g.arc(sx, sy, r, 0, 2 * Math.PI);
+      g.lineWidth = 1.5;
+      g.strokeStyle = state.shiftDown ? "#ff4d4d" : "#fff";
+      g.stroke();
+    }
   }
 
   function drawInProgress() {
     const label = state.types[state.typeIndex].name;
     const pts = state.drawing.map(toScreen);
-    ctx.beginPath();
-    pts.forEach((p, k) => (k === 0 ? ctx.moveTo(p[0], p[1]) : ctx.lineTo(p[0], p[1])));
+    g.beginPath();
+    pts.forEach((p, k) => (k === 0 ? g.moveTo(p[0], p[1]) : g.lineTo(p[0], p[1])));
     if (state.mouse) {
       const m = toScreen(clampPoint(state.mouse));
-      ctx.lineTo(m[0], m[1]);
+      g.lineTo(m[0], m[1]);
     }
-    ctx.lineWidth = 2;
-    ctx.strokeStyle = typeColour(label, 1);
-    ctx.stroke();
+    g.lineWidth = 2;
+    g.strokeStyle = typeColour(label, 1);
+    g.stroke();
     pts.forEach((p, k) => {
       const closing = k === 0 && pts.length >= 3 && state.mouse && dist(toScreen(state.mouse), p) <= VERTEX_HIT_PX;
-      ctx.fillStyle = closing ? "#fff" : typeColour(label, 1);
+      g.fillStyle = closing ? "#fff" : typeColour(label, 1);
       const r = k === 0 ? 5 : 3;
-      ctx.fillRect(p[0] - r, p[1] - r, 2 * r, 2 * r);
+      g.fillRect(p[0] - r, p[1] - r, 2 * r, 2 * r);
     });
   }
 
@@ -374,13 +521,21 @@
 
   function recordUndo(before) {
     state.undo.push(before);
-    if (state.undo.length > HISTORY_LIMIT) state.undo.shift();
+    let chars = state.undo.reduce((n, x) => n + x.length, 0);
+    while (state.undo.length > 1 && (state.undo.length > HISTORY_LIMIT || chars > HISTORY_CHARS)) {
+      chars -= state.undo.shift().length;
+    }
     state.redo = [];
   }
 
   function changed() {
     state.dirty = true;
     state.changes += 1;
+    state.shapesVersion += 1;
+    // Editing an image put back in the queue takes it out again.
+    if (state.docBase && state.docBase.flags && state.docBase.flags.review === "todo") {
+      delete state.docBase.flags.review;
+    }
     renderShapeList();
     requestRender();
     scheduleSave();
@@ -480,17 +635,231 @@
       if (k >= 0) state.typeIndex = k;
     }
     renderPalette();
-    renderShapeList();
+    // Only the highlight moves: rebuilding a list of 1,000 polygons per click is not needed.
+    const items = $("shape-list").children;
+    if (items.length === state.shapes.length) {
+      for (let k = 0; k < items.length; k++) items[k].classList.toggle("selected", k === i);
+      if (i >= 0 && items[i]) items[i].scrollIntoView({ block: "nearest" });
+    } else renderShapeList();
     requestRender();
   }
 
   function setMode(mode) {
+    if (mode !== "assist") endAssist();
     state.mode = mode;
-    if (mode === "edit") cancelDrawing();
+    if (mode !== "draw") cancelDrawing();
     canvas.className = mode;
-    $("mode-draw").classList.toggle("active", mode === "draw");
-    $("mode-edit").classList.toggle("active", mode === "edit");
+    for (const m of ["draw", "edit", "assist", "brush"]) $(`mode-${m}`).classList.toggle("active", mode === m);
+    if (mode === "assist") setStatus("drag a box around the object (then click to refine: Shift+click marks background)");
+    if (mode === "brush") {
+      setStatus(
+        state.selected >= 0
+          ? `brush ${state.brushRadius} px: drag to add to the selected polygon, Shift+drag to erase, [ ] resize`
+          : "brush: select a polygon first (click it), then drag to add, Shift+drag to erase",
+      );
+    }
     requestRender();
+  }
+
+  // ---------------------------------------------------------------- second type, relabel
+  function duplicateSelected(typeIndex) {
+    // Overlaps are the point of GTD: the same region as another grasp type, one key away.
+    const i = state.selected;
+    if (i < 0 || !editable()) {
+      if (i < 0) setStatus("select a polygon to duplicate", "error");
+      return;
+    }
+    const s = state.shapes[i];
+    const from = state.types.findIndex((t) => t.name === s.label);
+    const k = typeIndex === undefined ? (from + 1) % state.types.length : typeIndex;
+    const copy = JSON.parse(JSON.stringify(s));
+    copy.label = state.types[k].name;
+    mutate(() => state.shapes.push(copy));
+    select(state.shapes.length - 1);
+    setStatus(`duplicated as ${copy.label}; 1-6 picks another type`, "ok");
+  }
+
+  // ---------------------------------------------------------------- assisted polygons
+  function assistUsesModel() {
+    return !!(state.config && state.config.assist_types && $("assist-model").checked);
+  }
+
+  function startAssist(box) {
+    state.assist = {
+      box,
+      positive: [],
+      negative: [],
+      shape: null,
+      label: state.types[state.typeIndex].name,
+      type: assistUsesModel() ? state.types[state.typeIndex].name : null,
+    };
+    requestAssist();
+  }
+
+  function endAssist() {
+    if (!state.assist) return false;
+    state.assist = null;
+    requestRender();
+    return true;
+  }
+
+  async function requestAssist() {
+    const a = state.assist;
+    if (!a || !state.currentId) return;
+    const id = state.currentId;
+    const seq = ++state.assistSeq;
+    const body = { box: a.box, positive: a.positive, negative: a.negative };
+    if (a.type) body.type = a.type;
+    setStatus(a.type ? `finding ${a.type} in the box…` : "finding the object in the box…");
+    state.assistPending = true;
+    try {
+      const r = await api(idUrl("/api/assist/", id), {
+        method: "POST",
+        headers: { "Content-Type": "application/json" },
+        body: JSON.stringify(body),
+      });
+      if (seq !== state.assistSeq || state.currentId !== id || state.assist !== a) return;
+      let i = a.shape ? state.shapes.indexOf(a.shape) : -1;
+      mutate(() => {
+        if (i >= 0) state.shapes[i].points = r.points;
+        else {
+          a.shape = newShape(a.label, r.points);
+          state.shapes.push(a.shape);
+          i = state.shapes.length - 1;
+        }
+      });
+      select(i);
+      setStatus(
+        `assisted ${a.label}: ${r.points.length} points. Click the object to add it, Shift+click background; Enter keeps it`,
+        "ok",
+      );
+    } catch (err) {
+      if (seq === state.assistSeq) setStatus(`assist: ${err.message}`, "error");
+    } finally {
+      if (seq === state.assistSeq) state.assistPending = false;
+    }
+  }
+
+  function onAssistDown(e, p) {
+    if (!editable()) return;
+    state.drag = { type: "box", start: clampPoint(p), end: clampPoint(p), shift: e.shiftKey };
+  }
+
+  function finishBox(d) {
+    const [ax, ay] = d.start;
+    const [bx, by] = d.end;
+    const moved = Math.hypot(bx - ax, by - ay) * state.view.scale >= DRAG_PX;
+    if (moved) {
+      startAssist([Math.min(ax, bx), Math.min(ay, by), Math.abs(bx - ax), Math.abs(by - ay)]);
+    } else if (state.assist) {
+      (d.shift ? state.assist.negative : state.assist.positive).push(d.start);
+      requestAssist();
+    } else {
+      setStatus("drag a box around the object", "error");
+    }
+    requestRender();
+  }
+
+  // ---------------------------------------------------------------- brush
+  function onBrushDown(e, p) {
+    if (!editable()) return;
+    const i = state.selected;
+    if (i < 0) {
+      setStatus("brush: select a polygon first (click it), then drag", "error");
+      const hits = hitShapes(p);
+      if (hits.length) select(hits[0]);
+      return;
+    }
+    state.drag = {
+      type: "brush",
+      erase: e.shiftKey,
+      path: [clampPoint(p)],
+      shape: state.shapes[i],
+      label: state.shapes[i].label,
+    };
+    requestRender();
+  }
+
+  async function finishBrush(d) {
+    const id = state.currentId;
+    const s = d.shape;
+    const body = {
+      points: s.points,
+      shape_type: s.shape_type || "polygon",
+      strokes: [{ radius: state.brushRadius, erase: d.erase, path: d.path }],
+    };
+    setStatus(d.erase ? "erasing…" : "painting…");
+    try {
+      const r = await api(idUrl("/api/brush/", id), {
+        method: "POST",
+        headers: { "Content-Type": "application/json" },
+        body: JSON.stringify(body),
+      });
+      const i = state.shapes.indexOf(s);
+      if (state.currentId !== id || i < 0) return;
+      const pieces = r.polygons.map((points) => Object.assign(JSON.parse(JSON.stringify(s)), { points, shape_type: "polygon" }));
+      mutate(() => state.shapes.splice(i, 1, ...pieces));
+      select(pieces.length ? i : -1);
+      setStatus(
+        pieces.length ? `${s.label}: ${pieces.map((x) => x.points.length).join(" + ")} points` : `${s.label} erased`,
+        "ok",
+      );
+    } catch (err) {
+      setStatus(`brush: ${err.message}`, "error");
+    }
+    requestRender();
+  }
+
+  function resizeBrush(factor) {
+    state.brushRadius = Math.min(200, Math.max(1, Math.round(state.brushRadius * factor * 2) / 2));
+    setStatus(`brush radius ${state.brushRadius} px`);
+    requestRender();
+  }
+
+  // ---------------------------------------------------------------- depth view
+  async function cycleView() {
+    if (!state.hasDepth) {
+      setStatus("this image has no depth/ID.png", "error");
+      return;
+    }
+    const next = VIEW_MODES[(VIEW_MODES.indexOf(state.viewMode) + 1) % VIEW_MODES.length];
+    if (next !== "rgb" && !state.depthImage) {
+      const id = state.currentId;
+      try {
+        const img = await loadImageElement(idUrl("/api/depth/", id));
+        if (state.currentId !== id) return;
+        state.depthImage = img;
+      } catch (err) {
+        setStatus(`depth: ${err.message}`, "error");
+        return;
+      }
+    }
+    state.viewMode = next;
+    renderViewButton();
+    requestRender();
+  }
+
+  function renderViewButton() {
+    const b = $("view-mode");
+    b.textContent = { rgb: "RGB", depth: "Depth", blend: "Blend" }[state.viewMode];
+    b.disabled = !state.hasDepth;
+    b.title = state.hasDepth ? "RGB / depth / blend (V)" : "this image has no depth/ID.png";
+  }
+
+  // ---------------------------------------------------------------- review
+  function setReview(value) {
+    if (!REVIEW_STATES.includes(value) || !editable()) {
+      $("review").value = state.status;
+      return;
+    }
+    state.docBase.flags = Object.assign({}, state.docBase.flags || {}, { review: value });
+    state.status = value;
+    state.dirty = true;
+    state.changes += 1;
+    const entry = state.images.find((x) => x.id === state.currentId);
+    if (entry) entry.status = value;
+    renderList();
+    saveNow();
   }
 
   // ---------------------------------------------------------------- mouse
@@ -511,11 +880,10 @@
       return;
     }
     if (e.button !== 0) return;
-    if (state.mode === "draw") {
-      onDrawClick(e, p);
-    } else {
-      onEditDown(e, p, screen);
-    }
+    if (state.mode === "draw") onDrawClick(e, p);
+    else if (state.mode === "assist") onAssistDown(e, p);
+    else if (state.mode === "brush") onBrushDown(e, p);
+    else onEditDown(e, p, screen);
   }
 
   function onDrawClick(e, p) {
@@ -598,7 +966,13 @@
     state.mouse = p;
     $("cursor").textContent = `x ${p[0].toFixed(1)}  y ${p[1].toFixed(1)}`;
     const d = state.drag;
-    if (d && d.type === "pan") {
+    if (d && d.type === "box") {
+      d.end = clampPoint(p);
+    } else if (d && d.type === "brush") {
+      const q = clampPoint(p);
+      const last = d.path[d.path.length - 1];
+      if (dist(q, last) >= Math.max(0.5, state.brushRadius / 3)) d.path.push(q);
+    } else if (d && d.type === "pan") {
       const screen = screenOf(e);
       state.view.ox += screen[0] - d.last[0];
       state.view.oy += screen[1] - d.last[1];
@@ -627,7 +1001,9 @@
     state.drag = null;
     canvas.classList.remove("panning");
     if (!d) return;
-    if ((d.type === "vertex" || d.type === "move") && d.moved) {
+    if (d.type === "box") finishBox(d);
+    else if (d.type === "brush") finishBrush(d);
+    else if ((d.type === "vertex" || d.type === "move") && d.moved) {
       recordUndo(d.before);
       changed();
     } else if (d.type === "move" && d.next >= 0) {
@@ -657,23 +1033,42 @@
     }
     const ctrl = e.ctrlKey || e.metaKey;
     const key = e.key.length === 1 ? e.key.toLowerCase() : e.key;
+    if (key === "Shift") {
+      state.shiftDown = true;
+      if (state.mode === "brush") requestRender();
+      return;
+    }
     if (ctrl) {
       if (key === "z" && e.shiftKey) redo();
       else if (key === "z") undo();
       else if (key === "y") redo();
       else if (key === "s") saveNow();
+      else if (key === "b") setMode("assist");
+      else if (key === "d") duplicateSelected();
       else return;
       e.preventDefault();
       return;
     }
     if (e.altKey) return;
-    if (/^[1-9]$/.test(key) && Number(key) <= state.types.length) {
+    const digit = /^Digit([1-9])$/.exec(e.code || "");
+    if (e.shiftKey && digit && Number(digit[1]) <= state.types.length) {
+      duplicateSelected(Number(digit[1]) - 1); // Shift+1-6: the selected region again, as that type
+    } else if (/^[1-9]$/.test(key) && Number(key) <= state.types.length) {
       chooseType(Number(key) - 1);
     } else if (key === "n") setMode("draw");
     else if (key === "e") setMode("edit");
-    else if (key === "Enter") closeDrawing();
-    else if (key === "Escape") {
-      if (!cancelDrawing()) select(-1);
+    else if (key === "b") setMode(state.mode === "brush" ? "edit" : "brush");
+    else if (key === "[") resizeBrush(0.8);
+    else if (key === "]") resizeBrush(1.25);
+    else if (key === "v") cycleView();
+    else if (key === "Enter") {
+      if (state.assist) {
+        endAssist();
+        setMode("edit");
+      } else closeDrawing();
+    } else if (key === "Escape") {
+      if (endAssist()) setMode("edit");
+      else if (!cancelDrawing()) select(-1);
     } else if (key === "Delete" || key === "Backspace") deleteSelection();
     else if (key === "d") step(1);
     else if (key === "a") step(-1);
@@ -689,6 +1084,10 @@
 
   function onKeyUp(e) {
     if (e.key === " ") state.spaceDown = false;
+    if (e.key === "Shift") {
+      state.shiftDown = false;
+      if (state.mode === "brush") requestRender();
+    }
   }
 
   // ---------------------------------------------------------------- saving
@@ -717,18 +1116,27 @@
     const id = state.currentId;
     const changesAtSend = state.changes;
     const body = JSON.stringify(buildDoc());
+    const replace = state.replace;
     state.saving = (async () => {
       setStatus("saving…");
       try {
-        const r = await api(idUrl("/api/labels/", id), {
+        const url = idUrl("/api/labels/", id) + (replace ? "?replace=1" : "");
+        const r = await api(url, {
           method: "PUT",
           headers: { "Content-Type": "application/json" },
           body,
         });
         if (state.currentId === id && state.changes === changesAtSend) state.dirty = false;
+        if (state.currentId === id) {
+          state.replace = false;
+          state.status = r.status;
+          $("review").value = r.status;
+        }
         const entry = state.images.find((x) => x.id === id);
-        if (entry && !entry.labelled) {
+        if (entry && (!entry.labelled || entry.status !== r.status || entry.problem)) {
           entry.labelled = true;
+          entry.status = r.status;
+          delete entry.problem;
           renderList();
         }
         state.saveCount += 1;
@@ -794,6 +1202,32 @@
     requestRender();
   }
 
+  function replaceBrokenFile() {
+    // The server keeps a label file that does not open unless asked: this is the asking.
+    if (!state.readOnly || !state.image) return;
+    const ok = window.confirm(
+      `labels/${state.currentId}.json does not open. Start from an empty document and replace it on the next save?`,
+    );
+    if (!ok) return;
+    state.readOnly = false;
+    state.replace = true;
+    state.docBase = {
+      version: "5.5.0",
+      flags: {},
+      imagePath: "",
+      imageData: null,
+      imageHeight: state.height,
+      imageWidth: state.width,
+    };
+    state.shapes = [];
+    $("replace-file").hidden = true;
+    $("review").disabled = false;
+    setStatus("draw, then the broken file is replaced on the next save", "error");
+    state.shapesVersion += 1;
+    renderShapeList();
+    requestRender();
+  }
+
   // ---------------------------------------------------------------- images
   function loadImageElement(src) {
     return new Promise((resolve, reject) => {
@@ -828,9 +1262,32 @@
     state.width = data ? data.width : img.naturalWidth;
     state.height = data ? data.height : img.naturalHeight;
     state.readOnly = !!loadError;
+    state.replace = false;
     state.docBase = data ? Object.assign({}, data.doc, { shapes: undefined }) : null;
     if (state.docBase) delete state.docBase.shapes;
     state.shapes = data ? data.doc.shapes : [];
+    state.status = data ? data.status : "labelled";
+    state.hasDepth = !!(data && data.depth);
+    state.depthImage = null;
+    if (!state.hasDepth) state.viewMode = "rgb";
+    else if (state.viewMode !== "rgb") {
+      // Keep the chosen view from image to image.
+      const wanted = state.viewMode;
+      state.viewMode = "rgb";
+      loadImageElement(idUrl("/api/depth/", id)).then((d) => {
+        if (state.currentId !== id) return;
+        state.depthImage = d;
+        state.viewMode = wanted;
+        renderViewButton();
+        requestRender();
+      }, () => {});
+    }
+    state.assist = null;
+    state.shapesVersion += 1;
+    $("review").value = state.status;
+    $("review").disabled = !!loadError;
+    $("replace-file").hidden = !loadError || !(loadError.status === 422 || loadError.status === 413);
+    renderViewButton();
     state.undo = [];
     state.redo = [];
     state.drawing = null;
@@ -865,20 +1322,29 @@
     const status = $("filter-status").value;
     const list = $("image-list");
     list.textContent = "";
-    const labelled = state.images.filter((x) => x.labelled).length;
-    $("progress-text").textContent = `${labelled} / ${state.images.length} labelled`;
+    const counts = { todo: 0, labelled: 0, needs_review: 0, accepted: 0 };
+    for (const x of state.images) counts[x.status] = (counts[x.status] || 0) + 1;
+    const done = state.images.length - counts.todo;
+    $("progress-text").textContent = `${done} / ${state.images.length} labelled, ${counts.accepted} accepted`;
     $("progress-bar").max = Math.max(1, state.images.length);
-    $("progress-bar").value = labelled;
+    $("progress-bar").value = done;
+    $("progress-accepted").max = Math.max(1, state.images.length);
+    $("progress-accepted").value = counts.accepted;
+    for (const opt of $("filter-status").options) {
+      const n = opt.value === "all" ? state.images.length : counts[opt.value] || 0;
+      opt.textContent = `${opt.dataset.name || opt.value.replace("_", " ")} (${n})`;
+    }
     state.visibleIds = [];
     for (const entry of state.images) {
       if (text && !entry.id.toLowerCase().includes(text)) continue;
-      if (status === "labelled" && !entry.labelled) continue;
-      if (status === "unlabelled" && entry.labelled) continue;
+      if (status !== "all" && entry.status !== status) continue;
       state.visibleIds.push(entry.id);
       const li = document.createElement("li");
       li.dataset.id = entry.id;
-      li.title = entry.file;
-      li.classList.toggle("labelled", entry.labelled);
+      li.dataset.status = entry.status;
+      li.title = entry.problem ? `${entry.file}: ${entry.problem}` : `${entry.file}: ${entry.status.replace("_", " ")}`;
+      li.classList.toggle("labelled", entry.status !== "todo");
+      li.classList.toggle("problem", !!entry.problem);
       li.classList.toggle("current", entry.id === state.currentId);
       const dot = document.createElement("span");
       dot.className = "dot";
@@ -980,6 +1446,12 @@
     $("filter-status").addEventListener("change", renderList);
     $("mode-draw").addEventListener("click", () => setMode("draw"));
     $("mode-edit").addEventListener("click", () => setMode("edit"));
+    $("mode-assist").addEventListener("click", () => setMode("assist"));
+    $("mode-brush").addEventListener("click", () => setMode("brush"));
+    $("duplicate").addEventListener("click", () => duplicateSelected());
+    $("view-mode").addEventListener("click", cycleView);
+    $("review").addEventListener("change", () => setReview($("review").value));
+    $("replace-file").addEventListener("click", replaceBrokenFile);
     $("undo").addEventListener("click", undo);
     $("redo").addEventListener("click", redo);
     $("delete").addEventListener("click", deleteSelection);
@@ -1003,6 +1475,7 @@
       state.types = state.config.types;
       $("root-name").textContent = state.config.root;
       $("pre-group").hidden = !state.config.preannotate;
+      $("assist-model-label").hidden = !state.config.assist_types;
       renderPalette();
       state.images = (await api("/api/images")).images;
       renderList();
@@ -1026,6 +1499,7 @@
     flushSave,
     saveNow,
     fitView,
+    render,
     setView(scale, ox, oy) {
       state.view = { scale, ox, oy };
       requestRender();

@@ -152,7 +152,7 @@ def test_draw_overlapping_polygons_save_reload(page: Any, server: Live) -> None:
         "large_wrap",
         "pinch",
     ]
-    assert page.inner_text("#progress-text") == "1 / 3 labelled"
+    assert page.inner_text("#progress-text") == "1 / 3 labelled, 0 accepted"
     assert page.locator("#image-list li.labelled").count() == 1
 
 
@@ -208,7 +208,7 @@ def test_undo_redo_and_keyboard_navigation(page: Any, server: Live) -> None:
     set_view(page)
 
     # D/A walk the filtered list: unlabelled images only.
-    page.select_option("#filter-status", "unlabelled")
+    page.select_option("#filter-status", "todo")
     assert page.locator("#image-list li").evaluate_all("els => els.map(e => e.dataset.id)") == [
         "img_b",
         "img_c",
