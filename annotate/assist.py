@@ -23,7 +23,7 @@ MAX_POINTS = 40
 """Assisted polygons are simplified until they have at most this many vertices."""
 
 
-WORK_SIZE = 240
+WORK_SIZE = 200
 """GrabCut runs on crops at most this many pixels on their longer side (scaled down if larger)."""
 
 
@@ -176,7 +176,7 @@ def grabcut_polygon(
     positive: Sequence[Sequence[float]] = (),
     negative: Sequence[Sequence[float]] = (),
     prior: np.ndarray | None = None,
-    iterations: int = 4,
+    iterations: int = 3,
     click_radius: int = 3,
     work_size: int = WORK_SIZE,
     max_points: int = MAX_POINTS,

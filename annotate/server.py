@@ -1103,6 +1103,9 @@ def make_handler(
 
         def _internal(self, e: BaseException) -> None:
             # Never a dropped connection or a traceback: a JSON 500 and one line on the console.
+            if isinstance(e, ConnectionError):  # the browser went away mid-answer: nobody to tell
+                self.close_connection = True
+                return
             message = scrub(f"{type(e).__name__}: {e}")
             print(f"gtd-annotate: {self.command} {self.path}: {message}", file=sys.stderr)
             with contextlib.suppress(OSError):
@@ -1274,6 +1277,18 @@ def allowed_netlocs(host: str, port: int, allow_origins: Sequence[str] = ()) -> 
     return frozenset(names)
 
 
+class AnnotationServer(ThreadingHTTPServer):
+    """`ThreadingHTTPServer` whose connection errors are one console line, not a traceback."""
+
+    daemon_threads = True
+
+    def handle_error(self, request: Any, client_address: Any) -> None:
+        error = sys.exc_info()[1]
+        if isinstance(error, (ConnectionError, TimeoutError)):
+            return  # a browser closing a tab, a stalled client timed out
+        print(f"gtd-annotate: connection from {client_address[0]}: {error!r}", file=sys.stderr)
+
+
 def make_server(
     root: str | os.PathLike[str],
     *,
@@ -1303,8 +1318,7 @@ def make_server(
         ValueError: a malformed `allow_origins` entry.
     """
     store = AnnotationStore(Path(root), preannotation=preannotation, max_pixels=max_pixels)
-    server = ThreadingHTTPServer((host, port), BaseHTTPRequestHandler)
-    server.daemon_threads = True
+    server = AnnotationServer((host, port), BaseHTTPRequestHandler)
     bound = int(server.server_address[1])
     try:
         allowed = allowed_netlocs(host, bound, allow_origins)
