@@ -1189,6 +1189,8 @@ def make_handler(
                     raise HttpError(404, "not found")
             except HttpError as e:
                 self._error(e)
+            except DatasetError as e:
+                self._error(HttpError(422, f"{store.rel(e.path)}: {e.reason}"))
             except (UnicodeDecodeError, ValueError) as e:
                 self._error(HttpError(400, f"bad request: {e}"))
             except Exception as e:
