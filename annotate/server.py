@@ -1333,26 +1333,6 @@ def make_server(
     return server
 
 
-class _CheckpointPredictor:
-    """`probs(image, depth)` over a gtd-train checkpoint, until `models.load_predictor` exists."""
-
-    def __init__(self, checkpoint: str | os.PathLike[str], *, device: str) -> None:
-        import models
-
-        self._model, ckpt = models.load_checkpoint(checkpoint, map_location=device)
-        self.class_names = tuple(ckpt["class_names"])
-        self.thresholds = np.asarray(ckpt["thresholds"], np.float32)
-        self.in_channels = int(ckpt["in_channels"])
-        self.normalization = ckpt["normalization"]
-
-    def probs(self, image: np.ndarray, depth: np.ndarray | None = None) -> np.ndarray:
-        import models
-
-        return np.asarray(
-            models.predict_probs(self._model, image, normalization=self.normalization, depth=depth)
-        )
-
-
 def load_preannotation(
     checkpoint: str | os.PathLike[str],
     *,
@@ -1363,24 +1343,19 @@ def load_preannotation(
     """Load a model for pre-annotation and assist-by-type through `models.load_predictor`.
 
     Args:
-        checkpoint: a gtd-train checkpoint (or, with `models.load_predictor`, a gtd-export folder).
+        checkpoint: a gtd-train checkpoint or a gtd-export folder.
         device: device the model runs on.
         threshold: one probability threshold for all grasp types; None uses the model's
             per-class thresholds.
         epsilon: polygon simplification tolerance in pixels.
 
     Raises:
-        ValueError: (models.PredictorError / CheckpointError) the file is missing, unsafe or not
-            a GTD model, or the model does not predict the six grasp types.
+        ValueError: (models.PredictorError) the file is missing, unsafe or not a GTD model, or
+            the model does not predict the six grasp types.
     """
     import models
 
-    load = getattr(models, "load_predictor", None)
-    predictor: Any = (
-        load(checkpoint, device=device)
-        if load is not None
-        else _CheckpointPredictor(checkpoint, device=device)
-    )
+    predictor = models.load_predictor(checkpoint, device=device)
     if list(predictor.class_names) != [t.name for t in TAXONOMY]:
         raise ValueError(
             f"{checkpoint}: the model predicts {list(predictor.class_names)}, not the six grasp types"

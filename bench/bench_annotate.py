@@ -36,9 +36,9 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from annotate import assist
 from gtd.io import write_png
-from tests.annotate.conftest import make_dataset, serving
-from tests.annotate.test_page import CHROMIUM, CHROMIUM_ARGS
-from tests.annotate.test_page_tools import grid_doc
+from tests.annotate.browser import CHROMIUM, CHROMIUM_ARGS
+from tests.annotate.live_server import grid_doc, serving
+from tests.tiny_data import make_image_dataset
 
 HEIGHT, WIDTH = 480, 640
 
@@ -152,7 +152,7 @@ def main() -> int:
         return 2
     tmp = Path(tempfile.mkdtemp(prefix="bench_annotate_"))
     try:
-        root = make_dataset(tmp / "ds", ids=("big", "object", "small"))
+        root = make_image_dataset(tmp / "ds", ids=("big", "object", "small"))
         write_png(root / "images" / "big.png", np.full((HEIGHT, WIDTH, 3), 128, np.uint8))
         write_png(root / "images" / "small.png", np.full((HEIGHT, WIDTH, 3), 128, np.uint8))
         write_png(root / "images" / "object.png", _object_image())

@@ -21,8 +21,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
 from PIL import Image
 
-from tests.annotate.conftest import serving
-from tests.annotate.test_page import CHROMIUM, CHROMIUM_ARGS
+from tests.annotate.browser import CHROMIUM, CHROMIUM_ARGS
+from tests.annotate.live_server import serving
 
 BOX = ((118, 62), (262, 332))  # around the blue bottle of gtd-synth --seed 0, sample 000000
 SCALE, OFFSET = 1.2, (6, 6)

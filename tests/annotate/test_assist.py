@@ -16,33 +16,25 @@ from gtd.dataset import encode_depth
 from gtd.io import read_image, read_raw, write_png
 from gtd.masks import rasterize_shape
 from gtd.taxonomy import class_index
-from tests.annotate.conftest import FakePredictor, Live, make_dataset, serving
-from tests.annotate.test_server import RECT_A, doc
+from tests.annotate.live_server import (
+    RECT_A,
+    SCENE_H,
+    SCENE_W,
+    FakePredictor,
+    Live,
+    doc,
+    iou,
+    scene,
+    serving,
+)
+from tests.tiny_data import make_image_dataset
 
-H, W = 120, 160
-
-
-def scene() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """A noisy grey background with a red disc and a blue square: image, disc, square masks."""
-    rng = np.random.default_rng(3)
-    image = np.clip(rng.normal(110, 12, (H, W, 3)), 0, 255).astype(np.uint8)
-    disc = np.zeros((H, W), np.uint8)
-    cv2.circle(disc, (60, 60), 28, 1, -1)
-    square = np.zeros((H, W), np.uint8)
-    square[40:70, 105:135] = 1
-    image[disc > 0] = np.clip(rng.normal((210, 40, 40), 10, (int(disc.sum()), 3)), 0, 255)
-    image[square > 0] = np.clip(rng.normal((40, 60, 210), 10, (int(square.sum()), 3)), 0, 255)
-    return image, disc.astype(bool), square.astype(bool)
-
-
-def iou(points: list[list[float]] | np.ndarray, truth: np.ndarray) -> float:
-    m = rasterize_shape(np.asarray(points, float), height=H, width=W)
-    return float((m & truth).sum() / (m | truth).sum())
+H, W = SCENE_H, SCENE_W
 
 
 @pytest.fixture
 def scene_root(tmp_path: Path) -> Path:
-    root = make_dataset(tmp_path / "ds", ids=("scene",))
+    root = make_image_dataset(tmp_path / "ds", ids=("scene",))
     image, _, _ = scene()
     write_png(root / "images" / "scene.png", image)
     return root

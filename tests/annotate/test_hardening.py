@@ -30,8 +30,9 @@ from annotate.server import (
 from gtd import labelme
 from gtd.io import encode_png, write_png
 from gtd.taxonomy import class_index
-from tests.annotate.conftest import HEIGHT, WIDTH, Live, serving
-from tests.annotate.test_server import RECT_A, RECT_B, doc, read_mask
+from tests.annotate.live_server import RECT_A, RECT_B, Live, doc, read_mask, serving
+from tests.tiny_data import IMAGE_HEIGHT as HEIGHT
+from tests.tiny_data import IMAGE_WIDTH as WIDTH
 
 
 def saved_files(root: Path, image_id: str = "img_a") -> tuple[bytes | None, bytes | None]:

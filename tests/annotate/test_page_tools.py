@@ -15,11 +15,8 @@ from gtd.dataset import encode_depth
 from gtd.io import write_png
 from gtd.masks import rasterize_shape
 from gtd.taxonomy import class_index
-from tests.annotate.conftest import Live, make_dataset, serving
-from tests.annotate.test_assist import iou, scene
-from tests.annotate.test_page import (
+from tests.annotate.browser import (
     SETTLED,
-    browser,  # noqa: F401  (the module-scoped browser fixture)
     click,
     client,
     draw,
@@ -29,13 +26,14 @@ from tests.annotate.test_page import (
     settle,
     state,
 )
-from tests.annotate.test_server import RECT_A, doc
+from tests.annotate.live_server import RECT_A, Live, grid_doc, iou, scene, serving
+from tests.tiny_data import make_image_dataset
 
 pytestmark = pytest.mark.browser
 
 
 @pytest.fixture
-def context(browser: Any) -> Iterator[Any]:  # noqa: F811
+def context(browser: Any) -> Iterator[Any]:
     context = browser.new_context(viewport={"width": 1200, "height": 800})
     yield context
     context.close()
@@ -58,7 +56,7 @@ def drag(page: Any, a: tuple[float, float], b: tuple[float, float], *, steps: in
 
 @pytest.fixture
 def scene_server(tmp_path: Path) -> Iterator[Live]:
-    root = make_dataset(tmp_path / "ds", ids=("scene", "scene2"))
+    root = make_image_dataset(tmp_path / "ds", ids=("scene", "scene2"))
     image, _, _ = scene()
     write_png(root / "images" / "scene.png", image)
     write_png(root / "images" / "scene2.png", image)
@@ -118,7 +116,7 @@ def test_assisted_polygon_box_then_refine(context: Any, scene_server: Live) -> N
 
 
 def test_brush_adds_and_erases_on_the_selected_polygon(context: Any, tmp_path: Path) -> None:
-    with serving(make_dataset(tmp_path / "ds")) as live:
+    with serving(make_image_dataset(tmp_path / "ds")) as live:
         page, errors = new_page(context, live.url)
         page.keyboard.press("3")
         draw(page, RECT_A)
@@ -157,7 +155,7 @@ def test_brush_adds_and_erases_on_the_selected_polygon(context: Any, tmp_path: P
 
 
 def test_duplicate_as_another_type_and_relabel(context: Any, tmp_path: Path) -> None:
-    with serving(make_dataset(tmp_path / "ds")) as live:
+    with serving(make_image_dataset(tmp_path / "ds")) as live:
         page, errors = new_page(context, live.url)
         page.keyboard.press("1")
         draw(page, RECT_A)
@@ -182,7 +180,7 @@ def test_duplicate_as_another_type_and_relabel(context: Any, tmp_path: Path) -> 
 
 
 def test_depth_view_toggles(context: Any, tmp_path: Path) -> None:
-    root = make_dataset(tmp_path / "ds")
+    root = make_image_dataset(tmp_path / "ds")
     depth = np.full((60, 80), 0.6, np.float32)
     depth[:, 40:] = 1.8
     write_png(root / "depth" / "img_a.png", encode_depth(depth, depth_scale=0.001))
@@ -223,7 +221,7 @@ def test_depth_view_toggles(context: Any, tmp_path: Path) -> None:
 
 
 def test_review_status_filter_and_progress(context: Any, tmp_path: Path) -> None:
-    with serving(make_dataset(tmp_path / "ds")) as live:
+    with serving(make_image_dataset(tmp_path / "ds")) as live:
         page, errors = new_page(context, live.url)
         draw(page, RECT_A)
         settle(page)
@@ -263,7 +261,7 @@ def test_review_status_filter_and_progress(context: Any, tmp_path: Path) -> None
 
 
 def test_broken_label_file_is_kept_until_replacing_is_asked(context: Any, tmp_path: Path) -> None:
-    root = make_dataset(tmp_path / "ds")
+    root = make_image_dataset(tmp_path / "ds")
     (root / "labels" / "img_a.json").write_text('{"shapes": [oops')
     with serving(root) as live:
         page, errors = new_page(context, live.url)
@@ -286,32 +284,12 @@ def test_broken_label_file_is_kept_until_replacing_is_asked(context: Any, tmp_pa
         assert errors == []
 
 
-def grid_doc(n: int, *, width: int, height: int) -> dict[str, Any]:
-    """`n` small, partly overlapping polygons (octagons) spread over the image, all six types."""
-    shapes = []
-    cols = int(np.ceil(np.sqrt(n * width / height)))
-    step = width / cols
-    for i in range(n):
-        cx, cy = (i % cols + 0.5) * step, (i // cols + 0.5) * step
-        r = step * 0.7
-        angles = np.linspace(0, 2 * np.pi, 9)[:-1]
-        pts = np.stack([cx + r * np.cos(angles), cy + r * np.sin(angles)], 1)
-        pts = np.clip(np.round(pts, 2), 0, [width - 1, height - 1])
-        shapes.append(
-            (
-                ["large_wrap", "small_wrap", "power", "pinch", "precision", "tripod"][i % 6],
-                pts.tolist(),
-            )
-        )
-    return doc(*shapes, imageHeight=height, imageWidth=width)
-
-
 def test_a_thousand_polygons_render_and_edit(context: Any, tmp_path: Path) -> None:
     """Time to render 1,000 polygons and the frame time while dragging a vertex among them are
     measured and printed (no timing is asserted; bench/bench_annotate.py compares them); what is
     asserted is that the drag repaints from the cached layer and the edit is saved."""
     height, width = 480, 640
-    root = make_dataset(tmp_path / "ds", ids=("big",))
+    root = make_image_dataset(tmp_path / "ds", ids=("big",))
     write_png(root / "images" / "big.png", np.full((height, width, 3), 128, np.uint8))
     big = grid_doc(1000, width=width, height=height)
     (root / "labels" / "big.json").write_text(json.dumps(big))
