@@ -347,3 +347,20 @@ def test_errors_name_paths_relative_to_the_root(live: Live) -> None:
     for path in ("/api/labels/nope", "/api/depth/img_b", "/api/image/nope"):
         status, body = live.request("GET", path)
         assert status == 404 and str(live.root) not in body.decode()
+
+
+def test_the_standard_library_refusals_are_json_too(live: Live) -> None:
+    status, body = live.request("DELETE", "/api/labels/img_a")
+    assert status == 501 and "error" in json.loads(body)
+    with socket.create_connection((live.host, live.port), timeout=5) as s:
+        s.sendall(b"GARBAGE\r\n\r\n")
+        reply = b""
+        while chunk := s.recv(4096):
+            reply += chunk
+    head, _, payload = reply.partition(b"\r\n\r\n")
+    assert head.startswith(b"HTTP/1.1 400") and b"application/json" in head
+    assert "error" in json.loads(payload)
+    status, body = live.request(
+        "PUT", "/api/assist/img_a", b"{}", {"Content-Type": "application/json"}
+    )
+    assert status == 405
