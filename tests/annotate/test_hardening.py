@@ -357,9 +357,8 @@ def test_the_standard_library_refusals_are_json_too(live: Live) -> None:
         reply = b""
         while chunk := s.recv(4096):
             reply += chunk
-    head, _, payload = reply.partition(b"\r\n\r\n")
-    assert head.startswith(b"HTTP/1.1 400") and b"application/json" in head
-    assert "error" in json.loads(payload)
+    # No status line: the request line named no HTTP version, so the answer is HTTP/0.9's.
+    assert "Bad request syntax" in json.loads(reply)["error"]
     status, body = live.request(
         "PUT", "/api/assist/img_a", b"{}", {"Content-Type": "application/json"}
     )
