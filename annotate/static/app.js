@@ -1019,7 +1019,9 @@
   // ---------------------------------------------------------------- keys
   function onKeyDown(e) {
     const tag = e.target && e.target.tagName;
-    if (tag === "INPUT" || tag === "SELECT" || tag === "TEXTAREA") {
+    // Typing goes to text fields; a ticked checkbox (palette, "model") keeps the keys working.
+    const typing = tag === "SELECT" || tag === "TEXTAREA" || (tag === "INPUT" && e.target.type !== "checkbox");
+    if (typing) {
       if (e.key === "Escape") e.target.blur();
       return;
     }

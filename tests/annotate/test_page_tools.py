@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 import pytest
 
+from annotate.server import Preannotation
 from gtd.dataset import encode_depth
 from gtd.io import write_png
 from gtd.masks import rasterize_shape
@@ -26,7 +27,17 @@ from tests.annotate.browser import (
     settle,
     state,
 )
-from tests.annotate.live_server import RECT_A, Live, grid_doc, iou, scene, serving
+from tests.annotate.live_server import (
+    RECT_A,
+    SCENE_H,
+    SCENE_W,
+    FakePredictor,
+    Live,
+    grid_doc,
+    iou,
+    scene,
+    serving,
+)
 from tests.tiny_data import make_image_dataset
 
 pytestmark = pytest.mark.browser
@@ -113,6 +124,33 @@ def test_assisted_polygon_box_then_refine(context: Any, scene_server: Live) -> N
         "Ctrl+B" in help_text.replace("\n", "").replace(" ", "") and "assisted polygon" in help_text
     )
     assert errors == []
+
+
+def test_assist_by_grasp_type_uses_the_model(context: Any, tmp_path: Path) -> None:
+    def tripod_here(image: np.ndarray) -> np.ndarray:
+        probs = np.zeros((6, *image.shape[:2]), np.float32)
+        probs[class_index("tripod"), 30:80, 20:100] = 0.9
+        return probs
+
+    root = make_image_dataset(tmp_path / "ds", ids=("scene",))
+    write_png(root / "images" / "scene.png", scene()[0])
+    pre = Preannotation(predictor=FakePredictor(tripod_here), threshold=0.5)
+    with serving(root, preannotation=pre) as live:
+        page, errors = new_page(context, live.url)
+        page.evaluate("gtdAnnotate.setView(4, 20, 20)")
+        assert page.locator("#assist-model-label").is_visible()
+        page.check("#assist-model")
+        page.keyboard.press("6")  # tripod
+        page.keyboard.press("Control+b")
+        drag(page, (40, 10), (140, 110))
+        page.wait_for_function(
+            "() => gtdAnnotate.state.shapes.length === 1 && !gtdAnnotate.state.assistPending"
+        )
+        shape = state(page, "shapes")[0]
+        truth = np.zeros((SCENE_H, SCENE_W), bool)
+        truth[30:80, 40:100] = True  # the tripod map cut to the box
+        assert shape["label"] == "tripod" and iou(shape["points"], truth) == 1.0
+        assert errors == []
 
 
 def test_brush_adds_and_erases_on_the_selected_polygon(context: Any, tmp_path: Path) -> None:
