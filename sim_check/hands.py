@@ -19,7 +19,6 @@ a pre-shape: the open pose of every actuator and the palm offset d of the pre-gr
 
 from __future__ import annotations
 
-import dataclasses
 import importlib.util
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -69,18 +68,12 @@ class PreShape:
         shift: where on the palm the pre-shape closes on an object: metres along the palm's x
             (towards the fingers) from the palm contact point; the pre-grasp puts that spot, not
             the palm centre, in front of the surface point.
-        lateral: and metres along the palm's y (the Shadow thumb closes from -y: a fingertip
-            grasp's spot lies between thumb and fingers).
-        from_above: the pre-grasp approaches straight down onto the top of the grasp region
-            (`sim_check.planner.pregrasp`), for fingertip grasps of low or flat parts.
     """
 
     fingers: tuple[str, ...]
     ctrl: tuple[tuple[str, float], ...]
     offset: float
     shift: float = 0.0
-    lateral: float = 0.0
-    from_above: bool = False
 
 
 @dataclass(frozen=True)
@@ -357,7 +350,7 @@ def _with_fingers(
 ) -> dict[str, PreShape]:
     """Fill each pre-shape's closing fingers from the taxonomy through the hand's finger map."""
     return {
-        t: dataclasses.replace(pre[t], fingers=_closing(finger_map, fingers, t))
+        t: PreShape(_closing(finger_map, fingers, t), pre[t].ctrl, pre[t].offset, pre[t].shift)
         for t in GRASP_TYPES
     }
 

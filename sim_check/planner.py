@@ -233,7 +233,6 @@ def grasp_at(
     shift: float = 0.0,
     *,
     guarded: bool = False,
-    lateral: float = 0.0,
 ) -> Grasp:
     """The grasp whose palm faces `point` along rotation's z at distance `offset`.
 
@@ -246,11 +245,10 @@ def grasp_at(
             fingers) from the palm contact point (a pre-shape's `shift`; 0 for the baseline).
         guarded: the approach goes on past the pre-grasp towards the surface point until the
             first touch (the baseline's stand-off pre-grasp); False: it ends at the pre-grasp.
-        lateral: and `lateral` metres along the palm's y (a pre-shape's `lateral`).
     """
     point = np.asarray(point, dtype=np.float64)
     rotation = np.asarray(rotation, dtype=np.float64)
-    on_surface = point - shift * rotation[:, 0] - lateral * rotation[:, 1]
+    on_surface = point - shift * rotation[:, 0]
     return Grasp(
         grasp_type,
         on_surface - offset * rotation[:, 2],
@@ -331,15 +329,8 @@ def pregrasp(
     offset: float,
     shift: float = 0.0,
     region: np.ndarray | None = None,
-    lateral: float = 0.0,
-    from_above: bool = False,
 ) -> tuple[Grasp, np.ndarray]:
     """The pre-grasp of Ω: palm at p' + d n facing the surface.
-
-    With `from_above` (a fingertip pre-shape's `PreShape.from_above`) the palm faces straight
-    down onto the top of the Ω region instead (`region_top`; p' when there is no region), its y
-    axis along the region's horizontal principal axis: the fingertips close across the part
-    from above, around a flat can's rim or across a pen.
 
     Args:
         depth: (H, W) float32 metres.
@@ -349,22 +340,14 @@ def pregrasp(
         offset: palm distance d along the normal (the hand's pre-shape offset).
         shift: the pre-shape's closing spot on the palm (`sim_check.hands.PreShape.shift`).
         region: (H, W) bool, pixels of the s* region (sets the palm's y axis); optional.
-        lateral: the closing spot's offset along the palm's y (`PreShape.lateral`).
-        from_above: approach straight down onto the top of the region.
 
     Returns:
         (grasp, surface point p' (3,)).
     """
     point, normal = surface_normal(depth, point_xy, camera)
     axis = region_axis(depth, region, camera) if region is not None else None
-    if from_above:
-        top = region_top(depth, region, camera) if region is not None else None
-        point = point if top is None else top
-        normal = np.array([0.0, 0.0, 1.0])
-        if axis is not None:
-            axis = np.array([axis[0], axis[1], 0.0])
     rot = palm_frame(-normal, axis)
-    return grasp_at(grasp_type, point, rot, offset, shift, lateral=lateral), point
+    return grasp_at(grasp_type, point, rot, offset, shift), point
 
 
 def perturb(
@@ -381,16 +364,7 @@ def perturb(
     rel = np.asarray(pivot, dtype=np.float64) - grasp.position
     offset = float(rel @ grasp.rotation[:, 2]) + d
     shift = float(rel @ grasp.rotation[:, 0])
-    lateral = float(rel @ grasp.rotation[:, 1])
-    return grasp_at(
-        grasp.grasp_type,
-        pivot,
-        rot,
-        offset,
-        shift,
-        guarded=grasp.target is not None,
-        lateral=lateral,
-    )
+    return grasp_at(grasp.grasp_type, pivot, rot, offset, shift, guarded=grasp.target is not None)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -863,16 +837,7 @@ def tilted_towards_table(grasp: Grasp, pivot: np.ndarray, angle: float) -> Grasp
     rel = np.asarray(pivot, dtype=np.float64) - grasp.position
     offset = float(rel @ grasp.rotation[:, 2])
     shift = float(rel @ grasp.rotation[:, 0])
-    lateral = float(rel @ grasp.rotation[:, 1])
-    return grasp_at(
-        grasp.grasp_type,
-        pivot,
-        rot,
-        offset,
-        shift,
-        guarded=grasp.target is not None,
-        lateral=lateral,
-    )
+    return grasp_at(grasp.grasp_type, pivot, rot, offset, shift, guarded=grasp.target is not None)
 
 
 def clear_pregrasp(
@@ -911,7 +876,6 @@ def clear_pregrasp(
                 float(rel @ grasp.rotation[:, 2]),
                 float(rel @ grasp.rotation[:, 0]),
                 guarded=grasp.target is not None,
-                lateral=float(rel @ grasp.rotation[:, 1]),
             )
             aim = np.asarray(top, dtype=np.float64)
         for flip in (0.0, math.pi):
@@ -1038,8 +1002,6 @@ def plan_from_prior(
         offset=pre.offset,
         shift=pre.shift,
         region=region,
-        lateral=pre.lateral,
-        from_above=pre.from_above,
     )
     top = region_top(depth, region, scene.camera) if region is not None else None
     prefilter = TableFilter(scene, clearance=clearance)
