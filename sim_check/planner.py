@@ -744,10 +744,7 @@ def search(
     if strict and ranked:
         # the strict test only decides something for the executed grasp and the first held one
         # (`first_strict`); each runs from its kept held state, the others are not pushed
-        tested = {
-            id(r): strict_test(scene, r, config=config)
-            for r in (ranked[0], feasible[0])
-        }
+        tested = {id(r): strict_test(scene, r, config=config) for r in (ranked[0], feasible[0])}
         ranked = tuple(tested.get(id(r), r) for r in ranked)
         tried = [tested.get(id(r), r) for r in tried]
     return PlanResult(
