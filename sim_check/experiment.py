@@ -116,6 +116,7 @@ class TrialSpec:
         pool: the object set the other objects come from.
         failure_dir: folder for the snapshots of failed trials (the best attempt and why it
             failed), or None.
+        failure_methods: the methods whose failed trials get one.
     """
 
     hand: str
@@ -133,6 +134,7 @@ class TrialSpec:
     clutter: int = 1
     pool: tuple[str, ...] = ()
     failure_dir: str | None = None
+    failure_methods: tuple[str, ...] = ("prior", "baseline")
 
 
 def placement(seed: int, obj: str, trial: int) -> tuple[tuple[float, float], float]:
@@ -288,6 +290,8 @@ def run_trial(spec: TrialSpec) -> list[Row]:
             _snapshot(spec, scene, renderer, frame, omega, (ours, theirs))
         if spec.failure_dir is not None:
             for res in (ours, theirs):
+                if res.method not in spec.failure_methods:
+                    continue
                 if not (res.success and res.best is not None and res.best.strict):
                     _failure_snapshot(spec, scene, renderer, frame, omega, res, config)
     finally:
@@ -369,9 +373,10 @@ def _label(img: np.ndarray, lines: Sequence[str]) -> np.ndarray:
 
     img = np.ascontiguousarray(img)
     for i, text in enumerate(lines):
-        org = (10, 28 + 26 * i)
-        cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, 0.7, (255, 255, 255), 4)
-        cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, 0.7, (0, 0, 0), 2)
+        # large enough to read at half size (the failure snapshots)
+        org = (10, 34 + 34 * i)
+        cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, 0.9, (255, 255, 255), 5)
+        cv2.putText(img, text, org, cv2.FONT_HERSHEY_SIMPLEX, 0.9, (0, 0, 0), 2)
     return img
 
 
@@ -403,9 +408,9 @@ def _failure_snapshot(
     res: PlanResult,
     config: AttemptConfig,
 ) -> None:
-    """PNG of a failed trial: the frame with Ω, then the best attempt (`best_attempt`) after the
-    squeeze and at its end (after the lift, or where the strict test stopped), labelled with why
-    it failed and the trial's histogram of attempt causes."""
+    """PNG (half size) of a failed trial: the frame with Ω, then the best attempt
+    (`best_attempt`) after the squeeze and at its end (after the lift, or where the strict test
+    stopped), labelled with why it failed and the trial's histogram of attempt causes."""
     from sim_check.planner import execute
 
     best = best_attempt(res)
@@ -438,7 +443,13 @@ def _failure_snapshot(
             )
         panels.append(_label(end, [*lines, hist]))
     name = f"{res.method}_{spec.hand}_{spec.object}_{spec.trial:02d}.png"
-    write_png(Path(str(spec.failure_dir)) / name, np.concatenate(panels, axis=1))
+    import cv2
+
+    strip = np.concatenate(panels, axis=1)
+    half = cv2.resize(
+        strip, (strip.shape[1] // 2, strip.shape[0] // 2), interpolation=cv2.INTER_AREA
+    )
+    write_png(Path(str(spec.failure_dir)) / name, half)
 
 
 def _snapshot(
@@ -913,9 +924,9 @@ def build_parser() -> argparse.ArgumentParser:
         "--failure-snapshots",
         type=int,
         default=1,
-        choices=(0, 1),
-        help="1: a PNG per failed trial and method in snapshots/failures/ (the best attempt and "
-        "why it failed); 0: none",
+        choices=(0, 1, 2),
+        help="PNGs of failed trials in snapshots/failures/ (the best attempt and why it failed, "
+        "half size): 1 ours (default), 2 ours and the baseline, 0 none",
     )
     p.add_argument("--trials", type=int, default=10, help="trials per object (random placements)")
     src = p.add_mutually_exclusive_group()
@@ -1049,6 +1060,7 @@ def run_experiment(args: argparse.Namespace) -> Row:
             args.clutter,
             objects,
             str(snap / "failures") if args.failure_snapshots else None,
+            ("prior", "baseline")[: args.failure_snapshots],
         )
         for obj, t in shard_trials(objects, args.trials, shard)
         if (obj, t) not in done

@@ -169,6 +169,7 @@ def test_cli_clutter_on_household_objects_writes_causes_roi_and_failure_snapshot
     args = ["--hand", "gripper", "--objects", "household", "--clutter", "2", "--trials", "1"]
     args += ["--max-attempts", "1", "--n-feasible", "1", "--oracle-prior", "--out", str(out)]
     args += ["--width", "320", "--height", "240", "--snapshots", "0", "--seed", "3"]
+    args += ["--failure-snapshots", "2"]
     assert main([*args[:3], "mug,tea_box", *args[4:]]) == 0
     rows = read_results(out / "results.csv")
     with (out / "results.csv").open() as f:

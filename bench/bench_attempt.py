@@ -1,0 +1,101 @@
+"""Attempt benchmark: the same grasps executed with and without the early exit, in the same run.
+
+For each object one trial scene (a development seed by default) and the baseline's first N
+candidates that pass the shared pre-filter (random normals: many slip or miss, as in Table 2) plus
+our first N local-search candidates; each is executed twice, `AttemptConfig(early_exit=False)`
+and the default (the lift ends once the object is lost), and the script prints the simulation
+steps per phase, the seconds, and how many outcomes differ (should be 0). It also runs the strict
+test from the kept held state (`planner.strict_test`) for every held grasp and checks it matches
+the immediate one.
+
+    OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 python bench/bench_attempt.py --hand shadow --n 4
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import time
+from collections import Counter
+from collections.abc import Iterator
+
+import numpy as np
+
+from gtd.objects import OBJECTS, YCB6
+from sim_check import planner as P
+from sim_check.analysis import visual_analysis
+from sim_check.baseline import baseline_candidates
+from sim_check.experiment import _probs, placement, seed_kind
+from sim_check.hands import get_hand
+from sim_check.scene import TrialRenderer, TrialScene, trial_camera
+
+
+def ours_candidates(scene: TrialScene, f: P.TableFilter) -> Iterator[P.Grasp]:
+    """Our local-search candidates of the trial's Ω (oracle prior), as `plan_from_prior`."""
+    renderer = TrialRenderer(scene)
+    scene.reset()
+    frame = renderer.render()
+    renderer.close()
+    probs, thresholds = _probs(frame, scene, None)
+    om = visual_analysis(frame["image"], probs, count=1, mode="fast", thresholds=thresholds)[0][0]
+    x, y, w, h = om.roi
+    region = np.zeros(probs.shape[1:], dtype=bool)
+    region[y : y + h, x : x + w] = probs[om.grasp_index, y : y + h, x : x + w] >= 0.5
+    pre = scene.hand.preshape(om.grasp_type)
+    base, pivot = P.pregrasp(
+        frame["depth"], om.point, om.grasp_type, scene.camera, offset=pre.offset,
+        shift=pre.shift, region=region,
+    )  # fmt: skip
+    top = P.region_top(frame["depth"], region, scene.camera)
+    base, pivot = P.clear_pregrasp(scene, base, pivot, top=top, gap=f.gap)
+    return P.local_search_candidates(base, pivot, rng=np.random.default_rng(0))
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--hand", default="shadow", choices=("shadow", "barrett", "gripper"))
+    p.add_argument("--objects", default=",".join(YCB6))
+    p.add_argument("--seed", type=int, default=2, help="0-9 development, 100+ report seeds")
+    p.add_argument("--n", type=int, default=4, help="candidates per method and object")
+    args = p.parse_args()
+    seconds = {False: 0.0, True: 0.0}
+    steps: dict[bool, Counter[str]] = {False: Counter(), True: Counter()}
+    causes: Counter[str] = Counter()
+    attempts = differ = strict_checked = strict_differ = 0
+    for obj in args.objects.split(","):
+        xy, yaw = placement(args.seed, obj, 0)
+        scene = TrialScene(get_hand(args.hand), OBJECTS[obj], xy=xy, yaw=yaw, camera=trial_camera())
+        f = P.TableFilter(scene)
+        theirs = (
+            g for g in baseline_candidates(scene, np.random.default_rng([args.seed, 7])) if f(g)
+        )
+        ours = (g for g in ours_candidates(scene, f) if f(g))
+        for g in [*itertools.islice(theirs, args.n), *itertools.islice(ours, args.n)]:
+            out = {}
+            for early in (False, True):
+                t0 = time.perf_counter()
+                r = P.execute(scene, g, config=P.AttemptConfig(early_exit=early), strict=False)
+                seconds[early] += time.perf_counter() - t0
+                steps[early].update(r.phase_steps)
+                out[early] = r
+            attempts += 1
+            causes[out[True].cause] += 1
+            differ += out[True].success != out[False].success
+            if out[True].success:
+                now = P.execute(scene, g)
+                later = P.strict_test(scene, out[True])
+                strict_checked += 1
+                strict_differ += (now.strict, now.moved) != (later.strict, later.moved)
+    print(f"{args.hand}, seed {args.seed} ({seed_kind(args.seed)}), {attempts} attempts "
+          f"({args.n} baseline + {args.n} ours per object), causes {dict(causes)}")  # fmt: skip
+    for early in (False, True):
+        per = {k: round(v / attempts) for k, v in sorted(steps[early].items())}
+        print(f"early exit {'on ' if early else 'off'}: {sum(steps[early].values()) / attempts:.0f} "
+              f"steps/attempt {per}, {seconds[early] / attempts:.3f} s/attempt")  # fmt: skip
+    print(f"ratio off/on: steps {sum(steps[False].values()) / sum(steps[True].values()):.2f}x, "
+          f"seconds {seconds[False] / seconds[True]:.2f}x; outcomes that differ: {differ}; "
+          f"strict test from the kept state vs immediate: {strict_differ} of {strict_checked} differ")  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()
