@@ -15,16 +15,16 @@ same seeding, merging and labelling as scikit-learn. `bench/bench_analyze.py` ti
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import cv2
 import numpy as np
-from scipy.spatial import cKDTree
-from scipy.spatial.distance import cdist
 
 from gtd.taxonomy import COLOURS, GRASP_TYPES, NUM_CLASSES
+from models.thresholds import resolve_thresholds
 from sim_check.saliency import (
     PRESETS,
     Mode,
@@ -34,6 +34,11 @@ from sim_check.saliency import (
     saliency_map,
     salient_regions,
 )
+
+if TYPE_CHECKING:  # scipy.spatial costs 0.5 s to import: loaded by the functions that use it
+    from scipy.spatial import cKDTree
+
+    from models.predictor import Predictor, Size
 
 Roi = tuple[int, int, int, int]
 """(x, y, w, h) in pixels: columns x..x+w-1, rows y..y+h-1."""
@@ -138,6 +143,8 @@ def estimate_bandwidth(points: np.ndarray, *, quantile: float = 0.3, n_samples: 
     sample = points[rng.permutation(len(points))[:n_samples]] if len(points) > n_samples else points
     k = max(1, int(len(sample) * quantile))
     # all pairwise distances of the sample (<= 500 x 500); the k-th smallest, self included
+    from scipy.spatial.distance import cdist
+
     dist = cdist(sample, sample)
     return float(np.partition(dist, k - 1, axis=1)[:, k - 1].mean())
 
@@ -154,6 +161,9 @@ def _shift(
 
     Returns (new seeds (S, 2), total weight within reach (S,)); seeds with none stay put.
     """
+    from scipy.spatial import cKDTree
+    from scipy.spatial.distance import cdist
+
     if len(seeds) * len(points) <= 50_000:
         # few seeds (the usual case once most have converged): one dense (S, N) block
         w = (cdist(seeds, points, "sqeuclidean") <= bandwidth * bandwidth) * weights
@@ -207,6 +217,8 @@ def weighted_mean_shift(
         raise ValueError("weights must be non-negative and not all zero")
     if not bandwidth > 0:
         raise ValueError(f"bandwidth must be > 0, got {bandwidth}")
+    from scipy.spatial import cKDTree
+
     current = _bin_seeds(points, bandwidth)
     active = np.ones(len(current), bool)
     mass = np.zeros(len(current))
@@ -244,6 +256,7 @@ def sklearn_mean_shift(
     """scikit-learn's MeanShift with weights as repetitions: each point is repeated
     round(levels * weight / max weight) times (points rounding to 0 are left out of the fit but
     still labelled). Same returns and errors as `weighted_mean_shift`."""
+    from scipy.spatial import cKDTree
     from sklearn.cluster import MeanShift  # imported on use: it is slow to import
 
     points = np.asarray(points, np.float64)
@@ -410,17 +423,6 @@ class Omega:
         }
 
 
-def _thresholds(thresholds: float | Sequence[float] | None) -> list[float]:
-    if thresholds is None:
-        return [0.5] * NUM_CLASSES
-    if isinstance(thresholds, int | float):
-        return [float(thresholds)] * NUM_CLASSES
-    out = [float(t) for t in thresholds]
-    if len(out) != NUM_CLASSES:
-        raise ValueError(f"need {NUM_CLASSES} thresholds, got {len(out)}")
-    return out
-
-
 def analyse_roi(
     probs: np.ndarray,
     roi: Sequence[int],
@@ -448,7 +450,7 @@ def analyse_roi(
     """
     probs = check_probs(probs)
     roi = clip_roi(roi, probs.shape[1:])
-    thr = _thresholds(thresholds)
+    thr = resolve_thresholds(thresholds).tolist()
     scores = grasp_type_scores(probs, roi)
     best = int(np.argmax(scores))
     types = range(NUM_CLASSES) if all_types else [best]
@@ -477,19 +479,156 @@ def analyse_roi(
     )
 
 
+DEFAULT_MODE: Mode = "exact"
+"""VOCUS2 mode of every path from an image to Ω (`analyze_image`, `visual_analysis`, gtd-analyze)."""
+
+
+@dataclass(frozen=True)
+class ImageAnalysis:
+    """What one image gives: the ROIs, their Ω, and what they came from.
+
+    Attributes:
+        omegas: one Ω per ROI (empty without maps).
+        rois: the ROIs (x, y, w, h), salient or given.
+        regions: the salient regions behind `rois` (empty when the ROIs were given).
+        saliency: (H, W) float32 VOCUS2 map, or None when the ROIs were given.
+        probs: (6, H, W) float32 maps, or None without a model or maps.
+        thresholds: (6,) float64 what counted as a high probability.
+        roi_source: "saliency" or "given".
+        timings: seconds per stage ("saliency", "roi", "network", "analysis"), of the stages run.
+    """
+
+    omegas: tuple[Omega, ...]
+    rois: tuple[Roi, ...]
+    regions: tuple[SalientRegion, ...]
+    saliency: np.ndarray | None
+    probs: np.ndarray | None
+    thresholds: np.ndarray
+    roi_source: str
+    timings: Mapping[str, float]
+
+    @property
+    def frame_s(self) -> float:
+        """Seconds of the per-frame pipeline (saliency + roi + network + analysis)."""
+        return float(sum(self.timings.values()))
+
+
+def analyze_image(
+    image: np.ndarray,
+    *,
+    predictor: Predictor | None = None,
+    probs: np.ndarray | None = None,
+    depth: np.ndarray | None = None,
+    rois: Sequence[Sequence[int]] | None = None,
+    count: int = 1,
+    config: SaliencyConfig = PRESETS["default"],
+    mode: Mode = DEFAULT_MODE,
+    saliency: np.ndarray | None = None,
+    thresholds: float | Sequence[float] | None = None,
+    method: MeanShiftMethod = "weighted",
+    bandwidth: float | None = None,
+    all_types: bool = False,
+    size: Size = "trained",
+) -> ImageAnalysis:
+    """The one path from an image to Ω: ROIs (salient, or given), maps (a model's, or given), Ω.
+
+    Args:
+        image: (H, W, 3) uint8 RGB (grey and RGBA accepted).
+        predictor: a `models.load_predictor` model giving the maps (at `size`), or None.
+        probs: (6, H, W) maps to use instead of a model (e.g. ground truth), or None.
+        depth: (H, W) float32 metres for RGB-D models.
+        rois: ROIs (x, y, w, h) from the user or a detector, in place of saliency; clipped.
+        count: number of salient ROIs (inhibition of return) when `rois` is None.
+        config, mode: VOCUS2 options, used when neither `rois` nor `saliency` is given.
+        saliency: a precomputed (H, W) saliency map.
+        thresholds: what counts as a high probability (default: the predictor's, else 0.5).
+        method, bandwidth, all_types: as `analyse_roi`.
+        size: the network input size, as `models.Predictor.probs`.
+
+    Returns:
+        the analysis; without a predictor or maps, ROIs only.
+
+    Raises:
+        ValueError: bad inputs, both a predictor and maps, sizes that differ, an ROI outside the
+            image; `models.PredictorError` (a ValueError) for what the model cannot take.
+    """
+    if predictor is not None and probs is not None:
+        raise ValueError("give a predictor or probability maps, not both")
+    if count < 1:
+        raise ValueError(f"count must be >= 1, got {count}")
+    rgb = as_rgb(image)
+    hw = rgb.shape[:2]
+    if probs is not None:
+        probs = check_probs(probs)
+        if probs.shape[1:] != hw:
+            raise ValueError(
+                f"probs are {probs.shape[2]}x{probs.shape[1]} but the image is {hw[1]}x{hw[0]}"
+            )
+    timings: dict[str, float] = {}
+    t = time.perf_counter()
+    regions: tuple[SalientRegion, ...] = ()
+    if rois is not None:
+        if not rois:
+            raise ValueError("rois is empty; give at least one (x, y, w, h) or None")
+        boxes = tuple(clip_roi(r, hw) for r in rois)
+        source = "given"
+        sal = saliency
+    else:
+        if saliency is None:
+            sal = saliency_map(rgb, config=config, mode=mode)
+            t = _lap(timings, "saliency", t)
+        else:
+            sal = saliency
+        regions = tuple(salient_regions(sal, count=count))
+        boxes = tuple(r.roi for r in regions)
+        source = "saliency"
+    t = _lap(timings, "roi", t)
+    if predictor is not None:
+        probs = predictor.probs(rgb, depth, size=size)
+        t = _lap(timings, "network", t)
+        thr = resolve_thresholds(predictor.thresholds if thresholds is None else thresholds)
+    else:
+        thr = resolve_thresholds(thresholds)
+    omegas: tuple[Omega, ...] = ()
+    if probs is not None:
+        omegas = tuple(
+            analyse_roi(
+                probs, box, thresholds=thr.tolist(), bandwidth=bandwidth, method=method, all_types=all_types
+            )
+            for box in boxes
+        )
+        _lap(timings, "analysis", t)
+    return ImageAnalysis(
+        omegas=omegas,
+        rois=boxes,
+        regions=regions,
+        saliency=sal,
+        probs=probs,
+        thresholds=thr,
+        roi_source=source,
+        timings=timings,
+    )
+
+
+def _lap(timings: dict[str, float], stage: str, t0: float) -> float:
+    t1 = time.perf_counter()
+    timings[stage] = t1 - t0
+    return t1
+
+
 def visual_analysis(
     image: np.ndarray,
     probs: np.ndarray,
     *,
     count: int = 1,
     config: SaliencyConfig = PRESETS["default"],
-    mode: Mode = "fast",
+    mode: Mode = DEFAULT_MODE,
     saliency: np.ndarray | None = None,
     thresholds: float | Sequence[float] | None = None,
     method: MeanShiftMethod = "weighted",
     all_types: bool = False,
 ) -> tuple[list[Omega], list[SalientRegion], np.ndarray]:
-    """Ω for the `count` most salient regions of an image (inhibition of return).
+    """Ω for the `count` most salient regions of an image, from given maps (`analyze_image`).
 
     Args:
         image: (H, W, 3) uint8 RGB (grey and RGBA accepted).
@@ -505,19 +644,19 @@ def visual_analysis(
     Raises:
         ValueError: bad inputs or sizes that differ.
     """
-    rgb = as_rgb(image)
-    probs = check_probs(probs)
-    if probs.shape[1:] != rgb.shape[:2]:
-        raise ValueError(
-            f"probs are {probs.shape[2]}x{probs.shape[1]} but the image is {rgb.shape[1]}x{rgb.shape[0]}"
-        )
-    sal = saliency_map(rgb, config=config, mode=mode) if saliency is None else saliency
-    regions = salient_regions(sal, count=count)
-    omegas = [
-        analyse_roi(probs, r.roi, thresholds=thresholds, method=method, all_types=all_types)
-        for r in regions
-    ]
-    return omegas, regions, sal
+    result = analyze_image(
+        image,
+        probs=probs,
+        count=count,
+        config=config,
+        mode=mode,
+        saliency=saliency,
+        thresholds=thresholds,
+        method=method,
+        all_types=all_types,
+    )
+    assert result.saliency is not None
+    return list(result.omegas), list(result.regions), result.saliency
 
 
 # ---------------------------------------------------------------------------------------------
@@ -582,7 +721,7 @@ def _draw(
 
 def overlay_figure(
     image: np.ndarray,
-    saliency: np.ndarray,
+    saliency: np.ndarray | None,
     *,
     rois: Sequence[Sequence[int]] = (),
     probs: np.ndarray | None = None,
@@ -598,7 +737,7 @@ def overlay_figure(
 
     Args:
         image: (H, W, 3) uint8 RGB (grey and RGBA accepted).
-        saliency: (H, W) map in [0, 1].
+        saliency: (H, W) map in [0, 1], or None (ROIs given, no saliency computed: no panel).
         rois: ROIs (x, y, w, h); taken from `omegas` when empty.
         probs: (6, H, W) maps, or None for the saliency-only picture (2 panels).
         omegas: analyses to draw.
@@ -609,7 +748,7 @@ def overlay_figure(
     """
     rgb = as_rgb(image)
     h, w = rgb.shape[:2]
-    if saliency.shape != (h, w):
+    if saliency is not None and saliency.shape != (h, w):
         raise ValueError(
             f"saliency is {saliency.shape[1]}x{saliency.shape[0]} but the image is {w}x{h}"
         )
@@ -624,14 +763,12 @@ def overlay_figure(
     title = "input, ROI" + (
         ": " + ", ".join(f"{i + 1} {o.grasp_type}" for i, o in enumerate(omegas)) if omegas else ""
     )
-    panels = [
-        _panel(_draw(small, scale, boxes, chosen), title, panel_width),
-        _panel(
-            _draw(fit(_colourise(np.clip(saliency, 0, 1), cv2.COLORMAP_JET)), scale, boxes, []),
-            "saliency (VOCUS2)",
-            panel_width,
-        ),
-    ]
+    panels = [_panel(_draw(small, scale, boxes, chosen), title, panel_width)]
+    if saliency is not None:
+        sal_picture = fit(_colourise(np.clip(saliency, 0, 1), cv2.COLORMAP_JET))
+        panels.append(
+            _panel(_draw(sal_picture, scale, boxes, []), "saliency (VOCUS2)", panel_width)
+        )
     if probs is not None:
         probs = check_probs(probs)
         first = omegas[0] if omegas else None
@@ -648,7 +785,7 @@ def overlay_figure(
                 label += f" {first.scores[k]:.2f}" + (" *" if first.grasp_index == k else "")
             picture = _draw(fit(_colourise(probs[k], cv2.COLORMAP_VIRIDIS)), scale, boxes, marks)
             panels.append(_panel(picture, label, panel_width, _type_colour(k)))
-    cols = 4 if len(panels) > 2 else 2
+    cols = 4 if len(panels) > 2 else len(panels)
     blank = np.full_like(panels[0], 255)
     while len(panels) % cols:
         panels.append(blank)

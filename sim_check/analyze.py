@@ -1,12 +1,16 @@
-"""`gtd-analyze`: one image to Ω = {ROI, grasp type, grasp point}, with timings per stage.
+"""`gtd-analyze`: images to Ω = {ROI, grasp type, grasp point}, with timings per stage.
 
-    gtd-analyze IMAGE [--checkpoint CKPT] [--depth DEPTH.png] [--saliency exact|fast] [--rois K] --out DIR
+    gtd-analyze IMAGE|FOLDER... [--checkpoint MODEL] [--depth DEPTH.png|DIR] [--saliency exact|fast]
+                [--rois K | --roi X,Y,W,H ...] [--size trained|native|WxH] [--no-figure] --out DIR
 
-writes DIR/analysis.json (Ω per ROI, the salient regions, the resolved options and the time of
-every stage), DIR/saliency.npy (float32 (H, W) VOCUS2 map at the input's size) and
-DIR/analysis.png (the paper's Figure 5: input with ROIs and points, saliency, six grasp-type maps).
-Without a checkpoint it runs saliency and ROI only. A thin layer over `sim_check.saliency` and
-`sim_check.analysis`; the network comes from `models.load_checkpoint`.
+For each image, writes analysis.json (Ω per ROI, the salient regions, the resolved options and
+the time of every stage), saliency.npy (float32 (H, W) VOCUS2 map at the input's size; not with
+--roi) and analysis.png (the paper's Figure 5: input with ROIs and points, saliency, six
+grasp-type maps): into DIR for one image file, into DIR/STEM/ for several or a folder (plus
+DIR/summary.json), with a progress bar. Without a model it runs saliency and ROI only. A thin
+layer over `sim_check.analysis.analyze_image`; the model comes from `models.load_predictor` and
+runs at its training input size unless --size says otherwise. Light start-up: torch (and
+scipy.spatial) load only when a model (or Mean Shift) needs them.
 """
 
 from __future__ import annotations
@@ -15,13 +19,11 @@ import argparse
 import io
 import json
 import math
-import pickle
 import sys
 import time
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -33,123 +35,18 @@ from gtd.io import (
     read_raw,
     write_png,
 )
-from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
-from sim_check.analysis import MeanShiftMethod, analyse_roi, overlay_figure
-from sim_check.saliency import MODES, PRESETS, Mode, SaliencyConfig, saliency_map, salient_regions
+from sim_check.analysis import DEFAULT_MODE, ImageAnalysis, Roi, analyze_image, overlay_figure
+from sim_check.saliency import MODES, PRESETS, SaliencyConfig
+
+if TYPE_CHECKING:
+    from models.predictor import Predictor, Size
 
 
 class AnalyzeError(ValueError):
     """Bad input for gtd-analyze; the message names the file and the problem."""
 
 
-@dataclass
-class Network:
-    """A loaded grasp-type network and what its checkpoint says about its input and output.
-
-    Attributes:
-        model: module mapping (B, C, H, W) normalised float input to logits (B, 6, H, W).
-        mean, std: per input channel normalisation (RGB in [0, 1], then depth in metres).
-        in_channels: 3 (RGB) or 4 (RGB-D).
-        thresholds: per grasp type, what counts as a high probability.
-        model_name: the registry name, for the report.
-        device: where the model runs ("cpu", "cuda").
-    """
-
-    model: Any
-    mean: list[float]
-    std: list[float]
-    in_channels: int = 3
-    thresholds: list[float] = field(default_factory=lambda: [0.5] * NUM_CLASSES)
-    model_name: str = "?"
-    device: str = "cpu"
-
-
-def _thresholds_from(value: Any, source: str) -> list[float]:
-    if value is None:
-        return [0.5] * NUM_CLASSES
-    if isinstance(value, int | float):
-        return [float(value)] * NUM_CLASSES
-    if isinstance(value, Mapping):
-        return [float(value.get(name, 0.5)) for name in GRASP_TYPES]
-    out = [float(v) for v in value]
-    if len(out) != NUM_CLASSES:
-        raise AnalyzeError(f"{source}: thresholds must hold {NUM_CLASSES} values, got {len(out)}")
-    return out
-
-
-def network_from_checkpoint(path: str | Path, *, device: str = "cpu") -> Network:
-    """Load a checkpoint with `models.load_checkpoint` and check what Ω needs from it.
-
-    Raises:
-        AnalyzeError: unreadable checkpoint, or classes/normalisation that do not fit.
-    """
-    path = Path(path)
-    if not path.is_file():
-        raise AnalyzeError(f"{path}: checkpoint not found")
-    from models import load_checkpoint  # torch is imported only when a network is used
-
-    try:
-        model, ckpt = load_checkpoint(path)
-    except (OSError, RuntimeError, KeyError, pickle.UnpicklingError, EOFError) as e:
-        # models.CheckpointError (a ValueError) already names the file; these are the rest
-        raise AnalyzeError(f"{path}: cannot load the checkpoint ({e})") from None
-    names = list(ckpt.get("class_names", GRASP_TYPES))
-    if names != list(GRASP_TYPES):
-        raise AnalyzeError(
-            f"{path}: checkpoint classes {names} differ from the grasp types {list(GRASP_TYPES)}"
-        )
-    in_channels = int(ckpt.get("in_channels", 3))
-    norm = ckpt.get("normalization") or {}
-    if "mean" not in norm or "std" not in norm:
-        raise AnalyzeError(f"{path}: checkpoint has no normalization mean/std")
-    mean, std = [float(v) for v in norm["mean"]], [float(v) for v in norm["std"]]
-    if len(mean) != in_channels or len(std) != in_channels:
-        raise AnalyzeError(
-            f"{path}: normalization has {len(mean)} channels, the model takes {in_channels}"
-        )
-    model = model.to(device).eval()
-    return Network(
-        model=model,
-        mean=mean,
-        std=std,
-        in_channels=in_channels,
-        thresholds=_thresholds_from(ckpt.get("thresholds"), str(path)),
-        model_name=str(ckpt.get("model_name", "?")),
-        device=device,
-    )
-
-
-def network_probs(
-    network: Network, image: np.ndarray, *, depth: np.ndarray | None = None
-) -> np.ndarray:
-    """Grasp-type probabilities of one image at its own size (`models.predict_probs`).
-
-    Args:
-        network: the loaded network.
-        image: (H, W, 3) uint8 RGB.
-        depth: (H, W) float32 metres (0 = unknown), needed by 4-channel models.
-
-    Returns:
-        (6, H, W) float32 probabilities, sigmoid of the logits.
-
-    Raises:
-        AnalyzeError: depth missing for an RGB-D model, or an output of the wrong shape.
-    """
-    from models import predict_probs
-
-    if network.in_channels == 4 and depth is None:
-        raise AnalyzeError("the checkpoint's model takes RGB-D input: pass --depth DEPTH.png")
-    probs = predict_probs(
-        network.model,
-        image,
-        normalization={"mean": network.mean, "std": network.std},
-        depth=depth if network.in_channels == 4 else None,
-    )
-    if probs.shape != (NUM_CLASSES, *image.shape[:2]):
-        raise AnalyzeError(
-            f"the network returned shape {probs.shape}, expected ({NUM_CLASSES}, {image.shape[0]}, {image.shape[1]})"
-        )
-    return probs
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".webp")
 
 
 def read_depth(path: str | Path, *, scale: float, shape: tuple[int, int]) -> np.ndarray:
@@ -170,97 +67,55 @@ def read_depth(path: str | Path, *, scale: float, shape: tuple[int, int]) -> np.
     return raw.astype(np.float32) * np.float32(scale)
 
 
-def analyze_image(
-    image: np.ndarray,
-    *,
-    network: Network | None = None,
-    depth: np.ndarray | None = None,
-    config: SaliencyConfig = PRESETS["default"],
-    mode: Mode = "exact",
-    rois: int = 1,
-    method: MeanShiftMethod = "weighted",
-    bandwidth: float | None = None,
-) -> tuple[dict[str, Any], np.ndarray, np.ndarray]:
-    """Saliency, ROIs and (with a network) Ω for one image; what `gtd-analyze` writes.
-
-    Args:
-        image: (H, W, 3) uint8 RGB.
-        network: the grasp-type network, or None for saliency and ROIs only.
-        depth: (H, W) float32 metres for RGB-D networks.
-        config, mode: VOCUS2 options.
-        rois: number of ROIs (inhibition of return).
-        method, bandwidth: Mean Shift options.
-
-    Returns:
-        (report as JSON-safe dict with "timings_s", saliency (H, W) float32, figure RGB uint8).
-    """
-    timings: dict[str, float] = {}
-
-    def timed(stage: str, t0: float) -> float:
-        t1 = time.perf_counter()
-        timings[stage] = t1 - t0
-        return t1
-
-    t = time.perf_counter()
-    sal = saliency_map(image, config=config, mode=mode)
-    t = timed("saliency", t)
-    regions = salient_regions(sal, count=rois)
-    t = timed("roi", t)
+def image_report(result: ImageAnalysis, predictor: Predictor | None) -> dict[str, Any]:
+    """The JSON-safe part of analysis.json that describes one analysis."""
     report: dict[str, Any] = {
-        "image_size": [int(image.shape[1]), int(image.shape[0])],
-        "saliency": {"mode": mode, "config": config.to_dict()},
+        "roi_source": result.roi_source,
         "regions": [
             {"roi": list(r.roi), "peak": list(r.peak), "peak_value": r.peak_value, "area": r.area}
-            for r in regions
-        ],
-        "omega": [],
-    }
-    probs = None
-    omegas = []
-    if network is not None:
-        probs = network_probs(network, image, depth=depth)
-        t = timed("network", t)
-        omegas = [
-            analyse_roi(
-                probs,
-                r.roi,
-                thresholds=network.thresholds,
-                bandwidth=bandwidth,
-                method=method,
-                all_types=True,
-            )
-            for r in regions
+            for r in result.regions
         ]
-        t = timed("analysis", t)
-        report["omega"] = [o.to_dict() for o in omegas]
-        report["network"] = {
-            "model_name": network.model_name,
-            "in_channels": network.in_channels,
-            "device": network.device,
-            "thresholds": network.thresholds,
-        }
-        report["mean_shift"] = {"method": method, "bandwidth": bandwidth}
-    figure = overlay_figure(image, sal, rois=[r.roi for r in regions], probs=probs, omegas=omegas)
-    timed("figure", t)
-    report["timings_s"] = timings
-    return report, sal, figure
+        or [{"roi": list(roi)} for roi in result.rois],
+        "omega": [o.to_dict() for o in result.omegas],
+    }
+    if predictor is not None:
+        report["network"] = predictor.describe()
+    return report
 
 
 def build_parser() -> argparse.ArgumentParser:
     """The command line of gtd-analyze."""
     p = argparse.ArgumentParser(
         prog="gtd-analyze",
-        description="VOCUS2 saliency -> ROI -> (with a checkpoint) grasp type s* and point p for one image.",
+        description="VOCUS2 saliency (or given boxes) -> ROI -> (with a model) grasp type s* and "
+        "point p, for one image or many.",
     )
-    p.add_argument("image", help="RGB image (PNG/JPEG; grey and RGBA are converted)")
     p.add_argument(
-        "--checkpoint", help="grasp-type network checkpoint; without it: saliency and ROI only"
+        "images",
+        nargs="+",
+        metavar="IMAGE",
+        help="RGB images (PNG/JPEG; grey and RGBA are converted) or folders of them",
     )
-    p.add_argument("--depth", help="uint16 depth PNG for RGB-D checkpoints (0 = unknown)")
+    p.add_argument(
+        "--checkpoint",
+        metavar="MODEL",
+        help="gtd-train checkpoint (.pt) or gtd-export folder (model.onnx + model.json); "
+        "without it: saliency and ROI only",
+    )
+    p.add_argument(
+        "--depth",
+        help="uint16 depth PNG for RGB-D models (0 = unknown); with many images a folder of "
+        "STEM.png depth files",
+    )
     p.add_argument(
         "--depth-scale", type=float, default=0.001, help="metres per depth unit (default 0.001)"
     )
-    p.add_argument("--saliency", choices=MODES, default="exact", help="VOCUS2 mode (default exact)")
+    p.add_argument(
+        "--saliency",
+        choices=MODES,
+        default=DEFAULT_MODE,
+        help=f"VOCUS2 mode (default {DEFAULT_MODE})",
+    )
     p.add_argument(
         "--preset",
         choices=sorted(PRESETS),
@@ -274,6 +129,22 @@ def build_parser() -> argparse.ArgumentParser:
         "--rois", type=int, default=1, help="number of ROIs by inhibition of return (default 1)"
     )
     p.add_argument(
+        "--roi",
+        type=_roi_arg,
+        action="append",
+        metavar="X,Y,W,H",
+        help="the object's box (pixels) from the user or a detector, in place of saliency; "
+        "repeat for several objects; applies to every image",
+    )
+    p.add_argument(
+        "--size",
+        type=_size_arg,
+        default="trained",
+        metavar="WxH",
+        help="network input size: 'trained' (the size the model was trained at; default), "
+        "'native' (each frame's own size) or WxH",
+    )
+    p.add_argument(
         "--mean-shift",
         choices=("weighted", "sklearn"),
         default="weighted",
@@ -282,10 +153,108 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--bandwidth", type=float, help="Mean Shift radius in pixels (default: estimated)"
     )
-    p.add_argument("--device", default="cpu", help="torch device for the network (default cpu)")
-    p.add_argument("--threads", type=int, help="torch CPU threads (default: torch's choice)")
-    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument(
+        "--no-figure",
+        action="store_true",
+        help="skip analysis.png (and the other types' candidate points it shows)",
+    )
+    p.add_argument("--device", default="cpu", help="where the network runs (default cpu)")
+    p.add_argument(
+        "--threads", type=int, help="CPU threads of the network (default: its runtime's)"
+    )
+    p.add_argument(
+        "--out",
+        required=True,
+        help="output folder (one image: its files; several or a folder: OUT/STEM/)",
+    )
     return p
+
+
+def parse_roi(text: str) -> Roi:
+    """'x,y,w,h' (pixels) -> (x, y, w, h).
+
+    Raises:
+        ValueError: not four integers, negative x or y, or w, h < 1.
+    """
+    try:
+        x, y, w, h = (int(v) for v in text.split(","))
+    except ValueError:
+        raise ValueError(
+            f"--roi must be X,Y,W,H in pixels, e.g. 120,80,200,150; got {text!r}"
+        ) from None
+    if x < 0 or y < 0 or w < 1 or h < 1:
+        raise ValueError(f"--roi {text}: x, y must be >= 0 and w, h >= 1")
+    return x, y, w, h
+
+
+def parse_network_size(text: str) -> Size:
+    """'trained', 'native' or 'WxH' (CLI order) -> a `models.Size` ((h, w) for WxH).
+
+    Raises:
+        ValueError: anything else.
+    """
+    if text in ("trained", "native"):
+        return text  # type: ignore[return-value]
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise ValueError(
+            f"--size must be 'trained', 'native' or WxH such as 160x120, got {text!r}"
+        ) from None
+    if w < 1 or h < 1:
+        raise ValueError(f"--size {text}: width and height must be >= 1")
+    return h, w
+
+
+def _roi_arg(text: str) -> Roi:
+    try:
+        return parse_roi(text)
+    except ValueError as e:
+        raise argparse.ArgumentTypeError(str(e)) from None
+
+
+def _size_arg(text: str) -> Size:
+    try:
+        return parse_network_size(text)
+    except ValueError as e:
+        raise argparse.ArgumentTypeError(str(e)) from None
+
+
+def list_images(paths: Sequence[str]) -> tuple[list[Path], bool]:
+    """The image files named or inside the folders named (sorted per folder, not recursive).
+
+    Returns:
+        (files, batch): batch is False for exactly one file given as a file.
+
+    Raises:
+        AnalyzeError: a path that does not exist, a folder without images, or two images with
+            the same stem (their outputs would share OUT/STEM).
+    """
+    files: list[Path] = []
+    for text in paths:
+        path = Path(text)
+        if path.is_dir():
+            found = sorted(
+                f for f in path.iterdir() if f.is_file() and f.suffix.lower() in IMAGE_SUFFIXES
+            )
+            if not found:
+                raise AnalyzeError(
+                    f"{path}: no images ({', '.join(IMAGE_SUFFIXES)}) in this folder"
+                )
+            files += found
+        elif path.exists():
+            files.append(path)
+        else:
+            raise AnalyzeError(f"{path}: file not found")
+    stems: dict[str, Path] = {}
+    for f in files:
+        if f.stem in stems and stems[f.stem] != f:
+            raise AnalyzeError(
+                f"{f}: same name as {stems[f.stem]}; their outputs would share one folder"
+            )
+        stems[f.stem] = f
+    batch = len(paths) > 1 or Path(paths[0]).is_dir()
+    return list(dict.fromkeys(files)), batch
 
 
 def _saliency_config(args: argparse.Namespace) -> SaliencyConfig:
@@ -306,8 +275,115 @@ def _saliency_config(args: argparse.Namespace) -> SaliencyConfig:
     return SaliencyConfig.from_dict(data, source=str(path))
 
 
+def _load_model(args: argparse.Namespace) -> tuple[Predictor | None, float]:
+    if args.checkpoint is None:
+        return None, 0.0
+    from models.predictor import load_predictor
+
+    t = time.perf_counter()
+    path = Path(args.checkpoint)
+    if args.threads is not None and not (path.is_dir() or path.suffix in (".json", ".onnx")):
+        import torch  # a PyTorch checkpoint: its threads are torch's
+
+        torch.set_num_threads(args.threads)
+    predictor = load_predictor(path, device=args.device, threads=args.threads)
+    return predictor, time.perf_counter() - t
+
+
+def _depth_for(args: argparse.Namespace, image_path: Path, batch: bool) -> Path | None:
+    if args.depth is None:
+        return None
+    depth = Path(args.depth)
+    if depth.is_dir():
+        return depth / f"{image_path.stem}.png"
+    if batch:
+        raise AnalyzeError(f"{depth}: with several images --depth must be a folder of STEM.png")
+    return depth
+
+
+def analyze_file(
+    args: argparse.Namespace,
+    image_path: Path,
+    out: Path,
+    *,
+    predictor: Predictor | None,
+    config: SaliencyConfig,
+    depth_path: Path | None,
+) -> dict[str, Any]:
+    """Analyse one image file and write its outputs into `out`; returns its analysis.json."""
+    t_start = time.perf_counter()
+    t = t_start
+    image = read_image(image_path)
+    depth = None
+    if depth_path is not None:
+        depth = read_depth(depth_path, scale=args.depth_scale, shape=image.shape[:2])
+    timings = {"read": time.perf_counter() - t}
+    if predictor is not None and predictor.in_channels == 4 and depth is None:
+        raise AnalyzeError(
+            f"{image_path}: the model takes RGB-D input: pass --depth DEPTH.png (uint16)"
+        )
+    result = analyze_image(
+        image,
+        predictor=predictor,
+        depth=depth if predictor is not None and predictor.in_channels == 4 else None,
+        rois=args.roi,
+        count=args.rois,
+        config=config,
+        mode=args.saliency,
+        method=args.mean_shift,
+        bandwidth=args.bandwidth,
+        all_types=not args.no_figure,
+        size=args.size,
+    )
+    timings.update(result.timings)
+    report: dict[str, Any] = {
+        "image": str(image_path),
+        "depth": None if depth_path is None else str(depth_path),
+        "checkpoint": None if args.checkpoint is None else str(args.checkpoint),
+        "image_size": [int(image.shape[1]), int(image.shape[0])],
+        "saliency": None
+        if result.saliency is None
+        else {"mode": args.saliency, "config": config.to_dict()},
+        **image_report(result, predictor),
+    }
+    if predictor is not None:
+        report["network"]["size"] = list(predictor.run_size(image.shape[:2], args.size))
+        report["mean_shift"] = {"method": args.mean_shift, "bandwidth": args.bandwidth}
+    figure = None
+    if not args.no_figure:
+        t = time.perf_counter()
+        figure = overlay_figure(
+            image, result.saliency, rois=result.rois, probs=result.probs, omegas=result.omegas
+        )
+        timings["figure"] = time.perf_counter() - t
+    t = time.perf_counter()
+    out.mkdir(parents=True, exist_ok=True)
+    if result.saliency is not None:
+        buf = io.BytesIO()
+        np.save(buf, result.saliency.astype(np.float32, copy=False))
+        atomic_write_bytes(out / "saliency.npy", buf.getvalue())
+    if figure is not None:
+        write_png(out / "analysis.png", figure)
+    timings["write"] = time.perf_counter() - t
+    report["timings_s"] = timings
+    # the Ω pipeline of one frame (the paper's 29.22 s), and the whole of this image
+    report["frame_s"] = result.frame_s
+    report["total_s"] = time.perf_counter() - t_start
+    atomic_write_text(out / "analysis.json", json.dumps(report, indent=1) + "\n")
+    return report
+
+
 def run(args: argparse.Namespace) -> dict[str, Any]:
-    """Do what the parsed command line asks; returns the report written to analysis.json."""
+    """Do what the parsed command line asks.
+
+    Returns:
+        {"reports": analysis.json of each image done, "failed": [(image, message)], "batch",
+        "load_s", "total_s"}; one image given as a file is analysed into OUT itself.
+
+    Raises:
+        AnalyzeError, DatasetError, models.PredictorError, ValueError: bad options or model
+            (before any image), or the one image's problem when not a batch.
+    """
     t_start = time.perf_counter()
     if args.rois < 1:
         raise AnalyzeError(f"--rois must be >= 1, got {args.rois}")
@@ -317,64 +393,76 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise AnalyzeError(f"{out}: exists and is not a folder")
+    files, batch = list_images(args.images)
+    predictor, load_s = _load_model(args)
+    if predictor is not None and args.depth is not None and predictor.in_channels == 3:
+        print("note: the model takes RGB only; --depth is not used", file=sys.stderr)
+    reports: list[dict[str, Any]] = []
+    failed: list[tuple[str, str]] = []
+    bar = None
+    if batch:
+        from tqdm import tqdm
 
-    t = time.perf_counter()
-    image = read_image(args.image)
-    depth = None
-    if args.depth is not None:
-        depth = read_depth(args.depth, scale=args.depth_scale, shape=image.shape[:2])
-    t_read = time.perf_counter() - t
-
-    network = None
-    t_load = 0.0
-    if args.checkpoint is not None:
-        import torch
-
-        if args.threads is not None:
-            torch.set_num_threads(args.threads)
-        t = time.perf_counter()
-        network = network_from_checkpoint(args.checkpoint, device=args.device)
-        t_load = time.perf_counter() - t
-        if depth is not None and network.in_channels == 3:
-            print(
-                "note: the checkpoint's model takes RGB only; --depth is not used", file=sys.stderr
+        bar = tqdm(total=len(files), desc="gtd-analyze", unit="image", disable=None)
+    for path in files:
+        depth_path = _depth_for(args, path, batch)
+        try:
+            report = analyze_file(
+                args,
+                path,
+                out / path.stem if batch else out,
+                predictor=predictor,
+                config=config,
+                depth_path=depth_path,
             )
-
-    report, sal, figure = analyze_image(
-        image,
-        network=network,
-        depth=depth if network is not None and network.in_channels == 4 else None,
-        config=config,
-        mode=args.saliency,
-        rois=args.rois,
-        method=args.mean_shift,
-        bandwidth=args.bandwidth,
-    )
-    timings = {"read": t_read}
-    if network is not None:
-        timings["load_checkpoint"] = t_load
-    timings.update(report.pop("timings_s"))
-    per_frame = ("saliency", "roi", "network", "analysis")
-    report = {
-        "image": str(args.image),
-        "depth": None if args.depth is None else str(args.depth),
-        "checkpoint": None if args.checkpoint is None else str(args.checkpoint),
-        **report,
+        except (AnalyzeError, DatasetError, ValueError, OSError) as e:
+            if not batch:
+                raise
+            failed.append((str(path), str(e)))
+            (bar.write if bar is not None else print)(f"error: {e}", file=sys.stderr)
+        else:
+            if not batch and predictor is not None:
+                report["timings_s"] = {"load_checkpoint": load_s, **report["timings_s"]}
+                report["total_s"] += load_s
+                atomic_write_text(out / "analysis.json", json.dumps(report, indent=1) + "\n")
+            reports.append(report)
+        if bar is not None:
+            bar.update()
+    if bar is not None:
+        bar.close()
+    summary = {
+        "reports": reports,
+        "failed": failed,
+        "batch": batch,
+        "load_s": load_s,
+        "total_s": time.perf_counter() - t_start,
     }
-
-    t = time.perf_counter()
-    out.mkdir(parents=True, exist_ok=True)
-    buf = io.BytesIO()
-    np.save(buf, sal.astype(np.float32, copy=False))
-    atomic_write_bytes(out / "saliency.npy", buf.getvalue())
-    write_png(out / "analysis.png", figure)
-    timings["write"] = time.perf_counter() - t
-    report["timings_s"] = timings
-    # the Ω pipeline of one frame (the paper's 29.22 s), and the whole command
-    report["frame_s"] = sum(timings.get(k, 0.0) for k in per_frame)
-    report["total_s"] = time.perf_counter() - t_start
-    atomic_write_text(out / "analysis.json", json.dumps(report, indent=1) + "\n")
-    return report
+    if batch:
+        frames = [r["frame_s"] for r in reports]
+        doc = {
+            "images": len(files),
+            "analysed": len(reports),
+            "failed": [{"image": i, "error": m} for i, m in failed],
+            "checkpoint": None if args.checkpoint is None else str(args.checkpoint),
+            "load_s": load_s,
+            "frame_s_median": float(np.median(frames)) if frames else None,
+            "total_s": summary["total_s"],
+            "results": [
+                {
+                    "image": r["image"],
+                    "out": str(out / Path(r["image"]).stem),
+                    "omega": [
+                        {"roi": o["roi"], "grasp_type": o["grasp_type"], "point": o["point"]}
+                        for o in r["omega"]
+                    ],
+                    "frame_s": r["frame_s"],
+                }
+                for r in reports
+            ],
+        }
+        out.mkdir(parents=True, exist_ok=True)
+        atomic_write_text(out / "summary.json", json.dumps(doc, indent=1) + "\n")
+    return summary
 
 
 def _summary(report: dict[str, Any], out: str) -> str:
@@ -389,7 +477,28 @@ def _summary(report: dict[str, Any], out: str) -> str:
     lines.append(
         f"{stages}; frame {1000 * report['frame_s']:.0f} ms, total {1000 * report['total_s']:.0f} ms"
     )
-    lines.append(f"wrote {out}/analysis.json, saliency.npy, analysis.png")
+    lines.append(f"wrote {out}/analysis.json")
+    return "\n".join(lines)
+
+
+def _batch_summary(result: dict[str, Any], out: str) -> str:
+    frames = [r["frame_s"] for r in result["reports"]]
+    lines = [
+        f"{Path(r['image']).name}: "
+        + (
+            ", ".join(f"{o['grasp_type']} at {tuple(o['point'])}" for o in r["omega"])
+            or "ROI " + ", ".join(str(tuple(g["roi"])) for g in r["regions"])
+        )
+        for r in result["reports"]
+    ]
+    if frames:
+        lines.append(
+            f"{len(frames)} images, median frame {1000 * float(np.median(frames)):.0f} ms "
+            f"(saliency + roi + network + analysis), {result['total_s']:.1f} s in all"
+        )
+    if result["failed"]:
+        lines.append(f"{len(result['failed'])} images failed (see the errors above)")
+    lines.append(f"wrote {out}/STEM/analysis.json per image and {out}/summary.json")
     return "\n".join(lines)
 
 
@@ -397,11 +506,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of `gtd-analyze`; returns the exit status (0 ok, 1 bad input, 2 usage)."""
     args = build_parser().parse_args(argv)
     try:
-        report = run(args)
+        result = run(args)
     except (AnalyzeError, DatasetError, ValueError, OSError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 1
-    print(_summary(report, args.out))
+    if result["batch"]:
+        print(_batch_summary(result, args.out))
+        return 1 if result["failed"] else 0
+    print(_summary(result["reports"][0], args.out))
     return 0
 
 

@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -48,21 +51,30 @@ class _ColourNet(nn.Module):
         return self.conv(x)  # (B, C, H, W) -> (B, 6, H, W)
 
 
-def _fake_loader(in_channels: int = 3, **extra: Any) -> Any:
-    def load(path: Any) -> tuple[nn.Module, dict[str, Any]]:
+def _fake_loader(
+    in_channels: int = 3, *, input_size: tuple[int, int] | None = None, **extra: Any
+) -> Any:
+    """A `load_predictor` stand-in: the colour net behind the real Predictor contract."""
+
+    def load(path: Any, **_: Any) -> models.Predictor:
         torch.load(path, weights_only=True)  # a real file must be there
         mean, std = [0.5] * in_channels, [0.25] * in_channels
-        ckpt = {
-            "class_names": list(GRASP_TYPES),
+        options: dict[str, Any] = {
+            "name": "colour_net",
+            "in_channels": in_channels,
             "normalization": {"mean": mean, "std": std},
             "thresholds": [0.5] * 6,
-            "model_name": "colour_net",
-            "in_channels": in_channels,
+            "input_size": input_size,
+            "source": str(path),
         }
-        ckpt.update(extra)
-        return _ColourNet(in_channels), ckpt
+        options.update(extra)
+        return models.predictor_from_model(_ColourNet(in_channels), **options)
 
     return load
+
+
+def _use(monkeypatch: pytest.MonkeyPatch, loader: Any) -> None:
+    monkeypatch.setattr(models.predictor, "load_predictor", loader)
 
 
 @pytest.fixture
@@ -83,6 +95,7 @@ def test_saliency_only(
     assert report["saliency"]["config"] == PRESETS["default"].to_dict()
     assert len(report["regions"]) == 2
     assert set(report["timings_s"]) == {"read", "saliency", "roi", "figure", "write"}
+    assert report["roi_source"] == "saliency"
     assert report["frame_s"] > 0 and report["total_s"] >= report["frame_s"]
     sal = np.load(out / "saliency.npy")
     assert sal.dtype == np.float32 and sal.shape == (48, 64)
@@ -96,24 +109,20 @@ def test_fast_mode_and_preset_and_config_file(image_path: Path, tmp_path: Path) 
     cfg = tmp_path / "sal.yaml"
     cfg.write_text("preset: coffee\nn_scales: 3\n")
     out = tmp_path / "out"
-    assert (
-        main(
-            [
-                str(image_path),
-                "--saliency",
-                "fast",
-                "--saliency-config",
-                str(cfg),
-                "--out",
-                str(out),
-            ]
-        )
-        == 0
-    )
+    argv = [str(image_path), "--saliency", "fast", "--saliency-config", str(cfg), "--out", str(out)]
+    assert main(argv) == 0
     report = json.loads((out / "analysis.json").read_text())
     assert report["saliency"]["mode"] == "fast"
     assert report["saliency"]["config"]["center_sigma"] == 2.0
     assert report["saliency"]["config"]["n_scales"] == 3
+    # the map written is the fast mode's with that config, which differs from the exact mode's
+    config = replace(PRESETS["coffee"], n_scales=3)
+    image = read_image(image_path)
+    sal = np.load(out / "saliency.npy")
+    fast = saliency_map(image, config=config, mode="fast")
+    exact = saliency_map(image, config=config, mode="exact")
+    assert np.abs(fast - exact).max() > 1e-3  # the check below can tell the modes apart
+    np.testing.assert_array_equal(sal, fast)
 
 
 @pytest.mark.parametrize(
@@ -123,8 +132,12 @@ def test_fast_mode_and_preset_and_config_file(image_path: Path, tmp_path: Path) 
         (["{img}", "--rois", "0"], "--rois"),
         (["{img}", "--saliency-config", "{tmp}/bad.yaml"], "unknown key"),
         (["{img}", "--saliency-config", "{tmp}/none.yaml"], "not found"),
-        (["{img}", "--checkpoint", "{tmp}/none.pt"], "checkpoint not found"),
-        (["{img}", "--depth", "{tmp}/depth8.png", "--checkpoint", "{tmp}/ck.pt"], "16-bit"),
+        (["{img}", "--checkpoint", "{tmp}/none.pt"], "none.pt: checkpoint file not found"),
+        (["{img}", "--checkpoint", "{tmp}/ck.pt"], "ck.pt: not a GTD model checkpoint"),
+        (["{img}", "--depth", "{tmp}/depth8.png"], "16-bit"),
+        (["{img}", "--roi", "1,2,3"], None),
+        (["{img}", "--roi", "70,60,5,5"], "outside the 64x48 image"),
+        (["{img}", "--size", "big"], None),
         (["{tmp}/notimage.png"], "not a readable image"),
     ],
 )
@@ -140,6 +153,12 @@ def test_errors_are_one_line(
     (tmp_path / "notimage.png").write_bytes(b"not a png")
     torch.save({"x": 1}, tmp_path / "ck.pt")
     argv = [a.format(img=image_path, tmp=tmp_path) for a in args] + ["--out", str(tmp_path / "o")]
+    if message is None:  # argparse's usage error
+        with pytest.raises(SystemExit) as info:
+            main(argv)
+        assert info.value.code == 2
+        assert "error: argument" in capsys.readouterr().err
+        return
     assert main(argv) == 1
     err = capsys.readouterr().err
     assert err.startswith("error: ") and message in err and "Traceback" not in err
@@ -148,7 +167,7 @@ def test_errors_are_one_line(
 def test_with_checkpoint(image_path: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     ckpt = tmp_path / "model.pt"
     torch.save({"weights": torch.zeros(1)}, ckpt)
-    monkeypatch.setattr(models, "load_checkpoint", _fake_loader(), raising=False)
+    _use(monkeypatch, _fake_loader())
     out = tmp_path / "out"
     assert (
         main(
@@ -201,12 +220,10 @@ def test_checkpoint_problems(
 ) -> None:
     ckpt = tmp_path / "model.pt"
     torch.save({}, ckpt)
-    monkeypatch.setattr(
-        models, "load_checkpoint", _fake_loader(class_names=["a"] * 6), raising=False
-    )
+    _use(monkeypatch, _fake_loader(class_names=["a"] * 6))
     assert main([str(image_path), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o")]) == 1
-    assert "differ from the grasp types" in capsys.readouterr().err
-    monkeypatch.setattr(models, "load_checkpoint", _fake_loader(in_channels=4), raising=False)
+    assert "are not the grasp types" in capsys.readouterr().err
+    _use(monkeypatch, _fake_loader(in_channels=4))
     assert main([str(image_path), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o")]) == 1
     assert "--depth" in capsys.readouterr().err
 
@@ -216,7 +233,7 @@ def test_rgbd_checkpoint_uses_depth(
 ) -> None:
     ckpt = tmp_path / "model.pt"
     torch.save({}, ckpt)
-    monkeypatch.setattr(models, "load_checkpoint", _fake_loader(in_channels=4), raising=False)
+    _use(monkeypatch, _fake_loader(in_channels=4))
     depth = np.full((48, 64), 1000, np.uint16)  # 1 m ...
     depth[10:22, 12:24] = 2500  # ... the bright object is at 2.5 m: "tripod" from depth
     write_png(tmp_path / "depth.png", depth)
@@ -256,7 +273,7 @@ def test_tiny_grey_rgba_images(
     cv2.imwrite(str(path), img)
     ckpt = tmp_path / "model.pt"
     torch.save({}, ckpt)
-    monkeypatch.setattr(models, "load_checkpoint", _fake_loader(), raising=False)
+    _use(monkeypatch, _fake_loader())
     out = tmp_path / "out"
     assert main([str(path), "--checkpoint", str(ckpt), "--out", str(out)]) == 0
     assert np.load(out / "saliency.npy").shape == shape[:2]
@@ -291,3 +308,110 @@ def test_broken_checkpoint_is_a_clear_error(
     assert main([str(image_path), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o")]) == 1
     err = capsys.readouterr().err
     assert err.startswith("error: ") and "broken.pt" in err
+
+
+def test_the_network_runs_at_the_training_size_unless_told(
+    image_path: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    ckpt = tmp_path / "model.pt"
+    torch.save({}, ckpt)
+    seen: list[tuple[int, ...]] = []
+    loader = _fake_loader(input_size=(24, 32))
+
+    def load(path: Any, **kw: Any) -> models.Predictor:
+        p = loader(path, **kw)
+        p.module.register_forward_pre_hook(lambda _m, a: seen.append(tuple(a[0].shape)))
+        return p
+
+    _use(monkeypatch, load)
+    for size, expected in (
+        ([], (24, 32)),
+        (["--size", "native"], (48, 64)),
+        (["--size", "40x30"], (30, 40)),
+    ):
+        out = tmp_path / f"out{len(seen)}"
+        assert main([str(image_path), "--checkpoint", str(ckpt), *size, "--out", str(out)]) == 0
+        assert seen[-1] == (1, 3, *expected)
+        report = json.loads((out / "analysis.json").read_text())
+        assert report["network"]["size"] == list(expected)
+        assert report["network"]["input_size"] == [24, 32]
+        assert report["omega"][0]["grasp_type"] in GRASP_TYPES
+
+
+def test_given_rois_replace_saliency(
+    image_path: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    ckpt = tmp_path / "model.pt"
+    torch.save({}, ckpt)
+    _use(monkeypatch, _fake_loader())
+    out = tmp_path / "out"
+    argv = [
+        str(image_path),
+        "--checkpoint",
+        str(ckpt),
+        "--roi",
+        "44,30,12,10",
+        "--roi",
+        "10,8,16,16",
+    ]
+    assert main([*argv, "--out", str(out)]) == 0
+    report = json.loads((out / "analysis.json").read_text())
+    assert report["roi_source"] == "given" and report["saliency"] is None
+    assert "saliency" not in report["timings_s"] and not (out / "saliency.npy").exists()
+    assert [o["roi"] for o in report["omega"]] == [[44, 30, 12, 10], [10, 8, 16, 16]]
+    assert [o["grasp_type"] for o in report["omega"]] == ["pinch", "large_wrap"]
+    # a box half outside the image is clipped to it
+    assert main([str(image_path), "--roi", "50,40,100,100", "--out", str(tmp_path / "o2")]) == 0
+    report = json.loads((tmp_path / "o2" / "analysis.json").read_text())
+    assert report["regions"] == [{"roi": [50, 40, 14, 8]}]
+    assert read_image(tmp_path / "o2" / "analysis.png").shape[1] == 320  # no saliency panel
+
+
+def test_many_images_and_folders(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    ckpt = tmp_path / "model.pt"
+    torch.save({}, ckpt)
+    _use(monkeypatch, _fake_loader())
+    folder = tmp_path / "frames"
+    folder.mkdir()
+    for k in range(3):
+        write_png(folder / f"f{k}.png", np.roll(_scene(), 4 * k, axis=1))
+    (folder / "notes.txt").write_text("not an image")
+    extra = tmp_path / "extra.png"
+    write_png(extra, _scene())
+    out = tmp_path / "out"
+    assert main([str(folder), str(extra), "--checkpoint", str(ckpt), "--out", str(out)]) == 0
+    points = {}
+    for stem in ("f0", "f1", "f2", "extra"):
+        report = json.loads((out / stem / "analysis.json").read_text())
+        assert report["omega"][0]["grasp_type"] == "pinch"  # the blue box is the most salient
+        points[stem] = report["omega"][0]["point"]
+        assert (out / stem / "analysis.png").is_file()
+    assert points["f0"] == points["extra"]  # each image its own analysis
+    assert points["f1"][0] > points["f0"][0] and points["f2"][0] > points["f1"][0]
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["images"] == summary["analysed"] == 4 and summary["failed"] == []
+    assert summary["frame_s_median"] > 0
+    assert "4 images, median frame" in capsys.readouterr().out
+    # a broken image is named and skipped; the others are done; the status says so
+    (folder / "f1.png").write_bytes(b"broken")
+    assert main([str(folder), "--no-figure", "--out", str(tmp_path / "o2")]) == 1
+    err = capsys.readouterr().err
+    assert "f1.png" in err and "Traceback" not in err
+    assert (tmp_path / "o2" / "f2" / "analysis.json").is_file()
+    assert not (tmp_path / "o2" / "f2" / "analysis.png").exists()
+    # two images whose outputs would share a folder
+    write_png(tmp_path / "f0.png", _scene())
+    assert main([str(folder), str(tmp_path / "f0.png"), "--out", str(tmp_path / "o3")]) == 1
+    assert "same name" in capsys.readouterr().err
+
+
+def test_start_up_is_light(image_path: Path, tmp_path: Path) -> None:
+    code = (
+        "import sys; from sim_check.analyze import main; "
+        f"assert main([{str(image_path)!r}, '--saliency', 'fast', '--out', {str(tmp_path / 'o')!r}]) == 0; "
+        "heavy = [m for m in ('torch', 'scipy.spatial', 'sklearn', 'onnxruntime') if m in sys.modules]; "
+        "assert not heavy, heavy"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True, cwd=Path(__file__).parents[2])
