@@ -47,18 +47,21 @@ FIELDS = (
     "seconds_per_attempt",
     "vision_seconds",
     "grasp_type",
+    "oracle_grasp_type",
     "point_x",
     "point_y",
     "fc_margin",
     "epsilon",
 )
+OPTIONAL_FIELDS = ("oracle_grasp_type",)
+"""Columns that older results.csv files lack (read back as empty)."""
 OBJECT_SETS = {"ycb6": YCB6}
 Row = dict[str, Any]
 """One results.csv row (values as written, or as read back: strings)."""
 
 if TYPE_CHECKING:
+    from models.predictor import Predictor
     from sim_check.analysis import Omega
-    from sim_check.analyze import Network
     from sim_check.planner import PlanResult
     from sim_check.scene import Scene, SceneRenderer
 
@@ -103,23 +106,24 @@ def placement(seed: int, obj: str, trial: int) -> tuple[tuple[float, float], flo
 
 
 @functools.lru_cache(maxsize=2)
-def _network(path: str) -> Network:
-    """The checkpoint's network, loaded once per process (`sim_check.analyze`)."""
-    from sim_check.analyze import network_from_checkpoint
+def _predictor(path: str) -> Predictor:
+    """The model, loaded once per process (`models.load_predictor`)."""
+    from models.predictor import load_predictor
 
-    return network_from_checkpoint(path)
+    return load_predictor(path)
 
 
 def _probs(
-    frame: dict[str, np.ndarray], scene: Scene, network: Network | None
+    frame: dict[str, np.ndarray], scene: Scene, predictor: Predictor | None
 ) -> tuple[np.ndarray, list[float] | None]:
-    """Grasp-type maps of a frame and their thresholds: the network's, or ground truth if None."""
-    from sim_check.analyze import network_probs
+    """Grasp-type maps of a frame and their thresholds: the model's (at its training size), or
+    ground truth if None."""
     from sim_check.scene import oracle_masks
 
-    if network is None:
+    if predictor is None:
         return oracle_masks(frame["geom"], scene).astype(np.float32), None
-    return network_probs(network, frame["image"], depth=frame["depth"]), network.thresholds
+    probs = predictor.probs(frame["image"], frame["depth"])
+    return probs, [float(t) for t in predictor.thresholds]
 
 
 def run_trial(spec: TrialSpec) -> list[Row]:
@@ -133,9 +137,10 @@ def run_trial(spec: TrialSpec) -> list[Row]:
     from sim_check.hands import get_hand
     from sim_check.planner import plan_from_prior
     from sim_check.scene import Camera, Scene, SceneRenderer
+    from sim_check.vision_check import oracle_omega
 
     # torch (with its own LLVM, via triton) must load before Mesa's EGL/llvmpipe or it crashes
-    network = None if spec.oracle else _network(str(spec.checkpoint))
+    network = None if spec.oracle else _predictor(str(spec.checkpoint))
     xy, yaw = placement(spec.seed, spec.object, spec.trial)
     camera = Camera(width=spec.width, height=spec.height)
     scene = Scene(get_hand(spec.hand), OBJECTS[spec.object], xy=xy, yaw=yaw, camera=camera)
@@ -145,11 +150,12 @@ def run_trial(spec: TrialSpec) -> list[Row]:
         frame = renderer.render()
         t0 = time.perf_counter()
         probs, thresholds = _probs(frame, scene, network)
-        omegas, _, _ = visual_analysis(
+        omegas, _, sal = visual_analysis(
             frame["image"], probs, count=1, mode="fast", thresholds=thresholds
         )
         omega = omegas[0]
         vision_s = time.perf_counter() - t0
+        oracle = omega if network is None else oracle_omega(frame, scene, saliency=sal)
         x, y, w, h = omega.roi
         region = np.zeros(probs.shape[1:], dtype=bool)
         level = 0.5 if thresholds is None else thresholds[omega.grasp_index]
@@ -185,6 +191,7 @@ def run_trial(spec: TrialSpec) -> list[Row]:
                 "seconds_per_attempt": round(res.seconds / max(1, len(res.tried)), 4),
                 "vision_seconds": round(vis, 4),
                 "grasp_type": omega.grasp_type if res.method == "prior" else "power",
+                "oracle_grasp_type": oracle.grasp_type if res.method == "prior" else "",
                 "point_x": omega.point[0] if res.method == "prior" else "",
                 "point_y": omega.point[1] if res.method == "prior" else "",
                 "fc_margin": round(best.fc_margin, 5) if best else "",
@@ -247,10 +254,10 @@ def read_results(path: Path) -> list[dict[str, str]]:
         return []
     with path.open(newline="") as f:
         reader = csv.DictReader(f)
-        missing = set(FIELDS) - set(reader.fieldnames or ())
+        missing = set(FIELDS) - set(OPTIONAL_FIELDS) - set(reader.fieldnames or ())
         if missing:
             raise ExperimentError(f"{path}: missing columns {sorted(missing)}")
-        return list(reader)
+        return [{**dict.fromkeys(OPTIONAL_FIELDS, ""), **row} for row in reader]
 
 
 def _write_results(path: Path, rows: list[Row]) -> None:
@@ -375,7 +382,37 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--snapshots", type=int, default=1, help="trials per object with PNG snapshots")
     p.add_argument("--width", type=int, default=640)
     p.add_argument("--height", type=int, default=480)
+    p.add_argument(
+        "--vision-only",
+        action="store_true",
+        help="no physics: the model's s* and p against the oracle's on the same trial frames "
+        "(writes vision.csv and vision.json; needs --checkpoint)",
+    )
     return p
+
+
+def run_vision(args: argparse.Namespace) -> Row:
+    """`--vision-only`: `sim_check.vision_check` on this experiment's trial frames."""
+    from sim_check.vision_check import run_vision_only, summary_line
+
+    if not args.checkpoint:
+        raise ExperimentError("--vision-only compares a model with the oracle: give --checkpoint")
+    if args.trials < 1:
+        raise ExperimentError("--trials must be >= 1")
+    summary = run_vision_only(
+        checkpoint=args.checkpoint,
+        hand=args.hand,
+        objects=_objects(args.objects),
+        trials=args.trials,
+        seed=args.seed,
+        out=Path(args.out),
+        placement=placement,
+        width=args.width,
+        height=args.height,
+    )
+    print(summary_line(summary) + f"; {summary['seconds_per_frame']:.2f} s per frame")
+    print(f"wrote {Path(args.out) / 'vision.csv'}")
+    return summary
 
 
 def _objects(arg: str) -> tuple[str, ...]:
@@ -410,8 +447,8 @@ def run_experiment(args: argparse.Namespace) -> Row:
         footprint_radius(OBJECTS[name])  # validates the spec early
     if args.trials < 1 or args.max_attempts < 1 or args.workers < 1:
         raise ExperimentError("--trials, --max-attempts and --workers must be >= 1")
-    if args.checkpoint and not Path(args.checkpoint).is_file():
-        raise ExperimentError(f"{args.checkpoint}: no such checkpoint file")
+    if args.checkpoint:
+        _predictor(str(args.checkpoint))  # checked once, here: a bad model fails before any trial
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     prior = "oracle" if args.oracle_prior else f"checkpoint {args.checkpoint}"
@@ -492,6 +529,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     from sim_check.hands import HandError
 
     try:
+        if args.vision_only:
+            run_vision(args)
+            return 0
         result = run_experiment(args)
     except (ValueError, HandError, RenderError, OSError) as e:  # ExperimentError, AnalyzeError, ...
         print(f"error: {e}", file=sys.stderr)

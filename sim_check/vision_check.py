@@ -1,0 +1,218 @@
+"""Vision measured apart from physics: on the experiment's own trial frames, the model's Ω against
+the oracle's (ground-truth maps from segmentation), with no grasp attempted.
+
+For each frame: one VOCUS2 saliency map gives the ROI both analyses share; s* and p come from the
+model's maps (`models.Predictor`, at its training size) and from the oracle's; p' is each point
+back-projected on the depth frame. `gtd-sim-check --vision-only` writes `vision.csv`:
+
+    object, trial, grasp_type, oracle_grasp_type, point_error_mm, roi_on_object
+
+`point_error_mm`: 3D distance between the model's p' and the oracle's (empty where the depth at
+either point is unknown); `roi_on_object`: 1 when the ROI holds at least half of the object's
+visible pixels. The summary is s* agreement, the median point error and the ROI hit rate.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import time
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from gtd.io import atomic_write_text
+from gtd.objects import OBJECTS
+
+if TYPE_CHECKING:
+    from models.predictor import Predictor
+    from sim_check.analysis import Omega
+    from sim_check.scene import Scene
+
+VISION_FIELDS = (
+    "object",
+    "trial",
+    "grasp_type",
+    "oracle_grasp_type",
+    "point_error_mm",
+    "roi_on_object",
+)
+ROI_HIT_FRACTION = 0.5
+"""The ROI is "on the object" when it holds at least this fraction of the object's visible pixels."""
+Placement = Callable[[int, str, int], tuple[tuple[float, float], float]]
+"""(seed, object, trial) -> ((x, y), yaw): where a trial puts its object."""
+
+
+def oracle_omega(
+    frame: dict[str, np.ndarray], scene: Scene, *, saliency: np.ndarray, mode: str = "fast"
+) -> Omega:
+    """Ω of the ground-truth maps of a rendered frame, in the ROI of `saliency`."""
+    from sim_check.analysis import analyze_image
+    from sim_check.scene import oracle_masks
+
+    probs = oracle_masks(frame["geom"], scene).astype(np.float32)
+    return analyze_image(frame["image"], probs=probs, saliency=saliency, mode=mode).omegas[0]  # type: ignore[arg-type]
+
+
+def compare_frame(
+    frame: dict[str, np.ndarray], scene: Scene, predictor: Predictor, *, mode: str = "fast"
+) -> dict[str, Any]:
+    """The model's Ω against the oracle's on one frame (same ROI).
+
+    Returns:
+        {"grasp_type", "oracle_grasp_type", "point_error_mm" (float, nan if depth is unknown at
+        a point), "roi_on_object" (0/1), "model": Ω, "oracle": Ω}.
+    """
+    from sim_check.analysis import analyze_image
+    from sim_check.saliency import saliency_map
+    from sim_check.scene import backproject
+
+    sal = saliency_map(frame["image"], mode=mode)  # type: ignore[arg-type]
+    ours = analyze_image(
+        frame["image"], predictor=predictor, depth=frame["depth"], saliency=sal
+    ).omegas[0]
+    truth = oracle_omega(frame, scene, saliency=sal, mode=mode)
+    points = backproject(frame["depth"], np.array([ours.point, truth.point]), scene.camera)
+    error = float(np.linalg.norm(points[0] - points[1])) * 1000.0
+    on_object = np.isin(frame["geom"], np.asarray(scene.object_geoms))
+    x, y, w, h = ours.roi
+    inside = int(on_object[y : y + h, x : x + w].sum())
+    total = int(on_object.sum())
+    return {
+        "grasp_type": ours.grasp_type,
+        "oracle_grasp_type": truth.grasp_type,
+        "point_error_mm": error,
+        "roi_on_object": int(total > 0 and inside >= ROI_HIT_FRACTION * total),
+        "model": ours,
+        "oracle": truth,
+    }
+
+
+def vision_trial(
+    predictor: Predictor,
+    *,
+    hand: str,
+    obj: str,
+    trial: int,
+    xy: tuple[float, float],
+    yaw: float,
+    width: int = 640,
+    height: int = 480,
+) -> dict[str, Any]:
+    """Render a trial's frame as the experiment does (same scene, same reset) and compare."""
+    from sim_check.hands import get_hand
+    from sim_check.scene import Camera, Scene, SceneRenderer
+
+    camera = Camera(width=width, height=height)
+    scene = Scene(get_hand(hand), OBJECTS[obj], xy=xy, yaw=yaw, camera=camera)
+    renderer = SceneRenderer(scene)
+    try:
+        scene.reset()
+        frame = renderer.render()
+    finally:
+        renderer.close()
+    result = compare_frame(frame, scene, predictor)
+    err = result["point_error_mm"]
+    return {
+        "object": obj,
+        "trial": trial,
+        "grasp_type": result["grasp_type"],
+        "oracle_grasp_type": result["oracle_grasp_type"],
+        "point_error_mm": round(err, 2) if math.isfinite(err) else "",
+        "roi_on_object": result["roi_on_object"],
+    }
+
+
+def vision_summary(rows: Sequence[dict[str, Any]]) -> dict[str, Any]:
+    """s* agreement, median point error (mm, over frames where it is known) and ROI hit rate."""
+    n = len(rows)
+    errors = [float(r["point_error_mm"]) for r in rows if r["point_error_mm"] not in ("", None)]
+    return {
+        "frames": n,
+        "agreement": sum(r["grasp_type"] == r["oracle_grasp_type"] for r in rows) / n
+        if n
+        else math.nan,
+        "median_point_error_mm": float(np.median(errors)) if errors else math.nan,
+        "within_20mm": sum(e <= 20.0 for e in errors) / n if n else math.nan,
+        "roi_hit_rate": sum(int(r["roi_on_object"]) for r in rows) / n if n else math.nan,
+    }
+
+
+def summary_line(summary: dict[str, Any]) -> str:
+    """One line: s* agreement, median point error, ROI hit rate."""
+    return (
+        f"vision on {summary['frames']} frames: s* agreement {100 * summary['agreement']:.1f} %, "
+        f"median point error {summary['median_point_error_mm']:.1f} mm "
+        f"({100 * summary['within_20mm']:.1f} % within 20 mm), "
+        f"ROI hit rate {100 * summary['roi_hit_rate']:.1f} %"
+    )
+
+
+def write_vision_csv(path: Path, rows: Sequence[dict[str, Any]]) -> None:
+    """Write `vision.csv` (VISION_FIELDS, sorted by object and trial) atomically."""
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=VISION_FIELDS, lineterminator="\n")
+    writer.writeheader()
+    for r in sorted(rows, key=lambda r: (str(r["object"]), int(r["trial"]))):
+        writer.writerow({k: r[k] for k in VISION_FIELDS})
+    atomic_write_text(path, buf.getvalue())
+
+
+def run_vision_only(
+    *,
+    checkpoint: str,
+    hand: str,
+    objects: Sequence[str],
+    trials: int,
+    seed: int,
+    out: Path,
+    placement: Placement,
+    width: int = 640,
+    height: int = 480,
+    progress: bool | None = None,
+) -> dict[str, Any]:
+    """Every trial frame of an experiment, model against oracle; writes vision.csv and vision.json.
+
+    Returns:
+        the summary (`vision_summary`) with "seconds_per_frame".
+
+    Raises:
+        models.PredictorError: the model cannot be loaded.
+    """
+    from tqdm import tqdm
+
+    from models.predictor import load_predictor
+
+    # torch (with its own LLVM) must load before Mesa's EGL/llvmpipe: the model first
+    predictor = load_predictor(checkpoint)
+    out.mkdir(parents=True, exist_ok=True)
+    rows = []
+    t0 = time.perf_counter()
+    jobs = [(obj, t) for obj in objects for t in range(trials)]
+    for obj, t in tqdm(jobs, desc="vision", unit="frame", disable=progress is False or None):
+        xy, yaw = placement(seed, obj, t)
+        rows.append(
+            vision_trial(
+                predictor, hand=hand, obj=obj, trial=t, xy=xy, yaw=yaw, width=width, height=height
+            )
+        )
+        write_vision_csv(out / "vision.csv", rows)  # after every frame: an interruption keeps them
+    summary = vision_summary(rows)
+    summary["seconds_per_frame"] = (time.perf_counter() - t0) / max(1, len(rows))
+    doc = {
+        "checkpoint": checkpoint,
+        "model": predictor.describe(),
+        "hand": hand,
+        "seed": seed,
+        "objects": list(objects),
+        "trials": trials,
+        "width": width,
+        "height": height,
+        "summary": summary,
+    }
+    atomic_write_text(out / "vision.json", json.dumps(doc, indent=2, allow_nan=True) + "\n")
+    return summary
