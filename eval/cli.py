@@ -17,7 +17,7 @@ import json
 import sys
 from collections import Counter
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -32,11 +32,11 @@ from eval.inference import (
     evaluate_predictions,
     validation_ids,
 )
-from eval.metrics import MultiLabelMeter, ThresholdSweep, resolve_thresholds
+from eval.metrics import MultiLabelMeter, ThresholdSweep
 from eval.report import write_reports
 from gtd.io import DatasetError, atomic_write_bytes
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
-from models import load_checkpoint, read_checkpoint
+from models import Predictor, Size, load_predictor, read_checkpoint, resolve_thresholds
 
 
 class EvalError(ValueError):
@@ -47,11 +47,10 @@ class EvalError(ValueError):
 class Candidate:
     """One thing to evaluate: a checkpoint or a folder of predictions."""
 
-    kind: str  # "checkpoint" or "predictions"
+    kind: str  # "checkpoint" (a checkpoint or an export folder) or "predictions"
     path: Path
     name: str = ""
-    model: torch.nn.Module | None = None
-    ckpt: dict[str, Any] = field(default_factory=dict)
+    predictor: Predictor | None = None
 
 
 def parse_size(text: str) -> tuple[int, int]:
@@ -73,31 +72,23 @@ def _size_arg(text: str) -> str:
     return text
 
 
-def checkpoint_input_size(ckpt: dict[str, Any]) -> tuple[int, int] | None:
-    """The (h, w) a checkpoint's network was trained at, if it records one.
-
-    Looks at "input_size", then the gtd-train config's data.size.
-    """
-    size = ckpt.get("input_size")
-    if size is None:
-        config = ckpt.get("config")
-        data = config.get("data") if isinstance(config, dict) else None
-        size = data.get("size") if isinstance(data, dict) else None
-    if size is None:
-        return None
-    try:
-        h, w = (int(v) for v in size)
-    except (TypeError, ValueError):
-        raise EvalError(f"checkpoint input size {size!r} is not (height, width)") from None
-    return h, w
+def _input_size(c: Candidate, spec: str) -> Size:
+    """The `Predictor` size rule of a --size value."""
+    if spec == "checkpoint":
+        return "trained"
+    if spec == "native":
+        return "native"
+    return parse_size(spec)
 
 
-def _input_size(c: Candidate, spec: str) -> tuple[int, int] | None:
-    if spec == "native" or c.kind != "checkpoint":
+def _reported_size(c: Candidate, spec: str) -> list[int] | None:
+    """The network input size written into metrics.json (None: each image's own)."""
+    if c.predictor is None or spec == "native":
         return None
     if spec == "checkpoint":
-        return checkpoint_input_size(c.ckpt)
-    return parse_size(spec)
+        size = c.predictor.fixed_size or c.predictor.input_size
+        return list(size) if size else None
+    return list(parse_size(spec))
 
 
 def read_thresholds_file(path: str | Path, *, model_name: str | None = None) -> np.ndarray:
@@ -137,17 +128,14 @@ def read_thresholds_file(path: str | Path, *, model_name: str | None = None) -> 
 
 
 def parse_thresholds(
-    spec: str, *, ckpt: dict[str, Any] | None, model_name: str
+    spec: str, *, predictor: Predictor | None, model_name: str
 ) -> tuple[np.ndarray, str]:
     """Resolve a --thresholds value other than "auto" to (thresholds (6,), description)."""
     if spec == "checkpoint":
-        stored = (ckpt or {}).get("thresholds")
-        if stored is None:
-            return resolve_thresholds(0.5), "0.5 (none stored in the checkpoint)"
-        try:
-            return resolve_thresholds(stored), "stored in the checkpoint"
-        except ValueError as e:
-            raise EvalError(f"checkpoint thresholds: {e}") from None
+        if predictor is None:
+            return resolve_thresholds(0.5), "0.5 (no checkpoint)"
+        # checked when loaded; as stored (float64), not the float32 copy
+        return resolve_thresholds(predictor.describe()["thresholds"]), "stored in the checkpoint"
     try:
         values = [float(v) for v in spec.split(",")]
     except ValueError:
@@ -202,7 +190,7 @@ def build_parser() -> argparse.ArgumentParser:
         action="append",
         default=[],
         metavar="CKPT",
-        help="checkpoint from gtd-train (repeat to compare models)",
+        help="checkpoint from gtd-train, or a gtd-export folder (repeat to compare models)",
     )
     src.add_argument(
         "--predictions",
@@ -274,7 +262,7 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-def _load_candidates(args: argparse.Namespace) -> list[Candidate]:
+def _load_candidates(args: argparse.Namespace, device: torch.device) -> list[Candidate]:
     cands = [Candidate("checkpoint", Path(c)) for c in args.checkpoint]
     cands += [Candidate("predictions", Path(d)) for d in args.predictions]
     if not cands:
@@ -283,13 +271,8 @@ def _load_candidates(args: argparse.Namespace) -> list[Candidate]:
         raise EvalError(f"{len(args.name)} --name for {len(cands)} checkpoints/prediction folders")
     for c in cands:
         if c.kind == "checkpoint":
-            c.model, c.ckpt = load_checkpoint(c.path)
-            names = c.ckpt.get("class_names")
-            if names is not None and list(names) != list(GRASP_TYPES):
-                raise EvalError(
-                    f"{c.path}: classes {list(names)} are not the grasp types {list(GRASP_TYPES)}"
-                )
-            c.name = str(c.ckpt.get("model_name") or c.path.stem)
+            c.predictor = load_predictor(c.path, device=str(device))
+            c.name = c.predictor.name
         else:
             c.name = c.path.resolve().name
     if args.name:
@@ -336,20 +319,13 @@ def _run(
             progress=progress,
             desc=desc,
         )
-    assert c.model is not None
-    in_channels = int(c.ckpt.get("in_channels", 3))
-    norm = c.ckpt.get("normalization")
-    if not norm or "mean" not in norm or "std" not in norm:
-        raise EvalError(f"{c.path}: checkpoint has no normalization {{mean, std}}")
+    assert c.predictor is not None
     return evaluate_model(
-        c.model,
+        c.predictor,
         args.data,
         sinks,
         split=split,
         ids=ids,
-        normalization={"mean": list(norm["mean"]), "std": list(norm["std"])},
-        in_channels=in_channels,
-        device=device,
         size=_input_size(c, args.size),
         batch_size=args.batch_size,
         workers=args.workers,
@@ -396,7 +372,7 @@ def evaluate(args: argparse.Namespace) -> dict[str, Path]:
     if args.write_thresholds and not args.checkpoint:
         raise EvalError("--write-thresholds needs a --checkpoint")
     device = _device(args.device)
-    cands = _load_candidates(args)
+    cands = _load_candidates(args, device)
     results: dict[str, dict[str, Any]] = {}
     meta: dict[str, dict[str, Any]] = {}
     sources: list[str] = []
@@ -407,7 +383,7 @@ def evaluate(args: argparse.Namespace) -> dict[str, Path]:
             source = f"auto (max IoU per class on {selection['split']}, {selection['num_images']} images)"
         else:
             thresholds, source = parse_thresholds(
-                args.thresholds, ckpt=c.ckpt if c.kind == "checkpoint" else None, model_name=c.name
+                args.thresholds, predictor=c.predictor, model_name=c.name
             )
         meter = MultiLabelMeter(NUM_CLASSES, thresholds=thresholds, empty_class=args.empty_class)
         _run(c, args, [meter], split=args.split, ids=None, device=device, desc=c.name)
@@ -416,16 +392,18 @@ def evaluate(args: argparse.Namespace) -> dict[str, Path]:
         meta[c.name] = {
             "source": c.kind,
             "path": str(c.path),
-            "model_name": c.ckpt.get("model_name") if c.kind == "checkpoint" else None,
+            "model_name": c.predictor.name if c.predictor is not None else None,
             "data": str(args.data),
             "split": args.split,
             "thresholds": source,
             "threshold_selection": selection,
-            "input_size": list(size) if (size := _input_size(c, args.size)) else None,
+            "input_size": _reported_size(c, args.size),
             "device": str(device) if c.kind == "checkpoint" else "cpu",
             "empty_class": args.empty_class,
         }
-        if args.write_thresholds and c.kind == "checkpoint":
+        if args.write_thresholds and c.predictor is not None:
+            if c.predictor.backend != "torch":
+                raise EvalError(f"{c.path}: --write-thresholds rewrites .pt checkpoints only")
             write_checkpoint_thresholds(c.path, thresholds)
     first = next(iter(results.values()))
     rule = {"nan": "undefined, left out of the average", "zero": "0", "one": "1"}[args.empty_class]

@@ -2,9 +2,12 @@
 metric accumulators (`MultiLabelMeter`, `ThresholdSweep`, anything with `update(probs, target,
 ignore)`).
 
-Metrics are computed at the labels' own resolution: when the network runs at another size
-(`size`), its logits are resized back to each image's size before the sigmoid, so results do not
-depend on the inference size's rounding of thin masks.
+A model is a `models.Predictor` (a checkpoint or an export folder): batches are normalised by the
+dataset's `ToTensor` exactly as `Predictor.preprocess` does, and run through
+`Predictor.probs_batch` at the predictor's size rule (default: the size it was trained at).
+Metrics are computed at the labels' own resolution: the network's output is resized back to each
+image's size (PyTorch: the logits, before the sigmoid), so results do not depend on the inference
+size's rounding of thin masks.
 """
 
 from __future__ import annotations
@@ -16,8 +19,6 @@ from typing import Any, Protocol
 
 import numpy as np
 import torch
-import torch.nn.functional as F
-from torch import nn
 from torch.utils.data import DataLoader, Dataset
 from tqdm import tqdm
 
@@ -27,6 +28,7 @@ from gtd.io import DatasetError, read_raw
 from gtd.masks import unpack_masks
 from gtd.taxonomy import NUM_CLASSES
 from gtd.transforms import eval_transforms
+from models.predictor import Predictor, Size
 
 __all__ = [
     "PredictionSet",
@@ -34,7 +36,6 @@ __all__ = [
     "evaluate_model",
     "evaluate_predictions",
     "find_prediction_file",
-    "predict_batch",
     "read_prediction",
     "validation_ids",
 ]
@@ -46,54 +47,6 @@ class Sink(Protocol):
     def update(
         self, probs: torch.Tensor, target: torch.Tensor, ignore: torch.Tensor | None = None
     ) -> None: ...
-
-
-def _resize_input(images: torch.Tensor, size: tuple[int, int]) -> torch.Tensor:
-    """Resize a normalised (B, C, H, W) batch to `size` (h, w) the way `gtd.transforms.Resize`
-    does: colour bilinear, a 4th (depth) channel nearest so unknown depth stays unmixed."""
-    if tuple(images.shape[-2:]) == tuple(size):
-        return images
-    rgb = F.interpolate(images[:, :3], size=size, mode="bilinear", align_corners=False)
-    if images.shape[1] == 3:
-        return rgb
-    rest = F.interpolate(images[:, 3:], size=size, mode="nearest")
-    return torch.cat([rgb, rest], dim=1)
-
-
-@torch.inference_mode()
-def predict_batch(
-    model: nn.Module,
-    images: torch.Tensor,
-    *,
-    size: tuple[int, int] | None = None,
-    out_size: tuple[int, int] | None = None,
-) -> torch.Tensor:
-    """Run `model` on a normalised batch and return probabilities.
-
-    Args:
-        model: maps (B, C, h, w) normalised images to (B, 6, h, w) logits (a dict's "out" is taken).
-        images: (B, C, H, W) float, normalised, on the model's device.
-        size: (h, w) to run the network at; None keeps (H, W).
-        out_size: (H', W') of the returned maps; None gives (H, W).
-
-    Returns:
-        (B, 6, H', W') float32 probabilities.
-
-    Raises:
-        ValueError: the model's output is not (B, 6, h, w).
-    """
-    x = _resize_input(images, size) if size is not None else images
-    out = model(x)
-    if isinstance(out, dict):
-        out = out["out"]
-    if out.ndim != 4 or out.shape[0] != x.shape[0] or out.shape[1] != NUM_CLASSES:
-        raise ValueError(
-            f"the model returned shape {tuple(out.shape)}; expected ({x.shape[0]}, {NUM_CLASSES}, h, w) logits"
-        )
-    target_size = tuple(out_size) if out_size is not None else tuple(images.shape[-2:])
-    if tuple(out.shape[-2:]) != target_size:
-        out = F.interpolate(out.float(), size=target_size, mode="bilinear", align_corners=False)
-    return torch.sigmoid(out.float())
 
 
 def _as_list(batch: list[dict[str, Any]]) -> list[dict[str, Any]]:
@@ -137,33 +90,27 @@ def _batches(
 
 
 def evaluate_model(
-    model: nn.Module,
+    predictor: Predictor,
     root: str | os.PathLike[str],
     sinks: Sequence[Sink],
     *,
     split: str | None = "test",
     ids: Sequence[str] | None = None,
-    normalization: dict[str, list[float]],
-    in_channels: int = 3,
-    device: torch.device | str = "cpu",
-    size: tuple[int, int] | None = None,
+    size: Size = "trained",
     batch_size: int = 4,
     workers: int = 0,
     progress: bool | None = None,
     desc: str = "eval",
 ) -> int:
-    """Run `model` over a split in batches and feed every sink.
+    """Run a model over a split in batches and feed every sink.
 
     Args:
-        model: a network from `models` (normalised (B, C, H, W) -> logits); put in eval mode here.
+        predictor: `models.load_predictor`'s model (its normalisation, channels and device).
         root: `gtd-v1` dataset folder.
         sinks: accumulators updated with (probs, masks, ignore) at label resolution.
         split: split name; ignored when `ids` is given.
         ids: explicit sample IDs (e.g. a validation subset).
-        normalization: {"mean", "std"} the model was trained with.
-        in_channels: 3 (RGB) or 4 (RGB-D).
-        device: where to run.
-        size: (h, w) network input size; None runs at each image's own size.
+        size: network input size: "trained" (default), "native" (each image's own) or (h, w).
         batch_size: images per forward pass (same-size images are batched together).
         workers: DataLoader worker processes.
         progress: tqdm bar; None shows it only on a terminal.
@@ -175,14 +122,15 @@ def evaluate_model(
     Raises:
         DatasetError: an invalid dataset, split or sample file.
     """
-    device = torch.device(device)
-    transforms = eval_transforms(None, normalization=normalization, use_depth=in_channels == 4)
+    device = torch.device(predictor.device)
+    transforms = eval_transforms(
+        None, normalization=predictor.normalization, use_depth=predictor.in_channels == 4
+    )
     dataset = GTDSegmentation(root, split=None if ids is not None else split, transforms=transforms)
     if ids is not None:
         if not ids:
             raise DatasetError(root, "no images selected")
         dataset.ids = list(ids)
-    model = model.to(device).eval()
     count = 0
     for batch in _batches(
         dataset, batch_size=batch_size, workers=workers, device=device, desc=desc, progress=progress
@@ -191,7 +139,7 @@ def evaluate_model(
             images = torch.stack([it["image"] for it in group]).to(device, non_blocking=True)
             # Images are at full resolution here (read_sample checks masks match), so the
             # network output is resized back to the image size.
-            probs = predict_batch(model, images, size=size)  # (B, 6, H, W)
+            probs = predictor.probs_batch(images, size=size)  # (B, 6, H, W)
             masks = torch.stack([it["masks"] for it in group]).to(device, non_blocking=True)
             ignore = torch.stack([it["ignore"] for it in group]).to(device, non_blocking=True)
             for sink in sinks:

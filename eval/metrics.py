@@ -23,6 +23,7 @@ import torch
 import torch.distributed as dist
 
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
+from models.thresholds import resolve_thresholds  # the one threshold parser (re-exported)
 
 EmptyClass = Literal["nan", "zero", "one"]
 _EMPTY_VALUES: dict[str, float] = {"nan": math.nan, "zero": 0.0, "one": 1.0}
@@ -34,26 +35,6 @@ __all__ = [
     "resolve_thresholds",
     "safe_ratio",
 ]
-
-
-def resolve_thresholds(
-    thresholds: float | Sequence[float] | np.ndarray, *, num_classes: int = NUM_CLASSES
-) -> np.ndarray:
-    """Expand a scalar or per-class threshold spec into a checked (num_classes,) float64 array.
-
-    Raises:
-        ValueError: wrong length, or a threshold outside [0, 1] or not finite.
-    """
-    arr = np.asarray(thresholds, dtype=np.float64)
-    if arr.ndim == 0:
-        arr = np.full(num_classes, float(arr))
-    if arr.shape != (num_classes,):
-        raise ValueError(
-            f"thresholds must be one number or {num_classes} numbers (one per class); got shape {arr.shape}"
-        )
-    if not np.all(np.isfinite(arr)) or np.any(arr < 0) or np.any(arr > 1):
-        raise ValueError(f"thresholds must be finite numbers in [0, 1]; got {arr.tolist()}")
-    return arr
 
 
 def safe_ratio(

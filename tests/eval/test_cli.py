@@ -308,15 +308,14 @@ def _checkpoint(path: Path, name: str, *, seed: int, size=(6, 8)) -> Path:
 
 def _reference(ckpt_path: Path, root: Path, ids: list[str], *, size, thresholds) -> dict:
     """The metrics of a checkpoint computed without the CLI, one image at a time."""
-    from eval.inference import predict_batch
-    from models import load_checkpoint, to_input
+    from models import load_predictor
 
-    model, ckpt = load_checkpoint(ckpt_path)
+    predictor = load_predictor(ckpt_path)
     meter = MultiLabelMeter(thresholds=thresholds)
     for sid in ids:
         s = read_sample(root, sid)
-        x = to_input(s.image, normalization=ckpt["normalization"])
-        probs = predict_batch(model, x, size=size)
+        x = torch.from_numpy(predictor.preprocess(s.image))[None]
+        probs = predictor.probs_batch(x, size=size if size is not None else "native")
         meter.update(probs, torch.from_numpy(s.masks)[None], torch.from_numpy(s.ignore)[None])
     return meter.compute()
 

@@ -11,13 +11,13 @@ from eval.inference import (
     PredictionSet,
     evaluate_model,
     evaluate_predictions,
-    predict_batch,
     read_prediction,
     validation_ids,
 )
 from eval.metrics import MultiLabelMeter
 from gtd.dataset import read_sample
 from gtd.io import DatasetError
+from models import PredictorError, predictor_from_model
 from tests.eval.tiny_data import TEST_IDS, TRAIN_IDS
 
 NORM = {"mean": [0.5, 0.4, 0.3], "std": [0.2, 0.25, 0.3]}
@@ -40,6 +40,14 @@ class PixelNet(nn.Module):
         return {"out": out} if self.as_dict else out
 
 
+def _p(model: nn.Module, in_channels: int = 3, **kw):
+    """The model behind the `Predictor` contract (no recorded training size: native by default)."""
+    norm = NORM if in_channels == 3 else {"mean": [*NORM["mean"], 1.0], "std": [*NORM["std"], 0.5]}
+    return predictor_from_model(
+        model, name="pixel_net", in_channels=in_channels, normalization=norm, **kw
+    )
+
+
 def _expected(root, ids, model) -> dict:
     """Per-image, unbatched reference: normalise by hand, run, sigmoid, accumulate."""
     meter = MultiLabelMeter()
@@ -60,11 +68,10 @@ def test_evaluate_model_equals_per_image_reference_for_any_batch_size(tiny_datas
     model = PixelNet()
     meter = MultiLabelMeter()
     n = evaluate_model(
-        model,
+        _p(model),
         tiny_dataset,
         [meter],
         split="test",
-        normalization=NORM,
         batch_size=batch_size,
         progress=False,
     )
@@ -78,9 +85,7 @@ def test_evaluate_model_equals_per_image_reference_for_any_batch_size(tiny_datas
 def test_evaluate_model_with_ids_and_dict_output(tiny_dataset):
     model = PixelNet(as_dict=True)
     meter = MultiLabelMeter()
-    evaluate_model(
-        model, tiny_dataset, [meter], ids=TRAIN_IDS[:2], normalization=NORM, progress=False
-    )
+    evaluate_model(_p(model), tiny_dataset, [meter], ids=TRAIN_IDS[:2], progress=False)
     np.testing.assert_array_equal(
         meter.compute()["tp"], _expected(tiny_dataset, TRAIN_IDS[:2], model)["tp"]
     )
@@ -88,28 +93,35 @@ def test_evaluate_model_with_ids_and_dict_output(tiny_dataset):
 
 def test_other_network_size_is_scored_at_label_resolution(tiny_dataset):
     meter = MultiLabelMeter()
-    evaluate_model(
-        PixelNet(), tiny_dataset, [meter], normalization=NORM, size=(6, 8), progress=False
-    )
+    evaluate_model(_p(PixelNet()), tiny_dataset, [meter], size=(6, 8), progress=False)
     r = meter.compute()
     assert r["num_pixels"] == 2 * 12 * 16 + 10 * 14 - 3 * 3
+    # the training size recorded with the model is the default, and it changes the result
+    trained = MultiLabelMeter()
+    evaluate_model(_p(PixelNet(), input_size=(6, 8)), tiny_dataset, [trained], progress=False)
+    np.testing.assert_array_equal(trained.compute()["tp"], r["tp"])
+    native = MultiLabelMeter()
+    evaluate_model(
+        _p(PixelNet(), input_size=(6, 8)), tiny_dataset, [native], size="native", progress=False
+    )
+    assert not np.array_equal(native.compute()["prob_confusion"], r["prob_confusion"])
 
 
-def test_predict_probs_resizes_and_checks_output():
+def test_probs_batch_resizes_and_checks_output():
     x = torch.randn(2, 3, 12, 16)
-    probs = predict_batch(PixelNet(), x, size=(6, 8), out_size=(24, 32))
+    probs = _p(PixelNet()).probs_batch(x, size=(6, 8), out_size=(24, 32))
     assert probs.shape == (2, 6, 24, 32) and probs.min() >= 0 and probs.max() <= 1
-    same = predict_batch(PixelNet(), x)
+    same = _p(PixelNet()).probs_batch(x)
     torch.testing.assert_close(same, torch.sigmoid(PixelNet()(x)))
     depth = torch.randn(1, 4, 12, 16)
-    assert predict_batch(PixelNet(4), depth, size=(6, 8)).shape == (1, 6, 12, 16)
+    assert _p(PixelNet(4), 4).probs_batch(depth, size=(6, 8)).shape == (1, 6, 12, 16)
 
     class Wrong(nn.Module):
         def forward(self, x):
             return x[:, :2]
 
-    with pytest.raises(ValueError, match=r"expected \(2, 6, h, w\)"):
-        predict_batch(Wrong(), x)
+    with pytest.raises(PredictorError, match=r"expected \(2, 6, h, w\)"):
+        _p(Wrong()).probs_batch(x)
 
 
 def test_prediction_set_reads_npy_and_png(tiny_dataset, tmp_path):
