@@ -10,6 +10,7 @@ needs; random streams are reseeded from (seed, epoch, rank)), `metrics.json` (th
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import math
 import os
@@ -39,7 +40,7 @@ from gtd.render import RenderError
 from gtd.stats import dataset_stats, pos_weight
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 from gtd.transforms import default_normalization, eval_transforms, train_transforms
-from models import build_model, list_models, save_checkpoint
+from models import Predictor, build_model, list_models, predictor_from_model, save_checkpoint
 from train.config import NAMED_CONFIGS, TrainConfig
 
 
@@ -222,30 +223,49 @@ def train_one_epoch(
 
 @torch.inference_mode()
 def evaluate(
-    model: nn.Module,
-    data_loader: Iterable[dict[str, Any]],
-    device: torch.device,
+    predictor: Predictor,
+    data_loader: Iterable[list[dict[str, Any]]],
     *,
     thresholds: float | Sequence[float] = 0.5,
     show_progress: bool = True,
     keep_images: int = 0,
 ) -> tuple[MultiLabelMeter, list[dict[str, Tensor]]]:
-    """Run the model over a split; returns the meter (reduced across ranks) and a few predictions."""
-    model.eval()
+    """Run the model over a split; returns the meter (reduced across ranks) and a few predictions.
+
+    The loader yields lists of samples at their own resolution; the model runs through the
+    `models.Predictor` contract at the training size (`Predictor.probs_batch`, what gtd-eval and
+    every other consumer do) and is scored at the labels' resolution, so the checkpoint's metrics
+    are those `gtd-eval` reports for it.
+    """
+    predictor.module.eval()
+    device = torch.device(predictor.device)
     meter = MultiLabelMeter(NUM_CLASSES, thresholds=thresholds)
     kept: list[dict[str, Tensor]] = []
     for batch in tqdm(
         data_loader, desc="evaluate", disable=not show_progress, leave=False, dynamic_ncols=True
     ):
-        image = batch["image"].to(device, non_blocking=True)
-        probs = torch.sigmoid(model(image).float())  # (B, 6, H, W)
-        meter.update(probs, batch["masks"].to(device) > 0.5, batch["ignore"].to(device))
-        for j in range(min(keep_images - len(kept), image.shape[0])):
-            kept.append(
-                {"image": batch["image"][j], "masks": batch["masks"][j], "probs": probs[j].cpu()}
-            )
+        # same-size runs stack into one forward pass (a dataset may mix image sizes)
+        for _, run_items in itertools.groupby(batch, key=lambda it: tuple(it["image"].shape)):
+            group = list(run_items)
+            image = torch.stack([it["image"] for it in group]).to(device, non_blocking=True)
+            masks = torch.stack([it["masks"] for it in group]).to(device)
+            ignore = torch.stack([it["ignore"] for it in group]).to(device)
+            probs = predictor.probs_batch(image)  # (B, 6, H, W) at label resolution
+            meter.update(probs, masks > 0.5, ignore)
+            for j in range(min(keep_images - len(kept), image.shape[0])):
+                kept.append(
+                    {
+                        "image": group[j]["image"],
+                        "masks": group[j]["masks"],
+                        "probs": probs[j].cpu(),
+                    }
+                )
     meter.reduce_from_all_processes()
     return meter, kept
+
+
+def _as_list(batch: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    return batch
 
 
 def prediction_grid(
@@ -343,12 +363,11 @@ def build_loaders(
             use_depth=cfg.data.use_depth,
         ),
     )
+    # validation at the labels' own resolution: `evaluate` resizes through the Predictor
     val_set = GTDSegmentation(
         cfg.data.root,
         split=cfg.data.val_split,
-        transforms=eval_transforms(
-            (size[0], size[1]), normalization=normalization, use_depth=cfg.data.use_depth
-        ),
+        transforms=eval_transforms(None, normalization=normalization, use_depth=cfg.data.use_depth),
     )
     if len(train_set) // world_size < 2:  # BatchNorm needs two images per process and step
         raise DatasetError(
@@ -395,7 +414,9 @@ def build_loaders(
         )
     # every rank evaluates its own stride of the split without padding, so the reduced counts are exact
     val_part = Subset(val_set, list(range(rank, len(val_set), world_size)))
-    val_loader = DataLoader(val_part, batch_size=cfg.batch_size, shuffle=False, **common)
+    val_loader = DataLoader(
+        val_part, batch_size=cfg.batch_size, shuffle=False, collate_fn=_as_list, **common
+    )
     return train_loader, val_loader, generator
 
 
@@ -543,7 +564,17 @@ def _run(
         "config": to_dict(replace(cfg, out=str(out))),
         "normalization": normalization,
         "thresholds": [cfg.threshold] * NUM_CLASSES,
+        "input_size": list(cfg.data.size),
     }
+    predictor = predictor_from_model(
+        net,
+        name=cfg.model.name,
+        in_channels=in_channels,
+        normalization=normalization,
+        thresholds=cfg.threshold,
+        input_size=(int(cfg.data.size[0]), int(cfg.data.size[1])),
+        source=str(out),
+    )
     best_result: dict[str, Any] | None = None
     try:
         for epoch in range(start_epoch, cfg.epochs):
@@ -568,9 +599,8 @@ def _run(
             )
             loss = _all_mean(loss, device)
             meter, samples = evaluate(
-                net,
+                predictor,
                 val_loader,
-                device,
                 thresholds=cfg.threshold,
                 show_progress=is_main,
                 keep_images=cfg.log_images if is_main else 0,

@@ -233,3 +233,23 @@ def test_lr_schedules() -> None:
         TrainConfig, None, overrides=["epochs=10", "schedule.name=poly", "schedule.warmup_epochs=1"]
     )
     assert lr_factor(0, cfg=cfg, steps_per_epoch=10) == pytest.approx(0.01)
+
+
+def test_the_checkpoints_metrics_are_what_gtd_eval_reports(tiny_root: Path, tmp_path: Path) -> None:
+    """Training evaluates through the Predictor (training size in, label resolution out), so the
+    metrics stored with best.pt equal a gtd-eval run of the checkpoint on the same split."""
+    from eval.inference import evaluate_model
+    from eval.metrics import MultiLabelMeter
+    from models import load_predictor
+
+    out = tmp_path / "run"
+    run(_cfg(tiny_root, out, "epochs=1", "data.size=[24,32]"), config_name="test")
+    ckpt = torch.load(out / "best.pt", weights_only=True)
+    assert ckpt["input_size"] == [24, 32]
+    predictor = load_predictor(out / "best.pt")
+    assert predictor.input_size == (24, 32)
+    meter = MultiLabelMeter(thresholds=0.5)
+    n = evaluate_model(predictor, tiny_root, [meter], split="test", progress=False)
+    result = meter.compute()
+    assert n == 3 and result["num_pixels"] == 3 * 48 * 64  # scored at the labels' resolution
+    assert ckpt["metrics"]["mean_iou"] == pytest.approx(float(result["mean_iou"]), abs=1e-6)
