@@ -666,35 +666,33 @@ def load_preannotation(
     threshold: float | None = None,
     epsilon: float = 1.5,
 ) -> Preannotation:
-    """Load a `models` checkpoint for the pre-annotate button.
+    """Load a model (`models.load_predictor`: a checkpoint or a gtd-export folder) for the
+    pre-annotate button; it runs at the size it was trained at.
 
     Args:
-        device: torch device the model runs on.
-        threshold: one probability threshold for all grasp types; None uses the checkpoint's
+        device: where the model runs.
+        threshold: one probability threshold for all grasp types; None uses the model's
             per-class thresholds.
         epsilon: polygon simplification tolerance in pixels.
 
     Raises:
-        models.CheckpointError: the file is missing, unsafe or not a GTD checkpoint.
-        ValueError: a model that does not predict the six grasp types.
+        models.PredictorError: the file is missing, unsafe, not a GTD model, or a model that
+            does not predict the six grasp types (a ValueError naming the file).
     """
     import models
 
-    model, ckpt = models.load_checkpoint(checkpoint, map_location=device)
-    if list(ckpt["class_names"]) != [t.name for t in TAXONOMY]:
-        raise ValueError(
-            f"{checkpoint}: the model predicts {ckpt['class_names']}, not the six grasp types"
-        )
-    normalization = ckpt["normalization"]
+    predictor = models.load_predictor(checkpoint, device=device)
 
     def predict(image: np.ndarray, depth: np.ndarray | None) -> np.ndarray:
-        return models.predict_probs(model, image, normalization=normalization, depth=depth)
+        return predictor.probs(image, depth)
 
     return Preannotation(
         predictor=predict,
-        threshold=tuple(float(t) for t in ckpt["thresholds"]) if threshold is None else threshold,
+        threshold=tuple(float(t) for t in predictor.describe()["thresholds"])
+        if threshold is None
+        else threshold,
         epsilon=epsilon,
-        needs_depth=int(ckpt["in_channels"]) == 4,
+        needs_depth=predictor.in_channels == 4,
     )
 
 
@@ -761,7 +759,7 @@ def main(argv: list[str] | None = None) -> int:
                     threshold=args.threshold,
                     epsilon=args.epsilon,
                 )
-            except ValueError as e:  # models.CheckpointError and foreign class lists
+            except ValueError as e:  # models.PredictorError names the file
                 raise DatasetError(
                     args.checkpoint, str(e).removeprefix(f"{args.checkpoint}: ")
                 ) from None
