@@ -1,14 +1,27 @@
-"""Benchmark: per-stage times of `gtd-analyze` on a 640x480 frame with the fast network, and the
-two Mean Shift implementations.
+"""Benchmark: `gtd-analyze` per 640x480 frame, the fast path against today's native-size path and
+the paper's 29.22 s, plus start-up and the two Mean Shift implementations.
 
-    python bench/bench_analyze.py [--repeats 5] [--threads 2] [--model lraspp_mobilenet_v3]
+    python bench/bench_analyze.py [--repeats 3] [--threads 2] [--model lraspp_mobilenet_v3]
 
-Runs the real command (`sim_check.analyze.run`, checkpoint written by `models.save_checkpoint`
-with random weights: timing does not depend on them) on a reference photo (a synthetic frame if
-shared/ is absent), for both saliency modes, and prints the median of every stage, the per-frame
-time (saliency + ROI + network + Ω analysis; the paper: 29.22 s) and the whole command. Then it
-times Ω with scikit-learn's MeanShift (weights as repetitions) against our weighted Mean Shift on
-the same maps, the baseline measured in the same run.
+Runs the real command (`sim_check.analyze.run`, one process, a batch of frames: the five reference
+photos of shared/reference/vocus2 resized to 640x480, or synthetic frames if shared/ is absent)
+with a checkpoint of the fast model (random weights, recorded training size 160x120, the
+quickstart recipe's; timing does not depend on the weights) in four settings, alternated per
+repeat so that every setting shares the machine's load:
+
+- today: the network at the frame's native size, exact saliency, all six types clustered and the
+  figure (what `gtd-analyze --checkpoint` did before the Predictor);
+- today + fast saliency;
+- fast: the network at its training size (the default now), fast saliency, s* clustered only
+  (`--no-figure`);
+- fast + figure: the same with the six types clustered and analysis.png drawn.
+
+Per frame = saliency + ROI + network + Ω analysis (the paper's 29.22 s); medians over all frames
+and repeats, wall time in the command and CPU time (all threads) of the same pipeline
+(`analyze_image`): on an idle machine a compute-bound frame's wall time is at most its CPU time,
+and the CPU time is far less inflated by other jobs on a shared machine. Then the start-up of a saliency-only command (a fresh interpreter, median of
+`--repeats`) beside the import time of torch + scipy.spatial that it no longer pays, and
+scikit-learn's MeanShift (weights as repetitions) against our weighted Mean Shift on the same maps.
 """
 
 from __future__ import annotations
@@ -16,6 +29,7 @@ from __future__ import annotations
 import argparse
 import os
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -23,84 +37,177 @@ from pathlib import Path
 
 os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
+import cv2
 import numpy as np
 import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import models
 from gtd.io import read_image, write_png
-from sim_check.analysis import analyse_roi
-from sim_check.analyze import build_parser, network_from_checkpoint, network_probs, run
+from sim_check.analysis import analyse_roi, analyze_image
+from sim_check.analyze import build_parser, run
 from sim_check.saliency import saliency_map, salient_regions
 
-REF = Path(__file__).resolve().parents[2] / "shared" / "reference" / "vocus2"
-PAPER_S = {"roi": 1.8, "network": 24.18, "total": 29.22}
+ROOT = Path(__file__).resolve().parents[1]
+REF = ROOT.parent / "shared" / "reference" / "vocus2" / "images"
+PAPER_S = 29.22
+TARGET_S = 0.1
+TRAIN_SIZE = (120, 160)  # (h, w): the quickstart recipe's data.size
+SETTINGS = {
+    "today": ["--size", "native", "--saliency", "exact"],
+    "today + fast saliency": ["--size", "native", "--saliency", "fast"],
+    "fast": ["--saliency", "fast", "--no-figure"],
+    "fast + figure": ["--saliency", "fast"],
+}
+STAGES = ("saliency", "roi", "network", "analysis")
+
+
+def _frames(folder: Path) -> None:
+    folder.mkdir()
+    photos = sorted(REF.glob("*.png"))
+    if photos:
+        for p in photos:
+            write_png(
+                folder / p.name, cv2.resize(read_image(p), (640, 480), interpolation=cv2.INTER_AREA)
+            )
+        return
+    rng = np.random.default_rng(0)
+    for k in range(5):
+        frame = np.full((480, 640, 3), 110, np.uint8)
+        x, y = rng.integers(50, 400), rng.integers(50, 250)
+        frame[y : y + 150, x : x + 130] = rng.integers(150, 255, 3, dtype=np.uint8)
+        write_png(folder / f"frame{k}.png", frame)
+
+
+def _startup(image: Path, out: Path, repeats: int) -> tuple[float, float]:
+    cmd = [
+        sys.executable,
+        "-m",
+        "sim_check.analyze",
+        str(image),
+        "--saliency",
+        "fast",
+        "--out",
+        str(out),
+    ]
+    env = {**os.environ, "OMP_WAIT_POLICY": "PASSIVE"}
+    walls, imports = [], []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        subprocess.run(cmd, check=True, cwd=ROOT, env=env, capture_output=True)
+        walls.append(time.perf_counter() - t)
+        t = time.perf_counter()
+        subprocess.run([sys.executable, "-c", "import torch, scipy.spatial"], check=True, env=env)
+        imports.append(time.perf_counter() - t)
+    return statistics.median(walls), statistics.median(imports)
 
 
 def main() -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--repeats", type=int, default=5)
-    p.add_argument("--threads", type=int, default=2, help="torch threads (default 2)")
+    p.add_argument("--repeats", type=int, default=3)
+    p.add_argument("--threads", type=int, default=2, help="network threads (default 2)")
     p.add_argument(
         "--model", default="lraspp_mobilenet_v3", help="a fast model of models.list_models()"
     )
-    p.add_argument("--image", help="640x480 RGB image (default: the reference coffee photo)")
     args = p.parse_args()
     torch.set_num_threads(args.threads)
     if args.model not in models.list_models():
         print(
             f"error: unknown model {args.model!r}; expected one of {', '.join(models.list_models())}"
         )
-        return 1
-
-    with tempfile.TemporaryDirectory() as tmp:
-        image_path = Path(args.image) if args.image else REF / "images" / "coffee.png"
-        if not image_path.is_file():
-            image_path = Path(tmp) / "frame.png"
-            rng = np.random.default_rng(0)
-            frame = np.full((480, 640, 3), 110, np.uint8)
-            frame[150:300, 200:330] = rng.integers(150, 255, 3, dtype=np.uint8)
-            write_png(image_path, frame)
-        ckpt = Path(tmp) / "fast.pt"
+        return 2
+    load0 = os.getloadavg()
+    with tempfile.TemporaryDirectory() as tmp_name:
+        tmp = Path(tmp_name)
+        frames = tmp / "frames"
+        _frames(frames)
+        ckpt = tmp / "fast.pt"
         torch.manual_seed(0)
         models.save_checkpoint(
-            ckpt, model=models.build_model(args.model), model_name=args.model, model_kwargs={}
+            ckpt,
+            model=models.build_model(args.model),
+            model_name=args.model,
+            model_kwargs={},
+            input_size=TRAIN_SIZE,
         )
-        image = read_image(image_path)
+        n = len(list(frames.iterdir()))
         print(
-            f"{image_path.name} {image.shape[1]}x{image.shape[0]}, model {args.model} (random weights), "
-            f"torch {torch.__version__} with {args.threads} thread(s), median of {args.repeats} runs"
+            f"{n} frames 640x480 ({'reference photos' if REF.is_dir() else 'synthetic'}), model {args.model} "
+            f"(random weights, trained size {TRAIN_SIZE[1]}x{TRAIN_SIZE[0]}), torch {torch.__version__}, "
+            f"{args.threads} network thread(s), {os.cpu_count()} CPUs, load average {load0[0]:.1f}; "
+            f"{args.repeats} repeats, settings alternated"
+        )
+        parsed = {
+            name: build_parser().parse_args(
+                [str(frames), "--checkpoint", str(ckpt), *extra, "--out", str(tmp / f"out{k}")]
+            )
+            for k, (name, extra) in enumerate(SETTINGS.items())
+        }
+        for ns in parsed.values():  # warm-up: imports, first calls
+            run(ns)
+        reports: dict[str, list[dict]] = {name: [] for name in SETTINGS}
+        for _ in range(args.repeats):
+            for name, ns in parsed.items():
+                reports[name] += run(ns)["reports"]
+        med = {
+            name: {
+                **{s: statistics.median(r["timings_s"].get(s, 0.0) for r in rs) for s in STAGES},
+                "frame": statistics.median(r["frame_s"] for r in rs),
+            }
+            for name, rs in reports.items()
+        }
+        # CPU time of the same per-frame pipeline (`analyze_image`, all threads of this process):
+        # on an idle machine a compute-bound frame's wall time is at most its CPU time, and
+        # other jobs inflate CPU time far less than wall time
+        predictor = models.load_predictor(ckpt)
+        images = [read_image(f) for f in sorted(frames.iterdir())]
+        cpu: dict[str, list[float]] = {name: [] for name in SETTINGS}
+        for _ in range(args.repeats):
+            for name, ns in parsed.items():
+                for image in images:
+                    c0 = time.process_time()
+                    analyze_image(
+                        image,
+                        predictor=predictor,
+                        mode=ns.saliency,
+                        size=ns.size,
+                        all_types=not ns.no_figure,
+                    )
+                    cpu[name].append(time.process_time() - c0)
+        for name in SETTINGS:
+            med[name]["cpu"] = statistics.median(cpu[name])
+        base = med["today"]["frame"]
+        print(
+            "\n| setting | saliency | ROI | network | Ω analysis | per frame (wall) | CPU per frame "
+            "| today / this (wall) | paper / this (wall) |"
+        )
+        print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+        for name, m in med.items():
+            cells = " | ".join(f"{1000 * m[s]:.0f} ms" for s in STAGES)
+            print(
+                f"| {name} | {cells} | **{1000 * m['frame']:.0f} ms** | {1000 * m['cpu']:.0f} ms | "
+                f"{base / m['frame']:.1f}x | {PAPER_S / m['frame']:.0f}x |"
+            )
+        fast, fast_cpu = med["fast"]["frame"], med["fast"]["cpu"]
+        print(
+            f"\nfast path: {1000 * fast:.0f} ms wall per frame, {1000 * fast_cpu:.0f} ms CPU (target <= "
+            f"{1000 * TARGET_S:.0f} ms on 2 cores: wall {'met' if fast <= TARGET_S else 'NOT met'}, CPU "
+            f"{'met' if fast_cpu <= TARGET_S else 'NOT met'}); {base / fast:.1f}x faster than today's "
+            f"native-size path ({1000 * base:.0f} ms), {PAPER_S / fast:.0f}x faster than the paper's {PAPER_S} s"
         )
 
-        for mode in ("exact", "fast"):
-            argv = [
-                str(image_path),
-                "--checkpoint",
-                str(ckpt),
-                "--saliency",
-                mode,
-                "--out",
-                str(Path(tmp) / mode),
-            ]
-            args_ns = build_parser().parse_args(argv)
-            run(args_ns)  # warm up (first torch call, imports)
-            reports = [run(args_ns) for _ in range(args.repeats)]
-            stages = list(reports[0]["timings_s"])
-            med = {k: statistics.median(r["timings_s"][k] for r in reports) for k in stages}
-            frame = statistics.median(r["frame_s"] for r in reports)
-            total = statistics.median(r["total_s"] for r in reports)
-            print(
-                f"\nsaliency {mode}: " + ", ".join(f"{k} {1000 * v:.0f} ms" for k, v in med.items())
-            )
-            print(
-                f"  per frame (saliency + roi + network + analysis) {1000 * frame:.0f} ms, whole command "
-                f"{1000 * total:.0f} ms; paper {PAPER_S['total']} s per frame -> {PAPER_S['total'] / frame:.0f}x, "
-                f"target: well under 1 s"
-            )
+        wall, imports = _startup(
+            frames / sorted(os.listdir(frames))[0], tmp / "startup", args.repeats
+        )
+        print(
+            f"\nstart-up: a saliency-only `python -m sim_check.analyze IMAGE --saliency fast` takes "
+            f"{wall:.2f} s wall in a fresh interpreter (median of {args.repeats}); importing torch + "
+            f"scipy.spatial alone takes {imports:.2f} s, which it no longer pays"
+        )
 
         # Mean Shift: scikit-learn (baseline) vs our weighted implementation, same maps and ROI
-        network = network_from_checkpoint(ckpt)
-        probs = network_probs(network, image)
+        image = images[0]
+        probs = predictor.probs(image)
         roi = salient_regions(saliency_map(image, mode="fast"))[0].roi
         yy, xx = np.mgrid[: image.shape[0], : image.shape[1]]
         x, y, w, h = roi
@@ -110,8 +217,7 @@ def main() -> int:
         cases = {"network maps": probs, "a blob per type": np.repeat(blob[None], 6, axis=0)}
         print(f"\nMean Shift in ROI {roi} (x, y, w, h), all six types clustered:")
         for label, maps in cases.items():
-            times = {}
-            points = {}
+            times, points = {}, {}
             for method in ("sklearn", "weighted"):
                 ts = []
                 for _ in range(args.repeats):
@@ -122,8 +228,11 @@ def main() -> int:
                 points[method] = omega.point
             print(
                 f"  {label}: sklearn {1000 * times['sklearn']:.0f} ms, weighted {1000 * times['weighted']:.0f} ms "
-                f"({times['sklearn'] / times['weighted']:.1f}x faster); p sklearn {points['sklearn']}, weighted {points['weighted']}"
+                f"({times['sklearn'] / times['weighted']:.1f}x faster); p sklearn {points['sklearn']}, "
+                f"weighted {points['weighted']}"
             )
+    load1 = os.getloadavg()
+    print(f"\nload average at the start {load0[0]:.1f}, at the end {load1[0]:.1f}")
     return 0
 
 
