@@ -116,11 +116,6 @@ def read_thresholds_file(path: str | Path, *, model_name: str | None = None) -> 
         data = entry
     if isinstance(data, dict) and "per_class" in data:
         data = {k: v.get("threshold") for k, v in data["per_class"].items()}
-    if isinstance(data, dict):
-        missing = [t for t in GRASP_TYPES if t not in data]
-        if missing:
-            raise EvalError(f"{path}: no threshold for {', '.join(missing)}")
-        data = [data[t] for t in GRASP_TYPES]
     try:
         return resolve_thresholds(data)
     except (TypeError, ValueError) as e:

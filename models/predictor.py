@@ -161,7 +161,8 @@ class Predictor:
             )
         try:
             self.normalization = check_normalization(normalization, in_channels=in_channels)
-            self.thresholds = resolve_thresholds(thresholds).astype(np.float32)
+            stored = resolve_thresholds(thresholds)
+            self.thresholds = stored.astype(np.float32)
         except ValueError as exc:
             raise PredictorError(source, str(exc)) from None
         if input_size is not None and (len(input_size) != 2 or min(input_size) < 1):
@@ -175,6 +176,7 @@ class Predictor:
         self.device = device
         self.fixed_size = fixed_size
         self._runner = runner
+        self._stored_thresholds = [float(t) for t in stored]  # as written, for reports
         self._mean = np.asarray(self.normalization["mean"], np.float32)[:, None, None]
         self._std = np.asarray(self.normalization["std"], np.float32)[:, None, None]
 
@@ -196,7 +198,7 @@ class Predictor:
         return self._runner
 
     def describe(self) -> dict[str, Any]:
-        """JSON-safe summary for reports."""
+        """JSON-safe summary for reports (thresholds as stored, not rounded to float32)."""
         return {
             "model_name": self.name,
             "backend": self.backend,
@@ -204,7 +206,7 @@ class Predictor:
             "in_channels": self.in_channels,
             "input_size": None if self.input_size is None else list(self.input_size),
             "device": self.device,
-            "thresholds": [float(t) for t in self.thresholds],
+            "thresholds": list(self._stored_thresholds),
         }
 
     # ------------------------------------------------------------------ preprocessing and size
