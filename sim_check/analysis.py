@@ -593,7 +593,12 @@ def analyze_image(
     if probs is not None:
         omegas = tuple(
             analyse_roi(
-                probs, box, thresholds=thr.tolist(), bandwidth=bandwidth, method=method, all_types=all_types
+                probs,
+                box,
+                thresholds=thr.tolist(),
+                bandwidth=bandwidth,
+                method=method,
+                all_types=all_types,
             )
             for box in boxes
         )

@@ -31,7 +31,7 @@ from gtd.objects import OBJECTS
 if TYPE_CHECKING:
     from models.predictor import Predictor
     from sim_check.analysis import Omega
-    from sim_check.scene import Scene
+    from sim_check.scene import TrialScene
 
 VISION_FIELDS = (
     "object",
@@ -48,7 +48,7 @@ Placement = Callable[[int, str, int], tuple[tuple[float, float], float]]
 
 
 def oracle_omega(
-    frame: dict[str, np.ndarray], scene: Scene, *, saliency: np.ndarray, mode: str = "fast"
+    frame: dict[str, np.ndarray], scene: TrialScene, *, saliency: np.ndarray, mode: str = "fast"
 ) -> Omega:
     """Ω of the ground-truth maps of a rendered frame, in the ROI of `saliency`."""
     from sim_check.analysis import analyze_image
@@ -59,7 +59,7 @@ def oracle_omega(
 
 
 def compare_frame(
-    frame: dict[str, np.ndarray], scene: Scene, predictor: Predictor, *, mode: str = "fast"
+    frame: dict[str, np.ndarray], scene: TrialScene, predictor: Predictor, *, mode: str = "fast"
 ) -> dict[str, Any]:
     """The model's Ω against the oracle's on one frame (same ROI).
 
@@ -69,14 +69,13 @@ def compare_frame(
     """
     from sim_check.analysis import analyze_image
     from sim_check.saliency import saliency_map
-    from sim_check.scene import backproject
 
     sal = saliency_map(frame["image"], mode=mode)  # type: ignore[arg-type]
     ours = analyze_image(
         frame["image"], predictor=predictor, depth=frame["depth"], saliency=sal
     ).omegas[0]
     truth = oracle_omega(frame, scene, saliency=sal, mode=mode)
-    points = backproject(frame["depth"], np.array([ours.point, truth.point]), scene.camera)
+    points = scene.camera.backproject(frame["depth"], np.array([ours.point, truth.point]))
     error = float(np.linalg.norm(points[0] - points[1])) * 1000.0
     on_object = np.isin(frame["geom"], np.asarray(scene.object_geoms))
     x, y, w, h = ours.roi
@@ -105,11 +104,11 @@ def vision_trial(
 ) -> dict[str, Any]:
     """Render a trial's frame as the experiment does (same scene, same reset) and compare."""
     from sim_check.hands import get_hand
-    from sim_check.scene import Camera, Scene, SceneRenderer
+    from sim_check.scene import TrialRenderer, TrialScene, trial_camera
 
-    camera = Camera(width=width, height=height)
-    scene = Scene(get_hand(hand), OBJECTS[obj], xy=xy, yaw=yaw, camera=camera)
-    renderer = SceneRenderer(scene)
+    camera = trial_camera(width=width, height=height)
+    scene = TrialScene(get_hand(hand), OBJECTS[obj], xy=xy, yaw=yaw, camera=camera)
+    renderer = TrialRenderer(scene)
     try:
         scene.reset()
         frame = renderer.render()

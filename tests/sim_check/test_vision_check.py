@@ -33,17 +33,17 @@ class _Stub:
 @pytest.fixture(scope="module")
 def frame_and_scene() -> tuple[dict[str, np.ndarray], Any]:
     from sim_check.hands import get_hand
-    from sim_check.scene import Camera, Scene, SceneRenderer
+    from sim_check.scene import TrialRenderer, TrialScene, trial_camera
 
     xy, yaw = placement(3, "tomato_soup_can", 0)
-    scene = Scene(
+    scene = TrialScene(
         get_hand("gripper"),
         OBJECTS["tomato_soup_can"],
         xy=xy,
         yaw=yaw,
-        camera=Camera(width=320, height=240),
+        camera=trial_camera(width=320, height=240),
     )
-    renderer = SceneRenderer(scene)
+    renderer = TrialRenderer(scene)
     try:
         scene.reset()
         frame = renderer.render()

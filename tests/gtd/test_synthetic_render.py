@@ -1,26 +1,19 @@
-"""Tests for gtd.render: exact masks from segmentation, determinism, geometry, physics sanity."""
+"""Tests for gtd.synthetic_scene and gtd.synthetic_render: exact masks, determinism, geometry, physics."""
 
 import dataclasses
-import math
 
 import mujoco
 import numpy as np
 import pytest
 
-from gtd.labelme import doc_masks
+from gtd.camera import Camera
 from gtd.objects import OBJECTS, part_grasp_bits
-from gtd.render import (
-    SYSTEM_PACKAGES,
+from gtd.synthetic_render import SyntheticRenderer
+from gtd.synthetic_scene import (
     Look,
     Placement,
-    RenderError,
     SceneConfig,
-    SceneRenderer,
-    choose_backend,
     intrinsics,
-    labelme_from_masks,
-    look_at_quat,
-    masks_from_geom_ids,
     sample_rng,
     sample_scene,
 )
@@ -31,13 +24,13 @@ TINY = SceneConfig(width=64, height=48)
 
 @pytest.fixture(scope="module")
 def tiny():
-    with SceneRenderer(TINY) as r:
+    with SyntheticRenderer(TINY) as r:
         yield r
 
 
 @pytest.fixture(scope="module")
 def small():
-    with SceneRenderer(SceneConfig(width=160, height=120)) as r:
+    with SyntheticRenderer(SceneConfig(width=160, height=120)) as r:
         yield r
 
 
@@ -126,13 +119,13 @@ def test_every_object_renders_with_its_labels(small, name):
         rgba={p.name: (0.8, 0.5, 0.3, 1.0) for p in spec.parts},
         look=Look(-1, 1.0, 0.2, 0.2),
     )
-    cam = np.array([0.3, -0.3, 0.45])
     scene = dataclasses.replace(
         base,
         placements=(placement,),
         distractors=(),
-        camera_pos=tuple(cam),
-        camera_quat=look_at_quat(cam, np.array([0.0, 0.0, 0.03])),
+        camera=dataclasses.replace(
+            base.camera, **_pose(Camera.look_at((0.3, -0.3, 0.45), (0.0, 0.0, 0.03)))
+        ),
     )
     s = small.render_scene(scene)
     allowed = 0
@@ -144,6 +137,10 @@ def test_every_object_renders_with_its_labels(small, name):
             seen |= 1 << k
     assert seen != 0 and seen & ~allowed == 0
     assert s.masks.any(axis=0).sum() >= 20
+
+
+def _pose(camera):
+    return {"pos": camera.pos, "forward": camera.forward, "roll": camera.roll}
 
 
 def test_depth_and_intrinsics_back_project_onto_the_table(small):
@@ -158,9 +155,12 @@ def test_depth_and_intrinsics_back_project_onto_the_table(small):
     z = s.depth[rows, cols].astype(np.float64)
     cam_xyz = np.stack([(cols - k["cx"]) / k["fx"] * z, -(rows - k["cy"]) / k["fy"] * z, -z])
     rot = np.zeros(9)
-    mujoco.mju_quat2Mat(rot, np.asarray(s.scene.camera_quat, np.float64))
-    world = rot.reshape(3, 3) @ cam_xyz + np.asarray(s.scene.camera_pos)[:, None]
+    mujoco.mju_quat2Mat(rot, np.asarray(s.scene.camera.quat, np.float64))
+    world = rot.reshape(3, 3) @ cam_xyz + np.asarray(s.scene.camera.pos)[:, None]
     np.testing.assert_allclose(world[2], 0.0, atol=1e-5)
+    # the scene's own Camera back-projects the same way
+    points = s.scene.camera.backproject(s.depth, np.stack([cols, rows], axis=1))
+    np.testing.assert_allclose(points, world.T, atol=1e-9)
 
 
 def test_intrinsics_follow_fovy():
@@ -195,7 +195,7 @@ def test_scenes_vary_and_respect_the_config():
         assert 1 <= len(s.placements) <= 2 and not s.distractors
         assert {p.object for p in s.placements} <= {"mug", "banana"}
         assert len({p.instance for p in s.placements}) == len(s.placements)
-    assert len({s.camera_pos for s in scenes}) == 30
+    assert len({s.camera.pos for s in scenes}) == 30
     assert any(s.shadows for s in scenes) and not all(s.shadows for s in scenes)
 
 
@@ -206,50 +206,3 @@ def test_config_is_validated():
         SceneConfig(min_objects=3, max_objects=2)
     with pytest.raises(ValueError, match="too small"):
         SceneConfig(width=4)
-
-
-def test_masks_from_geom_ids_on_a_hand_made_image():
-    ids = np.array([[-1, 0, 1], [2, 2, -1]])
-    bits = np.array([0b000001, 0b101000, 0], np.uint8)
-    masks = masks_from_geom_ids(ids, bits)
-    assert masks.shape == (NUM_CLASSES, 2, 3)
-    np.testing.assert_array_equal(masks[0], [[0, 1, 0], [0, 0, 0]])
-    np.testing.assert_array_equal(masks[3], [[0, 0, 1], [0, 0, 0]])
-    np.testing.assert_array_equal(masks[5], [[0, 0, 1], [0, 0, 0]])
-    assert masks.sum() == 3
-    np.testing.assert_array_equal(ids, [[-1, 0, 1], [2, 2, -1]])  # input untouched
-
-
-def test_labelme_polygons_trace_the_masks():
-    masks = np.zeros((NUM_CLASSES, 30, 40), bool)
-    masks[0, 5:20, 5:25] = True
-    masks[4, 10:28, 15:35] = True  # overlaps type 0
-    doc = labelme_from_masks(masks, image_path="../images/x.png", extra={"note": 1})
-    assert {s.label for s in doc.shapes} == {"large_wrap", "precision"}
-    assert doc.extra["note"] == 1 and (doc.image_height, doc.image_width) == (30, 40)
-    back = doc_masks(doc)
-    for k in (0, 4):
-        inter = (back[k] & masks[k]).sum()
-        assert inter / (back[k] | masks[k]).sum() > 0.95
-
-
-def test_backend_choice_falls_back_and_explains_failure():
-    assert (
-        choose_backend(["egl", "osmesa"], probe=lambda b: None if b == "osmesa" else "no display")
-        == "osmesa"
-    )
-    with pytest.raises(RenderError) as err:
-        choose_backend(["egl", "osmesa"], probe=lambda b: f"{b} missing")
-    message = str(err.value)
-    assert "egl: egl missing" in message and "osmesa: osmesa missing" in message
-    for pkg in SYSTEM_PACKAGES.values():
-        assert pkg in message
-
-
-def test_look_at_points_the_camera_axis_at_the_target():
-    pos, target = np.array([1.0, -2.0, 1.5]), np.array([0.1, 0.2, 0.0])
-    rot = np.zeros(9)
-    mujoco.mju_quat2Mat(rot, np.asarray(look_at_quat(pos, target, roll=0.3), np.float64))
-    forward = -rot.reshape(3, 3)[:, 2]
-    np.testing.assert_allclose(forward, (target - pos) / np.linalg.norm(target - pos), atol=1e-12)
-    assert math.isclose(np.linalg.det(rot.reshape(3, 3)), 1.0, rel_tol=1e-9)
