@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -79,27 +80,31 @@ def _frames(folder: Path) -> None:
         write_png(folder / f"frame{k}.png", frame)
 
 
-def _startup(image: Path, out: Path, repeats: int) -> tuple[float, float]:
-    cmd = [
-        sys.executable,
-        "-m",
-        "sim_check.analyze",
-        str(image),
-        "--saliency",
-        "fast",
-        "--out",
-        str(out),
-    ]
+def _child_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def _timed(cmd: list[str], env: dict[str, str]) -> tuple[float, float]:
+    """(wall, CPU) seconds of a command in a fresh interpreter."""
+    c, t = _child_cpu(), time.perf_counter()
+    subprocess.run(cmd, check=True, cwd=ROOT, env=env, capture_output=True)
+    return time.perf_counter() - t, _child_cpu() - c
+
+
+def _startup(image: Path, out: Path, repeats: int) -> dict[str, tuple[float, float]]:
+    """Median (wall, CPU) of a saliency-only command and of importing torch + scipy.spatial."""
+    cmd = [sys.executable, "-m", "sim_check.analyze", str(image), "--saliency", "fast"]
+    heavy = [sys.executable, "-c", "import torch, scipy.spatial"]
     env = {**os.environ, "OMP_WAIT_POLICY": "PASSIVE"}
-    walls, imports = [], []
+    runs: dict[str, list[tuple[float, float]]] = {"command": [], "imports": []}
     for _ in range(repeats):
-        t = time.perf_counter()
-        subprocess.run(cmd, check=True, cwd=ROOT, env=env, capture_output=True)
-        walls.append(time.perf_counter() - t)
-        t = time.perf_counter()
-        subprocess.run([sys.executable, "-c", "import torch, scipy.spatial"], check=True, env=env)
-        imports.append(time.perf_counter() - t)
-    return statistics.median(walls), statistics.median(imports)
+        runs["command"].append(_timed([*cmd, "--out", str(out)], env))
+        runs["imports"].append(_timed(heavy, env))
+    return {
+        k: (statistics.median(w for w, _ in v), statistics.median(c for _, c in v))
+        for k, v in runs.items()
+    }
 
 
 def main() -> int:
@@ -196,13 +201,13 @@ def main() -> int:
             f"native-size path ({1000 * base:.0f} ms), {PAPER_S / fast:.0f}x faster than the paper's {PAPER_S} s"
         )
 
-        wall, imports = _startup(
-            frames / sorted(os.listdir(frames))[0], tmp / "startup", args.repeats
-        )
+        up = _startup(frames / sorted(os.listdir(frames))[0], tmp / "startup", args.repeats)
+        (wall, cpu_s), (imp_wall, imp_cpu) = up["command"], up["imports"]
         print(
-            f"\nstart-up: a saliency-only `python -m sim_check.analyze IMAGE --saliency fast` takes "
-            f"{wall:.2f} s wall in a fresh interpreter (median of {args.repeats}); importing torch + "
-            f"scipy.spatial alone takes {imports:.2f} s, which it no longer pays"
+            f"\nstart-up: a saliency-only `python -m sim_check.analyze IMAGE --saliency fast` (fresh "
+            f"interpreter, whole command incl. saliency, figure and writing; median of {args.repeats}) "
+            f"takes {wall:.2f} s wall, {cpu_s:.2f} s CPU; importing torch + scipy.spatial alone takes "
+            f"{imp_wall:.2f} s wall, {imp_cpu:.2f} s CPU, which it no longer pays"
         )
 
         # Mean Shift: scikit-learn (baseline) vs our weighted implementation, same maps and ROI
