@@ -3,7 +3,7 @@ the paper's 29.22 s, plus start-up and the two Mean Shift implementations.
 
     python bench/bench_analyze.py [--repeats 3] [--threads 2] [--model lraspp_mobilenet_v3]
 
-Runs the real command (`sim_check.analyze.run`, one process, a batch of frames: the five reference
+Runs the real command (`sim_check.vision.analyze.run`, one process, a batch of frames: the five reference
 photos of shared/reference/vocus2 resized to 640x480, or synthetic frames if shared/ is absent)
 with a checkpoint of the fast model (random weights, recorded training size 160x120, the
 quickstart recipe's; timing does not depend on the weights) in four settings, alternated per
@@ -45,9 +45,9 @@ import torch
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import models
 from gtd.io import read_image, write_png
-from sim_check.analysis import analyse_roi, analyze_image
-from sim_check.analyze import build_parser, run
-from sim_check.saliency import saliency_map, salient_regions
+from sim_check.vision.analysis import analyse_roi, analyze_image
+from sim_check.vision.analyze import build_parser, run
+from sim_check.vision.saliency import saliency_map, salient_regions
 
 ROOT = Path(__file__).resolve().parents[1]
 REF = ROOT.parent / "shared" / "reference" / "vocus2" / "images"
@@ -94,7 +94,7 @@ def _timed(cmd: list[str], env: dict[str, str]) -> tuple[float, float]:
 
 def _startup(image: Path, out: Path, repeats: int) -> dict[str, tuple[float, float]]:
     """Median (wall, CPU) of a saliency-only command and of importing torch + scipy.spatial."""
-    cmd = [sys.executable, "-m", "sim_check.analyze", str(image), "--saliency", "fast"]
+    cmd = [sys.executable, "-m", "sim_check.vision.analyze", str(image), "--saliency", "fast"]
     heavy = [sys.executable, "-c", "import torch, scipy.spatial"]
     env = {**os.environ, "OMP_WAIT_POLICY": "PASSIVE"}
     runs: dict[str, list[tuple[float, float]]] = {"command": [], "imports": []}
@@ -204,7 +204,7 @@ def main() -> int:
         up = _startup(frames / sorted(os.listdir(frames))[0], tmp / "startup", args.repeats)
         (wall, cpu_s), (imp_wall, imp_cpu) = up["command"], up["imports"]
         print(
-            f"\nstart-up: a saliency-only `python -m sim_check.analyze IMAGE --saliency fast` (fresh "
+            f"\nstart-up: a saliency-only `python -m sim_check.vision.analyze IMAGE --saliency fast` (fresh "
             f"interpreter, whole command incl. saliency, figure and writing; median of {args.repeats}) "
             f"takes {wall:.2f} s wall, {cpu_s:.2f} s CPU; importing torch + scipy.spatial alone takes "
             f"{imp_wall:.2f} s wall, {imp_cpu:.2f} s CPU, which it no longer pays"

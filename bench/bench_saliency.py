@@ -25,7 +25,7 @@ import cv2
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from sim_check.saliency import preset, saliency_map
+from sim_check.vision.saliency import preset, saliency_map
 
 REF = Path(__file__).resolve().parents[2] / "shared" / "reference" / "vocus2"
 CONFIGS = {"default": "default", "coffee_cfg": "coffee"}

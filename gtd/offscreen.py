@@ -4,7 +4,7 @@
 geom ids (MuJoCo's segmentation rendering, one geom per pixel); `masks_from_geom_ids` turns geom ids
 into grasp-type masks. Multisampling should be off in the model (`offsamples="0"`) so RGB, depth and
 segmentation agree pixel for pixel. Both the synthetic-data renderer (`gtd.synthetic_render`) and the
-grasping trial (`sim_check.scene`) render through it.
+grasping trial (`sim_check.grasp.scene`) render through it.
 
 Offscreen OpenGL: EGL (Mesa llvmpipe on a CPU) first, OSMesa second, chosen by probing each in a
 subprocess the first time a renderer is made (a process cannot switch PyOpenGL platforms once one is

@@ -83,9 +83,9 @@ Row = dict[str, Any]
 
 if TYPE_CHECKING:
     from models.predictor import Predictor
-    from sim_check.analysis import Omega
-    from sim_check.planner import PlanResult
-    from sim_check.scene import TrialRenderer, TrialScene
+    from sim_check.grasp.planner import PlanResult
+    from sim_check.grasp.scene import TrialRenderer, TrialScene
+    from sim_check.vision.analysis import Omega
 
 
 class ExperimentError(ValueError):
@@ -144,7 +144,7 @@ def _probs(
 ) -> tuple[np.ndarray, list[float] | None]:
     """Grasp-type maps of a frame and their thresholds: the model's (at its training size), or
     ground truth if None."""
-    from sim_check.scene import oracle_masks
+    from sim_check.grasp.scene import oracle_masks
 
     if predictor is None:
         return oracle_masks(frame["geom"], scene).astype(np.float32), None
@@ -165,11 +165,11 @@ def run_trial(spec: TrialSpec) -> list[Row]:
     Returns:
         two result rows (prior, baseline) with the `FIELDS` keys.
     """
-    from sim_check.analysis import visual_analysis
-    from sim_check.baseline import plan_baseline
-    from sim_check.hands import get_hand
-    from sim_check.planner import AttemptConfig, plan_from_prior
-    from sim_check.scene import TrialRenderer, TrialScene, trial_camera
+    from sim_check.grasp.baseline import plan_baseline
+    from sim_check.grasp.hands import get_hand
+    from sim_check.grasp.planner import AttemptConfig, plan_from_prior
+    from sim_check.grasp.scene import TrialRenderer, TrialScene, trial_camera
+    from sim_check.vision.analysis import visual_analysis
     from sim_check.vision_check import oracle_omega
 
     config = AttemptConfig(push_k=spec.push_k)
@@ -260,7 +260,7 @@ def _snapshot(
     """PNG: the frame with Ω's ROI and point, then each method's first feasible grasp, lifted."""
     import cv2
 
-    from sim_check.planner import execute
+    from sim_check.grasp.planner import execute
 
     panels = []
     pic = frame["image"].copy()
@@ -833,7 +833,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of `gtd-sim-check`; returns the exit status."""
     args = build_parser().parse_args(argv)
     from gtd.offscreen import RenderError
-    from sim_check.hands import HandError
+    from sim_check.grasp.hands import HandError
 
     try:
         if args.vision_only:

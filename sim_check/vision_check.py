@@ -30,8 +30,8 @@ from gtd.objects import OBJECTS
 
 if TYPE_CHECKING:
     from models.predictor import Predictor
-    from sim_check.analysis import Omega
-    from sim_check.scene import TrialScene
+    from sim_check.grasp.scene import TrialScene
+    from sim_check.vision.analysis import Omega
 
 VISION_FIELDS = (
     "object",
@@ -51,8 +51,8 @@ def oracle_omega(
     frame: dict[str, np.ndarray], scene: TrialScene, *, saliency: np.ndarray, mode: str = "fast"
 ) -> Omega:
     """Ω of the ground-truth maps of a rendered frame, in the ROI of `saliency`."""
-    from sim_check.analysis import analyze_image
-    from sim_check.scene import oracle_masks
+    from sim_check.grasp.scene import oracle_masks
+    from sim_check.vision.analysis import analyze_image
 
     probs = oracle_masks(frame["geom"], scene).astype(np.float32)
     return analyze_image(frame["image"], probs=probs, saliency=saliency, mode=mode).omegas[0]  # type: ignore[arg-type]
@@ -67,8 +67,8 @@ def compare_frame(
         {"grasp_type", "oracle_grasp_type", "point_error_mm" (float, nan if depth is unknown at
         a point), "roi_on_object" (0/1), "model": Ω, "oracle": Ω}.
     """
-    from sim_check.analysis import analyze_image
-    from sim_check.saliency import saliency_map
+    from sim_check.vision.analysis import analyze_image
+    from sim_check.vision.saliency import saliency_map
 
     sal = saliency_map(frame["image"], mode=mode)  # type: ignore[arg-type]
     ours = analyze_image(
@@ -103,8 +103,8 @@ def vision_trial(
     height: int = 480,
 ) -> dict[str, Any]:
     """Render a trial's frame as the experiment does (same scene, same reset) and compare."""
-    from sim_check.hands import get_hand
-    from sim_check.scene import TrialRenderer, TrialScene, trial_camera
+    from sim_check.grasp.hands import get_hand
+    from sim_check.grasp.scene import TrialRenderer, TrialScene, trial_camera
 
     camera = trial_camera(width=width, height=height)
     scene = TrialScene(get_hand(hand), OBJECTS[obj], xy=xy, yaw=yaw, camera=camera)

@@ -9,9 +9,9 @@ import time
 import numpy as np
 import pytest
 
-import sim_check.analysis as analysis
-import sim_check.baseline as baseline
-import sim_check.planner as planner
+import sim_check.grasp.baseline as baseline
+import sim_check.grasp.planner as planner
+import sim_check.vision.analysis as analysis
 
 # torchvision (and triton with it) must load before any Mesa EGL context exists, or it crashes:
 # importing it here, at collection, keeps it ahead of the rendering tests

@@ -32,8 +32,8 @@ class _Stub:
 
 @pytest.fixture(scope="module")
 def frame_and_scene() -> tuple[dict[str, np.ndarray], Any]:
-    from sim_check.hands import get_hand
-    from sim_check.scene import TrialRenderer, TrialScene, trial_camera
+    from sim_check.grasp.hands import get_hand
+    from sim_check.grasp.scene import TrialRenderer, TrialScene, trial_camera
 
     xy, yaw = placement(3, "tomato_soup_can", 0)
     scene = TrialScene(
@@ -53,7 +53,7 @@ def frame_and_scene() -> tuple[dict[str, np.ndarray], Any]:
 
 
 def test_the_oracle_against_itself_and_against_a_wrong_model(frame_and_scene: Any) -> None:
-    from sim_check.scene import oracle_masks
+    from sim_check.grasp.scene import oracle_masks
 
     frame, scene = frame_and_scene
     truth = oracle_masks(frame["geom"], scene)

@@ -7,7 +7,7 @@ import pytest
 from sklearn.cluster import MeanShift
 
 from gtd.taxonomy import GRASP_TYPES
-from sim_check.analysis import (
+from sim_check.vision.analysis import (
     analyse_roi,
     best_grasp_type,
     check_probs,
@@ -19,7 +19,7 @@ from sim_check.analysis import (
     visual_analysis,
     weighted_mean_shift,
 )
-from sim_check.saliency import saliency_map
+from sim_check.vision.saliency import saliency_map
 
 H, W = 60, 80
 

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 from gtd.objects import OBJECTS
-from sim_check.baseline import OFFSET
-from sim_check.hands import get_hand
-from sim_check.planner import (
+from sim_check.grasp.baseline import OFFSET
+from sim_check.grasp.hands import get_hand
+from sim_check.grasp.planner import (
     AttemptConfig,
     TableFilter,
     clear_pregrasp,
@@ -26,7 +26,7 @@ from sim_check.planner import (
     search,
     table_clearance,
 )
-from sim_check.scene import TrialRenderer, TrialScene, trial_camera
+from sim_check.grasp.scene import TrialRenderer, TrialScene, trial_camera
 
 HAS_SHADOW = importlib.util.find_spec("gymnasium_robotics") is not None
 SOUP_R = 0.033

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from gtd.objects import OBJECTS, YCB6, part_grasp_bits
-from sim_check.hands import get_hand
-from sim_check.scene import PARK, TrialRenderer, TrialScene, oracle_masks, trial_camera
+from sim_check.grasp.hands import get_hand
+from sim_check.grasp.scene import PARK, TrialRenderer, TrialScene, oracle_masks, trial_camera
 
 
 @pytest.fixture(scope="module")

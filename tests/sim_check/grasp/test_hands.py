@@ -9,8 +9,8 @@ import pytest
 
 from gtd.objects import OBJECTS
 from gtd.taxonomy import GRASP_TYPES
-from sim_check.hands import HAND_NAMES, finger_table, fingers_for, get_hand
-from sim_check.scene import TrialScene
+from sim_check.grasp.hands import HAND_NAMES, finger_table, fingers_for, get_hand
+from sim_check.grasp.scene import TrialScene
 
 HAS_SHADOW = importlib.util.find_spec("gymnasium_robotics") is not None
 HANDS = [

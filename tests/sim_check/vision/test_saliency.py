@@ -10,7 +10,7 @@ import cv2
 import numpy as np
 import pytest
 
-from sim_check.saliency import (
+from sim_check.vision.saliency import (
     PRESETS,
     SaliencyConfig,
     as_rgb,
@@ -24,7 +24,7 @@ from sim_check.saliency import (
     uniqueness_weight,
 )
 
-REF = Path(__file__).resolve().parents[3] / "shared" / "reference" / "vocus2"
+REF = Path(__file__).resolve().parents[4] / "shared" / "reference" / "vocus2"
 NAMES = sorted(p.stem for p in (REF / "images").glob("*.png")) if REF.is_dir() else []
 CONFIGS = {"default": "default", "coffee_cfg": "coffee"}  # reference folder -> our preset
 needs_ref = pytest.mark.skipif(

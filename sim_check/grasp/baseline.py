@@ -13,7 +13,7 @@ again (those points cannot be reached by a hand), which does not count as an att
 candidate is sampled on the freshly reset scene (the object at rest where the trial put it, the hand
 parked out of the way), never on the state a previous attempt left.
 
-It shares `sim_check.planner.search`, `execute` and the kinematic pre-filter (`TableFilter`: a pose
+It shares `sim_check.grasp.planner.search`, `execute` and the kinematic pre-filter (`TableFilter`: a pose
 whose palm would touch the table is skipped without an attempt) with ours: the same scene, attempt,
 budget and counting rule. What it does not get is ours' palm `shift` (the Shadow pre-shapes' 5 cm
 towards the fingers): that is part of our method, the baseline's palm contact point faces the
@@ -29,7 +29,7 @@ from collections.abc import Iterator
 import mujoco
 import numpy as np
 
-from sim_check.planner import (
+from sim_check.grasp.planner import (
     AttemptConfig,
     Grasp,
     PlanResult,
@@ -39,7 +39,7 @@ from sim_check.planner import (
     perturb,
     search,
 )
-from sim_check.scene import TrialScene
+from sim_check.grasp.scene import TrialScene
 
 OFFSET = 0.07
 JITTER = 0.03

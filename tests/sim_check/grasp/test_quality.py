@@ -5,7 +5,12 @@ import math
 import numpy as np
 import pytest
 
-from sim_check.quality import ferrari_canny, force_closure_margin, grasp_quality, primitive_wrenches
+from sim_check.grasp.quality import (
+    ferrari_canny,
+    force_closure_margin,
+    grasp_quality,
+    primitive_wrenches,
+)
 
 R = 0.05
 

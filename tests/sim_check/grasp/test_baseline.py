@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from gtd.objects import OBJECTS
-from sim_check.baseline import OFFSET, baseline_candidates, plan_baseline, sample_surface
-from sim_check.hands import get_hand
-from sim_check.planner import AttemptConfig, execute, table_clearance
-from sim_check.scene import TrialScene
+from sim_check.grasp.baseline import OFFSET, baseline_candidates, plan_baseline, sample_surface
+from sim_check.grasp.hands import get_hand
+from sim_check.grasp.planner import AttemptConfig, execute, table_clearance
+from sim_check.grasp.scene import TrialScene
 
 
 def _on_soup_can(point, centre_xy=(0.0, 0.0)):

@@ -25,7 +25,7 @@ import numpy as np
 
 from gtd.taxonomy import COLOURS, GRASP_TYPES, NUM_CLASSES
 from models.thresholds import resolve_thresholds
-from sim_check.saliency import (
+from sim_check.vision.saliency import (
     PRESETS,
     Mode,
     SaliencyConfig,

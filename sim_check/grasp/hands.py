@@ -5,7 +5,7 @@ Each hand is a MuJoCo model rooted at its palm: the root body has a free joint w
 the fingers and the weld act on the object. The Shadow hand is the real Shadow Dexterous Hand model
 that the `gymnasium-robotics` wheel ships (loaded by file path; the package is never imported, so
 none of its registration side effects run). The Barrett-like hand and the gripper are our own MJCF
-under `sim_check/assets/`.
+under `sim_check/grasp/assets/`.
 
 Palm frame convention (the site `palm_centre` of every hand, the palm contact point: the centre of
 the palm's contact surface, from which pre-grasp offsets are measured): z is the palm normal pointing

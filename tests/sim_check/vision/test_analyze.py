@@ -18,8 +18,8 @@ from torch import nn
 import models
 from gtd.io import read_image, write_png
 from gtd.taxonomy import GRASP_TYPES
-from sim_check.analyze import main
-from sim_check.saliency import PRESETS, saliency_map
+from sim_check.vision.analyze import main
+from sim_check.vision.saliency import PRESETS, saliency_map
 
 
 def _scene(h: int = 48, w: int = 64) -> np.ndarray:
@@ -409,9 +409,9 @@ def test_many_images_and_folders(
 
 def test_start_up_is_light(image_path: Path, tmp_path: Path) -> None:
     code = (
-        "import sys; from sim_check.analyze import main; "
+        "import sys; from sim_check.vision.analyze import main; "
         f"assert main([{str(image_path)!r}, '--saliency', 'fast', '--out', {str(tmp_path / 'o')!r}]) == 0; "
         "heavy = [m for m in ('torch', 'scipy.spatial', 'sklearn', 'onnxruntime') if m in sys.modules]; "
         "assert not heavy, heavy"
     )
-    subprocess.run([sys.executable, "-c", code], check=True, cwd=Path(__file__).parents[2])
+    subprocess.run([sys.executable, "-c", code], check=True, cwd=Path(__file__).parents[3])

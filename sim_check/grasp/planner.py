@@ -6,7 +6,7 @@ facing the surface, with the grasp type's pre-shape and fingers. Offsets are mea
 hand's palm contact point (the site `palm_centre`, the centre of the palm's contact surface); a
 pre-shape's `shift` says which spot of the palm (e.g. the Shadow hand's upper palm, where its
 fingers close) faces p'. For wraps the palm's y axis (along which a wrapped cylinder lies, see
-`sim_check.hands`) follows the principal axis of the Ω region. When the palm would then reach into
+`sim_check.grasp.hands`) follows the principal axis of the Ω region. When the palm would then reach into
 the table (a low side face), the approach is tilted towards top-down and aimed at the top of the Ω
 region (`clear_pregrasp`). A local search over S = {d, alpha, beta, gamma} (palm offset and rotations
 about the hand's x, y, z, pivoting about p') tries the pre-grasp's neighbours nearest first, skips
@@ -17,7 +17,7 @@ by h and checks that the object is still held. A held grasp then gets the strict
 as DexGraspBench and DexGraspNet): an external force of k times the object's weight along +x, -x,
 +y, -y, +z, -z in turn. The search goes on to `n_feasible` held grasps (each attempt counted) and
 ranks them by the force-closure LP margin and the Ferrari-Canny epsilon of their contacts
-(`sim_check.quality`); the best-ranked one is the grasp executed.
+(`sim_check.grasp.quality`); the best-ranked one is the grasp executed.
 """
 
 from __future__ import annotations
@@ -31,8 +31,8 @@ import mujoco
 import numpy as np
 
 from gtd.camera import Camera
-from sim_check.quality import grasp_quality
-from sim_check.scene import TrialScene
+from sim_check.grasp.quality import grasp_quality
+from sim_check.grasp.scene import TrialScene
 
 
 @dataclass(frozen=True)
@@ -308,7 +308,7 @@ def pregrasp(
         grasp_type: Ω's s*.
         camera: camera of `depth`.
         offset: palm distance d along the normal (the hand's pre-shape offset).
-        shift: the pre-shape's closing spot on the palm (`sim_check.hands.PreShape.shift`).
+        shift: the pre-shape's closing spot on the palm (`sim_check.grasp.hands.PreShape.shift`).
         region: (H, W) bool, pixels of the s* region (sets the palm's y axis); optional.
 
     Returns:

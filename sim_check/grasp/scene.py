@@ -25,7 +25,7 @@ import numpy as np
 from gtd.camera import Camera
 from gtd.objects import ObjectSpec, object_body_xml, part_grasp_bits
 from gtd.offscreen import OffscreenRenderer, masks_from_geom_ids
-from sim_check.hands import Hand, hand_spec
+from sim_check.grasp.hands import Hand, hand_spec
 
 TIMESTEP = 0.002
 PARK = (0.0, 0.0, 1.5)

@@ -8,7 +8,7 @@ the time of every stage), saliency.npy (float32 (H, W) VOCUS2 map at the input's
 --roi) and analysis.png (the paper's Figure 5: input with ROIs and points, saliency, six
 grasp-type maps): into DIR for one image file, into DIR/STEM/ for several or a folder (plus
 DIR/summary.json), with a progress bar. Without a model it runs saliency and ROI only. A thin
-layer over `sim_check.analysis.analyze_image`; the model comes from `models.load_predictor` and
+layer over `sim_check.vision.analysis.analyze_image`; the model comes from `models.load_predictor` and
 runs at its training input size unless --size says otherwise. Light start-up: torch (and
 scipy.spatial) load only when a model (or Mean Shift) needs them.
 """
@@ -35,8 +35,14 @@ from gtd.io import (
     read_raw,
     write_png,
 )
-from sim_check.analysis import DEFAULT_MODE, ImageAnalysis, Roi, analyze_image, overlay_figure
-from sim_check.saliency import MODES, PRESETS, SaliencyConfig
+from sim_check.vision.analysis import (
+    DEFAULT_MODE,
+    ImageAnalysis,
+    Roi,
+    analyze_image,
+    overlay_figure,
+)
+from sim_check.vision.saliency import MODES, PRESETS, SaliencyConfig
 
 if TYPE_CHECKING:
     from models.predictor import Predictor, Size
