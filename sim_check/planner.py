@@ -30,8 +30,9 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
+from gtd.camera import Camera
 from sim_check.quality import grasp_quality
-from sim_check.scene import Camera, Scene, backproject
+from sim_check.scene import TrialScene
 
 
 @dataclass(frozen=True)
@@ -251,7 +252,7 @@ def surface_normal(
     ys, xs = np.mgrid[
         max(0, y0 - radius) : min(h, y0 + radius + 1), max(0, x0 - radius) : min(w, x0 + radius + 1)
     ]
-    pts = backproject(depth, np.stack([xs.ravel(), ys.ravel()], axis=1), camera)
+    pts = camera.backproject(depth, np.stack([xs.ravel(), ys.ravel()], axis=1))
     valid = np.isfinite(pts).all(axis=1)
     if not valid.any():
         raise ValueError(f"no valid depth within {radius} px of pixel {xy}")
@@ -281,7 +282,7 @@ def region_axis(depth: np.ndarray, region: np.ndarray, camera: Camera) -> np.nda
     if len(xs) < 10:
         return None
     step = max(1, len(xs) // 3000)
-    pts = backproject(depth, np.stack([xs[::step], ys[::step]], axis=1), camera)
+    pts = camera.backproject(depth, np.stack([xs[::step], ys[::step]], axis=1))
     pts = pts[np.isfinite(pts).all(axis=1)]
     if len(pts) < 10:
         return None
@@ -341,7 +342,7 @@ def perturb(
 
 
 def _set_finger_ctrl(
-    scene: Scene, closing: list[int], s: np.ndarray, open_ctrl: np.ndarray
+    scene: TrialScene, closing: list[int], s: np.ndarray, open_ctrl: np.ndarray
 ) -> None:
     for k, fi in enumerate(closing):
         finger = scene.hand.fingers[fi]
@@ -350,7 +351,7 @@ def _set_finger_ctrl(
         scene.data.ctrl[ids] = target
 
 
-def _set_joints_to_ctrl(scene: Scene) -> None:
+def _set_joints_to_ctrl(scene: TrialScene) -> None:
     """Start the fingers at their pre-shape (position actuators on joints: qpos = ctrl)."""
     m, d = scene.model, scene.data
     for a in range(m.nu):
@@ -384,7 +385,7 @@ def _merged_contacts(c: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
 
 
 def execute(
-    scene: Scene,
+    scene: TrialScene,
     grasp: Grasp,
     *,
     config: AttemptConfig | None = None,
@@ -506,7 +507,7 @@ PUSH_DIRECTIONS = ((1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 
 
 
 def push_test(
-    scene: Scene, *, config: AttemptConfig | None = None
+    scene: TrialScene, *, config: AttemptConfig | None = None
 ) -> tuple[bool, float, float, int]:
     """The strict success test of DexGraspBench / DexGraspNet, on a lifted, held object.
 
@@ -564,7 +565,7 @@ def _rank(feasible: list[AttemptResult]) -> tuple[AttemptResult, ...]:
 
 
 def search(
-    scene: Scene,
+    scene: TrialScene,
     candidates: Iterable[Grasp],
     *,
     method: str,
@@ -627,7 +628,7 @@ def search(
     )
 
 
-def table_clearance(scene: Scene, grasp: Grasp, *, distmax: float = 0.05) -> float:
+def table_clearance(scene: TrialScene, grasp: Grasp, *, distmax: float = 0.05) -> float:
     """Smallest distance (m) between the hand's palm and the table at the grasp's pre-grasp pose.
 
     A kinematic check (the hand is put there in its open pre-shape and `mj_forward` runs; no time
@@ -663,7 +664,7 @@ class TableFilter:
     and every rejection (`rejected`), which results.csv reports per method.
     """
 
-    def __init__(self, scene: Scene, *, clearance: float = 0.005) -> None:
+    def __init__(self, scene: TrialScene, *, clearance: float = 0.005) -> None:
         self.scene = scene
         self.clearance = clearance
         self.checks = 0
@@ -706,7 +707,7 @@ def tilted_towards_table(grasp: Grasp, pivot: np.ndarray, angle: float) -> Grasp
 
 
 def clear_pregrasp(
-    scene: Scene,
+    scene: TrialScene,
     grasp: Grasp,
     pivot: np.ndarray,
     *,
@@ -762,7 +763,7 @@ def region_top(
     if len(xs) < 10:
         return None
     step = max(1, len(xs) // 3000)
-    pts = backproject(depth, np.stack([xs[::step], ys[::step]], axis=1), camera)
+    pts = camera.backproject(depth, np.stack([xs[::step], ys[::step]], axis=1))
     pts = pts[np.isfinite(pts).all(axis=1)]
     if len(pts) < 10:
         return None
@@ -825,7 +826,7 @@ def local_search_candidates(
 
 
 def plan_from_prior(
-    scene: Scene,
+    scene: TrialScene,
     depth: np.ndarray,
     point_xy: tuple[float, float],
     grasp_type: str,

@@ -10,7 +10,7 @@ from gtd.objects import OBJECTS
 from sim_check.baseline import OFFSET, baseline_candidates, plan_baseline, sample_surface
 from sim_check.hands import get_hand
 from sim_check.planner import AttemptConfig, execute, table_clearance
-from sim_check.scene import Scene
+from sim_check.scene import TrialScene
 
 
 def _on_soup_can(point, centre_xy=(0.0, 0.0)):
@@ -25,7 +25,7 @@ def _on_soup_can(point, centre_xy=(0.0, 0.0)):
 
 
 def test_surface_samples_lie_on_the_object_with_outward_normals():
-    scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"], xy=(0.03, -0.02))
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"], xy=(0.03, -0.02))
     rng = np.random.default_rng(0)
     for _ in range(30):
         point, normal = sample_surface(scene, rng)
@@ -38,7 +38,7 @@ def test_surface_samples_lie_on_the_object_with_outward_normals():
 
 
 def test_sample_surface_says_so_when_no_ray_hits_the_object():
-    scene = Scene(get_hand("gripper"), OBJECTS["apple"])
+    scene = TrialScene(get_hand("gripper"), OBJECTS["apple"])
     scene.data.xipos[scene.object_body] += np.array([5.0, 0.0, 0.0])  # aim 5 m beside it
     with pytest.raises(RuntimeError, match="no ray"):
         sample_surface(scene, np.random.default_rng(0), tries=20)
@@ -50,8 +50,8 @@ def test_candidates_come_from_the_fresh_scene_whatever_the_attempts_did():
     pushed or tipped, the hand in the way of the rays) gives other points."""
     hand, obj = get_hand("gripper"), OBJECTS["tomato_soup_can"]
     quick = AttemptConfig(hold_s=0.1)
-    acted = Scene(hand, obj)
-    untouched = Scene(hand, obj)
+    acted = TrialScene(hand, obj)
+    untouched = TrialScene(hand, obj)
     live = baseline_candidates(acted, np.random.default_rng(4))
     fresh = baseline_candidates(untouched, np.random.default_rng(4))
     moved = []
@@ -66,7 +66,7 @@ def test_candidates_come_from_the_fresh_scene_whatever_the_attempts_did():
 
 
 def test_baseline_candidates_stand_off_the_surface_from_the_palm_contact_point():
-    scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
     it = baseline_candidates(scene, np.random.default_rng(1))
     for g in [next(it) for _ in range(20)]:
         assert g.grasp_type == "power" and g.target is not None
@@ -78,7 +78,7 @@ def test_baseline_candidates_stand_off_the_surface_from_the_palm_contact_point()
 def test_the_baseline_skips_palm_into_table_poses_without_counting_them():
     """On the flat tuna can many random normals put the palm into the table: those are checked
     and skipped, not attempted, and the budget counts attempts only."""
-    scene = Scene(get_hand("gripper"), OBJECTS["tuna_fish_can"])
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tuna_fish_can"])
     res = plan_baseline(scene, rng=np.random.default_rng(0), max_attempts=3, n_feasible=1)
     assert 1 <= len(res.tried) <= 3
     assert res.rejected > 0 and res.checks == len(res.tried) + res.rejected

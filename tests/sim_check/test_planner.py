@@ -26,7 +26,7 @@ from sim_check.planner import (
     search,
     table_clearance,
 )
-from sim_check.scene import Camera, Scene, SceneRenderer
+from sim_check.scene import TrialRenderer, TrialScene, trial_camera
 
 HAS_SHADOW = importlib.util.find_spec("gymnasium_robotics") is not None
 SOUP_R = 0.033
@@ -51,7 +51,7 @@ def side_grasp(hand_name: str, shift=(0.0, 0.0, 0.0)):
     ],
 )
 def test_known_good_grasp_lifts_the_soup_can_and_the_same_grasp_in_the_air_fails(hand_name):
-    scene = Scene(get_hand(hand_name), OBJECTS["tomato_soup_can"])
+    scene = TrialScene(get_hand(hand_name), OBJECTS["tomato_soup_can"])
     good = execute(scene, side_grasp(hand_name))
     assert good.success
     assert good.rise > 0.08
@@ -65,7 +65,7 @@ def test_known_good_grasp_lifts_the_soup_can_and_the_same_grasp_in_the_air_fails
 
 
 def test_search_stops_at_the_first_feasible_grasp_and_counts_attempts():
-    scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
     air = side_grasp("gripper", shift=(0.0, 0.12, 0.0))
     good = side_grasp("gripper")
     cfg = AttemptConfig()
@@ -77,7 +77,7 @@ def test_search_stops_at_the_first_feasible_grasp_and_counts_attempts():
 
 
 def test_search_goes_on_to_k_held_grasps_counting_every_attempt_and_executes_the_best():
-    scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
     air = side_grasp("gripper", shift=(0.0, 0.12, 0.0))
     good = side_grasp("gripper")
     low = side_grasp("gripper", shift=(0.0, 0.0, -0.03))  # a grasp low on the can
@@ -92,7 +92,7 @@ def test_search_goes_on_to_k_held_grasps_counting_every_attempt_and_executes_the
 
 
 def test_the_prefilter_skips_palm_into_table_poses_without_an_attempt_and_counts_its_checks():
-    scene = Scene(get_hand("gripper"), OBJECTS["tuna_fish_can"])
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tuna_fish_can"])
     point = np.array([0.0425, 0.0, 0.0165])
     into_table = grasp_at("precision", point, palm_frame(np.array([-1.0, 0.0, 0.0])), 0.03)
     above = grasp_at(
@@ -117,7 +117,7 @@ def test_the_strict_push_test_separates_a_firm_grasp_from_one_that_slips():
     """The gripper's side grasp on the soup can holds against half the can's weight in every
     direction, but twice the weight pushes the can 2 cm along the jaws: lifted and held (the
     paper's test), yet not strict."""
-    scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
     res = execute(scene, side_grasp("gripper"), config=AttemptConfig(push_k=0.5))
     assert res.success and res.strict
     assert res.moved < 0.02 and res.turned < math.radians(15)
@@ -131,7 +131,7 @@ def test_the_strict_push_test_separates_a_firm_grasp_from_one_that_slips():
 
 
 def test_push_test_runs_every_direction_when_held_and_stops_at_the_first_slip():
-    scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
     execute(scene, side_grasp("gripper"), strict=False)
     held, moved, _, steps = push_test(scene, config=AttemptConfig(push_s=0.1, push_k=0.5))
     assert held and steps == 6 * 50 and moved < 0.02
@@ -165,9 +165,9 @@ def test_perturb_pivots_about_the_surface_point():
 
 
 def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
-    camera = Camera(width=320, height=240)
-    scene = Scene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
-    renderer = SceneRenderer(scene)
+    camera = trial_camera(width=320, height=240)
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
+    renderer = TrialRenderer(scene)
     try:
         frame = renderer.render()
     finally:
@@ -187,7 +187,7 @@ def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
 def test_the_baseline_stand_off_approaches_to_the_first_touch():
     """The baseline's palm starts 7 cm off the surface and moves in until it touches; the same
     pose without the guarded move closes the fingers on nothing."""
-    scene = Scene(get_hand("shadow"), OBJECTS["tomato_soup_can"])
+    scene = TrialScene(get_hand("shadow"), OBJECTS["tomato_soup_can"])
     rot = palm_frame(np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
     point = np.array([SOUP_R, 0.0, 0.05])
     guarded = grasp_at("power", point, rot, OFFSET, guarded=True)
@@ -207,7 +207,7 @@ def test_the_baseline_stand_off_approaches_to_the_first_touch():
 
 
 def test_a_side_pregrasp_on_a_low_can_is_tilted_until_the_palm_clears_the_table():
-    scene = Scene(get_hand("gripper"), OBJECTS["tuna_fish_can"])
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tuna_fish_can"])
     point = np.array([0.0425, 0.0, 0.0165])  # the mantle of the 33 mm high can, from +x
     side = grasp_at("precision", point, palm_frame(np.array([-1.0, 0.0, 0.0])), 0.03)
     assert table_clearance(scene, side) < 0.0  # the palm would be in the table

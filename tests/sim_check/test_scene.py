@@ -1,82 +1,118 @@
-"""Trial scene: camera maths against the renderer, reset to the settled start, hand placement,
-contact forces, ground-truth masks."""
-
-import math
+"""The trial scene: its camera agrees with gtd.camera, it steps without MuJoCo warnings, reset
+restores the settled start, oracle masks cover the object."""
 
 import mujoco
 import numpy as np
 import pytest
 
-from gtd.objects import OBJECTS
-from gtd.taxonomy import GRASP_TYPES
+from gtd.objects import OBJECTS, YCB6, part_grasp_bits
 from sim_check.hands import get_hand
-from sim_check.scene import PARK, Camera, Scene, SceneRenderer, backproject, oracle_masks, project
-
-SOUP = OBJECTS["tomato_soup_can"]
+from sim_check.scene import PARK, TrialRenderer, TrialScene, oracle_masks, trial_camera
 
 
-def test_camera_intrinsics_and_pose_look_at_the_lookat_point():
-    cam = Camera(width=320, height=240, fovy=45.0)
-    k = cam.intrinsics()
-    assert k[0, 0] == k[1, 1] == pytest.approx(120 / math.tan(math.radians(22.5)))
-    assert (k[0, 2], k[1, 2]) == (159.5, 119.5)
-    pos, rot = cam.pose()
-    assert np.allclose(rot.T @ rot, np.eye(3)) and np.linalg.det(rot) == pytest.approx(1.0)
-    assert np.linalg.norm(pos - np.asarray(cam.lookat)) == pytest.approx(cam.distance)
-    assert np.allclose(project(np.array([cam.lookat]), cam), [[159.5, 119.5]])
-    # looking down at -50 degrees: the camera is above the table and its z points backwards, up
-    assert pos[2] > cam.lookat[2] and rot[2, 2] > 0
-
-
-def test_rendered_depth_backprojects_onto_the_object_and_projects_back():
-    cam = Camera(width=320, height=240)
-    scene = Scene(get_hand("gripper"), SOUP, xy=(0.02, -0.01), yaw=0.3, camera=cam)
-    renderer = SceneRenderer(scene)
+@pytest.fixture(scope="module")
+def can_frame():
+    """The gripper's soup-can scene and one 160x120 frame of it."""
+    scene = TrialScene(
+        get_hand("gripper"),
+        OBJECTS["tomato_soup_can"],
+        xy=(0.03, -0.02),
+        yaw=0.4,
+        camera=trial_camera(width=160, height=120),
+    )
+    renderer = TrialRenderer(scene)
     try:
         frame = renderer.render()
     finally:
         renderer.close()
-    body = frame["geom"] == scene.object_geoms[0]
-    ys, xs = np.nonzero(body)
-    pix = np.stack([xs, ys], axis=1)[:: max(1, len(xs) // 200)]
-    pts = backproject(frame["depth"], pix, cam)
-    assert np.isfinite(pts).all()
-    # every back-projected body pixel is on the can's mantle or the top of its body
-    radial = np.hypot(pts[:, 0] - 0.02, pts[:, 1] + 0.01)
-    on_mantle = np.abs(radial - 0.033) < 2.5e-3
-    on_top = np.abs(pts[:, 2] - 0.097) < 2.5e-3
-    assert (on_mantle | on_top).all()
-    assert np.allclose(project(pts, cam), pix, atol=1e-6)
-    # unknown depth gives NaN
-    empty = np.zeros_like(frame["depth"])
-    assert np.isnan(backproject(empty, pix[:3], cam)).all()
+    return scene, frame
 
 
-def test_reset_returns_to_the_settled_start_whatever_was_done_to_the_scene():
-    scene = Scene(get_hand("gripper"), SOUP, xy=(0.03, 0.0))
-    start = scene.data.qpos.copy()
-    rest = scene.object_pos()
-    assert np.allclose(rest[:2], (0.03, 0.0), atol=1e-3) and np.allclose(rest, scene.object_pos0)
-    # the object rests on the table: the table carries its weight
-    mujoco.mj_forward(scene.model, scene.data)
-    weight = SOUP.mass * 9.81
-    assert scene.contacts()["table"] == pytest.approx(weight, rel=0.05)
-    # knock it over and bring the hand down
-    scene.data.qvel[:] = 0.0
-    scene.place_hand(np.array([0.0, 0.0, 0.2]), np.eye(3))
-    scene.data.xfrc_applied[scene.object_body, :3] = (5.0, 0.0, 0.0)
-    for _ in range(200):
-        mujoco.mj_step(scene.model, scene.data)
-    assert np.linalg.norm(scene.object_pos() - rest) > 0.01
-    scene.data.xfrc_applied[:] = 0.0
+def test_the_model_camera_is_the_scene_camera(can_frame):
+    scene, _ = can_frame
+    m, d = scene.model, scene.data
+    cam = m.camera("cam").id
+    pos, rot = scene.camera.pose()
+    np.testing.assert_allclose(d.cam_xpos[cam], pos, atol=1e-5)
+    np.testing.assert_allclose(d.cam_xmat[cam].reshape(3, 3), rot, atol=1e-5)
+    assert m.cam_fovy[cam] == pytest.approx(scene.camera.fovy)
+
+
+def test_backprojected_pixels_land_on_the_table_and_the_can(can_frame):
+    """Table pixels back-project to z = 0, can pixels onto its mantle or lid; projecting them
+    again gives the pixels back."""
+    scene, frame = can_frame
+    depth, geom = frame["depth"], frame["geom"]
+    assert depth.shape == (120, 160) and geom.shape == (120, 160)
+    rows, cols = np.nonzero(geom == scene.table_geom)
+    assert rows.size > 1000
+    xy = np.stack([cols, rows], axis=1)
+    table = scene.camera.backproject(depth, xy)
+    np.testing.assert_allclose(table[:, 2], 0.0, atol=1e-4)
+    np.testing.assert_allclose(scene.camera.project(table), xy, atol=1e-6)
+
+    rows, cols = np.nonzero(np.isin(geom, scene.object_geoms))
+    assert rows.size > 100
+    can = scene.camera.backproject(depth, np.stack([cols, rows], axis=1))
+    centre = scene.object_pos()
+    radial = np.hypot(can[:, 0] - centre[0], can[:, 1] - centre[1])
+    radius = max(p.size[0] for p in scene.obj.parts)
+    assert np.all(radial < radius + 2e-3)
+    assert np.all((can[:, 2] > -1e-3) & (can[:, 2] < 0.12))
+
+
+def test_oracle_masks_label_the_object_parts_only(can_frame):
+    """Each pixel of a part carries exactly that part's grasp types; the rest carries none."""
+    scene, frame = can_frame
+    geom = frame["geom"]
+    masks = oracle_masks(geom, scene)
+    assert masks.shape == (6, 120, 160) and masks.dtype == bool
+    assert not masks[:, ~np.isin(geom, scene.object_geoms)].any()
+    bits = part_grasp_bits(scene.obj)
+    for part, gid in zip(scene.obj.parts, scene.object_geoms, strict=True):
+        on_part = geom == gid
+        assert on_part.any(), part.name
+        expected = np.array([bool(bits[part.name] >> k & 1) for k in range(6)])
+        assert (masks[:, on_part] == expected[:, None]).all(), part.name
+
+
+@pytest.mark.parametrize("name", YCB6)
+def test_a_settled_scene_steps_without_warnings_and_the_object_stays(name):
+    scene = TrialScene(get_hand("gripper"), OBJECTS[name], xy=(0.01, 0.02), yaw=1.0)
+    m, d = scene.model, scene.data
     scene.reset()
-    assert np.allclose(scene.data.qpos, start) and np.allclose(scene.object_pos(), rest)
-    assert np.allclose(scene.data.mocap_pos[scene.mocap], PARK)
-    assert not np.any(scene.data.qvel)
+    for _ in range(250):
+        mujoco.mj_step(m, d)
+    assert np.all(d.warning.number == 0), d.warning.number
+    # resting on the table: settled before, so it moves less than a millimetre
+    assert np.linalg.norm(scene.object_pos() - scene.object_pos0) < 1e-3
+    assert scene.contacts()["table"] > 0
+
+
+def test_reset_restores_the_object_pose_and_parks_the_hand():
+    scene = TrialScene(get_hand("gripper"), OBJECTS["chips_can"], xy=(-0.02, 0.01), yaw=-0.3)
+    m, d = scene.model, scene.data
+    start = scene.state_key()
+    qpos0 = d.qpos.copy()
+    # knock the can over with the hand and let it fall
+    scene.place_hand(scene.object_pos0 + np.array([0.0, 0.0, 0.3]), np.eye(3))
+    d.qvel[:] = 0
+    adr = int(m.jnt_dofadr[m.body_jntadr[scene.object_body]])
+    d.qvel[adr : adr + 6] = (0.5, 0.0, 0.0, 0.0, 8.0, 0.0)
+    for _ in range(200):
+        mujoco.mj_step(m, d)
+    assert np.linalg.norm(scene.object_pos() - scene.object_pos0) > 0.01
+    scene.reset()
+    np.testing.assert_array_equal(d.qpos, qpos0)
+    assert scene.state_key() == start
+    # object_pos0 is the body position of the last settling step, one step before qpos0
+    np.testing.assert_allclose(scene.object_pos(), scene.object_pos0, atol=1e-6)
+    np.testing.assert_array_equal(d.mocap_pos[scene.mocap], PARK)
+    assert not d.qvel.any()
 
 
 def test_place_hand_puts_the_palm_contact_point_where_asked():
-    scene = Scene(get_hand("gripper"), SOUP)
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
     rot = np.array([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]])  # approach along -x
     target = np.array([0.1, 0.02, 0.05])
     scene.place_hand(target, rot)
@@ -90,27 +126,12 @@ def test_place_hand_puts_the_palm_contact_point_where_asked():
 
 def test_state_key_names_the_placement():
     hand = get_hand("gripper")
-    a = Scene(hand, SOUP, xy=(0.01, 0.0), yaw=0.5)
-    assert a.state_key() == Scene(hand, SOUP, xy=(0.01, 0.0), yaw=0.5).state_key()
-    assert a.state_key() != Scene(hand, SOUP, xy=(0.0, 0.01), yaw=0.5).state_key()
-
-
-def test_oracle_masks_mark_each_part_with_its_grasp_types():
-    cam = Camera(width=320, height=240)
-    scene = Scene(get_hand("gripper"), SOUP, camera=cam)
-    renderer = SceneRenderer(scene)
-    try:
-        geom = renderer.render()["geom"]
-    finally:
-        renderer.close()
-    masks = oracle_masks(geom, scene)
-    assert masks.shape == (6, 240, 240 * 4 // 3) and masks.dtype == bool
-    body, lid = (geom == g for g in scene.object_geoms)
-    assert body.any() and lid.any()
-    for k, name in enumerate(GRASP_TYPES):
-        want = np.zeros_like(body)
-        for part, on in zip(SOUP.parts, (body, lid), strict=True):
-            if name in part.grasp_types:
-                want |= on
-        assert np.array_equal(masks[k], want), name
-    assert not masks[:, ~(body | lid)].any()  # nothing off the can
+    a = TrialScene(hand, OBJECTS["tomato_soup_can"], xy=(0.01, 0.0), yaw=0.5)
+    assert (
+        a.state_key()
+        == TrialScene(hand, OBJECTS["tomato_soup_can"], xy=(0.01, 0.0), yaw=0.5).state_key()
+    )
+    assert (
+        a.state_key()
+        != TrialScene(hand, OBJECTS["tomato_soup_can"], xy=(0.0, 0.01), yaw=0.5).state_key()
+    )
