@@ -22,12 +22,12 @@ from collections.abc import Iterator
 import numpy as np
 
 from gtd.objects import OBJECTS, YCB6
-from sim_check import planner as P
-from sim_check.analysis import visual_analysis
-from sim_check.baseline import baseline_candidates
 from sim_check.experiment import _probs, placement, seed_kind
-from sim_check.hands import get_hand
-from sim_check.scene import TrialRenderer, TrialScene, trial_camera
+from sim_check.grasp import planner as P
+from sim_check.grasp.baseline import baseline_candidates
+from sim_check.grasp.hands import get_hand
+from sim_check.grasp.scene import TrialRenderer, TrialScene, trial_camera
+from sim_check.vision.analysis import visual_analysis
 
 
 def ours_candidates(scene: TrialScene, f: P.TableFilter) -> Iterator[P.Grasp]:

@@ -60,6 +60,7 @@ FIELDS = (
     "seconds_per_attempt",
     "vision_seconds",
     "grasp_type",
+    "oracle_grasp_type",
     "point_x",
     "point_y",
     "fc_margin",
@@ -69,10 +70,12 @@ FIELDS = (
     "first_strict",
     "ranked_changed",
 )
+OPTIONAL_FIELDS = ("oracle_grasp_type",)
+"""Columns that older results.csv files lack (read back as empty)."""
 EXTRA_FIELDS = ("cause", "causes", "roi_on_target", "phase_steps")
 """Columns written since issue 14, optional when reading (older folders resume without them):
-`cause` of the trial (`sim_check.planner.CAUSES`: the executed grasp's, or for a trial without a
-held grasp the best attempt's), `causes` (every attempt's cause, `name=count;...`),
+`cause` of the trial (`sim_check.grasp.planner.CAUSES`: the executed grasp's, or for a trial
+without a held grasp the best attempt's), `causes` (every attempt's cause, `name=count;...`),
 `roi_on_target` (ours: Ω's grasp point lies on the intended object; blank for the baseline) and
 `phase_steps` (simulation steps per attempt phase summed over the trial, `name=steps;...`)."""
 OBJECT_SETS = {"ycb6": YCB6, "household": HOUSEHOLD}
@@ -86,10 +89,10 @@ Row = dict[str, Any]
 """One results.csv row (values as written, or as read back: strings)."""
 
 if TYPE_CHECKING:
-    from sim_check.analysis import Omega
-    from sim_check.analyze import Network
-    from sim_check.planner import AttemptConfig, AttemptResult, PlanResult
-    from sim_check.scene import TrialRenderer, TrialScene
+    from models.predictor import Predictor
+    from sim_check.grasp.planner import AttemptConfig, AttemptResult, PlanResult
+    from sim_check.grasp.scene import TrialRenderer, TrialScene
+    from sim_check.vision.analysis import Omega
 
 
 class ExperimentError(ValueError):
@@ -191,23 +194,24 @@ def clutter(
 
 
 @functools.lru_cache(maxsize=2)
-def _network(path: str) -> Network:
-    """The checkpoint's network, loaded once per process (`sim_check.analyze`)."""
-    from sim_check.analyze import network_from_checkpoint
+def _predictor(path: str) -> Predictor:
+    """The model, loaded once per process (`models.load_predictor`)."""
+    from models.predictor import load_predictor
 
-    return network_from_checkpoint(path)
+    return load_predictor(path)
 
 
 def _probs(
-    frame: dict[str, np.ndarray], scene: TrialScene, network: Network | None
+    frame: dict[str, np.ndarray], scene: TrialScene, predictor: Predictor | None
 ) -> tuple[np.ndarray, list[float] | None]:
-    """Grasp-type maps of a frame and their thresholds: the network's, or ground truth if None."""
-    from sim_check.analyze import network_probs
-    from sim_check.scene import oracle_masks
+    """Grasp-type maps of a frame and their thresholds: the model's (at its training size), or
+    ground truth if None."""
+    from sim_check.grasp.scene import oracle_masks
 
-    if network is None:
+    if predictor is None:
         return oracle_masks(frame["geom"], scene).astype(np.float32), None
-    return network_probs(network, frame["image"], depth=frame["depth"]), network.thresholds
+    probs = predictor.probs(frame["image"], frame["depth"])
+    return probs, [float(t) for t in predictor.thresholds]
 
 
 def seed_kind(seed: int) -> str:
@@ -227,15 +231,16 @@ def run_trial(spec: TrialSpec) -> list[Row]:
     Returns:
         two result rows (prior, baseline) with the `FIELDS` and `EXTRA_FIELDS` keys.
     """
-    from sim_check.analysis import visual_analysis
-    from sim_check.baseline import plan_baseline
-    from sim_check.hands import get_hand
-    from sim_check.planner import AttemptConfig, plan_from_prior
-    from sim_check.scene import TrialRenderer, TrialScene, trial_camera
+    from sim_check.grasp.baseline import plan_baseline
+    from sim_check.grasp.hands import get_hand
+    from sim_check.grasp.planner import AttemptConfig, plan_from_prior
+    from sim_check.grasp.scene import TrialRenderer, TrialScene, trial_camera
+    from sim_check.vision.analysis import visual_analysis
+    from sim_check.vision_check import oracle_omega
 
     config = AttemptConfig(push_k=spec.push_k)
     # torch (with its own LLVM, via triton) must load before Mesa's EGL/llvmpipe or it crashes
-    network = None if spec.oracle else _network(str(spec.checkpoint))
+    network = None if spec.oracle else _predictor(str(spec.checkpoint))
     xy, yaw = placement(spec.seed, spec.object, spec.trial)
     others = tuple(
         (OBJECTS[n], oxy, oyaw)
@@ -251,11 +256,12 @@ def run_trial(spec: TrialSpec) -> list[Row]:
         frame = renderer.render()
         t0 = time.perf_counter()
         probs, thresholds = _probs(frame, scene, network)
-        omegas, _, _ = visual_analysis(
+        omegas, _, sal = visual_analysis(
             frame["image"], probs, count=1, mode="fast", thresholds=thresholds
         )
         omega = omegas[0]
         vision_s = time.perf_counter() - t0
+        oracle = omega if network is None else oracle_omega(frame, scene, saliency=sal)
         x, y, w, h = omega.roi
         region = np.zeros(probs.shape[1:], dtype=bool)
         level = 0.5 if thresholds is None else thresholds[omega.grasp_index]
@@ -314,6 +320,7 @@ def run_trial(spec: TrialSpec) -> list[Row]:
                 "seconds_per_attempt": round(res.seconds / max(1, len(res.tried)), 4),
                 "vision_seconds": round(vis, 4),
                 "grasp_type": omega.grasp_type if res.method == "prior" else "power",
+                "oracle_grasp_type": oracle.grasp_type if res.method == "prior" else "",
                 "point_x": omega.point[0] if res.method == "prior" else "",
                 "point_y": omega.point[1] if res.method == "prior" else "",
                 "fc_margin": round(best.fc_margin, 5) if best else "",
@@ -411,7 +418,7 @@ def _failure_snapshot(
     """PNG (half size) of a failed trial: the frame with Ω, then the best attempt
     (`best_attempt`) after the squeeze and at its end (after the lift, or where the strict test
     stopped), labelled with why it failed and the trial's histogram of attempt causes."""
-    from sim_check.planner import execute
+    from sim_check.grasp.planner import execute
 
     best = best_attempt(res)
     panels = [_omega_panel(frame, omega)]
@@ -463,7 +470,7 @@ def _snapshot(
     """PNG: the frame with Ω's ROI and point, then each method's executed grasp, lifted."""
     import cv2
 
-    from sim_check.planner import execute
+    from sim_check.grasp.planner import execute
 
     panels = [_omega_panel(frame, omega)]
     for res in results:
@@ -497,10 +504,10 @@ def read_results(path: Path) -> list[dict[str, str]]:
         return []
     with path.open(newline="") as f:
         reader = csv.DictReader(f)
-        missing = set(FIELDS) - set(reader.fieldnames or ())
+        missing = set(FIELDS) - set(OPTIONAL_FIELDS) - set(reader.fieldnames or ())
         if missing:
             raise ExperimentError(f"{path}: missing columns {sorted(missing)}")
-        return list(reader)
+        return [{**dict.fromkeys(OPTIONAL_FIELDS, ""), **row} for row in reader]
 
 
 def _write_results(path: Path, rows: list[Row]) -> None:
@@ -554,7 +561,7 @@ def summarise(rows: Sequence[Row], objects: Sequence[str]) -> dict[str, dict[str
         ranked_changed: fraction of the successful trials whose executed grasp is not the first
             held one (the ranking chose another).
         causes: trials per `trial_cause` (held, strict, slipped, no_contact, other_lifted).
-        attempt_causes: attempts per cause (`sim_check.planner.CAUSES`), over all the trials.
+        attempt_causes: attempts per cause (`sim_check.grasp.planner.CAUSES`), over all the trials.
         roi_on_target: fraction of the trials whose Ω grasp point lies on the intended object
             (ours; NaN for the baseline, which knows the object).
 
@@ -957,12 +964,42 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--width", type=int, default=640)
     p.add_argument("--height", type=int, default=480)
     p.add_argument(
+        "--vision-only",
+        action="store_true",
+        help="no physics: the model's s* and p against the oracle's on the same trial frames "
+        "(writes vision.csv and vision.json; needs --checkpoint)",
+    )
+    p.add_argument(
         "--shard", help="I/N: run every N-th trial from the I-th (0-based) into --out/shards/"
     )
     p.add_argument(
         "--merge", metavar="DIR", help="write the reports of the union of DIR's shards and stop"
     )
     return p
+
+
+def run_vision(args: argparse.Namespace) -> Row:
+    """`--vision-only`: `sim_check.vision_check` on this experiment's trial frames."""
+    from sim_check.vision_check import run_vision_only, summary_line
+
+    if not args.checkpoint:
+        raise ExperimentError("--vision-only compares a model with the oracle: give --checkpoint")
+    if args.trials < 1:
+        raise ExperimentError("--trials must be >= 1")
+    summary = run_vision_only(
+        checkpoint=args.checkpoint,
+        hand=args.hand,
+        objects=_objects(args.objects),
+        trials=args.trials,
+        seed=args.seed,
+        out=Path(args.out),
+        placement=placement,
+        width=args.width,
+        height=args.height,
+    )
+    print(summary_line(summary) + f"; {summary['seconds_per_frame']:.2f} s per frame")
+    print(f"wrote {Path(args.out) / 'vision.csv'}")
+    return summary
 
 
 def _objects(arg: str) -> tuple[str, ...]:
@@ -1010,8 +1047,8 @@ def run_experiment(args: argparse.Namespace) -> Row:
     if not args.push_k > 0:
         raise ExperimentError("--push-k must be > 0")
     shard = parse_shard(args.shard) if args.shard else None
-    if args.checkpoint and not Path(args.checkpoint).is_file():
-        raise ExperimentError(f"{args.checkpoint}: no such checkpoint file")
+    if args.checkpoint:
+        _predictor(str(args.checkpoint))  # checked once, here: a bad model fails before any trial
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     prior = "oracle" if args.oracle_prior else f"checkpoint {args.checkpoint}"
@@ -1097,9 +1134,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of `gtd-sim-check`; returns the exit status."""
     args = build_parser().parse_args(argv)
     from gtd.offscreen import RenderError
-    from sim_check.hands import HandError
+    from sim_check.grasp.hands import HandError
 
     try:
+        if args.vision_only:
+            run_vision(args)
+            return 0
         result = merge_shards(Path(args.merge)) if args.merge else run_experiment(args)
     except (ValueError, HandError, RenderError, OSError) as e:  # ExperimentError, AnalyzeError, ...
         print(f"error: {e}", file=sys.stderr)

@@ -23,8 +23,8 @@ from sim_check.experiment import (
     summarise,
     table2_markdown,
 )
-from sim_check.hands import get_hand
-from sim_check.planner import (
+from sim_check.grasp.hands import get_hand
+from sim_check.grasp.planner import (
     CAUSES,
     AttemptConfig,
     execute,
@@ -33,7 +33,7 @@ from sim_check.planner import (
     search,
     strict_test,
 )
-from sim_check.scene import TrialScene
+from sim_check.grasp.scene import TrialScene
 
 SOUP_R = 0.033
 

@@ -1,0 +1,252 @@
+"""Planner: a known good grasp holds the soup can, the same grasp in the air fails, the strict push
+test, the pre-filter, K held grasps ranked, pre-grasp geometry."""
+
+import importlib.util
+import itertools
+import math
+
+import numpy as np
+import pytest
+
+from gtd.objects import OBJECTS
+from sim_check.grasp.baseline import OFFSET
+from sim_check.grasp.hands import get_hand
+from sim_check.grasp.planner import (
+    AttemptConfig,
+    TableFilter,
+    clear_pregrasp,
+    execute,
+    grasp_at,
+    local_search_candidates,
+    palm_frame,
+    perturb,
+    pregrasp,
+    push_test,
+    rotation_about,
+    search,
+    table_clearance,
+)
+from sim_check.grasp.scene import TrialRenderer, TrialScene, trial_camera
+
+HAS_SHADOW = importlib.util.find_spec("gymnasium_robotics") is not None
+SOUP_R = 0.033
+
+
+def side_grasp(hand_name: str, shift=(0.0, 0.0, 0.0)):
+    """Palm facing the can's side from +x at half its height, wrapped cylinder axis vertical."""
+    hand = get_hand(hand_name)
+    rot = palm_frame(np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
+    surface = np.array([SOUP_R, 0.0, 0.05]) + np.asarray(shift)
+    pre = hand.preshape("large_wrap")
+    return grasp_at("large_wrap", surface, rot, pre.offset, pre.shift)
+
+
+@pytest.mark.parametrize(
+    "hand_name",
+    [
+        pytest.param(
+            "shadow", marks=pytest.mark.skipif(not HAS_SHADOW, reason="needs gymnasium-robotics")
+        ),
+        "gripper",
+    ],
+)
+def test_known_good_grasp_lifts_the_soup_can_and_the_same_grasp_in_the_air_fails(hand_name):
+    scene = TrialScene(get_hand(hand_name), OBJECTS["tomato_soup_can"])
+    good = execute(scene, side_grasp(hand_name))
+    assert good.success
+    assert good.rise > 0.08
+    assert good.contacts >= 2
+    assert good.fc_margin > 0 and good.epsilon > 0
+    assert np.all(scene.data.warning.number == 0)
+    # 12 cm higher the hand closes on nothing above the 10 cm can
+    air = execute(scene, side_grasp(hand_name, shift=(0.0, 0.0, 0.12)))
+    assert not air.success
+    assert air.contacts == 0 and air.rise < 0.01
+
+
+def test_search_stops_at_the_first_feasible_grasp_and_counts_attempts():
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    air = side_grasp("gripper", shift=(0.0, 0.12, 0.0))
+    good = side_grasp("gripper")
+    cfg = AttemptConfig()
+    res = search(scene, iter([air, air, good, good]), method="prior", max_attempts=40, config=cfg)
+    assert res.success and res.attempts == 3 and len(res.tried) == 3
+    assert res.best is not None and res.best.success
+    res = search(scene, iter([air] * 5), method="prior", max_attempts=2, config=cfg)
+    assert not res.success and res.attempts == 2 and len(res.tried) == 2
+
+
+def test_search_goes_on_to_k_held_grasps_counting_every_attempt_and_executes_the_best():
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    air = side_grasp("gripper", shift=(0.0, 0.12, 0.0))
+    good = side_grasp("gripper")
+    low = side_grasp("gripper", shift=(0.0, 0.0, -0.03))  # a grasp low on the can
+    cfg = AttemptConfig()
+    res = search(scene, iter([air, low, air, good, air]), method="prior", n_feasible=2, config=cfg)
+    assert res.attempts == 2 and len(res.tried) == 4 and len(res.feasible) == 2
+    assert res.first is res.tried[1]
+    # ranked by (fc_margin, epsilon): the executed grasp is the better of the two
+    margins = [r.fc_margin for r in res.feasible]
+    assert margins == sorted(margins, reverse=True) and res.best is res.feasible[0]
+    assert {id(r) for r in res.feasible} == {id(res.tried[1]), id(res.tried[3])}
+
+
+def test_the_prefilter_skips_palm_into_table_poses_without_an_attempt_and_counts_its_checks():
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tuna_fish_can"])
+    point = np.array([0.0425, 0.0, 0.0165])
+    into_table = grasp_at("precision", point, palm_frame(np.array([-1.0, 0.0, 0.0])), 0.03)
+    above = grasp_at(
+        "precision", np.array([0.0, 0.0, 0.033]), palm_frame(np.array([0, 0, -1.0])), 0.03
+    )
+    f = TableFilter(scene)
+    res = search(scene, iter([into_table, into_table, above]), method="baseline", prefilter=f)
+    assert len(res.tried) == 1 and res.tried[0].grasp is above
+    assert (res.checks, res.rejected) == (3, 2)
+    # an endless stream of rejected poses ends instead of spinning
+    res = search(
+        scene,
+        itertools.repeat(into_table),
+        method="baseline",
+        prefilter=TableFilter(scene),
+        max_rejected=5,
+    )
+    assert not res.success and res.tried == () and res.rejected == 5
+
+
+def test_the_strict_push_test_separates_a_firm_grasp_from_one_that_slips():
+    """The gripper's side grasp on the soup can holds against half the can's weight in every
+    direction, but twice the weight pushes the can 2 cm along the jaws: lifted and held (the
+    paper's test), yet not strict."""
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    res = execute(scene, side_grasp("gripper"), config=AttemptConfig(push_k=0.5))
+    assert res.success and res.strict
+    assert res.moved < 0.02 and res.turned < math.radians(15)
+    assert not np.any(scene.data.xfrc_applied)  # the force is taken off afterwards
+    weak = execute(scene, side_grasp("gripper"), config=AttemptConfig(push_k=2.0))
+    assert weak.success and not weak.strict
+    assert weak.moved >= 0.02 or weak.turned >= math.radians(15)
+    # not held: no strict test, nothing measured
+    air = execute(scene, side_grasp("gripper", shift=(0.0, 0.0, 0.12)))
+    assert not air.strict and math.isnan(air.moved)
+
+
+def test_push_test_runs_every_direction_when_held_and_stops_at_the_first_slip():
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    execute(scene, side_grasp("gripper"), strict=False)
+    held, moved, _, steps = push_test(scene, config=AttemptConfig(push_s=0.1, push_k=0.5))
+    assert held and steps == 6 * 50 and moved < 0.02
+    execute(scene, side_grasp("gripper"), strict=False)
+    held, moved, _, steps = push_test(scene, config=AttemptConfig(push_k=2.0))
+    assert not held and steps < 6 * 500 and moved >= 0.02
+
+
+def test_palm_frame_is_a_rotation_with_z_along_the_approach_and_y_down():
+    rot = palm_frame(np.array([1.0, 1.0, 0.0]), np.array([0.0, 0.2, 1.0]))
+    assert np.allclose(rot.T @ rot, np.eye(3), atol=1e-12) and np.linalg.det(rot) == pytest.approx(
+        1.0
+    )
+    assert np.allclose(rot[:, 2], np.array([1.0, 1.0, 0.0]) / math.sqrt(2))
+    assert rot[2, 1] < 0
+    # an axis parallel to the approach falls back to world z
+    assert np.isfinite(palm_frame(np.array([0.0, 0.0, -1.0]), np.array([0.0, 0.0, 1.0]))).all()
+
+
+def test_perturb_pivots_about_the_surface_point():
+    g = side_grasp("gripper")
+    pivot = np.array([SOUP_R, 0.0, 0.05])
+    same = perturb(g, pivot, d=0.0, alpha=0.0, beta=0.0, gamma=0.0)
+    assert np.allclose(same.position, g.position) and np.allclose(same.rotation, g.rotation)
+    turned = perturb(g, pivot, d=0.01, alpha=0.2, beta=-0.1, gamma=1.0)
+    # still facing the pivot, 1 cm further away
+    to_pivot = pivot - turned.position
+    assert np.allclose(to_pivot / np.linalg.norm(to_pivot), turned.rotation[:, 2])
+    assert np.linalg.norm(to_pivot) == pytest.approx(np.linalg.norm(pivot - g.position) + 0.01)
+    assert np.allclose(rotation_about(2, 0.3) @ rotation_about(2, -0.3), np.eye(3))
+
+
+def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
+    camera = trial_camera(width=320, height=240)
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
+    renderer = TrialRenderer(scene)
+    try:
+        frame = renderer.render()
+    finally:
+        renderer.close()
+    body = frame["geom"] == scene.object_geoms[0]
+    ys, xs = np.nonzero(body)
+    centre = (int(np.median(xs)), int(np.median(ys)))
+    grasp, point = pregrasp(frame["depth"], centre, "large_wrap", camera, offset=0.01, region=body)
+    # p' lies on the mantle, the normal is horizontal and the palm axis vertical (the can's axis)
+    assert math.hypot(point[0], point[1]) == pytest.approx(SOUP_R, abs=0.003)
+    assert abs(grasp.rotation[2, 2]) < 0.1
+    assert abs(grasp.rotation[2, 1]) > 0.95
+    assert np.linalg.norm(grasp.position - point) == pytest.approx(0.01)
+
+
+@pytest.mark.skipif(not HAS_SHADOW, reason="needs gymnasium-robotics")
+def test_the_baseline_stand_off_approaches_to_the_first_touch():
+    """The baseline's palm starts 7 cm off the surface and moves in until it touches; the same
+    pose without the guarded move closes the fingers on nothing."""
+    scene = TrialScene(get_hand("shadow"), OBJECTS["tomato_soup_can"])
+    rot = palm_frame(np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
+    point = np.array([SOUP_R, 0.0, 0.05])
+    guarded = grasp_at("power", point, rot, OFFSET, guarded=True)
+    fixed = grasp_at("power", point, rot, OFFSET)
+    assert fixed.target is None and np.allclose(guarded.target, point)
+    touching = []
+
+    def approached(phase: str) -> None:
+        if phase == "approached":
+            touching.append(len(scene.contacts()["forces"]))
+            touching.append(float(np.linalg.norm(scene.palm_pose()[0] - point)))
+
+    execute(scene, guarded, on_phase=approached)
+    execute(scene, fixed, on_phase=approached)
+    assert touching[0] > 0 and touching[1] < 0.02  # touching, the palm at the can
+    assert touching[2] == 0 and touching[3] == pytest.approx(OFFSET, abs=0.005)
+
+
+def test_a_side_pregrasp_on_a_low_can_is_tilted_until_the_palm_clears_the_table():
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tuna_fish_can"])
+    point = np.array([0.0425, 0.0, 0.0165])  # the mantle of the 33 mm high can, from +x
+    side = grasp_at("precision", point, palm_frame(np.array([-1.0, 0.0, 0.0])), 0.03)
+    assert table_clearance(scene, side) < 0.0  # the palm would be in the table
+    top = np.array([0.0, 0.0, 0.033])
+    grasp, pivot = clear_pregrasp(scene, side, point, top=top)
+    assert table_clearance(scene, grasp) >= 0.005
+    assert grasp.rotation[2, 2] < -0.2  # approaching from higher up now
+    assert np.allclose(pivot, top)  # aimed at the lid
+    to_pivot = pivot - grasp.position
+    assert np.allclose(to_pivot / np.linalg.norm(to_pivot), grasp.rotation[:, 2])
+    # a clear pre-grasp is kept as it is
+    high = grasp_at(
+        "precision", np.array([0.0, 0.0, 0.033]), palm_frame(np.array([0, 0, -1.0])), 0.03
+    )
+    same, _ = clear_pregrasp(scene, high, np.array([0.0, 0.0, 0.033]))
+    assert np.allclose(same.position, high.position) and np.allclose(same.rotation, high.rotation)
+
+
+def test_local_search_tries_the_pregrasp_then_nearest_neighbours_without_repeats():
+    g = side_grasp("gripper")
+    pivot = np.array([SOUP_R, 0.0, 0.05])
+    cands = list(local_search_candidates(g, pivot, rng=np.random.default_rng(0)))
+    assert np.allclose(cands[0].position, g.position) and np.allclose(cands[0].rotation, g.rotation)
+    poses = {tuple(np.round(np.concatenate([c.position, c.rotation.ravel()]), 9)) for c in cands}
+    assert len(poses) == len(cands) == 2 * 5**4 - 2 * 5**3  # gamma -90 = 270 degrees once
+    # nearest first: the first 9 differ from the pre-grasp by one step in one coordinate
+    for c in cands[1:9]:
+        angle = math.acos(np.clip((np.trace(g.rotation.T @ c.rotation) - 1) / 2, -1, 1))
+        moved = np.linalg.norm(c.position - g.position)
+        shifted = angle == pytest.approx(0.0, abs=1e-9) and moved == pytest.approx(0.01)
+        turned = angle == pytest.approx(math.radians(15)) or angle == pytest.approx(
+            math.radians(45)
+        )
+        assert shifted or turned
+    again = list(local_search_candidates(g, pivot, rng=np.random.default_rng(0)))
+    assert all(np.allclose(a.position, b.position) for a, b in zip(cands, again, strict=True))
+    kept = list(
+        local_search_candidates(
+            g, pivot, rng=np.random.default_rng(0), accept=lambda c: c.position[2] > 0.05
+        )
+    )
+    assert kept and all(c.position[2] > 0.05 for c in kept) and len(kept) < len(cands)
