@@ -77,7 +77,10 @@ class AttemptConfig:
         early_exit: end a lift as soon as its outcome is decided: the object has lost every hand
             contact, or lags the hand by more than the held fraction allows plus `slip_margin`
             (it cannot then rise `held_fraction` x h any more); checked every `check_every`
-            steps. Both methods share the attempt, so both get it.
+            steps. Both methods share the attempt, so both would get it. Off by default: on
+            report seed 100 it ended lifts of the lying banana that would have held (the
+            banana, lifted at one end, lags the hand and loses contact for a moment, then hangs
+            in the fingers), so it does not keep outcomes.
         slip_margin: extra lag (m) tolerated before the early exit calls a slip.
         check_every: steps between the early-exit checks.
         other_rise: in clutter, an attempt fails when any other object ends this much (m) above
@@ -97,7 +100,7 @@ class AttemptConfig:
     push_s: float = 1.0
     push_move: float = 0.02
     push_turn: float = math.radians(15)
-    early_exit: bool = True
+    early_exit: bool = False
     slip_margin: float = 0.01
     check_every: int = 10
     other_rise: float = 0.02
@@ -131,7 +134,9 @@ class AttemptResult:
         cause: one of `CAUSES`; "strict" also when the strict test was not run (`tested` False).
         tested: the strict test ran on this attempt.
         phase_steps: simulation steps per phase (approach, close, squeeze, lift, hold, push).
-        state: the physics state right after a held lift (`mujoco.mj_getState`, `mjSTATE_INTEGRATION`: positions, velocities, controls, mocap, warm start),
+        state: the physics state one step before a held lift's end (`mujoco.mj_getState`,
+            `mjSTATE_INTEGRATION`: positions, velocities, controls, mocap, warm start); replaying
+            that step restores the end exactly,
             so that the strict test can run later on the grasps that need it (`search`).
     """
 
@@ -524,19 +529,32 @@ def execute(
         lag = raised - float(scene.object_pos()[2] - z0)
         return lag > cfg.lift - need + cfg.slip_margin
 
+    state_size = mujoco.mj_stateSize(m, mujoco.mjtState.mjSTATE_INTEGRATION)
+    before_last = np.empty(state_size)
+
+    def keep_state() -> None:
+        # the state before the last step: `strict_test` replays that step, so the push test
+        # starts from exactly the data (positions and the derived poses) the hold ended with
+        mujoco.mj_getState(m, d, before_last, mujoco.mjtState.mjSTATE_INTEGRATION)
+
     if lifted:
         phase = "lift"
         hold_pos = d.mocap_pos[scene.mocap].copy()
         n_lift = max(1, int(cfg.lift_s / dt))
+        n_hold = int(cfg.hold_s / dt)
         for i in range(1, n_lift + 1):
             d.mocap_pos[scene.mocap] = hold_pos + np.array([0.0, 0.0, cfg.lift * i / n_lift])
+            if i == n_lift and n_hold == 0:
+                keep_state()
             step()
             if i % cfg.check_every == 0 and lost(cfg.lift * i / n_lift):
                 decided = True
                 break
         if not decided:
             phase = "hold"
-            for i in range(1, int(cfg.hold_s / dt) + 1):
+            for i in range(1, n_hold + 1):
+                if i == n_hold:
+                    keep_state()
                 step()
                 if i % cfg.check_every == 0 and lost(cfg.lift):
                     decided = True
@@ -564,8 +582,7 @@ def execute(
     )
     state = None
     if success:
-        state = np.empty(mujoco.mj_stateSize(m, mujoco.mjtState.mjSTATE_INTEGRATION))
-        mujoco.mj_getState(m, d, state, mujoco.mjtState.mjSTATE_INTEGRATION)
+        state = before_last
     res = AttemptResult(
         grasp,
         success,
@@ -608,7 +625,7 @@ def strict_test(
         return result
     m, d = scene.model, scene.data
     mujoco.mj_setState(m, d, result.state, mujoco.mjtState.mjSTATE_INTEGRATION)
-    mujoco.mj_forward(m, d)
+    mujoco.mj_step(m, d)  # the hold's last step again: the data is where the hold ended
     held, moved, turned, n = push_test(scene, config=config)
     return dataclasses.replace(
         result,
