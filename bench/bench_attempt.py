@@ -4,9 +4,9 @@ For each object one trial scene (a development seed by default) and the baseline
 candidates that pass the shared pre-filter (random normals: many slip or miss, as in Table 2) plus
 our first N local-search candidates; each is executed twice, `AttemptConfig(early_exit=False)`
 and the default (the lift ends once the object is lost), and the script prints the simulation
-steps per phase, the seconds, and how many outcomes differ (should be 0). It also runs the strict
-test from the kept held state (`planner.strict_test`) for every held grasp and checks it matches
-the immediate one.
+steps per phase, the seconds, and how many outcomes differ. It also runs the strict test from the
+kept held state (`planner.strict_test`) for every held grasp and checks it matches pushing right
+after the hold.
 
     OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 python bench/bench_attempt.py --hand shadow --n 4
 """
@@ -82,10 +82,11 @@ def main() -> None:
             causes[out[True].cause] += 1
             differ += out[True].success != out[False].success
             if out[True].success:
-                now = P.execute(scene, g)
+                P.execute(scene, g, strict=False)
+                now = P.push_test(scene)  # right after the hold, as before the kept state
                 later = P.strict_test(scene, out[True])
                 strict_checked += 1
-                strict_differ += (now.strict, now.moved) != (later.strict, later.moved)
+                strict_differ += now[:3] != (later.strict, later.moved, later.turned)
     print(f"{args.hand}, seed {args.seed} ({seed_kind(args.seed)}), {attempts} attempts "
           f"({args.n} baseline + {args.n} ours per object), causes {dict(causes)}")  # fmt: skip
     for early in (False, True):

@@ -30,6 +30,7 @@ from sim_check.grasp.planner import (
     execute,
     grasp_at,
     palm_frame,
+    push_test,
     search,
     strict_test,
 )
@@ -45,10 +46,11 @@ def side_grasp(z: float = 0.05, y: float = 0.0):
     return grasp_at("large_wrap", np.array([SOUP_R, y, z]), rot, pre.offset, pre.shift)
 
 
-def test_early_exit_keeps_every_outcome_and_saves_the_lift_of_a_lost_grasp():
+def test_the_early_exit_when_on_ends_the_lift_of_a_lost_grasp():
     scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
     grasps = [side_grasp(), side_grasp(z=0.17), side_grasp(y=0.03), side_grasp(y=0.035)]
-    full, fast = AttemptConfig(early_exit=False), AttemptConfig()
+    full, fast = AttemptConfig(), AttemptConfig(early_exit=True)
+    assert not full.early_exit  # off by default: it ended banana lifts that would have held
     causes = []
     for g in grasps:
         a = execute(scene, g, config=full, strict=False)
@@ -66,9 +68,13 @@ def test_early_exit_keeps_every_outcome_and_saves_the_lift_of_a_lost_grasp():
     assert set(causes) <= set(CAUSES)
 
 
-def test_the_strict_test_from_the_kept_state_equals_the_immediate_one():
+def test_the_strict_test_from_the_kept_state_equals_pushing_right_after_the_hold():
     scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
     cfg = AttemptConfig(push_k=0.5, push_s=0.3)
+    held = execute(scene, side_grasp(), config=cfg, strict=False)
+    direct = push_test(scene, config=cfg)  # the scene is where the hold ended
+    kept = strict_test(scene, held, config=cfg)
+    assert (kept.strict, kept.moved, kept.turned) == direct[:3]  # bit for bit
     now = execute(scene, side_grasp(), config=cfg)
     later = execute(scene, side_grasp(), config=cfg, strict=False)
     assert not later.tested and later.state is not None and math.isnan(later.moved)
