@@ -64,6 +64,7 @@
     assist: null, // {box, positive, negative, shape, type, seq} while an assisted polygon is refined
     assistSeq: 0,
     brushRadius: 6, // image pixels
+    brushPending: 0, // brush strokes sent to the server and not yet answered
     shiftDown: false,
     replace: false, // the next save may replace a label file that does not open
   };
@@ -789,6 +790,7 @@
       strokes: [{ radius: state.brushRadius, erase: d.erase, path: d.path }],
     };
     setStatus(d.erase ? "erasing…" : "painting…");
+    state.brushPending += 1;
     try {
       const r = await api(idUrl("/api/brush/", id), {
         method: "POST",
@@ -806,6 +808,8 @@
       );
     } catch (err) {
       setStatus(`brush: ${err.message}`, "error");
+    } finally {
+      state.brushPending -= 1;
     }
     requestRender();
   }

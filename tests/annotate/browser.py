@@ -29,7 +29,11 @@ CHROMIUM_ARGS = [
     "--disable-sync",
 ]
 SCALE, OFFSET = 8, 20
-SETTLED = "() => { const s = gtdAnnotate.state; return !s.dirty && !s.saving && !s.saveTimer; }"
+# no brush stroke or assist request in flight, nothing unsaved, no save pending
+SETTLED = (
+    "() => { const s = gtdAnnotate.state;"
+    " return !s.brushPending && !s.assistPending && !s.dirty && !s.saving && !s.saveTimer; }"
+)
 
 
 def open_page(page: Any, url: str) -> None:

@@ -180,9 +180,6 @@ def test_brush_adds_and_erases_on_the_selected_polygon(context: Any, tmp_path: P
         click(page, 14, 20)
         page.keyboard.press("b")
         drag(page, (10, 20), (2, 45), steps=10)
-        page.wait_for_function(
-            "() => gtdAnnotate.state.saving === null && !gtdAnnotate.state.saveTimer"
-        )
         settle(page)
         after = saved(live.root)["shapes"]
         assert len(after) == 2
