@@ -28,8 +28,9 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from gtd.sizes import size_type
 from models import build_model, count_parameters, list_models
-from models.export import export_onnx, parse_size
+from models.export import export_onnx
 
 HEAVY = {"deeplab_resnet101", "deeplab_resnet50", "segnet_vgg16"}
 # Extra rows: the output-stride-16 DeepLabs (dilate layer4 only, ASPP 6/12/18).
@@ -61,7 +62,10 @@ def main() -> None:
         help="models (and variants) to time",
     )
     p.add_argument(
-        "--size", type=parse_size, default=(480, 640), help="HEIGHTxWIDTH (default 480x640)"
+        "--size",
+        type=size_type(minimum=32),
+        default=(480, 640),
+        help="WIDTHxHEIGHT (default 640x480)",
     )
     p.add_argument("--threads", type=int, default=2, help="torch and onnxruntime intra-op threads")
     p.add_argument("--reps", type=int, default=10, help="timed calls for the fast models")

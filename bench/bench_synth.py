@@ -27,7 +27,8 @@ os.environ.setdefault("MUJOCO_GL", "egl")  # the baseline uses mujoco.Renderer, 
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from gtd.render import SceneConfig, SceneModel, gl_backend, sample_rng, sample_scene
-from gtd.synth import parse_size, synthesize
+from gtd.sizes import size_type
+from gtd.synth import synthesize
 
 TARGET = 10.0  # images/s on 2 cores
 
@@ -67,10 +68,10 @@ def main() -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--n", type=int, default=40, help="images per run (default 40)")
     p.add_argument("--workers", type=int, nargs="+", default=[1, 2])
-    p.add_argument("--size", type=parse_size, default=(640, 480))
+    p.add_argument("--size", type=size_type(minimum=8), default=(480, 640), help="WIDTHxHEIGHT")
     p.add_argument("--shadows", type=float, default=0.5, help="share of images with shadows")
     args = p.parse_args()
-    config = SceneConfig(width=args.size[0], height=args.size[1], shadow_probability=args.shadows)
+    config = SceneConfig(height=args.size[0], width=args.size[1], shadow_probability=args.shadows)
     print(
         f"gtd-synth benchmark: {args.n} images of {config.width}x{config.height}, backend {gl_backend()}, "
         f"{os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.1f}"

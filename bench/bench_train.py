@@ -21,6 +21,7 @@ import torch.nn.functional as F
 from torch.utils.data import DataLoader
 
 from gtd.data import GTDSegmentation
+from gtd.sizes import size_type
 from gtd.transforms import train_transforms
 from models import build_model
 from train.train import multilabel_loss, train_one_epoch
@@ -45,13 +46,15 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--data", default="data/synth")
     p.add_argument("--model", default="lraspp_mobilenet_v3")
-    p.add_argument("--size", default="120x160", help="HxW")
+    p.add_argument(
+        "--size", type=size_type(), default=(120, 160), help="WIDTHxHEIGHT (default 160x120)"
+    )
     p.add_argument("--batch-size", type=int, default=8)
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--images", type=int, default=96, help="images per timed epoch")
     p.add_argument("--repeats", type=int, default=2)
     args = p.parse_args()
-    h, w = map(int, args.size.split("x"))
+    h, w = args.size
     root = Path(args.data)
     if not (root / "dataset.yaml").exists():
         from gtd.synth import ensure_synthetic

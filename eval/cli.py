@@ -3,7 +3,7 @@
 ```
 gtd-eval --checkpoint CKPT [--checkpoint CKPT2 ...] --data ROOT [--split test] [--out DIR]
          [--thresholds checkpoint|auto|0.5|0.4,0.5,...|FILE] [--val-split NAME] [--write-thresholds]
-         [--batch-size N] [--device auto|cpu|cuda[:i]] [--size HxW]
+         [--batch-size N] [--device auto|cpu|cuda[:i]] [--size WxH]
 gtd-eval --predictions DIR [--predictions DIR2 ...] --data ROOT [...]
 ```
 Writes metrics.json, per_class_iou.csv, table.md, confusion_matrix.png and iou_bars.png in DIR.
@@ -34,12 +34,14 @@ from eval.inference import (
 )
 from eval.metrics import MultiLabelMeter, ThresholdSweep, resolve_thresholds
 from eval.report import write_reports
+from gtd.errors import CLI_ERRORS, GtdError, report_error
 from gtd.io import DatasetError, atomic_write_bytes
+from gtd.sizes import size_type
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 from models import load_checkpoint, read_checkpoint
 
 
-class EvalError(ValueError):
+class EvalError(GtdError):
     """A problem with the command's inputs, reported as `error: ...` by `main`."""
 
 
@@ -54,23 +56,7 @@ class Candidate:
     ckpt: dict[str, Any] = field(default_factory=dict)
 
 
-def parse_size(text: str) -> tuple[int, int]:
-    """'HxW' -> (h, w), e.g. '120x160' -> (120, 160)."""
-    try:
-        h, w = (int(v) for v in text.lower().split("x"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(
-            f"size must be 'checkpoint', 'native' or HxW (e.g. 240x320), got {text!r}"
-        ) from None
-    if h < 1 or w < 1:
-        raise argparse.ArgumentTypeError(f"size must be positive, got {text!r}")
-    return h, w
-
-
-def _size_arg(text: str) -> str:
-    if text not in ("checkpoint", "native"):
-        parse_size(text)
-    return text
+_size_arg = size_type(keywords=("checkpoint", "native"))
 
 
 def checkpoint_input_size(ckpt: dict[str, Any]) -> tuple[int, int] | None:
@@ -92,12 +78,12 @@ def checkpoint_input_size(ckpt: dict[str, Any]) -> tuple[int, int] | None:
     return h, w
 
 
-def _input_size(c: Candidate, spec: str) -> tuple[int, int] | None:
+def _input_size(c: Candidate, spec: str | tuple[int, int]) -> tuple[int, int] | None:
     if spec == "native" or c.kind != "checkpoint":
         return None
     if spec == "checkpoint":
         return checkpoint_input_size(c.ckpt)
-    return parse_size(spec)
+    return spec if isinstance(spec, tuple) else None
 
 
 def read_thresholds_file(path: str | Path, *, model_name: str | None = None) -> np.ndarray:
@@ -263,8 +249,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--size",
         type=_size_arg,
         default="checkpoint",
-        metavar="HxW",
-        help="network input size: HxW, 'native' (each image's own size) or 'checkpoint' (the size "
+        metavar="WxH",
+        help="network input size: WIDTHxHEIGHT (e.g. 320x240), 'native' (each image's own size) or 'checkpoint' (the size "
         "it was trained at, else native; default). Metrics are computed at the labels' resolution",
     )
     p.add_argument(
@@ -448,9 +434,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(e.code or 0)
     try:
         paths = evaluate(args)
-    except (EvalError, DatasetError, ValueError, OSError) as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 1
+    except (*CLI_ERRORS, ValueError) as e:
+        return report_error(e)
     print(Path(paths["table"]).read_text(encoding="utf-8"))
     print("wrote " + ", ".join(str(p) for p in paths.values()))
     return 0

@@ -9,10 +9,9 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from gtd.coco import export_coco, import_coco
-from gtd.config import ConfigError
 from gtd.convert import import_labelme, rebuild_masks
 from gtd.dataset import Problem, list_ids, random_split, read_info, validate_dataset, write_splits
-from gtd.io import DatasetError
+from gtd.errors import CLI_ERRORS, DatasetError, report_error
 from gtd.stats import dataset_stats, pos_weight
 
 
@@ -22,6 +21,8 @@ def _print_problems(problems: list[Problem]) -> None:
 
 
 def _validate(args: argparse.Namespace) -> int:
+    if not Path(args.root).is_dir():  # nothing to check: bad input (2), not a finding (1)
+        raise DatasetError(args.root, "folder not found")
     problems = validate_dataset(args.root)
     _print_problems(problems)
     if problems:
@@ -142,9 +143,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return int(args.func(args))
-    except (DatasetError, ConfigError, ValueError) as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
+    except (*CLI_ERRORS, ValueError) as e:
+        return report_error(e)
 
 
 if __name__ == "__main__":

@@ -16,13 +16,10 @@ from typing import Any, Literal, TypeVar, Union, get_args, get_origin, get_type_
 
 import yaml
 
+from gtd.errors import ConfigError
 from gtd.io import atomic_write_text
 
 T = TypeVar("T")
-
-
-class ConfigError(ValueError):
-    """A config file or override is invalid; the message names where and which key."""
 
 
 def parse_overrides(overrides: Sequence[str]) -> dict[str, Any]:

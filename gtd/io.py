@@ -12,17 +12,7 @@ from typing import BinaryIO
 import cv2
 import numpy as np
 
-
-class DatasetError(ValueError):
-    """A file or folder does not hold what the `gtd-v1` format or a command expects.
-
-    The message always starts with the offending path.
-    """
-
-    def __init__(self, path: str | os.PathLike[str], reason: str) -> None:
-        self.path = str(path)
-        self.reason = reason
-        super().__init__(f"{self.path}: {reason}")
+from gtd.errors import DatasetError
 
 
 @contextmanager

@@ -16,7 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from gtd.io import DatasetError, atomic_write_text, decode_image, encode_png
+from gtd.errors import DatasetError, LabelmeError
+from gtd.io import atomic_write_text, decode_image, encode_png
 from gtd.masks import rasterize_shape
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES, class_index
 
@@ -35,10 +36,6 @@ _POINT_COUNTS: dict[str, tuple[int, int | None]] = {
 }
 _SHAPE_KEYS = {"label", "points", "group_id", "shape_type", "flags", "description", "mask"}
 _DOC_KEYS = {"version", "flags", "shapes", "imagePath", "imageData", "imageHeight", "imageWidth"}
-
-
-class LabelmeError(DatasetError):
-    """A labelme JSON file breaks the schema; the message names the file and the shape."""
 
 
 @dataclass

@@ -33,6 +33,7 @@ from gtd.dataset import (
     write_sample,
     write_splits,
 )
+from gtd.errors import CLI_ERRORS, report_error
 from gtd.io import DatasetError, write_png
 from gtd.masks import overlay_masks
 from gtd.objects import HOUSEHOLD, OBJECTS, YCB6
@@ -45,6 +46,7 @@ from gtd.render import (
     labelme_from_masks,
     scene_record,
 )
+from gtd.sizes import size_type
 from gtd.taxonomy import COLOURS, GRASP_TYPES
 
 SYNTH_VERSION = 1
@@ -325,17 +327,6 @@ def ensure_synthetic(
     return root
 
 
-def parse_size(text: str) -> tuple[int, int]:
-    """Parse "WIDTHxHEIGHT" (e.g. "640x480") into (width, height)."""
-    try:
-        w, h = (int(v) for v in text.lower().split("x"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"size must look like 640x480, got {text!r}") from None
-    if w < 8 or h < 8:
-        raise argparse.ArgumentTypeError(f"size {text!r} is too small (at least 8x8)")
-    return w, h
-
-
 def parse_objects(names: Sequence[str]) -> tuple[str, ...]:
     """Expand object names and groups (all, household, ycb) into unique object names, in order."""
     out: list[str] = []
@@ -361,7 +352,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0, help="dataset seed (default 0)")
     p.add_argument("--workers", type=int, default=1, help="rendering processes (default 1)")
     p.add_argument(
-        "--size", type=parse_size, default=(640, 480), help="WIDTHxHEIGHT (default 640x480)"
+        "--size",
+        type=size_type(minimum=8),
+        default=(480, 640),
+        help="WIDTHxHEIGHT (default 640x480)",
     )
     p.add_argument(
         "--objects",
@@ -390,8 +384,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         config = SceneConfig(
-            width=args.size[0],
-            height=args.size[1],
+            height=args.size[0],
+            width=args.size[1],
             objects=parse_objects(args.objects),
             max_objects=args.max_objects,
             max_distractors=args.max_distractors,
@@ -406,9 +400,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             progress=not args.quiet,
             preview=args.preview,
         )
-    except (DatasetError, RenderError, ValueError) as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
+    except (*CLI_ERRORS, RenderError, ValueError) as e:
+        return report_error(e)
     except KeyboardInterrupt:
         print("interrupted; re-run the same command to continue", file=sys.stderr)
         return 130

@@ -32,6 +32,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from gtd.errors import GtdError
 from gtd.io import atomic_open
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 from models.networks import build_model, list_models
@@ -53,7 +54,7 @@ REQUIRED_KEYS = (
 )
 
 
-class CheckpointError(ValueError):
+class CheckpointError(GtdError):
     """A checkpoint file is missing, unsafe, malformed or does not fit its model."""
 
 

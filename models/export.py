@@ -23,7 +23,6 @@ import json
 import math
 import os
 import shutil
-import sys
 import tempfile
 import warnings
 from collections.abc import Mapping, Sequence
@@ -34,9 +33,11 @@ import numpy as np
 import torch
 from torch import Tensor, nn
 
+from gtd.errors import CLI_ERRORS, CheckFailed, report_error
 from gtd.io import atomic_write_text
-from models.checkpoint import CheckpointError, load_checkpoint
-from models.networks import WeightsError, count_parameters
+from gtd.sizes import size_type
+from models.checkpoint import load_checkpoint
+from models.networks import count_parameters
 
 FORMATS = ("onnx", "torchscript")
 FILENAMES = {"onnx": "model.onnx", "torchscript": "model.ts"}
@@ -51,8 +52,8 @@ INPUT_NAME = "input"
 OUTPUT_NAME = "probs"
 
 
-class ExportError(RuntimeError):
-    """Export failed, or an exported model disagrees with PyTorch."""
+class ExportError(CheckFailed, RuntimeError):
+    """Export failed, or an exported model disagrees with PyTorch (exit 1: a check failed)."""
 
 
 class ProbsModel(nn.Module):
@@ -65,22 +66,6 @@ class ProbsModel(nn.Module):
     def forward(self, x: Tensor) -> Tensor:
         """(B, C, H, W) normalised input -> (B, K, H, W) probabilities in [0, 1]."""
         return torch.sigmoid(self.model(x))
-
-
-def parse_size(text: str) -> tuple[int, int]:
-    """Parse "HEIGHTxWIDTH" (e.g. "480x640") into (height, width).
-
-    Raises:
-        ValueError: not two positive integers joined by "x", or smaller than 32 pixels.
-    """
-    parts = text.lower().split("x")
-    try:
-        h, w = (int(p) for p in parts)
-    except ValueError:
-        raise ValueError(f"size must be HEIGHTxWIDTH such as 480x640, got {text!r}") from None
-    if h < 32 or w < 32:
-        raise ValueError(f"size must be at least 32x32 (five 2x poolings), got {text!r}")
-    return h, w
 
 
 def sample_inputs(
@@ -473,7 +458,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--size",
         type=_size_arg,
         default=(480, 640),
-        help="HEIGHTxWIDTH of the sample and of the ONNX input unless --dynamic (default 480x640)",
+        help="WIDTHxHEIGHT of the sample and of the ONNX input unless --dynamic (default 640x480)",
     )
     p.add_argument(
         "--dynamic", action="store_true", help="dynamic height and width in the ONNX graph"
@@ -489,7 +474,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run `gtd-export`; returns the exit status (0 ok, 1 failed check or bad input)."""
+    """Run `gtd-export`; returns the exit status (0 ok, 1 failed export or parity check, 2 bad input)."""
     args = build_parser().parse_args(argv)
     try:
         card = export_checkpoint(
@@ -501,9 +486,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             tolerance=args.tolerance,
             opset=args.opset,
         )
-    except (CheckpointError, ExportError, WeightsError, ValueError, OSError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 1
+    except (*CLI_ERRORS, ValueError) as exc:
+        return report_error(exc)
     out = Path(args.out)
     for fmt, name in card["files"].items():
         diff = card["export"]["parity_max_abs_diff"][fmt]
@@ -512,11 +496,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     return 0
 
 
-def _size_arg(text: str) -> tuple[int, int]:
-    try:
-        return parse_size(text)
-    except ValueError as exc:
-        raise argparse.ArgumentTypeError(str(exc)) from None
+_size_arg = size_type(minimum=32)  # five 2x poolings
 
 
 def _first_line(exc: BaseException) -> str:

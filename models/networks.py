@@ -27,13 +27,14 @@ from torchvision.models.segmentation.deeplabv3 import DeepLabV3 as _TvDeepLabV3
 from torchvision.models.segmentation.lraspp import LRASPP as _TvLRASPP
 from torchvision.models.vgg import cfgs, make_layers
 
+from gtd.errors import GtdError
 from gtd.taxonomy import NUM_CLASSES
 
 ModelBuilder = Callable[..., nn.Module]
 _REGISTRY: dict[str, ModelBuilder] = {}
 
 
-class WeightsError(ValueError):
+class WeightsError(GtdError):
     """A backbone weights file is missing, unreadable or does not fit the backbone."""
 
 

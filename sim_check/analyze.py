@@ -25,6 +25,7 @@ from typing import Any
 
 import numpy as np
 
+from gtd.errors import CLI_ERRORS, GtdError, report_error
 from gtd.io import (
     DatasetError,
     atomic_write_bytes,
@@ -38,7 +39,7 @@ from sim_check.analysis import MeanShiftMethod, analyse_roi, overlay_figure
 from sim_check.saliency import MODES, PRESETS, Mode, SaliencyConfig, saliency_map, salient_regions
 
 
-class AnalyzeError(ValueError):
+class AnalyzeError(GtdError):
     """Bad input for gtd-analyze; the message names the file and the problem."""
 
 
@@ -394,13 +395,12 @@ def _summary(report: dict[str, Any], out: str) -> str:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of `gtd-analyze`; returns the exit status (0 ok, 1 bad input, 2 usage)."""
+    """Entry point of `gtd-analyze`; returns the exit status (0 ok, 2 bad input or usage)."""
     args = build_parser().parse_args(argv)
     try:
         report = run(args)
-    except (AnalyzeError, DatasetError, ValueError, OSError) as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 1
+    except (*CLI_ERRORS, ValueError) as e:
+        return report_error(e)
     print(_summary(report, args.out))
     return 0
 

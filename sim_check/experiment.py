@@ -25,7 +25,6 @@ import json
 import math
 import multiprocessing
 import os
-import sys
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -34,6 +33,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from gtd.errors import CLI_ERRORS, GtdError, report_error
 from gtd.io import atomic_write_text, write_png
 from gtd.objects import OBJECTS, YCB6, footprint_radius
 
@@ -63,7 +63,7 @@ if TYPE_CHECKING:
     from sim_check.scene import Scene, SceneRenderer
 
 
-class ExperimentError(ValueError):
+class ExperimentError(GtdError):
     """Bad options or an output folder that belongs to another experiment."""
 
 
@@ -493,9 +493,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     try:
         result = run_experiment(args)
-    except (ValueError, HandError, RenderError, OSError) as e:  # ExperimentError, AnalyzeError, ...
-        print(f"error: {e}", file=sys.stderr)
-        return 2
+    except (*CLI_ERRORS, ValueError, HandError, RenderError) as e:
+        return report_error(e)
     out = Path(args.out)
     print((out / "table2.md").read_text(), end="")
     print(f"{result['trials_run']} trials run, results in {out / 'results.csv'}")

@@ -29,13 +29,14 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from gtd.errors import GtdError
 from gtd.taxonomy import GRASP_TYPES, TAXONOMY, class_index
 
 ASSETS = Path(__file__).resolve().parent / "assets"
 HAND_NAMES: tuple[str, ...] = ("shadow", "barrett", "gripper")
 
 
-class HandError(RuntimeError):
+class HandError(GtdError, RuntimeError):
     """A hand model cannot be found or built (e.g. the gymnasium-robotics wheel is missing)."""
 
 

@@ -14,7 +14,6 @@ import json
 import math
 import os
 import random
-import sys
 import time
 from collections.abc import Iterable, Sequence
 from dataclasses import replace
@@ -33,6 +32,7 @@ from eval.metrics import MultiLabelMeter
 from eval.report import metrics_document
 from gtd.config import ConfigError, load_config, save_config, to_dict
 from gtd.data import GTDSegmentation
+from gtd.errors import CLI_ERRORS, CheckFailed, report_error
 from gtd.io import DatasetError, atomic_open, atomic_write_text
 from gtd.masks import overlay_masks
 from gtd.render import RenderError
@@ -43,7 +43,7 @@ from models import build_model, list_models, save_checkpoint
 from train.config import NAMED_CONFIGS, TrainConfig
 
 
-class TrainingError(RuntimeError):
+class TrainingError(CheckFailed, RuntimeError):
     """Training cannot go on (e.g. a non-finite loss); the message says why and what was kept."""
 
 
@@ -749,9 +749,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             initial_weights=Path(args.weights) if args.weights else None,
             config_name=name,
         )
-    except (ConfigError, DatasetError, TrainingError, RenderError) as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
+    except (*CLI_ERRORS, RenderError) as e:
+        return report_error(e)
     return 0
 
 

@@ -103,7 +103,7 @@ def test_prepare_root_refuses_folders_without_images(tmp_path: Path) -> None:
 def test_main_reports_errors_without_traceback(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    assert main([str(tmp_path / "missing")]) == 1
+    assert main([str(tmp_path / "missing")]) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and "not a folder" in err and "Traceback" not in err
 
@@ -532,11 +532,11 @@ def test_main_refuses_a_bad_checkpoint(
     dataset: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     missing = tmp_path / "missing.pt"
-    assert main([str(dataset), "--checkpoint", str(missing)]) == 1
+    assert main([str(dataset), "--checkpoint", str(missing)]) == 2
     assert capsys.readouterr().err == f"error: {missing}: checkpoint file not found\n"
     bad = tmp_path / "bad.pt"
     bad.write_bytes(b"not a checkpoint")
-    assert main([str(dataset), "--checkpoint", str(bad)]) == 1
+    assert main([str(dataset), "--checkpoint", str(bad)]) == 2
     err = capsys.readouterr().err
     assert err.startswith(f"error: {bad}: ") and "Traceback" not in err
 

@@ -222,7 +222,7 @@ def test_missing_predictions_are_counted(tiny_dataset, tmp_path, capsys):
     _write_npy(preds, tiny_dataset, TEST_IDS[:1])
     assert (
         _run("--predictions", str(preds), "--data", str(tiny_dataset), "--out", str(tmp_path / "o"))
-        == 1
+        == 2
     )
     err = _error(capsys)
     assert "error:" in err and "no prediction" in err and "2 of 3" in err
@@ -243,7 +243,7 @@ def test_bad_prediction_files_name_the_file(tiny_dataset, tmp_path, capsys, bad,
     np.save(preds / "te0.npy", bad)
     assert (
         _run("--predictions", str(preds), "--data", str(tiny_dataset), "--out", str(tmp_path / "o"))
-        == 1
+        == 2
     )
     err = _error(capsys)
     assert "te0.npy" in err
@@ -256,33 +256,33 @@ def test_empty_split_is_a_clear_error(tiny_dataset, tmp_path, capsys):
     preds.mkdir()
     assert (
         _run("--predictions", str(preds), "--data", str(tiny_dataset), "--out", str(tmp_path / "o"))
-        == 1
+        == 2
     )
     err = _error(capsys)
     assert "test.txt" in err and "no images" in err
 
 
 def test_usage_errors(tiny_dataset, tmp_path, capsys):
-    assert _run("--data", str(tiny_dataset)) == 1
+    assert _run("--data", str(tiny_dataset)) == 2
     assert "at least one --checkpoint or --predictions" in _error(capsys)
     assert (
-        _run("--predictions", str(tmp_path), "--data", str(tiny_dataset), "--write-thresholds") == 1
+        _run("--predictions", str(tmp_path), "--data", str(tiny_dataset), "--write-thresholds") == 2
     )
     assert "--write-thresholds needs a --checkpoint" in _error(capsys)
-    assert _run("--predictions", str(tmp_path / "nope"), "--data", str(tiny_dataset)) == 1
+    assert _run("--predictions", str(tmp_path / "nope"), "--data", str(tiny_dataset)) == 2
     assert "predictions folder not found" in _error(capsys)
     assert (
-        _run("--predictions", str(tmp_path), "--data", str(tiny_dataset), "--thresholds", "2") == 1
+        _run("--predictions", str(tmp_path), "--data", str(tiny_dataset), "--thresholds", "2") == 2
     )
     assert "[0, 1]" in _error(capsys)
     assert (
         _run("--predictions", str(tmp_path), "--data", str(tiny_dataset), "--thresholds", "x.json")
-        == 1
+        == 2
     )
     assert "not 'checkpoint', 'auto'" in _error(capsys)
     assert _run("--predictions", str(tmp_path), "--data", str(tiny_dataset), "--size", "big") == 2
-    assert "HxW" in capsys.readouterr().err
-    assert _run("--predictions", str(tmp_path), "--data", str(tmp_path / "none")) == 1
+    assert "WIDTHxHEIGHT" in capsys.readouterr().err
+    assert _run("--predictions", str(tmp_path), "--data", str(tmp_path / "none")) == 2
     assert "dataset.yaml" in _error(capsys)
 
 
@@ -418,8 +418,8 @@ def test_checkpoints_and_predictions_side_by_side_and_bad_checkpoint(
     }
     junk = tmp_path / "junk.pt"
     junk.write_bytes(b"nope")
-    assert _run("--checkpoint", str(junk), "--data", str(tiny_dataset), "--out", str(out)) == 1
+    assert _run("--checkpoint", str(junk), "--data", str(tiny_dataset), "--out", str(out)) == 2
     err = _error(capsys)
     assert "error:" in err and "junk.pt" in err
-    assert _run("--checkpoint", str(tmp_path / "missing.pt"), "--data", str(tiny_dataset)) == 1
+    assert _run("--checkpoint", str(tmp_path / "missing.pt"), "--data", str(tiny_dataset)) == 2
     assert "missing.pt" in _error(capsys)

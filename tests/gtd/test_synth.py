@@ -16,7 +16,6 @@ from gtd.synth import (
     ensure_synthetic,
     main,
     parse_objects,
-    parse_size,
     sample_id,
     synthesize,
 )
@@ -137,9 +136,6 @@ def test_cli_writes_the_chosen_objects(tmp_path, capsys):
 
 
 def test_argument_parsing():
-    assert parse_size("640x480") == (640, 480)
-    with pytest.raises(Exception, match="640x480"):
-        parse_size("640")
     assert parse_objects(["household", "mug", "banana"]) == (*HOUSEHOLD, "banana")
     with pytest.raises(ValueError, match="unknown object 'teapot'"):
         parse_objects(["teapot"])

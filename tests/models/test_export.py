@@ -47,7 +47,7 @@ def exported(tmp_path_factory):
     root = tmp_path_factory.mktemp("export")
     model = _checkpoint(root / "best.pt", in_channels=4)
     out = root / "out"
-    rc = ex.main([str(root / "best.pt"), "--out", str(out), "--size", "64x80", "--dynamic"])
+    rc = ex.main([str(root / "best.pt"), "--out", str(out), "--size", "80x64", "--dynamic"])
     assert rc == 0
     return model, out
 
@@ -172,7 +172,7 @@ def test_export_is_refused_when_outputs_differ(tmp_path, monkeypatch, capsys):
 
 
 def test_bad_input_gives_an_error_not_a_traceback(tmp_path, capsys):
-    assert ex.main([str(tmp_path / "missing.pt"), "--out", str(tmp_path / "o")]) == 1
+    assert ex.main([str(tmp_path / "missing.pt"), "--out", str(tmp_path / "o")]) == 2
     assert "missing.pt: checkpoint file not found" in capsys.readouterr().err
     _checkpoint(tmp_path / "best.pt")
     assert (
@@ -186,15 +186,8 @@ def test_bad_input_gives_an_error_not_a_traceback(tmp_path, capsys):
                 "--dynamic",
             ]
         )
-        == 1
+        == 2
     )
     assert "dynamic sizes start at 64" in capsys.readouterr().err
     with pytest.raises(SystemExit):
         ex.main([str(tmp_path / "best.pt"), "--out", str(tmp_path / "o"), "--size", "640"])
-
-
-def test_parse_size():
-    assert ex.parse_size("480x640") == (480, 640)
-    for bad in ["480", "ax640", "16x640"]:
-        with pytest.raises(ValueError):
-            ex.parse_size(bad)

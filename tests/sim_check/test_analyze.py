@@ -140,7 +140,7 @@ def test_errors_are_one_line(
     (tmp_path / "notimage.png").write_bytes(b"not a png")
     torch.save({"x": 1}, tmp_path / "ck.pt")
     argv = [a.format(img=image_path, tmp=tmp_path) for a in args] + ["--out", str(tmp_path / "o")]
-    assert main(argv) == 1
+    assert main(argv) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and message in err and "Traceback" not in err
 
@@ -204,10 +204,10 @@ def test_checkpoint_problems(
     monkeypatch.setattr(
         models, "load_checkpoint", _fake_loader(class_names=["a"] * 6), raising=False
     )
-    assert main([str(image_path), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o")]) == 1
+    assert main([str(image_path), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o")]) == 2
     assert "differ from the grasp types" in capsys.readouterr().err
     monkeypatch.setattr(models, "load_checkpoint", _fake_loader(in_channels=4), raising=False)
-    assert main([str(image_path), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o")]) == 1
+    assert main([str(image_path), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o")]) == 2
     assert "--depth" in capsys.readouterr().err
 
 
@@ -242,7 +242,7 @@ def test_rgbd_checkpoint_uses_depth(
     write_png(small, cv2.resize(depth, (32, 24), interpolation=cv2.INTER_NEAREST))
     assert (
         main([str(image_path), "--checkpoint", str(ckpt), "--depth", str(small), "--out", str(out)])
-        == 1
+        == 2
     )
 
 
@@ -288,6 +288,6 @@ def test_broken_checkpoint_is_a_clear_error(
 ) -> None:
     ckpt = tmp_path / "broken.pt"
     ckpt.write_bytes(b"\x00" * 64)
-    assert main([str(image_path), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o")]) == 1
+    assert main([str(image_path), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and "broken.pt" in err
