@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import glob
+import math
 import os
 from collections import Counter
 from dataclasses import dataclass, field
@@ -24,12 +25,14 @@ from typing import Any
 import numpy as np
 import yaml
 
+from gtd.errors import DatasetError, shown
 from gtd.io import (
-    DatasetError,
     atomic_write_bytes,
     atomic_write_text,
     read_image,
     read_raw,
+    read_text,
+    remove_stale_temps,
     write_png,
 )
 from gtd.labelme import (
@@ -106,10 +109,11 @@ class Problem:
 
 
 def read_info(root: str | os.PathLike[str]) -> DatasetInfo:
-    """Read and check `ROOT/dataset.yaml`.
+    """Read and check `ROOT/dataset.yaml`; every field is type-checked.
 
     Raises:
-        DatasetError: missing or invalid file, another format version, other classes.
+        DatasetError: missing, unreadable, non-UTF-8 or invalid file, a field of the wrong type
+            (naming the key), another format version, other classes.
     """
     path = Path(root) / "dataset.yaml"
     if not path.is_file():
@@ -117,26 +121,110 @@ def read_info(root: str | os.PathLike[str]) -> DatasetInfo:
             path,
             "not found; is this a gtd-v1 dataset folder? (`gtd-data import-labelme` makes one)",
         )
-    try:
-        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except yaml.YAMLError as e:
-        raise DatasetError(path, f"invalid YAML: {e}") from None
+    return parse_info(read_text(path, what="dataset.yaml"), source=path)
+
+
+def parse_info(text: str, *, source: str | os.PathLike[str] = "dataset.yaml") -> DatasetInfo:
+    """Parse and check the text of a `dataset.yaml` (see `read_info`).
+
+    Raises:
+        DatasetError: naming `source` and the key.
+    """
+    raw = _safe_yaml(text, source=source)
     if not isinstance(raw, dict):
-        raise DatasetError(path, "must be a YAML mapping")
+        raise DatasetError(source, "must be a YAML mapping")
+    bad_keys = [k for k in raw if not isinstance(k, str)]
+    if bad_keys:
+        raise DatasetError(source, f"keys must be strings, got {shown(bad_keys[0])}")
     known = {f.name for f in dataclasses.fields(DatasetInfo)} - {"extra"}
-    info = DatasetInfo(**{k: v for k, v in raw.items() if k in known})
+    values = {k: v for k, v in raw.items() if k in known}
+    for key, check in _INFO_CHECKS.items():
+        if key in values:
+            problem = check(values[key])
+            if problem:
+                raise DatasetError(source, f"{key}: {problem}, got {shown(values[key])}")
+    if "intrinsics" in values and values["intrinsics"] is not None:
+        values["intrinsics"] = {k: float(v) for k, v in values["intrinsics"].items()}
+    if "depth_scale" in values:
+        values["depth_scale"] = float(values["depth_scale"])
+    info = DatasetInfo(**values)
     info.extra = {k: v for k, v in raw.items() if k not in known}
     if info.version != FORMAT_VERSION:
-        raise DatasetError(path, f"version {info.version!r} is not {FORMAT_VERSION!r}")
+        raise DatasetError(source, f"version {info.version!r} is not {FORMAT_VERSION!r}")
     if list(info.classes) != list(GRASP_TYPES):
         raise DatasetError(
-            path, f"classes {info.classes} differ from the grasp types {list(GRASP_TYPES)}"
+            source, f"classes {shown(info.classes)} differ from the grasp types {list(GRASP_TYPES)}"
         )
     if info.mask_encoding != MASK_ENCODING:
-        raise DatasetError(path, f"mask_encoding {info.mask_encoding!r} is not {MASK_ENCODING!r}")
-    if not isinstance(info.depth_scale, int | float) or info.depth_scale <= 0:
-        raise DatasetError(path, f"depth_scale must be a positive number, got {info.depth_scale!r}")
+        raise DatasetError(
+            source, f"mask_encoding {info.mask_encoding!r} is not {MASK_ENCODING!r}"
+        )
     return info
+
+
+def _safe_yaml(text: str, *, source: str | os.PathLike[str]) -> Any:
+    """`yaml.safe_load` that also refuses aliases (their expansion is a memory bomb) and deep nesting."""
+    try:
+        for event in yaml.parse(text, Loader=yaml.SafeLoader):
+            if isinstance(event, yaml.AliasEvent):
+                raise DatasetError(source, "YAML aliases (*name) are not allowed")
+        return yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        raise DatasetError(source, f"invalid YAML: {' '.join(str(e).split())}") from None
+    except RecursionError:
+        raise DatasetError(source, "invalid YAML: nested too deeply") from None
+
+
+def _is_number(v: Any) -> bool:
+    return isinstance(v, int | float) and not isinstance(v, bool)
+
+
+def _str_list(v: Any) -> str | None:
+    ok = isinstance(v, list) and all(isinstance(x, str) for x in v)
+    return None if ok else "must be a list of strings"
+
+
+def _image_size(v: Any) -> str | None:
+    if v is None:
+        return None
+    ok = (
+        isinstance(v, list)
+        and len(v) == 2
+        and all(isinstance(x, int) and not isinstance(x, bool) and x > 0 for x in v)
+    )
+    return None if ok else "must be [width, height] of positive integers or null"
+
+
+def _positive_finite(v: Any) -> str | None:
+    ok = _is_number(v) and math.isfinite(v) and v > 0
+    return None if ok else "must be a positive finite number"
+
+
+def _intrinsics(v: Any) -> str | None:
+    if v is None:
+        return None
+    ok = isinstance(v, dict) and all(
+        isinstance(k, str) and _is_number(x) and math.isfinite(x) for k, x in v.items()
+    )
+    return None if ok else "must map names (fx, fy, cx, cy) to finite numbers, or be null"
+
+
+def _string(v: Any) -> str | None:
+    return None if isinstance(v, str) else "must be a string"
+
+
+_INFO_CHECKS: dict[str, Any] = {
+    "name": _string,
+    "version": _string,
+    "classes": _str_list,
+    "mask_encoding": _string,
+    "image_size": _image_size,
+    "depth_scale": _positive_finite,
+    "objects": _str_list,
+    "source": _string,
+    "licence": _string,
+    "intrinsics": _intrinsics,
+}
 
 
 def write_info(root: str | os.PathLike[str], info: DatasetInfo) -> None:
@@ -147,10 +235,15 @@ def write_info(root: str | os.PathLike[str], info: DatasetInfo) -> None:
 
 
 def create_dataset(root: str | os.PathLike[str], info: DatasetInfo | None = None) -> Path:
-    """Create the folder layout and `dataset.yaml` (kept if one exists and `info` is None)."""
+    """Create the folder layout and `dataset.yaml` (kept if one exists and `info` is None).
+
+    Also removes the temporary files of writes that a killed process left (`remove_stale_temps`).
+    """
     root = Path(root)
     for sub in ("images", "depth", "labels", "masks", "splits"):
         (root / sub).mkdir(parents=True, exist_ok=True)
+        remove_stale_temps(root / sub)  # what killed writes left behind
+    remove_stale_temps(root)
     if info is not None or not (root / "dataset.yaml").exists():
         write_info(root, info or DatasetInfo(name=root.name))
     return root
@@ -347,7 +440,7 @@ def read_split(root: str | os.PathLike[str], name: str) -> list[str]:
     path = Path(root) / "splits" / f"{name}.txt"
     if not path.is_file():
         raise DatasetError(path, f"split {name!r} not found; run `gtd-data split {root}`")
-    ids = [line.strip() for line in path.read_text(encoding="utf-8").splitlines() if line.strip()]
+    ids = [line.strip() for line in read_text(path, what="split").splitlines() if line.strip()]
     missing = sorted(set(ids) - set(list_ids(root)))
     if missing:
         raise DatasetError(path, f"{len(missing)} IDs have no image, e.g. {missing[0]!r}")
@@ -484,9 +577,11 @@ def _validate_splits(root: Path, id_set: set[str]) -> list[Problem]:
     if not folder.is_dir():
         return problems
     for path in sorted(folder.glob("*.txt")):
-        ids = [
-            line.strip() for line in path.read_text(encoding="utf-8").splitlines() if line.strip()
-        ]
+        try:
+            ids = [line.strip() for line in read_text(path, what="split").splitlines() if line.strip()]
+        except DatasetError as e:
+            problems.append(Problem(e.path, e.reason))
+            continue
         if len(ids) != len(set(ids)):
             problems.append(Problem(str(path), "lists an ID more than once"))
         for i in sorted(set(ids)):
@@ -508,6 +603,7 @@ __all__ = [
     "list_ids",
     "random_split",
     "read_depth",
+    "parse_info",
     "read_info",
     "read_masks",
     "read_sample",

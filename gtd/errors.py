@@ -17,6 +17,7 @@ usage; errors print one `error: FILE: reason` line and never a traceback.
 from __future__ import annotations
 
 import os
+import reprlib
 import sys
 from typing import Any, ClassVar
 
@@ -80,6 +81,17 @@ class CheckFailed(GtdError):
     exit_code: ClassVar[int] = EXIT_PROBLEMS
 
 
+_SHOWN = reprlib.Repr()  # keyword arguments need Python 3.12
+_SHOWN.maxlevel, _SHOWN.maxstring, _SHOWN.maxother = 3, 60, 60
+_SHOWN.maxlist = _SHOWN.maxtuple = _SHOWN.maxdict = _SHOWN.maxset = 6
+_SHOWN.maxlong = 40
+
+
+def shown(value: Any) -> str:
+    """A short repr of a value from a file, for error messages (bounded for any input size)."""
+    return _SHOWN.repr(value)
+
+
 def error_line(exc: BaseException) -> str:
     """The one-line `error: FILE: reason` text for an error (no traceback)."""
     if isinstance(exc, OSError) and not isinstance(exc, GtdError):
@@ -120,4 +132,5 @@ __all__ = [
     "LimitError",
     "error_line",
     "report_error",
+    "shown",
 ]

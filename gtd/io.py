@@ -1,9 +1,20 @@
-"""Atomic file writes and image reading with errors that name the file."""
+"""Atomic file writes and image reading with errors that name the file and sizes that are bounded.
+
+Every image, mask and embedded PNG is checked against `max_pixels()` from its header, before it
+is decoded; every file read whole is checked against `max_file_bytes()`. The limit defaults to
+`DEFAULT_MAX_PIXELS` (2**25 pixels, e.g. 8192x4096), comes from the `GTD_MAX_PIXELS` environment
+variable if set, and commands take `--max-pixels N` (see `set_max_pixels`).
+"""
 
 from __future__ import annotations
 
+import errno
+import io
 import os
+import re
 import tempfile
+import time
+import warnings
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -11,8 +22,105 @@ from typing import BinaryIO
 
 import cv2
 import numpy as np
+from PIL import Image, UnidentifiedImageError
 
-from gtd.errors import DatasetError
+from gtd.errors import DatasetError, LimitError
+
+DEFAULT_MAX_PIXELS = 1 << 25
+#: an encoded file may take this many bytes per allowed pixel (raw RGB, JSON-wrapped RLE ...)
+BYTES_PER_PIXEL = 8
+_max_pixels: int | None = None
+
+
+def max_pixels() -> int:
+    """The largest image, mask or RLE area (height * width) any reader accepts."""
+    if _max_pixels is not None:
+        return _max_pixels
+    env = os.environ.get("GTD_MAX_PIXELS", "")
+    try:
+        return int(env) if env.strip() else DEFAULT_MAX_PIXELS
+    except ValueError:
+        raise DatasetError("GTD_MAX_PIXELS", f"must be an integer, got {env!r}") from None
+
+
+def set_max_pixels(n: int | None) -> None:
+    """Set the pixel limit for this process (None: back to `GTD_MAX_PIXELS` or the default)."""
+    global _max_pixels
+    if n is not None and n < 1:
+        raise DatasetError("--max-pixels", f"must be a positive integer, got {n}")
+    _max_pixels = n
+
+
+def max_file_bytes() -> int:
+    """The largest file (image, JSON) read whole: `BYTES_PER_PIXEL` times `max_pixels()`."""
+    return BYTES_PER_PIXEL * max_pixels()
+
+
+def check_pixels(
+    height: int, width: int, *, source: str | os.PathLike[str], what: str = "image"
+) -> None:
+    """Refuse a declared or decoded size above `max_pixels()`, before anything is allocated.
+
+    Raises:
+        LimitError: naming `source`, the size and the limit.
+    """
+    limit = max_pixels()
+    if height * width > limit:
+        raise LimitError(
+            source,
+            f"{what} of {width}x{height} = {height * width} pixels is above the limit of "
+            f"{limit} pixels (raise it with --max-pixels or GTD_MAX_PIXELS)",
+        )
+
+
+def image_header_size(data: bytes, *, source: str | os.PathLike[str] = "<bytes>") -> tuple[int, int]:
+    """(h, w) of encoded image bytes from the header alone (nothing decoded).
+
+    Raises:
+        DatasetError: not an image format the header reader knows.
+    """
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", Image.DecompressionBombWarning)
+            with Image.open(io.BytesIO(data)) as im:
+                w, h = im.size
+    except Image.DecompressionBombError:
+        # Pillow's own bound refused it; report ours
+        raise LimitError(source, f"image is above the limit of {max_pixels()} pixels") from None
+    except (UnidentifiedImageError, OSError, ValueError, SyntaxError):
+        raise DatasetError(source, "not a readable image") from None
+    return int(h), int(w)
+
+
+def check_image_bytes(
+    data: bytes, *, source: str | os.PathLike[str] = "<bytes>", what: str = "image"
+) -> tuple[int, int]:
+    """Read an encoded image's size from its header and check it against `max_pixels()`; (h, w)."""
+    h, w = image_header_size(data, source=source)
+    check_pixels(h, w, source=source, what=what)
+    return h, w
+
+
+_TEMP_NAME = re.compile(r"^\..+\.[A-Za-z0-9_]{8}\.tmp$")  # what atomic_open's mkstemp makes
+_STALE_AFTER_S = 1.0  # a temp file younger than this may still be waiting for its writer's lock
+_STALE_UNLOCKED_S = 3600.0  # without file locks (no fcntl) only age tells a stale file
+
+
+try:
+    import fcntl
+except ImportError:  # Windows: no advisory locks; stale temporary files are told by age alone
+    fcntl = None  # type: ignore[assignment]
+
+
+def _lock(fd: int, *, blocking: bool) -> bool:
+    """Take an exclusive advisory lock on `fd`; False if another process holds it."""
+    if fcntl is None:
+        return True
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | (0 if blocking else fcntl.LOCK_NB))
+    except OSError:
+        return False
+    return True
 
 
 @contextmanager
@@ -21,21 +129,60 @@ def atomic_open(path: str | os.PathLike[str]) -> Iterator[BinaryIO]:
 
     Readers see either the old file or the new one, never a partial write; on an exception the
     temporary file is removed and `path` is left as it was. Streams, so large files (checkpoints)
-    need not be held in memory.
+    need not be held in memory. The temporary file is locked while it is written, so that
+    `remove_stale_temps` can tell one a killed process left behind from one being written.
+
+    Raises:
+        IsADirectoryError: `path` is a folder (nothing is written).
     """
     path = Path(path)
+    if path.is_dir():
+        raise IsADirectoryError(errno.EISDIR, "is a folder, expected a file path", str(path))
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
+        _lock(fd, blocking=True)
         os.chmod(tmp, 0o644)  # mkstemp makes owner-only files; datasets are meant to be shared
         with os.fdopen(fd, "wb") as f:
             yield f
             f.flush()
             os.fsync(f.fileno())
-        os.replace(tmp, path)
+            os.replace(tmp, path)  # while still locked
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def remove_stale_temps(folder: str | os.PathLike[str]) -> list[Path]:
+    """Delete the `.NAME.XXXXXXXX.tmp` files that killed `atomic_open` writes left in `folder`.
+
+    A temporary file still being written is locked by its writer and kept, so this is safe while
+    other processes write into the same folder. Returns the files removed.
+    """
+    folder = Path(folder)
+    removed: list[Path] = []
+    try:
+        entries = list(folder.iterdir())
+    except OSError:
+        return removed
+    now = time.time()
+    for p in entries:
+        if not _TEMP_NAME.match(p.name):
+            continue
+        try:
+            min_age = _STALE_AFTER_S if fcntl is not None else _STALE_UNLOCKED_S
+            if not p.is_file() or now - p.stat().st_mtime < min_age:
+                continue
+            fd = os.open(p, os.O_RDONLY)
+        except OSError:
+            continue
+        try:
+            if _lock(fd, blocking=False):
+                p.unlink(missing_ok=True)
+                removed.append(p)
+        finally:
+            os.close(fd)
+    return removed
 
 
 def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
@@ -78,7 +225,8 @@ def read_raw(path: str | os.PathLike[str]) -> np.ndarray:
     Raises:
         DatasetError: missing or undecodable file.
     """
-    data = _read_bytes(path)
+    data = read_bytes(path, what="image")
+    check_image_bytes(data, source=path)
     array = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
     if array is None:
         raise DatasetError(path, "not a readable image")
@@ -90,7 +238,9 @@ def decode_image(data: bytes, *, source: str | os.PathLike[str] = "<bytes>") -> 
 
     Raises:
         DatasetError: undecodable data, or 16-bit colour.
+        LimitError: a header size above `max_pixels()` (nothing is decoded then).
     """
+    check_image_bytes(data, source=source)
     array = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
     if array is None:
         raise DatasetError(source, "not a readable image")
@@ -109,7 +259,37 @@ def read_image(path: str | os.PathLike[str]) -> np.ndarray:
     Raises:
         DatasetError: missing, undecodable or 16-bit file.
     """
-    return decode_image(_read_bytes(path), source=path)
+    return decode_image(read_bytes(path, what="image"), source=path)
+
+
+def read_bytes(path: str | os.PathLike[str], *, what: str = "file") -> bytes:
+    """Read a whole file, refusing one above `max_file_bytes()`.
+
+    Raises:
+        DatasetError: missing, a folder, unreadable; LimitError: too large.
+    """
+    try:
+        size = os.stat(path).st_size
+    except FileNotFoundError:
+        raise DatasetError(path, "file not found") from None
+    except OSError as e:
+        raise DatasetError(path, f"cannot read ({e.strerror})") from None
+    if size > max_file_bytes():
+        raise LimitError(
+            path,
+            f"{what} of {size} bytes is above the limit of {max_file_bytes()} bytes "
+            f"({BYTES_PER_PIXEL} per allowed pixel; raise it with --max-pixels or GTD_MAX_PIXELS)",
+        )
+    return _read_bytes(path)
+
+
+def read_text(path: str | os.PathLike[str], *, what: str = "file") -> str:
+    """Read a whole UTF-8 file (see `read_bytes`); a file that is not UTF-8 is a named error."""
+    data = read_bytes(path, what=what)
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise DatasetError(path, f"not UTF-8 text (byte {e.start})") from None
 
 
 def _read_bytes(path: str | os.PathLike[str]) -> bytes:

@@ -99,8 +99,18 @@ def test_unknown_yaml_keys_are_preserved(tmp_path):
         ({"classes": ["pinch", "power"]}, "classes .* differ from the grasp types"),
         ({"classes": list(reversed(GRASP_TYPES))}, "classes .* differ from the grasp types"),
         ({"mask_encoding": "png-palette"}, "mask_encoding 'png-palette' is not"),
-        ({"depth_scale": 0}, "depth_scale must be a positive number"),
-        ({"depth_scale": "mm"}, "depth_scale must be a positive number"),
+        ({"depth_scale": 0}, "depth_scale: must be a positive finite number"),
+        ({"depth_scale": "mm"}, "depth_scale: must be a positive finite number"),
+        ({"depth_scale": float("nan")}, "depth_scale: must be a positive finite number"),
+        ({"depth_scale": float("inf")}, "depth_scale: must be a positive finite number"),
+        ({"depth_scale": True}, "depth_scale: must be a positive finite number"),
+        ({"classes": 5}, "classes: must be a list of strings, got 5"),
+        ({"image_size": 5}, r"image_size: must be \[width, height\]"),
+        ({"image_size": [640, True]}, r"image_size: must be \[width, height\]"),
+        ({"objects": "mug"}, "objects: must be a list of strings"),
+        ({"name": ["a"]}, "name: must be a string"),
+        ({"version": 1}, "version: must be a string"),
+        ({"intrinsics": {"fx": "big"}}, "intrinsics: must map names"),
     ],
 )
 def test_read_info_errors_name_the_file(tmp_path, change, message):
@@ -109,6 +119,23 @@ def test_read_info_errors_name_the_file(tmp_path, change, message):
     raw.update(change)
     (tmp_path / "dataset.yaml").write_text(yaml.safe_dump(raw))
     with pytest.raises(DatasetError, match=f"dataset.yaml: {message}"):
+        read_info(tmp_path)
+
+
+def test_read_info_refuses_non_utf8_aliases_and_non_string_keys(tmp_path):
+    create_dataset(tmp_path)
+    path = tmp_path / "dataset.yaml"
+    path.write_bytes(b"name: caf\xe9\n")
+    with pytest.raises(DatasetError, match=r"dataset.yaml: not UTF-8"):
+        read_info(tmp_path)
+    path.write_text("a: &x [1, 2]\nb: *x\n")
+    with pytest.raises(DatasetError, match=r"dataset.yaml: YAML aliases"):
+        read_info(tmp_path)
+    path.write_text("1: 2\n")
+    with pytest.raises(DatasetError, match=r"dataset.yaml: keys must be strings"):
+        read_info(tmp_path)
+    path.write_text("[" * 5000)
+    with pytest.raises(DatasetError, match=r"dataset.yaml: invalid YAML"):
         read_info(tmp_path)
 
 
