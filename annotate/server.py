@@ -39,7 +39,7 @@ import numpy as np
 
 from gtd import dataset as gtd_dataset
 from gtd import labelme
-from gtd.errors import CLI_ERRORS, report_error
+from gtd.errors import GtdError, report_error
 from gtd.io import DatasetError, read_image, read_raw, write_png
 from gtd.masks import masks_to_polygons, pack_masks
 from gtd.taxonomy import IGNORE_BIT, TAXONOMY
@@ -780,7 +780,7 @@ def main(argv: list[str] | None = None) -> int:
             max_body=int(args.max_body_mb * 2**20),
             quiet=not args.verbose,
         )
-    except CLI_ERRORS as e:
+    except (GtdError, OSError) as e:
         return report_error(e)
     host, port = str(server.server_address[0]), int(server.server_address[1])
     shown = f"[{host}]" if ":" in host else host

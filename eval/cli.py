@@ -34,7 +34,7 @@ from eval.inference import (
 )
 from eval.metrics import MultiLabelMeter, ThresholdSweep, resolve_thresholds
 from eval.report import write_reports
-from gtd.errors import CLI_ERRORS, GtdError, report_error
+from gtd.errors import GtdError, report_error
 from gtd.io import DatasetError, atomic_write_bytes
 from gtd.sizes import size_type
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
@@ -434,7 +434,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(e.code or 0)
     try:
         paths = evaluate(args)
-    except (*CLI_ERRORS, ValueError) as e:
+    except (ValueError, OSError) as e:  # GtdError is a ValueError
         return report_error(e)
     print(Path(paths["table"]).read_text(encoding="utf-8"))
     print("wrote " + ", ".join(str(p) for p in paths.values()))

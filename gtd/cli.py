@@ -11,7 +11,7 @@ from pathlib import Path
 from gtd.coco import export_coco, import_coco
 from gtd.convert import import_labelme, rebuild_masks
 from gtd.dataset import Problem, list_ids, random_split, read_info, validate_dataset, write_splits
-from gtd.errors import CLI_ERRORS, DatasetError, report_error
+from gtd.errors import DatasetError, report_error
 from gtd.stats import dataset_stats, pos_weight
 
 
@@ -143,7 +143,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return int(args.func(args))
-    except (*CLI_ERRORS, ValueError) as e:
+    except (ValueError, OSError) as e:  # GtdError is a ValueError
         return report_error(e)
 
 

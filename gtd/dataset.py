@@ -156,9 +156,7 @@ def parse_info(text: str, *, source: str | os.PathLike[str] = "dataset.yaml") ->
             source, f"classes {shown(info.classes)} differ from the grasp types {list(GRASP_TYPES)}"
         )
     if info.mask_encoding != MASK_ENCODING:
-        raise DatasetError(
-            source, f"mask_encoding {info.mask_encoding!r} is not {MASK_ENCODING!r}"
-        )
+        raise DatasetError(source, f"mask_encoding {info.mask_encoding!r} is not {MASK_ENCODING!r}")
     return info
 
 
@@ -578,7 +576,9 @@ def _validate_splits(root: Path, id_set: set[str]) -> list[Problem]:
         return problems
     for path in sorted(folder.glob("*.txt")):
         try:
-            ids = [line.strip() for line in read_text(path, what="split").splitlines() if line.strip()]
+            ids = [
+                line.strip() for line in read_text(path, what="split").splitlines() if line.strip()
+            ]
         except DatasetError as e:
             problems.append(Problem(e.path, e.reason))
             continue
@@ -601,9 +601,9 @@ __all__ = [
     "encode_depth",
     "image_file",
     "list_ids",
+    "parse_info",
     "random_split",
     "read_depth",
-    "parse_info",
     "read_info",
     "read_masks",
     "read_sample",

@@ -56,7 +56,9 @@ class GtdError(ValueError):
 class DatasetError(GtdError):
     """A file or folder does not hold what the `gtd-v1` format or a command expects."""
 
-    def __init__(self, path: str | os.PathLike[str] | None, reason: str) -> None:
+    path: str  # always names the file or folder
+
+    def __init__(self, path: str | os.PathLike[str], reason: str) -> None:
         super().__init__(path, reason)
 
 
@@ -106,7 +108,9 @@ def report_error(exc: BaseException) -> int:
     """Print `error: FILE: reason` for `exc` to stderr and return the command's exit status.
 
     `GtdError`s carry their own status; `OSError`s and other `ValueError`s are bad input (2);
-    `KeyboardInterrupt` is 130.
+    `KeyboardInterrupt` is 130. Every command's `main` ends in
+    `except (GtdError, OSError) as e: return report_error(e)` (or catches `ValueError`, which
+    `GtdError` is, where plain ValueErrors mean bad input too).
     """
     if isinstance(exc, KeyboardInterrupt):
         print("interrupted", file=sys.stderr)
@@ -115,11 +119,7 @@ def report_error(exc: BaseException) -> int:
     return exc.exit_code if isinstance(exc, GtdError) else EXIT_BAD_INPUT
 
 
-#: What every command's `main` catches at its edge and hands to `report_error`.
-CLI_ERRORS: tuple[type[BaseException], ...] = (GtdError, OSError)
-
 __all__ = [
-    "CLI_ERRORS",
     "EXIT_BAD_INPUT",
     "EXIT_INTERRUPTED",
     "EXIT_OK",

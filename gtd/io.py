@@ -73,7 +73,9 @@ def check_pixels(
         )
 
 
-def image_header_size(data: bytes, *, source: str | os.PathLike[str] = "<bytes>") -> tuple[int, int]:
+def image_header_size(
+    data: bytes, *, source: str | os.PathLike[str] = "<bytes>"
+) -> tuple[int, int]:
     """(h, w) of encoded image bytes from the header alone (nothing decoded).
 
     Raises:
@@ -112,8 +114,12 @@ except ImportError:  # Windows: no advisory locks; stale temporary files are tol
     fcntl = None  # type: ignore[assignment]
 
 
-def _lock(fd: int, *, blocking: bool) -> bool:
-    """Take an exclusive advisory lock on `fd`; False if another process holds it."""
+HAVE_LOCKS = fcntl is not None
+
+
+def lock_fd(fd: int, *, blocking: bool) -> bool:
+    """Take an exclusive advisory lock on `fd`; False if another process holds it (always True
+    without `fcntl`, see `HAVE_LOCKS`)."""
     if fcntl is None:
         return True
     try:
@@ -141,7 +147,7 @@ def atomic_open(path: str | os.PathLike[str]) -> Iterator[BinaryIO]:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        _lock(fd, blocking=True)
+        lock_fd(fd, blocking=True)
         os.chmod(tmp, 0o644)  # mkstemp makes owner-only files; datasets are meant to be shared
         with os.fdopen(fd, "wb") as f:
             yield f
@@ -177,7 +183,7 @@ def remove_stale_temps(folder: str | os.PathLike[str]) -> list[Path]:
         except OSError:
             continue
         try:
-            if _lock(fd, blocking=False):
+            if lock_fd(fd, blocking=False):
                 p.unlink(missing_ok=True)
                 removed.append(p)
         finally:

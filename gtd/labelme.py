@@ -16,8 +16,15 @@ from typing import Any
 
 import numpy as np
 
-from gtd.errors import DatasetError, LabelmeError
-from gtd.io import atomic_write_text, decode_image, encode_png
+from gtd.errors import DatasetError, LabelmeError, LimitError, shown
+from gtd.io import (
+    atomic_write_text,
+    check_image_bytes,
+    check_pixels,
+    decode_image,
+    encode_png,
+    read_bytes,
+)
 from gtd.masks import rasterize_shape
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES, class_index
 
@@ -34,6 +41,8 @@ _POINT_COUNTS: dict[str, tuple[int, int | None]] = {
     "points": (1, None),
     "mask": (2, 2),
 }
+# vertices beyond this many pixels from the origin are refused (cv2 draws in int32 at 1/16 px)
+MAX_COORDINATE = float(1 << 20)
 _SHAPE_KEYS = {"label", "points", "group_id", "shape_type", "flags", "description", "mask"}
 _DOC_KEYS = {"version", "flags", "shapes", "imagePath", "imageData", "imageHeight", "imageWidth"}
 
@@ -100,8 +109,13 @@ def parse_labelme(obj: Any, *, source: str | os.PathLike[str] = "<labelme>") -> 
     height, width = obj["imageHeight"], obj["imageWidth"]
     if not (_is_int(height) and _is_int(width) and height > 0 and width > 0):
         raise LabelmeError(
-            source, f"imageHeight/imageWidth must be positive integers, got {height!r}/{width!r}"
+            source,
+            f"imageHeight/imageWidth must be positive integers, got {shown(height)}/{shown(width)}",
         )
+    try:
+        check_pixels(height, width, source=source, what="imageHeight x imageWidth")
+    except LimitError as e:
+        raise LimitError(source, e.reason) from None
     if not isinstance(obj["shapes"], list):
         raise LabelmeError(source, "'shapes' must be a list")
     image_path = obj.get("imagePath") or ""
@@ -110,6 +124,9 @@ def parse_labelme(obj: Any, *, source: str | os.PathLike[str] = "<labelme>") -> 
     image_data = obj.get("imageData")
     if image_data is not None and not isinstance(image_data, str):
         raise LabelmeError(source, "'imageData' must be base64 text or null")
+    version = obj.get("version", LABELME_VERSION)
+    if not isinstance(version, str):
+        raise LabelmeError(source, f"'version' must be a string, got {shown(version)}")
     shapes = [
         _parse_shape(s, source=source, index=i, height=height, width=width)
         for i, s in enumerate(obj["shapes"])
@@ -122,7 +139,7 @@ def parse_labelme(obj: Any, *, source: str | os.PathLike[str] = "<labelme>") -> 
         image_path=image_path,
         image_height=int(height),
         image_width=int(width),
-        version=str(obj.get("version", LABELME_VERSION)),
+        version=version,
         flags=flags,
         image_data=image_data,
         extra={k: v for k, v in obj.items() if k not in _DOC_KEYS},
@@ -140,13 +157,13 @@ def _parse_shape(
     if not isinstance(s, dict):
         raise LabelmeError(source, f"{where}: must be an object")
     label = s.get("label")
-    if label not in GRASP_TYPES:
+    if not isinstance(label, str) or label not in GRASP_TYPES:
         raise LabelmeError(
-            source, f"{where}: label {label!r} is not a grasp type ({', '.join(GRASP_TYPES)})"
+            source, f"{where}: label {shown(label)} is not a grasp type ({', '.join(GRASP_TYPES)})"
         )
     shape_type = s.get("shape_type") or "polygon"
     if not isinstance(shape_type, str) or shape_type not in _POINT_COUNTS:
-        raise LabelmeError(source, f"{where}: unknown shape_type {shape_type!r}")
+        raise LabelmeError(source, f"{where}: unknown shape_type {shown(shape_type)}")
     raw = s.get("points")
     try:
         points = np.asarray(raw, dtype=np.float64)
@@ -161,6 +178,10 @@ def _parse_shape(
         raise LabelmeError(source, f"{where}: {shape_type} needs {want} points, got {n}")
     if not np.isfinite(points).all():
         raise LabelmeError(source, f"{where}: points must be finite numbers")
+    if (np.abs(points) > MAX_COORDINATE).any():
+        raise LabelmeError(
+            source, f"{where}: points must lie within +-{MAX_COORDINATE:.0f} pixels of the origin"
+        )
     group_id = s.get("group_id")
     if group_id is not None and not _is_int(group_id):
         raise LabelmeError(source, f"{where}: group_id must be an integer or null")
@@ -173,7 +194,9 @@ def _parse_shape(
     mask = None
     extra = {k: v for k, v in s.items() if k not in _SHAPE_KEYS}
     if shape_type == "mask":
-        mask = _decode_shape_mask(s.get("mask"), source=source, where=where)
+        mask = _decode_shape_mask(
+            s.get("mask"), source=source, where=where, box=points, height=height, width=width
+        )
     elif "mask" in s:
         extra["mask"] = s["mask"]  # labelme >= 5.3 writes "mask": null on every shape; keep it
     return Shape(
@@ -188,12 +211,40 @@ def _parse_shape(
     )
 
 
-def _decode_shape_mask(data: Any, *, source: str | os.PathLike[str], where: str) -> np.ndarray:
+def _decode_shape_mask(
+    data: Any,
+    *,
+    source: str | os.PathLike[str],
+    where: str,
+    box: np.ndarray,
+    height: int,
+    width: int,
+) -> np.ndarray:
+    """Decode a mask shape's PNG after checking its header size against the shape's box.
+
+    labelme writes the mask of the box from points[0] to points[1], both ends included, so the
+    PNG may be at most one pixel larger than the box each way, and never larger than the image.
+    """
     if not isinstance(data, str):
         raise LabelmeError(source, f"{where}: mask shape needs a base64 PNG in 'mask'")
     try:
-        image = decode_image(base64.b64decode(data), source=source)
+        raw = base64.b64decode(data, validate=False)
+        mh, mw = check_image_bytes(raw, source=source, what=f"{where}: mask")
+    except LimitError as e:
+        raise LimitError(source, e.reason) from None
     except (ValueError, DatasetError):
+        raise LabelmeError(source, f"{where}: 'mask' is not a base64 image") from None
+    (x0, y0), (x1, y1) = np.floor(box).astype(np.int64)
+    box_h, box_w = abs(int(y1 - y0)) + 1, abs(int(x1 - x0)) + 1
+    if mh > min(box_h + 1, height) or mw > min(box_w + 1, width):
+        raise LimitError(
+            source,
+            f"{where}: mask PNG of {mw}x{mh} is larger than its box of {box_w}x{box_h} "
+            f"(or the {width}x{height} image)",
+        )
+    try:
+        image = decode_image(raw, source=source)
+    except DatasetError:
         raise LabelmeError(source, f"{where}: 'mask' is not a base64 image") from None
     return image[..., 0] > 0
 
@@ -205,18 +256,37 @@ def read_labelme(path: str | os.PathLike[str]) -> LabelmeDoc:
         LabelmeError: missing file, invalid JSON or schema problems, naming the file.
     """
     try:
-        text = Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise LabelmeError(path, "file not found") from None
-    except (OSError, UnicodeDecodeError) as e:
-        raise LabelmeError(path, f"cannot read: {e}") from None
+        data = read_bytes(path, what="labelme JSON")
+    except LimitError:
+        raise
+    except DatasetError as e:
+        raise LabelmeError(e.path, e.reason) from None
+    return parse_labelme(load_json(data, source=path, error=LabelmeError), source=path)
+
+
+def load_json(
+    data: bytes | str,
+    *,
+    source: str | os.PathLike[str],
+    error: type[DatasetError] = DatasetError,
+) -> Any:
+    """Decode JSON bytes (UTF-8) or text; every failure is an `error` naming `source`.
+
+    Raises:
+        DatasetError (or `error`): not UTF-8, invalid JSON, or nested too deeply.
+    """
     try:
-        obj = json.loads(text)
+        text = data.decode("utf-8") if isinstance(data, bytes) else data
+    except UnicodeDecodeError as e:
+        raise error(source, f"not UTF-8 text (byte {e.start})") from None
+    try:
+        return json.loads(text)
     except json.JSONDecodeError as e:
-        raise LabelmeError(
-            path, f"invalid JSON at line {e.lineno} column {e.colno}: {e.msg}"
-        ) from None
-    return parse_labelme(obj, source=path)
+        raise error(source, f"invalid JSON at line {e.lineno} column {e.colno}: {e.msg}") from None
+    except RecursionError:
+        raise error(source, "invalid JSON: nested too deeply") from None
+    except ValueError as e:  # e.g. an integer too long to convert
+        raise error(source, f"invalid JSON: {e}") from None
 
 
 def to_dict(doc: LabelmeDoc) -> dict[str, Any]:

@@ -33,7 +33,7 @@ from gtd.dataset import (
     write_sample,
     write_splits,
 )
-from gtd.errors import CLI_ERRORS, report_error
+from gtd.errors import report_error
 from gtd.io import DatasetError, write_png
 from gtd.masks import overlay_masks
 from gtd.objects import HOUSEHOLD, OBJECTS, YCB6
@@ -400,7 +400,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             progress=not args.quiet,
             preview=args.preview,
         )
-    except (*CLI_ERRORS, RenderError, ValueError) as e:
+    except (ValueError, OSError, RenderError) as e:  # GtdError is a ValueError
         return report_error(e)
     except KeyboardInterrupt:
         print("interrupted; re-run the same command to continue", file=sys.stderr)

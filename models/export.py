@@ -33,7 +33,7 @@ import numpy as np
 import torch
 from torch import Tensor, nn
 
-from gtd.errors import CLI_ERRORS, CheckFailed, report_error
+from gtd.errors import CheckFailed, report_error
 from gtd.io import atomic_write_text
 from gtd.sizes import size_type
 from models.checkpoint import load_checkpoint
@@ -486,7 +486,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             tolerance=args.tolerance,
             opset=args.opset,
         )
-    except (*CLI_ERRORS, ValueError) as exc:
+    except (ValueError, OSError) as exc:  # GtdError is a ValueError
         return report_error(exc)
     out = Path(args.out)
     for fmt, name in card["files"].items():

@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from gtd.errors import CLI_ERRORS, GtdError, report_error
+from gtd.errors import GtdError, report_error
 from gtd.io import (
     DatasetError,
     atomic_write_bytes,
@@ -399,7 +399,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         report = run(args)
-    except (*CLI_ERRORS, ValueError) as e:
+    except (ValueError, OSError) as e:  # GtdError is a ValueError
         return report_error(e)
     print(_summary(report, args.out))
     return 0

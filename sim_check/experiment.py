@@ -33,7 +33,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from gtd.errors import CLI_ERRORS, GtdError, report_error
+from gtd.errors import GtdError, report_error
 from gtd.io import atomic_write_text, write_png
 from gtd.objects import OBJECTS, YCB6, footprint_radius
 
@@ -493,7 +493,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     try:
         result = run_experiment(args)
-    except (*CLI_ERRORS, ValueError, HandError, RenderError) as e:
+    except (ValueError, OSError, HandError, RenderError) as e:
         return report_error(e)
     out = Path(args.out)
     print((out / "table2.md").read_text(), end="")

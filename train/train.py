@@ -32,7 +32,7 @@ from eval.metrics import MultiLabelMeter
 from eval.report import metrics_document
 from gtd.config import ConfigError, load_config, save_config, to_dict
 from gtd.data import GTDSegmentation
-from gtd.errors import CLI_ERRORS, CheckFailed, report_error
+from gtd.errors import CheckFailed, GtdError, report_error
 from gtd.io import DatasetError, atomic_open, atomic_write_text
 from gtd.masks import overlay_masks
 from gtd.render import RenderError
@@ -749,7 +749,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             initial_weights=Path(args.weights) if args.weights else None,
             config_name=name,
         )
-    except (*CLI_ERRORS, RenderError) as e:
+    except (GtdError, OSError, RenderError) as e:
         return report_error(e)
     return 0
 

@@ -262,7 +262,7 @@ def test_read_errors_name_the_file(tmp_path):
         read_labelme(listy)
     binary = tmp_path / "bin.json"
     binary.write_bytes(b"\xff\xfe\x00garbage")
-    with pytest.raises(LabelmeError, match=r"bin.json: cannot read"):
+    with pytest.raises(LabelmeError, match=r"bin.json: not UTF-8"):
         read_labelme(binary)
     nan = tmp_path / "nan.json"  # Python's json accepts the NaN literal: we must still refuse it
     nan.write_text(json.dumps(_valid(points=[[1, 1], [math.nan, 2], [3, 3]])), encoding="utf-8")
