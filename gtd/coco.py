@@ -1,32 +1,66 @@
-"""COCO instance-segmentation JSON import and export for grasp-type labels.
+"""COCO instance-segmentation JSON import and export for grasp-type labels, through pycocotools.
 
-Export writes one annotation per (image, grasp type, polygon) from the labelme shapes, or one
-RLE annotation per (image, grasp type) for images that only have mask PNGs, so overlapping
-labels survive for CVAT, Label Studio and detectron2. Category ids are taxonomy index + 1.
+Export writes what training sees, the sample's masks (the mask PNG, else its labels), so that
+COCO tools (`pycocotools.COCO.annToMask`, detectron2, CVAT) read back our pixels:
+
+- default: one polygon annotation per (image, grasp type, connected region), traced along the
+  pixel edges (holes joined by zero-width cuts), which pycocotools rasterises back to the same
+  pixels (COCO coordinates put pixel (col, row) in the square [col, col+1] x [row, row+1]);
+- `rle=True`: one compressed-RLE annotation per (image, grasp type), exact by construction.
+
+Pixels with the ignore bit are exported as `iscrowd: 1` RLE annotations of their grasp types;
+import does the reverse: an `iscrowd: 1` annotation's pixels get their grasp-type bit and the
+ignore bit (bit 7), so training and evaluation skip them, and its labelme shapes carry the flag
+`iscrowd: true`. Category ids are taxonomy index + 1; import maps categories by name.
+
+Every declared size (image width/height, RLE size) is checked against the pixel limit
+(`gtd.io.max_pixels`) and against the image before anything is decoded; an import writes into a
+temporary dataset and moves it into place only when every image succeeded (`gtd.staging`).
 """
 
 from __future__ import annotations
 
 import json
+import math
 import os
+import warnings
+from collections import Counter
 from pathlib import Path
 from typing import Any
 
+import cv2
 import numpy as np
+from pycocotools import mask as mask_util
 
 from gtd.dataset import (
     DatasetInfo,
-    create_dataset,
     image_file,
     list_ids,
     read_info,
     read_masks,
     write_sample,
 )
-from gtd.io import DatasetError, atomic_write_text, read_image
-from gtd.labelme import LabelmeDoc, Shape, doc_masks, read_labelme
-from gtd.masks import masks_to_polygons, rasterize_shape
+from gtd.errors import DatasetError, LimitError, shown
+from gtd.io import (
+    atomic_write_text,
+    check_image_bytes,
+    check_pixels,
+    decode_image,
+    read_bytes,
+)
+from gtd.labelme import MAX_COORDINATE, LabelmeDoc, Shape, load_json
+from gtd.masks import _bridge, masks_to_polygons
+from gtd.staging import staged_dataset
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES, TAXONOMY, class_index
+
+# --- RLE ------------------------------------------------------------------------------------
+
+
+def _decode(rle: Any) -> np.ndarray:
+    """pycocotools' decode (its Cython calls np.array(copy=False), which numpy 2 warns about)."""
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", "__array__ implementation", DeprecationWarning)
+        return np.asarray(mask_util.decode(rle)).astype(bool)
 
 
 def rle_encode(mask: np.ndarray) -> dict[str, Any]:
@@ -40,16 +74,33 @@ def rle_encode(mask: np.ndarray) -> dict[str, Any]:
     return {"size": [int(mask.shape[0]), int(mask.shape[1])], "counts": counts}
 
 
-def _decode_compressed_counts(s: str) -> list[int]:
-    # COCO's compressed RLE: 5-bit groups in printable chars, delta-coded after the second run
+def rle_encode_compressed(mask: np.ndarray) -> dict[str, Any]:
+    """Compressed COCO RLE (pycocotools' string form, as JSON text) of an (H, W) bool mask."""
+    rle = mask_util.encode(np.asfortranarray(np.asarray(mask, np.uint8)))
+    return {"size": [int(v) for v in rle["size"]], "counts": rle["counts"].decode("ascii")}
+
+
+def _compressed_counts(s: str, *, limit: int) -> list[int]:
+    """The run lengths of COCO's compressed RLE string (5-bit groups, delta-coded after the
+    second run), decoded only to check them before pycocotools allocates the mask.
+
+    Raises:
+        ValueError: a malformed string or more runs than `limit`.
+    """
     counts: list[int] = []
     i = 0
     while i < len(s):
+        if len(counts) > limit:
+            raise ValueError(f"more than {limit} runs")
         x, k, more = 0, 0, True
         while more:
             if i >= len(s):
                 raise ValueError("compressed RLE counts end in the middle of a number")
+            if k > 12:  # 65 bits: no run of a real mask is that long
+                raise ValueError("a run length is too long")
             c = ord(s[i]) - 48
+            if not 0 <= c < 64:
+                raise ValueError(f"character {s[i]!r} is not in COCO's RLE alphabet")
             x |= (c & 0x1F) << (5 * k)
             more = bool(c & 0x20)
             i += 1
@@ -62,24 +113,101 @@ def _decode_compressed_counts(s: str) -> list[int]:
     return counts
 
 
-def rle_decode(rle: dict[str, Any]) -> np.ndarray:
+def _rle_size(rle: Any) -> tuple[int, int]:
+    if not isinstance(rle, dict) or "size" not in rle or "counts" not in rle:
+        raise ValueError("an RLE is an object with 'size' and 'counts'")
+    size = rle["size"]
+    if not (
+        isinstance(size, list)
+        and len(size) == 2
+        and all(isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in size)
+    ):
+        raise ValueError(f"'size' must be [height, width], got {shown(size)}")
+    return int(size[0]), int(size[1])
+
+
+def rle_decode(rle: Any, *, source: str | os.PathLike[str] = "<RLE>") -> np.ndarray:
     """Decode a COCO RLE (compressed string or uncompressed list) into an (H, W) bool mask.
 
+    The size is checked against the pixel limit and the counts against the size before
+    pycocotools decodes anything.
+
     Raises:
-        ValueError: counts that do not add up to H * W.
+        LimitError: a size above `gtd.io.max_pixels()`.
+        ValueError: a malformed RLE, or counts that do not add up to H * W.
     """
-    h, w = rle["size"]
+    h, w = _rle_size(rle)
+    check_pixels(h, w, source=source, what="RLE")
     counts = rle["counts"]
-    if isinstance(counts, str | bytes):
-        counts = _decode_compressed_counts(
-            counts.decode("ascii") if isinstance(counts, bytes) else counts
-        )
-    counts = np.asarray(counts, np.int64)
-    if counts.sum() != h * w or (counts < 0).any():
-        raise ValueError(f"RLE counts sum to {counts.sum()}, expected {h * w}")
-    values = np.zeros(len(counts), bool)
-    values[1::2] = True
-    return np.repeat(values, counts).reshape((h, w), order="F")
+    if isinstance(counts, bytes):
+        try:
+            counts = counts.decode("ascii")
+        except UnicodeDecodeError:
+            raise ValueError("compressed counts must be ASCII") from None
+    if isinstance(counts, str):
+        runs = _compressed_counts(counts, limit=h * w + 1)
+    elif isinstance(counts, list) and all(
+        isinstance(c, int) and not isinstance(c, bool) for c in counts
+    ):
+        if len(counts) > h * w + 1:
+            raise ValueError(f"{len(counts)} runs for {h * w} pixels")
+        runs = counts
+    else:
+        raise ValueError("'counts' must be a string or a list of integers")
+    if any(c < 0 for c in runs):
+        raise ValueError("RLE counts must not be negative")
+    total = sum(runs)
+    if total != h * w:
+        raise ValueError(f"RLE counts sum to {total}, expected {h * w}")
+    if h * w == 0:
+        return np.zeros((h, w), bool)
+    if isinstance(counts, list):
+        compressed = mask_util.frPyObjects({"size": [h, w], "counts": counts}, h, w)
+    else:
+        compressed = {"size": [h, w], "counts": counts.encode("ascii")}
+    return _decode(compressed)
+
+
+# --- polygons --------------------------------------------------------------------------------
+
+
+def mask_to_coco_polygons(mask: np.ndarray) -> list[list[float]]:
+    """Trace an (H, W) bool mask into COCO polygons along the pixel edges, one per region.
+
+    The mask is traced at twice its resolution, where each contour pixel lies on the inside of a
+    pixel edge; mapping it back ((x + 1) // 2) gives the edge itself, so `annToMask` of the
+    polygons returns `mask` (holes are joined to their region by a zero-width cut).
+
+    Returns:
+        flat [x0, y0, x1, y1, ...] lists in COCO pixel-corner coordinates.
+    """
+    up = np.repeat(np.repeat(np.asarray(mask, np.uint8), 2, axis=0), 2, axis=1)
+    contours, hierarchy = cv2.findContours(up, cv2.RETR_CCOMP, cv2.CHAIN_APPROX_SIMPLE)
+    if not contours:
+        return []
+    parents = hierarchy[0][:, 3]
+    polygons: list[list[float]] = []
+    for k, contour in enumerate(contours):
+        if parents[k] != -1:
+            continue
+        points = contour[:, 0, :].astype(np.int64)
+        for h in np.flatnonzero(parents == k):
+            points = _bridge(points, contours[int(h)][:, 0, :].astype(np.int64))
+        edges = (points + 1) // 2
+        keep = np.ones(len(edges), bool)
+        keep[1:] = (edges[1:] != edges[:-1]).any(axis=1)
+        edges = edges[keep]
+        if len(edges) >= 3:
+            polygons.append(edges.astype(np.float64).ravel().tolist())
+    return polygons
+
+
+def polygons_to_mask(polygons: list[list[float]], *, height: int, width: int) -> np.ndarray:
+    """Rasterise COCO polygons (pixel-corner coordinates) with pycocotools; (H, W) bool."""
+    if not polygons or height * width == 0:
+        return np.zeros((height, width), bool)
+    rles = mask_util.frPyObjects(polygons, height, width)
+    return _decode(mask_util.merge(rles))
 
 
 def _bbox(mask: np.ndarray) -> list[float]:
@@ -94,52 +222,62 @@ def _bbox(mask: np.ndarray) -> list[float]:
     ]
 
 
-def export_coco(root: str | os.PathLike[str], out: str | os.PathLike[str]) -> dict[str, int]:
-    """Write the dataset's labels as COCO JSON to `out` (atomically); returns counts."""
-    root = Path(root)
+# --- export ----------------------------------------------------------------------------------
+
+
+def export_coco(
+    root: str | os.PathLike[str], out: str | os.PathLike[str], *, rle: bool = False
+) -> dict[str, int]:
+    """Write the dataset's masks as COCO JSON to `out` (atomically); returns counts.
+
+    Args:
+        rle: one exact compressed-RLE annotation per (image, grasp type) instead of polygons.
+
+    Raises:
+        DatasetError: an invalid dataset; IsADirectoryError: `out` is a folder.
+    """
+    root, out = Path(root), Path(out)
+    if out.is_dir():
+        raise DatasetError(out, "is a folder; give the path of the JSON file to write")
     info = read_info(root)
     images: list[dict[str, Any]] = []
     annotations: list[dict[str, Any]] = []
+
+    def add(image_id: int, k: int, segmentation: Any, mask: np.ndarray, crowd: bool) -> None:
+        annotations.append(
+            {
+                "id": len(annotations) + 1,
+                "image_id": image_id,
+                "category_id": k + 1,
+                "segmentation": segmentation,
+                "area": float(mask.sum()),
+                "bbox": _bbox(mask),
+                "iscrowd": int(crowd),
+            }
+        )
+
     for image_id, sample_id in enumerate(list_ids(root), start=1):
         path = image_file(root, sample_id)
-        label_path = root / "labels" / f"{sample_id}.json"
-        if label_path.is_file():
-            doc = read_labelme(label_path)
-            h, w = doc.image_height, doc.image_width
-            entries: list[tuple[str, dict[str, Any], np.ndarray]] = []
-            for s in doc.shapes:
-                if s.shape_type == "polygon":
-                    mask = rasterize_shape(s.points, height=h, width=w)
-                    entries.append((s.label, {"segmentation": [s.points.ravel().tolist()]}, mask))
-                else:
-                    mask = _shape_mask(s, h, w)
-                    entries.append((s.label, {"segmentation": rle_encode(mask)}, mask))
+        found = read_masks(root, sample_id)
+        if found is None:
+            h, w = check_image_bytes(read_bytes(path, what="image"), source=path)
         else:
-            found = read_masks(root, sample_id)
-            entries = []
-            if found is None:
-                h, w = read_image(path).shape[:2]
-            else:
-                masks, _ = found
-                h, w = masks.shape[1:]
-                entries = [
-                    (name, {"segmentation": rle_encode(m)}, m)
-                    for name, m in zip(GRASP_TYPES, masks, strict=True)
-                    if m.any()
-                ]
+            masks, ignore = found
+            h, w = masks.shape[1:]
         images.append({"id": image_id, "file_name": f"images/{path.name}", "width": w, "height": h})
-        for label, seg, mask in entries:
-            annotations.append(
-                {
-                    "id": len(annotations) + 1,
-                    "image_id": image_id,
-                    "category_id": class_index(label) + 1,
-                    **seg,
-                    "area": float(mask.sum()),
-                    "bbox": _bbox(mask),
-                    "iscrowd": 0,
-                }
-            )
+        if found is None:
+            continue
+        for k in range(NUM_CLASSES):
+            plain, crowd = masks[k] & ~ignore, masks[k] & ignore
+            if plain.any():
+                if rle:
+                    add(image_id, k, rle_encode_compressed(plain), plain, False)
+                else:
+                    for poly in mask_to_coco_polygons(plain):
+                        region = polygons_to_mask([poly], height=h, width=w) & plain
+                        add(image_id, k, [poly], region, False)
+            if crowd.any():
+                add(image_id, k, rle_encode_compressed(crowd), crowd, True)
     categories = [
         {"id": t.index + 1, "name": t.name, "supercategory": t.family.value} for t in TAXONOMY
     ]
@@ -154,9 +292,127 @@ def export_coco(root: str | os.PathLike[str], out: str | os.PathLike[str]) -> di
     return {"images": len(images), "annotations": len(annotations)}
 
 
-def _shape_mask(s: Shape, h: int, w: int) -> np.ndarray:
-    doc = LabelmeDoc(shapes=[s], image_path="", image_height=h, image_width=w)
-    return doc_masks(doc)[class_index(s.label)]
+# --- import ----------------------------------------------------------------------------------
+
+
+def _is_int(v: Any) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+def _read_coco(coco_json: Path) -> dict[str, Any]:
+    """Read COCO JSON and check the types of everything import uses, naming the file and key."""
+    coco = load_json(read_bytes(coco_json, what="COCO JSON"), source=coco_json)
+    if not isinstance(coco, dict) or not {"images", "annotations", "categories"} <= set(coco):
+        raise DatasetError(coco_json, "not COCO: needs 'images', 'annotations' and 'categories'")
+    for key in ("images", "annotations", "categories"):
+        entries = coco[key]
+        if not isinstance(entries, list) or not all(isinstance(e, dict) for e in entries):
+            raise DatasetError(coco_json, f"'{key}' must be a list of objects")
+    for i, img in enumerate(coco["images"]):
+        where = f"images[{i}]"
+        if "id" not in img or not isinstance(img.get("file_name"), str) or not img["file_name"]:
+            raise DatasetError(coco_json, f"{where}: image entry needs 'id' and 'file_name'")
+        if not _is_int(img["id"]):
+            raise DatasetError(
+                coco_json, f"{where}: 'id' must be an integer, got {shown(img['id'])}"
+            )
+        for key in ("width", "height"):
+            if key in img and not (_is_int(img[key]) and img[key] > 0):
+                raise DatasetError(
+                    coco_json, f"{where}: '{key}' must be a positive integer, got {shown(img[key])}"
+                )
+        if "width" in img and "height" in img:
+            check_pixels(img["height"], img["width"], source=coco_json, what=f"{where} size")
+    ids = Counter(img["id"] for img in coco["images"])
+    dup = [i for i, n in ids.items() if n > 1]
+    if dup:
+        raise DatasetError(coco_json, f"image id {dup[0]} is used by {ids[dup[0]]} images")
+    names = Counter(img["file_name"] for img in coco["images"])
+    dup_names = [n for n, c in names.items() if c > 1]
+    if dup_names:
+        raise DatasetError(coco_json, f"file_name {dup_names[0]!r} is listed more than once")
+    for i, cat in enumerate(coco["categories"]):
+        if "id" not in cat:
+            raise DatasetError(coco_json, f"categories[{i}]: category {shown(cat)} has no 'id'")
+        if not _is_int(cat["id"]):
+            raise DatasetError(
+                coco_json, f"categories[{i}]: 'id' must be an integer, got {shown(cat['id'])}"
+            )
+        name = cat.get("name")
+        if not isinstance(name, str) or name not in GRASP_TYPES:
+            raise DatasetError(
+                coco_json,
+                f"category {shown(name)} is not a grasp type ({', '.join(GRASP_TYPES)})",
+            )
+    image_ids = set(ids)
+    for i, ann in enumerate(coco["annotations"]):
+        label = f"annotation {shown(ann['id'])}" if "id" in ann else f"annotations[{i}]"
+        if "id" in ann and not _is_int(ann["id"]):
+            raise DatasetError(coco_json, f"annotations[{i}]: 'id' must be an integer")
+        for key in ("image_id", "category_id"):
+            if not _is_int(ann.get(key)):
+                raise DatasetError(
+                    coco_json, f"{label}: '{key}' must be an integer, got {shown(ann.get(key))}"
+                )
+        if ann["image_id"] not in image_ids:
+            raise DatasetError(coco_json, f"{label}: image_id {ann['image_id']} is not in 'images'")
+        if ann.get("iscrowd", 0) not in (0, 1):
+            raise DatasetError(
+                coco_json, f"{label}: 'iscrowd' must be 0 or 1, got {shown(ann.get('iscrowd'))}"
+            )
+    return coco
+
+
+def _sample_ids(images: list[dict[str, Any]]) -> dict[int, str]:
+    """Image id -> sample ID: the file name's stem, made distinct where stems repeat.
+
+    `a/dup.png` and `b/dup.png` become `a_dup` and `b_dup` (then `dup_<image id>` if that is
+    still taken), so that no image replaces another.
+    """
+    stems = Counter(Path(img["file_name"]).stem for img in images)
+    taken = {s for s, n in stems.items() if n == 1}
+    out: dict[int, str] = {}
+    for img in images:
+        name = Path(img["file_name"])
+        sid = name.stem
+        if stems[sid] > 1:
+            parts = [p for p in name.parent.parts if p not in ("", ".", "..", "/", "\\")]
+            candidate = "_".join([*parts, sid]) if parts else sid
+            if candidate in taken or candidate == sid:
+                candidate = f"{sid}_{img['id']}"
+            if candidate in taken:
+                raise DatasetError(
+                    img["file_name"], f"cannot give image id {img['id']} a unique ID"
+                )
+            sid = candidate
+            taken.add(sid)
+        out[img["id"]] = sid
+    return out
+
+
+def _polygons(seg: list[Any], *, source: Path, label: str) -> list[list[float]]:
+    polygons: list[list[float]] = []
+    for poly in seg:
+        if not isinstance(poly, list) or not all(
+            isinstance(v, int | float) and not isinstance(v, bool) for v in poly
+        ):
+            raise DatasetError(source, f"{label}: a polygon must be a flat list of x, y numbers")
+        if len(poly) % 2:
+            raise DatasetError(source, f"{label}: a polygon must be a flat list of x, y numbers")
+        if len(poly) < 6:
+            raise DatasetError(source, f"{label}: polygon with fewer than 3 points")
+        try:
+            values = [float(v) for v in poly]
+        except OverflowError:
+            raise DatasetError(source, f"{label}: polygon coordinates out of range") from None
+        if not all(math.isfinite(v) for v in values):
+            raise DatasetError(source, f"{label}: non-finite polygon coordinates")
+        if any(abs(v) > MAX_COORDINATE for v in values):
+            raise DatasetError(
+                source, f"{label}: polygon coordinates beyond +-{MAX_COORDINATE:.0f} pixels"
+            )
+        polygons.append(values)
+    return polygons
 
 
 def import_coco(
@@ -164,122 +420,128 @@ def import_coco(
     root: str | os.PathLike[str],
     *,
     images_dir: str | os.PathLike[str] | None = None,
-) -> dict[str, int]:
+) -> dict[str, Any]:
     """Make (or extend) a `gtd-v1` dataset from COCO JSON whose categories are grasp types.
 
-    Polygons become labelme polygons; RLE masks are traced into polygons while the mask PNG keeps
-    the exact pixels. Image files are looked up under `images_dir` (default: the JSON's folder).
+    All or nothing: everything is checked and written into a temporary dataset first, and moved
+    into `root` only when every image succeeded. Polygons are rasterised with pycocotools (the
+    mask PNG) and kept as labelme polygons (shifted by half a pixel to labelme's pixel-centre
+    coordinates); RLE masks are decoded with pycocotools and traced into polygons for labelme.
+    `iscrowd: 1` pixels get the ignore bit besides their grasp type (see the module docstring).
+    Image files are looked up under `images_dir` (default: the JSON's folder). Images whose
+    file names share a stem get distinct IDs (see `_sample_ids`).
+
+    Returns:
+        {"images", "annotations", "crowd": iscrowd annotations, "renamed": {file_name: ID}}
 
     Raises:
-        DatasetError: unreadable JSON, unknown categories, missing images, bad segmentations.
+        DatasetError: unreadable JSON, wrong types, unknown categories, missing or unreadable
+            images, bad segmentations, naming the file and the annotation.
+        LimitError: a declared or decoded size above the pixel limit.
     """
     coco_json = Path(coco_json)
-    try:
-        coco = json.loads(coco_json.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise DatasetError(coco_json, "file not found") from None
-    except json.JSONDecodeError as e:
-        raise DatasetError(coco_json, f"invalid JSON: {e}") from None
-    if not isinstance(coco, dict) or not {"images", "annotations", "categories"} <= set(coco):
-        raise DatasetError(coco_json, "not COCO: needs 'images', 'annotations' and 'categories'")
-    for key in ("images", "annotations", "categories"):
-        entries = coco[key]
-        if not isinstance(entries, list) or not all(isinstance(e, dict) for e in entries):
-            raise DatasetError(coco_json, f"'{key}' must be a list of objects")
-    for img in coco["images"]:
-        if "id" not in img or not isinstance(img.get("file_name"), str):
-            raise DatasetError(coco_json, f"image entry {img} needs 'id' and 'file_name'")
-    cat_to_class: dict[int, int] = {}
-    for cat in coco["categories"]:
-        if "id" not in cat:
-            raise DatasetError(coco_json, f"category {cat} has no 'id'")
-        if cat.get("name") not in GRASP_TYPES:
+    coco = _read_coco(coco_json)
+    cat_to_class = {cat["id"]: class_index(cat["name"]) for cat in coco["categories"]}
+    for ann in coco["annotations"]:
+        if ann["category_id"] not in cat_to_class:
             raise DatasetError(
                 coco_json,
-                f"category {cat.get('name')!r} is not a grasp type ({', '.join(GRASP_TYPES)})",
+                f"annotation {shown(ann.get('id'))} has unknown category_id {ann['category_id']}",
             )
-        cat_to_class[cat["id"]] = class_index(cat["name"])
     base = Path(images_dir) if images_dir is not None else coco_json.parent
     root = Path(root)
-    create_dataset(
-        root,
-        None
-        if (root / "dataset.yaml").exists()
-        else DatasetInfo(name=root.name, source=f"COCO import of {coco_json.name}"),
-    )
-    by_image: dict[Any, list[dict[str, Any]]] = {}
+    sample_ids = _sample_ids(coco["images"])
+    by_image: dict[int, list[dict[str, Any]]] = {}
     for ann in coco["annotations"]:
-        by_image.setdefault(ann.get("image_id"), []).append(ann)
-    n_ann = 0
-    for img in coco["images"]:
-        src = base / img["file_name"]
-        if not src.is_file():
-            raise DatasetError(src, f"image of COCO image id {img['id']} not found")
-        image = read_image(src)
-        h, w = image.shape[:2]
-        if (img.get("height", h), img.get("width", w)) != (h, w):
-            raise DatasetError(
-                src,
-                f"size {w}x{h} differs from the COCO entry's {img.get('width')}x{img.get('height')}",
-            )
-        masks = np.zeros((NUM_CLASSES, h, w), bool)
-        shapes: list[Shape] = []
-        for ann in by_image.get(img["id"], []):
-            k = cat_to_class.get(int(ann.get("category_id", -1)))
-            if k is None:
+        by_image.setdefault(ann["image_id"], []).append(ann)
+    n_ann = n_crowd = 0
+    info = DatasetInfo(name=root.name, source=f"COCO import of {coco_json.name}")
+    with staged_dataset(root, info=info) as stage:
+        for img in coco["images"]:
+            src = base / img["file_name"]
+            if not src.is_file():
+                raise DatasetError(src, f"image of COCO image id {img['id']} not found")
+            data = read_bytes(src, what="image")
+            h, w = check_image_bytes(data, source=src)
+            if (img.get("height", h), img.get("width", w)) != (h, w):
                 raise DatasetError(
-                    coco_json,
-                    f"annotation {ann.get('id')} has unknown category_id {ann.get('category_id')}",
+                    src,
+                    f"size {w}x{h} differs from the COCO entry's {img.get('width')}x{img.get('height')}",
                 )
-            seg = ann.get("segmentation")
-            name = GRASP_TYPES[k]
-            if isinstance(seg, list):
-                for poly in seg:
-                    try:
-                        pts = np.asarray(poly, np.float64).reshape(-1, 2)
-                    except (TypeError, ValueError, OverflowError):
-                        raise DatasetError(
-                            coco_json,
-                            f"annotation {ann.get('id')}: a polygon must be a flat list of x, y numbers",
-                        ) from None
-                    if not np.isfinite(pts).all():
-                        raise DatasetError(
-                            coco_json, f"annotation {ann.get('id')}: non-finite polygon coordinates"
-                        )
-                    if len(pts) < 3:
-                        raise DatasetError(
-                            coco_json,
-                            f"annotation {ann.get('id')}: polygon with fewer than 3 points",
-                        )
-                    shapes.append(Shape(label=name, points=pts))
-                    masks[k] |= rasterize_shape(pts, height=h, width=w)
-            elif isinstance(seg, dict):
-                try:
-                    m = rle_decode(seg)
-                except (ValueError, KeyError, TypeError) as e:
-                    raise DatasetError(
-                        coco_json, f"annotation {ann.get('id')}: bad RLE ({e})"
-                    ) from None
-                if m.shape != (h, w):
-                    raise DatasetError(
-                        coco_json,
-                        f"annotation {ann.get('id')}: RLE size {m.shape} differs from the image's {(h, w)}",
+            image = decode_image(data, source=src)
+            masks = np.zeros((NUM_CLASSES, h, w), bool)
+            ignore = np.zeros((h, w), bool)
+            shapes: list[Shape] = []
+            for ann in by_image.get(img["id"], []):
+                k = cat_to_class[ann["category_id"]]
+                label = f"annotation {shown(ann.get('id'))}"
+                crowd = ann.get("iscrowd", 0) == 1
+                flags = {"iscrowd": True} if crowd else {}
+                seg = ann.get("segmentation")
+                name = GRASP_TYPES[k]
+                if isinstance(seg, list) and seg:
+                    polygons = _polygons(seg, source=coco_json, label=label)
+                    m = polygons_to_mask(polygons, height=h, width=w)
+                    shapes.extend(
+                        Shape(label=name, points=np.reshape(p, (-1, 2)) - 0.5, flags=dict(flags))
+                        for p in polygons
                     )
+                elif isinstance(seg, dict):
+                    try:
+                        m = rle_decode(seg, source=coco_json)
+                    except LimitError as e:
+                        raise LimitError(coco_json, f"{label}: {e.reason}") from None
+                    except (ValueError, KeyError, TypeError) as e:
+                        raise DatasetError(coco_json, f"{label}: bad RLE ({e})") from None
+                    if m.shape != (h, w):
+                        raise DatasetError(
+                            coco_json,
+                            f"{label}: RLE size {m.shape} differs from the image's {(h, w)}",
+                        )
+                    one = np.zeros((NUM_CLASSES, h, w), bool)
+                    one[k] = m
+                    shapes.extend(
+                        Shape(label=n, points=p, flags=dict(flags))
+                        for n, p in masks_to_polygons(one)
+                    )
+                else:
+                    raise DatasetError(coco_json, f"{label}: no segmentation")
                 masks[k] |= m
-                shapes.extend(
-                    Shape(label=n, points=p) for n, p in masks_to_polygons(_one_class(m, k))
-                )
-            else:
-                raise DatasetError(coco_json, f"annotation {ann.get('id')}: no segmentation")
-            n_ann += 1
-        sample_id = Path(img["file_name"]).stem
-        doc = LabelmeDoc(shapes=shapes, image_path="", image_height=h, image_width=w)
-        keep = src if src.suffix.lower() in (".png", ".jpg", ".jpeg") else None
-        write_sample(root, sample_id, image=image, masks=masks, labels=doc, image_source=keep)
-    return {"images": len(coco["images"]), "annotations": n_ann}
+                if crowd:
+                    ignore |= m
+                    n_crowd += 1
+                n_ann += 1
+            sample_id = sample_ids[img["id"]]
+            doc = LabelmeDoc(shapes=shapes, image_path="", image_height=h, image_width=w)
+            keep = src if src.suffix.lower() in (".png", ".jpg", ".jpeg") else None
+            write_sample(
+                stage,
+                sample_id,
+                image=image,
+                masks=masks,
+                ignore=ignore if ignore.any() else None,
+                labels=doc,
+                image_source=keep,
+            )
+    renamed = {
+        img["file_name"]: sample_ids[img["id"]]
+        for img in coco["images"]
+        if sample_ids[img["id"]] != Path(img["file_name"]).stem
+    }
+    return {
+        "images": len(coco["images"]),
+        "annotations": n_ann,
+        "crowd": n_crowd,
+        "renamed": renamed,
+    }
 
 
-def _one_class(mask: np.ndarray, k: int) -> np.ndarray:
-    out = np.zeros((NUM_CLASSES, *mask.shape), bool)
-    out[k] = mask
-    return out
+__all__ = [
+    "export_coco",
+    "import_coco",
+    "mask_to_coco_polygons",
+    "polygons_to_mask",
+    "rle_decode",
+    "rle_encode",
+    "rle_encode_compressed",
+]

@@ -39,6 +39,7 @@ from gtd.labelme import (
     LabelmeDoc,
     LabelmeError,
     check_points_in_image,
+    doc_ignore,
     doc_masks,
     read_labelme,
     write_labelme,
@@ -324,6 +325,8 @@ def write_sample(
         )
         if masks is None:
             masks = doc_masks(labels)
+            if ignore is None:
+                ignore = doc_ignore(labels)
     if masks is not None:
         if masks.shape != (NUM_CLASSES, h, w):
             raise ValueError(f"masks must be {(NUM_CLASSES, h, w)}, got {masks.shape}")
@@ -359,7 +362,7 @@ def read_masks(
     label_path = root / "labels" / f"{sample_id}.json"
     if label_path.is_file():
         doc = read_labelme(label_path)
-        return doc_masks(doc), np.zeros((doc.image_height, doc.image_width), bool)
+        return doc_masks(doc), doc_ignore(doc)
     return None
 
 

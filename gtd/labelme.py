@@ -347,6 +347,18 @@ def doc_masks(doc: LabelmeDoc) -> np.ndarray:
     return masks
 
 
+def doc_ignore(doc: LabelmeDoc) -> np.ndarray:
+    """(H, W) bool: the pixels of shapes flagged `iscrowd: true` (COCO crowd regions), which the
+    mask PNG marks with the ignore bit."""
+    crowd = [s for s in doc.shapes if s.flags.get("iscrowd") is True]
+    if not crowd:
+        return np.zeros((doc.image_height, doc.image_width), bool)
+    sub = LabelmeDoc(
+        shapes=crowd, image_path="", image_height=doc.image_height, image_width=doc.image_width
+    )
+    return np.asarray(doc_masks(sub).any(axis=0))
+
+
 def check_points_in_image(
     doc: LabelmeDoc, *, source: str | os.PathLike[str], tolerance: float = 1.0
 ) -> list[str]:

@@ -5,6 +5,7 @@ import json
 import cv2
 import numpy as np
 import pytest
+from pycocotools import mask as mask_util
 
 from gtd.coco import export_coco, import_coco, rle_decode, rle_encode
 from gtd.dataset import create_dataset, list_ids, read_sample, write_sample
@@ -152,16 +153,18 @@ def test_export_writes_one_annotation_per_image_type_and_polygon(tmp_path):
     for ann in coco["annotations"]:
         by_image.setdefault(ann["image_id"], []).append(ann)
     a = by_image[1]
-    assert [ann["category_id"] for ann in a] == [1, 4, 4]
-    assert a[0]["segmentation"] == [[2, 2, 14, 2, 14, 10, 2, 10]]
-    assert a[0]["bbox"] == [2.0, 2.0, 13.0, 9.0] and a[0]["area"] == 13 * 9
-    assert a[1]["area"] == 11 * 11 and all(ann["iscrowd"] == 0 for ann in a)
+    assert sorted(ann["category_id"] for ann in a) == [1, 4, 4]
+    lw = next(ann for ann in a if ann["category_id"] == 1)
+    # the polygon runs along the pixel edges: columns 2..14 and rows 2..10 span [2, 15] x [2, 11]
+    assert lw["segmentation"] == [[2.0, 2.0, 2.0, 11.0, 15.0, 11.0, 15.0, 2.0]]
+    assert lw["bbox"] == [2.0, 2.0, 13.0, 9.0] and lw["area"] == 13 * 9
+    assert 11 * 11 in [ann["area"] for ann in a] and all(ann["iscrowd"] == 0 for ann in a)
     b = by_image[2]
-    assert isinstance(b[0]["segmentation"], dict)  # a circle has no polygon: RLE
-    assert isinstance(b[1]["segmentation"], list)
+    assert sorted(ann["category_id"] for ann in b) == [3, 6]  # power, tripod (a circle)
+    assert all(isinstance(ann["segmentation"], list) for ann in b)
     c = by_image[3]
     assert [ann["category_id"] for ann in c] == [2, 5]
-    assert all(isinstance(ann["segmentation"], dict) for ann in c)
+    assert all(isinstance(ann["segmentation"], list) for ann in c)
     assert c[0]["bbox"] == [1.0, 2.0, 4.0, 7.0] and c[0]["area"] == 28
     assert 4 not in by_image  # the unlabelled image is listed, with no annotations
     assert len({ann["id"] for ann in coco["annotations"]}) == len(coco["annotations"])
@@ -171,7 +174,7 @@ def test_export_import_round_trip_keeps_overlaps_pixel_exact(tmp_path):
     src = _overlap_dataset(tmp_path / "src")
     export_coco(src, tmp_path / "coco.json")
     counts = import_coco(tmp_path / "coco.json", tmp_path / "dst", images_dir=src)
-    assert counts == {"images": 4, "annotations": 7}
+    assert counts == {"images": 4, "annotations": 7, "crowd": 0, "renamed": {}}
     dst = tmp_path / "dst"
     assert list_ids(dst) == list_ids(src)
     for sample_id in ("a", "b", "c"):
@@ -181,8 +184,10 @@ def test_export_import_round_trip_keeps_overlaps_pixel_exact(tmp_path):
     a = read_sample(dst, "a")
     lw, pi = class_index("large_wrap"), class_index("pinch")
     assert (a.masks[lw] & a.masks[pi]).sum() == 5 * 5  # cols 10..14, rows 6..10
-    assert [s.label for s in a.labels.shapes] == ["large_wrap", "pinch", "pinch"]
-    np.testing.assert_array_equal(a.labels.shapes[0].points, _rect(2, 2, 14, 10))
+    assert sorted(s.label for s in a.labels.shapes) == ["large_wrap", "pinch", "pinch"]
+    # COCO's pixel-edge polygon, moved half a pixel to labelme's pixel-centre coordinates
+    lw_shape = next(s for s in a.labels.shapes if s.label == "large_wrap")
+    assert sorted(map(tuple, lw_shape.points)) == sorted(map(tuple, _rect(1.5, 1.5, 14.5, 10.5)))
     # RLE annotations come back as traced polygons too, for labelme users
     c = read_sample(dst, "c")
     assert {s.label for s in c.labels.shapes} == {"small_wrap", "precision"}
@@ -208,6 +213,7 @@ def _coco_file(tmp_path, *, categories=None, annotations=None, images=None):
     return path
 
 
+@pytest.mark.filterwarnings("ignore:__array__ implementation:DeprecationWarning")
 def test_import_keeps_the_jpeg_and_maps_category_ids_by_name(tmp_path):
     path = _coco_file(tmp_path)
     rle = rle_encode(rasterize_shape(_rect(0, 0, 3, 3), height=10, width=12))
@@ -220,10 +226,10 @@ def test_import_keeps_the_jpeg_and_maps_category_ids_by_name(tmp_path):
         tmp_path / "img.jpg"
     ).read_bytes()
     s = read_sample(tmp_path / "ds", "img")
-    assert (
-        s.masks[class_index("pinch")].sum()
-        == rasterize_shape(np.array([[1, 1], [8, 1], [8, 6]], float), height=10, width=12).sum()
+    reference = mask_util.decode(
+        mask_util.merge(mask_util.frPyObjects([[1, 1, 8, 1, 8, 6]], 10, 12))
     )
+    np.testing.assert_array_equal(s.masks[class_index("pinch")], reference.astype(bool))
     assert s.masks[class_index("tripod")].sum() == 16
     assert not s.masks[[0, 1, 2, 4]].any()
 
@@ -235,7 +241,7 @@ def test_import_keeps_the_jpeg_and_maps_category_ids_by_name(tmp_path):
             {"categories": [{"id": 1, "name": "person"}]},
             "in.json: category 'person' is not a grasp type",
         ),
-        ({"categories": [{"name": "pinch"}]}, "in.json: category .* has no 'id'"),
+        ({"categories": [{"name": "pinch"}]}, r"in.json: categories\[0\]: category .* has no 'id'"),
         (
             {
                 "annotations": [
@@ -300,7 +306,7 @@ def test_import_keeps_the_jpeg_and_maps_category_ids_by_name(tmp_path):
         ),
         (
             {"images": [{"file_name": "img.jpg"}]},
-            "in.json: image entry .* needs 'id' and 'file_name'",
+            r"in.json: images\[0\]: image entry needs 'id' and 'file_name'",
         ),
         ({"images": [3]}, "in.json: 'images' must be a list of objects"),
     ],
