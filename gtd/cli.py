@@ -12,6 +12,7 @@ from gtd.coco import export_coco, import_coco
 from gtd.convert import import_labelme, rebuild_masks
 from gtd.dataset import Problem, list_ids, random_split, read_info, validate_dataset, write_splits
 from gtd.errors import DatasetError, report_error
+from gtd.io import BYTES_PER_PIXEL, DEFAULT_MAX_PIXELS, set_max_pixels
 from gtd.stats import dataset_stats, pos_weight
 
 
@@ -44,14 +45,17 @@ def _import_labelme(args: argparse.Namespace) -> int:
 
 def _import_coco(args: argparse.Namespace) -> int:
     counts = import_coco(args.json, args.root, images_dir=args.images)
+    for file_name, sample_id in counts["renamed"].items():
+        print(f"{file_name}: its stem is shared with another image; imported as ID {sample_id!r}")
+    crowd = f" ({counts['crowd']} iscrowd, as ignored pixels)" if counts["crowd"] else ""
     print(
-        f"imported {counts['images']} images, {counts['annotations']} annotations into {args.root}"
+        f"imported {counts['images']} images, {counts['annotations']} annotations{crowd} into {args.root}"
     )
     return 0
 
 
 def _export_coco(args: argparse.Namespace) -> int:
-    counts = export_coco(args.root, args.out)
+    counts = export_coco(args.root, args.out, rle=args.rle)
     print(f"wrote {args.out}: {counts['images']} images, {counts['annotations']} annotations")
     return 0
 
@@ -95,16 +99,40 @@ def _stats(args: argparse.Namespace) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     """The `gtd-data` argument parser."""
-    parser = argparse.ArgumentParser(prog="gtd-data", description=__doc__)
+    parser = argparse.ArgumentParser(
+        prog="gtd-data",
+        description=__doc__,
+        epilog="Exit status: 0 done, 1 problems found, 2 bad input or usage.",
+    )
+    limits = argparse.ArgumentParser(add_help=False)
+    limits.add_argument(
+        "--max-pixels",
+        type=int,
+        default=None,
+        metavar="N",
+        help=f"refuse images, masks and RLEs larger than N pixels, before decoding them (default "
+        f"{DEFAULT_MAX_PIXELS}, or GTD_MAX_PIXELS); files read whole may hold "
+        f"{BYTES_PER_PIXEL} bytes per pixel",
+    )
     sub = parser.add_subparsers(dest="command", required=True)
-    p = sub.add_parser("validate", help="list every problem with file and reason; exit 1 if any")
+    p = sub.add_parser(
+        "validate", parents=[limits], help="list every problem with file and reason; exit 1 if any"
+    )
     p.add_argument("root", type=Path)
     p.set_defaults(func=_validate)
-    p = sub.add_parser("import-labelme", help="import a folder of labelme JSON files (+ images)")
+    p = sub.add_parser(
+        "import-labelme",
+        parents=[limits],
+        help="import a folder of labelme JSON files (+ images); bad files are named and skipped",
+    )
     p.add_argument("src", type=Path)
     p.add_argument("root", type=Path)
     p.set_defaults(func=_import_labelme)
-    p = sub.add_parser("import-coco", help="import COCO JSON whose categories are grasp types")
+    p = sub.add_parser(
+        "import-coco",
+        parents=[limits],
+        help="import COCO JSON whose categories are grasp types (all or nothing)",
+    )
     p.add_argument("json", type=Path)
     p.add_argument("root", type=Path)
     p.add_argument(
@@ -115,21 +143,32 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.set_defaults(func=_import_coco)
     p = sub.add_parser(
-        "export-coco", help="write COCO JSON, one annotation per image, type and polygon/RLE"
+        "export-coco",
+        parents=[limits],
+        help="write COCO JSON: polygons along the pixel edges, one per image, type and region",
     )
     p.add_argument("root", type=Path)
     p.add_argument("out", type=Path)
+    p.add_argument(
+        "--rle",
+        action="store_true",
+        help="one exact compressed-RLE annotation per image and type instead of polygons",
+    )
     p.set_defaults(func=_export_coco)
     p = sub.add_parser("split", help="seeded random train/test split")
     p.add_argument("root", type=Path)
     p.add_argument("--test-fraction", type=float, default=0.1)
     p.add_argument("--seed", type=int, default=0)
     p.set_defaults(func=_split)
-    p = sub.add_parser("masks", help="re-derive mask PNGs from the labelme labels")
+    p = sub.add_parser(
+        "masks", parents=[limits], help="re-derive mask PNGs from the labelme labels"
+    )
     p.add_argument("root", type=Path)
     p.set_defaults(func=_masks)
     p = sub.add_parser(
-        "stats", help="images, per-type pixel frequencies, polygon counts, pos_weight"
+        "stats",
+        parents=[limits],
+        help="images, per-type pixel frequencies, polygon counts, pos_weight",
     )
     p.add_argument("root", type=Path)
     p.add_argument("--split", default=None)
@@ -142,9 +181,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of `gtd-data`."""
     args = build_parser().parse_args(argv)
     try:
+        if getattr(args, "max_pixels", None) is not None:
+            set_max_pixels(args.max_pixels)
         return int(args.func(args))
     except (ValueError, OSError) as e:  # GtdError is a ValueError
         return report_error(e)
+    finally:
+        set_max_pixels(None)  # main() may be called again in the same process
 
 
 if __name__ == "__main__":

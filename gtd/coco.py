@@ -424,9 +424,8 @@ def import_coco(
     """Make (or extend) a `gtd-v1` dataset from COCO JSON whose categories are grasp types.
 
     All or nothing: everything is checked and written into a temporary dataset first, and moved
-    into `root` only when every image succeeded. Polygons are rasterised with pycocotools (the
-    mask PNG) and kept as labelme polygons (shifted by half a pixel to labelme's pixel-centre
-    coordinates); RLE masks are decoded with pycocotools and traced into polygons for labelme.
+    into `root` only when every image succeeded. Polygons and RLEs are decoded with pycocotools
+    (the mask PNG) and the pixels traced into labelme polygons (vertices at pixel centres).
     `iscrowd: 1` pixels get the ignore bit besides their grasp type (see the module docstring).
     Image files are looked up under `images_dir` (default: the JSON's folder). Images whose
     file names share a stem get distinct IDs (see `_sample_ids`).
@@ -482,10 +481,6 @@ def import_coco(
                 if isinstance(seg, list) and seg:
                     polygons = _polygons(seg, source=coco_json, label=label)
                     m = polygons_to_mask(polygons, height=h, width=w)
-                    shapes.extend(
-                        Shape(label=name, points=np.reshape(p, (-1, 2)) - 0.5, flags=dict(flags))
-                        for p in polygons
-                    )
                 elif isinstance(seg, dict):
                     try:
                         m = rle_decode(seg, source=coco_json)
@@ -498,14 +493,16 @@ def import_coco(
                             coco_json,
                             f"{label}: RLE size {m.shape} differs from the image's {(h, w)}",
                         )
-                    one = np.zeros((NUM_CLASSES, h, w), bool)
-                    one[k] = m
-                    shapes.extend(
-                        Shape(label=n, points=p, flags=dict(flags))
-                        for n, p in masks_to_polygons(one)
-                    )
                 else:
                     raise DatasetError(coco_json, f"{label}: no segmentation")
+                # labelme's rasteriser includes a polygon's boundary pixels, COCO's takes pixels
+                # whose centres are inside: trace the decoded pixels, so that labels and mask agree
+                one = np.zeros((NUM_CLASSES, h, w), bool)
+                one[k] = m
+                shapes.extend(
+                    Shape(label=n, points=p, flags=dict(flags))
+                    for n, p in masks_to_polygons(one, epsilon=0, min_area=0)
+                )
                 masks[k] |= m
                 if crowd:
                     ignore |= m

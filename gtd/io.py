@@ -12,6 +12,7 @@ import errno
 import io
 import os
 import re
+import struct
 import tempfile
 import time
 import warnings
@@ -78,18 +79,27 @@ def image_header_size(
 ) -> tuple[int, int]:
     """(h, w) of encoded image bytes from the header alone (nothing decoded).
 
+    PNG headers are read here; other formats through Pillow's lazy `Image.open`.
+
     Raises:
         DatasetError: not an image format the header reader knows.
+        LimitError: a header Pillow itself refuses as a decompression bomb.
     """
+    if data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) >= 24 and data[12:16] == b"IHDR":
+        w, h = struct.unpack(">II", data[16:24])
+        return int(h), int(w)
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", Image.DecompressionBombWarning)
             with Image.open(io.BytesIO(data)) as im:
                 w, h = im.size
     except Image.DecompressionBombError:
-        # Pillow's own bound refused it; report ours
-        raise LimitError(source, f"image is above the limit of {max_pixels()} pixels") from None
-    except (UnidentifiedImageError, OSError, ValueError, SyntaxError):
+        raise LimitError(
+            source,
+            f"image header claims more than {2 * (Image.MAX_IMAGE_PIXELS or 0)} pixels, above "
+            f"the limit of {max_pixels()} pixels",
+        ) from None
+    except (UnidentifiedImageError, OSError, ValueError, SyntaxError, struct.error):
         raise DatasetError(source, "not a readable image") from None
     return int(h), int(w)
 
@@ -99,6 +109,8 @@ def check_image_bytes(
 ) -> tuple[int, int]:
     """Read an encoded image's size from its header and check it against `max_pixels()`; (h, w)."""
     h, w = image_header_size(data, source=source)
+    if h == 0 or w == 0:
+        raise DatasetError(source, f"{what} has no pixels ({w}x{h})")
     check_pixels(h, w, source=source, what=what)
     return h, w
 
@@ -233,21 +245,23 @@ def read_raw(path: str | os.PathLike[str]) -> np.ndarray:
     """
     data = read_bytes(path, what="image")
     check_image_bytes(data, source=path)
-    array = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
+    array = _imdecode(data)
     if array is None:
         raise DatasetError(path, "not a readable image")
     return array
 
 
-def decode_image(data: bytes, *, source: str | os.PathLike[str] = "<bytes>") -> np.ndarray:
+def decode_image(
+    data: bytes, *, source: str | os.PathLike[str] = "<bytes>", what: str = "image"
+) -> np.ndarray:
     """Decode encoded image bytes to an RGB uint8 (H, W, 3) array (grey and RGBA converted).
 
     Raises:
         DatasetError: undecodable data, or 16-bit colour.
         LimitError: a header size above `max_pixels()` (nothing is decoded then).
     """
-    check_image_bytes(data, source=source)
-    array = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
+    check_image_bytes(data, source=source, what=what)
+    array = _imdecode(data)
     if array is None:
         raise DatasetError(source, "not a readable image")
     if array.dtype != np.uint8:
@@ -296,6 +310,13 @@ def read_text(path: str | os.PathLike[str], *, what: str = "file") -> str:
         return data.decode("utf-8")
     except UnicodeDecodeError as e:
         raise DatasetError(path, f"not UTF-8 text (byte {e.start})") from None
+
+
+def _imdecode(data: bytes) -> np.ndarray | None:
+    try:
+        return cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
+    except cv2.error:  # OpenCV raises on some truncated files instead of returning None
+        return None
 
 
 def _read_bytes(path: str | os.PathLike[str]) -> bytes:

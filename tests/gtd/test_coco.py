@@ -185,9 +185,9 @@ def test_export_import_round_trip_keeps_overlaps_pixel_exact(tmp_path):
     lw, pi = class_index("large_wrap"), class_index("pinch")
     assert (a.masks[lw] & a.masks[pi]).sum() == 5 * 5  # cols 10..14, rows 6..10
     assert sorted(s.label for s in a.labels.shapes) == ["large_wrap", "pinch", "pinch"]
-    # COCO's pixel-edge polygon, moved half a pixel to labelme's pixel-centre coordinates
+    # the pixels come back as labelme's polygon through the boundary pixels' centres
     lw_shape = next(s for s in a.labels.shapes if s.label == "large_wrap")
-    assert sorted(map(tuple, lw_shape.points)) == sorted(map(tuple, _rect(1.5, 1.5, 14.5, 10.5)))
+    assert sorted(map(tuple, lw_shape.points)) == sorted(map(tuple, _rect(2, 2, 14, 10)))
     # RLE annotations come back as traced polygons too, for labelme users
     c = read_sample(dst, "c")
     assert {s.label for s in c.labels.shapes} == {"small_wrap", "precision"}
