@@ -477,7 +477,6 @@ def import_coco(
                 crowd = ann.get("iscrowd", 0) == 1
                 flags = {"iscrowd": True} if crowd else {}
                 seg = ann.get("segmentation")
-                name = GRASP_TYPES[k]
                 if isinstance(seg, list) and seg:
                     polygons = _polygons(seg, source=coco_json, label=label)
                     m = polygons_to_mask(polygons, height=h, width=w)

@@ -125,22 +125,23 @@ def _mask_doc(mask_png: bytes, *, box=((0, 0), (9, 9)), h=10, w=12):
 
 def test_a_mask_shape_holding_a_huge_png_is_refused_unread():
     bomb = png_header(15000, 15000)
-    peak = _peak_mb(
-        lambda: pytest.raises(LimitError, parse_labelme, _mask_doc(bomb), source="x.json")
-    )
-    assert peak < 20
-    with pytest.raises(LimitError, match=r"x.json: shape 0: mask of 15000x15000"):
-        parse_labelme(_mask_doc(bomb), source="x.json")
+    doc = _mask_doc(bomb)
+
+    def parse():
+        with pytest.raises(LimitError, match=r"x.json: shape 0: mask of 15000x15000"):
+            parse_labelme(doc, source="x.json")
+
+    assert _peak_mb(parse) < 20
 
 
 def test_a_mask_larger_than_its_box_is_refused():
-    ok, buf = cv2.imencode(".png", np.full((11, 11), 255, np.uint8))
+    _, buf = cv2.imencode(".png", np.full((11, 11), 255, np.uint8))
     with pytest.raises(
         LimitError, match=r"shape 0: mask PNG of 11x11 is larger than its box of 3x3"
     ):
         parse_labelme(_mask_doc(buf.tobytes(), box=((2, 2), (4, 4))), source="x.json")
     # the box itself, plus labelme's inclusive end, is fine
-    ok, buf = cv2.imencode(".png", np.full((4, 4), 255, np.uint8))
+    _, buf = cv2.imencode(".png", np.full((4, 4), 255, np.uint8))
     doc = parse_labelme(_mask_doc(buf.tobytes(), box=((2, 2), (4, 4))), source="x.json")
     assert doc.shapes[0].mask.shape == (4, 4)
 
@@ -185,7 +186,7 @@ def test_the_limit_is_configurable(tmp_path, capsys, monkeypatch):
     )
     code, _, err = _run(capsys, "import-labelme", "--max-pixels", "100", src, tmp_path / "ds")
     assert code == 1 and "of 12x10 = 120 pixels is above the limit of 100 pixels" in err
-    code, out, _ = _run(capsys, "import-labelme", "--max-pixels", "120", src, tmp_path / "ds")
+    code, _, _ = _run(capsys, "import-labelme", "--max-pixels", "120", src, tmp_path / "ds")
     assert code == 0 and list_ids(tmp_path / "ds") == ["a"]
     assert gtd_io.max_pixels() == gtd_io.DEFAULT_MAX_PIXELS  # main() put the default back
     monkeypatch.setenv("GTD_MAX_PIXELS", "50")
@@ -503,5 +504,5 @@ def test_an_import_replaces_a_sample_whole(tmp_path):
 
 
 def test_labelme_errors_are_labelme_errors(tmp_path):
-    with pytest.raises(LabelmeError, match="nope.json: file not found"):
+    with pytest.raises(LabelmeError, match=r"nope\.json: file not found"):
         parse_labelme_file(tmp_path / "nope.json")
