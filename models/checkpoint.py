@@ -24,6 +24,7 @@ import dataclasses
 import datetime
 import os
 import pickle
+import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -136,28 +137,21 @@ def read_checkpoint(path: str | os.PathLike[str], *, map_location: Any = "cpu") 
             a newer format; the message names the file.
     """
     path = Path(path)
+    if path.is_dir():
+        raise CheckpointError(path, "is a folder, expected a checkpoint file")
     if not path.is_file():
         raise CheckpointError(f"{path}: checkpoint file not found")
+    if path.stat().st_size == 0:
+        raise CheckpointError(path, "the file is empty (0 bytes): not a checkpoint")
     try:
         ckpt = torch.load(path, map_location=map_location, weights_only=True)
     except pickle.UnpicklingError as exc:
-        lines = [ln.strip() for ln in str(exc).splitlines() if ln.strip()]
-        found = [ln[ln.index("Unsupported global") :] for ln in lines if "Unsupported global" in ln]
-        if found:
-            reason = found[0].split(" was not an allowed")[0]
-            raise CheckpointError(
-                f"{path}: refusing to load: the file contains pickled Python objects, and a GTD "
-                f"checkpoint holds only plain values and tensors (torch.load(weights_only=True): {reason})"
-            ) from None
-        detail = [ln[ln.index("Unsupported") :] for ln in lines if "Unsupported" in ln] or lines[
-            -1:
-        ]
-        raise CheckpointError(
-            f"{path}: not a readable torch checkpoint (torch.load(weights_only=True) refused it: "
-            f"{detail[0] if detail else type(exc).__name__})"
-        ) from None
+        raise CheckpointError(path, _refusal(str(exc))) from None
     except Exception as exc:  # zip/format errors come as RuntimeError, EOFError, OSError, ...
-        raise CheckpointError(f"{path}: not a readable torch checkpoint: {exc}") from None
+        detail = " ".join(str(exc).split()) or type(exc).__name__
+        if isinstance(exc, EOFError):
+            detail = "the file ends early (truncated?)"
+        raise CheckpointError(path, f"not a readable torch checkpoint: {detail}") from None
     if not isinstance(ckpt, dict):
         raise CheckpointError(f"{path}: expected a checkpoint dict, found {type(ckpt).__name__}")
     missing = [k for k in REQUIRED_KEYS if k not in ckpt]
@@ -175,6 +169,31 @@ def read_checkpoint(path: str | os.PathLike[str], *, map_location: Any = "cpu") 
     if not isinstance(ckpt["state_dict"], dict) or not isinstance(ckpt["model_kwargs"], dict):
         raise CheckpointError(f"{path}: state_dict and model_kwargs must be dicts")
     return ckpt
+
+
+_GLOBAL = re.compile(r"GLOBAL\s+([\w.]+)")
+
+
+def _refusal(message: str) -> str:
+    """The reason `torch.load(weights_only=True)` refused a file, said plainly.
+
+    torch words it differently across versions ("Unsupported global: GLOBAL x was not an
+    allowed global", "Trying to load unsupported GLOBAL x whose module y is blocked", ...);
+    whatever the words, a refused GLOBAL means pickled code or objects, and none of it ran.
+    """
+    found = _GLOBAL.search(message)
+    if found:
+        return (
+            f"refusing to load: the file holds pickled Python code or objects (GLOBAL "
+            f"{found.group(1)}), which were not run; a GTD checkpoint holds only plain values and "
+            "tensors (read with torch.load(weights_only=True))"
+        )
+    lines = [ln.strip() for ln in message.splitlines() if ln.strip()]
+    detail = next((ln for ln in lines if "nsupported" in ln), lines[-1] if lines else "")
+    return (
+        "not a readable torch checkpoint: torch.load(weights_only=True) refused it, and nothing "
+        f"in it was run ({detail or 'unpickling error'})"
+    )
 
 
 def load_checkpoint(
@@ -202,11 +221,16 @@ def load_checkpoint(
 def model_from_checkpoint(ckpt: Mapping[str, Any], *, source: str = "checkpoint") -> nn.Module:
     """Build the network a checkpoint dict describes and load its state dict (eval mode).
 
+    A `weights` entry in the checkpoint's own `model_kwargs` is ignored: the state dict holds the
+    weights, and a file must never make the loader read another file of its choosing (backbone
+    weights paths come only from the user's options, e.g. gtd-train's model.weights).
+
     Raises:
         CheckpointError: bad options or weights that do not fit; the message names `source`.
     """
+    kwargs = {k: v for k, v in ckpt["model_kwargs"].items() if k != "weights"}
     try:
-        model = build_model(ckpt["model_name"], **ckpt["model_kwargs"])
+        model = build_model(ckpt["model_name"], **kwargs)
     except (TypeError, ValueError) as exc:
         raise CheckpointError(f"{source}: cannot rebuild {ckpt['model_name']!r}: {exc}") from None
     try:

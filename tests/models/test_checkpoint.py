@@ -202,3 +202,51 @@ def test_wrapped_models_are_unwrapped(tmp_path):
     x = torch.randn(1, 3, 64, 48)
     with torch.no_grad():
         assert torch.equal(model(x), loaded(x))
+
+
+def test_pickled_code_is_named_and_not_run(tmp_path):
+    import os
+
+    class System:
+        def __reduce__(self):
+            return (os.system, ("echo pwned > " + str(tmp_path / "ran"),))
+
+    path = tmp_path / "evil.pt"
+    torch.save({"format_version": 1, "state_dict": System()}, path)
+    with pytest.raises(CheckpointError) as err:
+        load_checkpoint(path)
+    message = str(err.value)
+    assert message.startswith(f"{path}: refusing to load: the file holds pickled Python code")
+    assert "GLOBAL posix.system" in message or "GLOBAL nt.system" in message
+    assert "which were not run" in message
+    assert not (tmp_path / "ran").exists()
+
+
+def test_empty_and_truncated_files_say_why(tmp_path):
+    empty = tmp_path / "empty.pt"
+    empty.write_bytes(b"")
+    with pytest.raises(CheckpointError, match=r"empty\.pt: the file is empty \(0 bytes\)"):
+        load_checkpoint(empty)
+    path = tmp_path / "m.pt"
+    save_checkpoint(path, model=_model(), model_name="lraspp_mobilenet_v3", model_kwargs={})
+    cut = tmp_path / "cut.pt"
+    cut.write_bytes(path.read_bytes()[:200])
+    with pytest.raises(CheckpointError, match=r"cut\.pt: not a readable torch checkpoint: \S"):
+        load_checkpoint(cut)
+    with pytest.raises(CheckpointError, match="is a folder"):
+        load_checkpoint(tmp_path)
+
+
+def test_a_checkpoint_cannot_point_the_loader_at_a_weights_file(tmp_path, monkeypatch):
+    import models.networks as networks
+
+    opened = []
+    monkeypatch.setattr(networks, "load_backbone_weights", lambda net, p: opened.append(p))
+    path = tmp_path / "m.pt"
+    good = save_checkpoint(path, model=_model(), model_name="lraspp_mobilenet_v3", model_kwargs={})
+    assert "weights" not in good["model_kwargs"]
+    secret = tmp_path / "elsewhere.pth"
+    torch.save({}, secret)
+    torch.save({**good, "model_kwargs": {"weights": str(secret)}}, path)
+    model, _ = load_checkpoint(path)  # builds from the state dict alone
+    assert opened == [] and isinstance(model, nn.Module)
