@@ -40,7 +40,7 @@ from gtd.stats import dataset_stats, pos_weight
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 from gtd.transforms import default_normalization, eval_transforms, train_transforms
 from models import build_model, list_models, save_checkpoint
-from train.config import NAMED_CONFIGS, TrainConfig
+from train.config import NAMED_CONFIGS, DataConfig, TrainConfig
 
 
 class TrainingError(CheckFailed, RuntimeError):
@@ -307,12 +307,33 @@ def _check_config(cfg: TrainConfig) -> None:
         )
 
 
+def recipe_data_roots() -> list[Path]:
+    """The data roots the shipped recipes (and the built-in default) name: the only roots
+    `gtd-train` renders a synthetic dataset into when they are missing."""
+    roots = {DataConfig().root}
+    for name in NAMED_CONFIGS:
+        try:
+            roots.add(load_config(TrainConfig, name, named=NAMED_CONFIGS).data.root)
+        except ConfigError:
+            continue
+    return sorted(Path(r) for r in roots)
+
+
 def _ensure_data(cfg: TrainConfig, *, is_main: bool) -> None:
     root = Path(cfg.data.root)
     if (root / "dataset.yaml").exists():
         return
-    if cfg.data.synth_n <= 0 or (root.exists() and any(root.iterdir())):
-        raise ConfigError(f"{root}: data root not found or not a gtd-v1 dataset (no dataset.yaml)")
+    if root.exists() and any(root.iterdir()):
+        raise ConfigError(f"{root}: not a gtd-v1 dataset (no dataset.yaml)")
+    # a typo (--data data/sytnh) must not render a new dataset: only a recipe's own root is
+    # rendered on first use
+    recipe_roots = recipe_data_roots()
+    if cfg.data.synth_n <= 0 or root.resolve() not in {r.resolve() for r in recipe_roots}:
+        raise ConfigError(
+            f"{root}: data root not found (only a recipe's own root, "
+            f"{', '.join(map(str, recipe_roots))}, is rendered on first use; make this one with "
+            f"`gtd-synth --out {root}` or `gtd-data import-labelme SRC {root}`)"
+        )
     if is_main:
         from gtd.synth import ensure_synthetic
 

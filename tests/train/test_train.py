@@ -233,3 +233,24 @@ def test_lr_schedules() -> None:
         TrainConfig, None, overrides=["epochs=10", "schedule.name=poly", "schedule.warmup_epochs=1"]
     )
     assert lr_factor(0, cfg=cfg, steps_per_epoch=10) == pytest.approx(0.01)
+
+
+def test_a_mistyped_data_root_is_an_error_and_nothing_is_rendered(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import gtd.synth
+
+    rendered: list[Path] = []
+    monkeypatch.setattr(gtd.synth, "ensure_synthetic", lambda root, **kw: rendered.append(root))
+    monkeypatch.chdir(tmp_path)
+    typo = tmp_path / "data" / "sytnh"
+    assert main(["--data", str(typo), "--out", str(tmp_path / "run")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: {typo}: data root not found") and "data/synth" in err
+    assert not typo.exists() and not (tmp_path / "run").exists() and rendered == []
+    # the recipe's own root is rendered on first use (rendering stubbed out here)
+    from train.train import _ensure_data
+
+    cfg = load_config(TrainConfig, "quickstart", named=NAMED_CONFIGS)
+    _ensure_data(cfg, is_main=True)
+    assert rendered == [Path("data/synth")]
