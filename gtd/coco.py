@@ -145,6 +145,8 @@ def rle_decode(rle: Any, *, source: str | os.PathLike[str] = "<RLE>") -> np.ndar
         except UnicodeDecodeError:
             raise ValueError("compressed counts must be ASCII") from None
     if isinstance(counts, str):
+        if len(counts) > 13 * (h * w + 1):  # 13 characters hold any 64-bit run
+            raise ValueError(f"{len(counts)} characters of counts for {h * w} pixels")
         runs = _compressed_counts(counts, limit=h * w + 1)
     elif isinstance(counts, list) and all(
         isinstance(c, int) and not isinstance(c, bool) for c in counts
@@ -202,10 +204,33 @@ def mask_to_coco_polygons(mask: np.ndarray) -> list[list[float]]:
     return polygons
 
 
+def polygon_work(polygons: list[list[float]]) -> int:
+    """The number of boundary samples pycocotools' rasteriser allocates for `polygons`
+    (it walks every edge at 5x resolution), so it can be bounded before it runs."""
+    total = 0
+    for poly in polygons:
+        xy = np.asarray(poly, np.float64).reshape(-1, 2) * 5
+        step = np.abs(np.diff(np.vstack([xy, xy[:1]]), axis=0)).max(axis=1)
+        total += int(np.ceil(step).sum()) + len(xy)
+    return total
+
+
 def polygons_to_mask(polygons: list[list[float]], *, height: int, width: int) -> np.ndarray:
-    """Rasterise COCO polygons (pixel-corner coordinates) with pycocotools; (H, W) bool."""
+    """Rasterise COCO polygons (pixel-corner coordinates) with pycocotools; (H, W) bool.
+
+    Raises:
+        LimitError: polygons whose edges are far longer than any outline in the image (the
+            rasteriser's memory grows with their length).
+    """
     if not polygons or height * width == 0:
         return np.zeros((height, width), bool)
+    work, allowed = polygon_work(polygons), 5 * (4 * height * width + 4 * (height + width)) + 64
+    if work > allowed:
+        raise LimitError(
+            "<polygons>",
+            f"polygon edges of {work // 5} pixels in all are longer than any outline in a "
+            f"{width}x{height} image ({allowed // 5})",
+        )
     rles = mask_util.frPyObjects(polygons, height, width)
     return _decode(mask_util.merge(rles))
 
@@ -312,6 +337,11 @@ def _read_coco(coco_json: Path) -> dict[str, Any]:
         where = f"images[{i}]"
         if "id" not in img or not isinstance(img.get("file_name"), str) or not img["file_name"]:
             raise DatasetError(coco_json, f"{where}: image entry needs 'id' and 'file_name'")
+        stem = Path(img["file_name"]).stem
+        if "\x00" in img["file_name"] or not stem or stem.startswith("."):
+            raise DatasetError(
+                coco_json, f"{where}: file_name {shown(img['file_name'])} gives no usable sample ID"
+            )
         if not _is_int(img["id"]):
             raise DatasetError(
                 coco_json, f"{where}: 'id' must be an integer, got {shown(img['id'])}"
@@ -479,7 +509,10 @@ def import_coco(
                 seg = ann.get("segmentation")
                 if isinstance(seg, list) and seg:
                     polygons = _polygons(seg, source=coco_json, label=label)
-                    m = polygons_to_mask(polygons, height=h, width=w)
+                    try:
+                        m = polygons_to_mask(polygons, height=h, width=w)
+                    except LimitError as e:
+                        raise LimitError(coco_json, f"{label}: {e.reason}") from None
                 elif isinstance(seg, dict):
                     try:
                         m = rle_decode(seg, source=coco_json)

@@ -46,6 +46,9 @@ def import_labelme(
     with staged_dataset(root, info=info) as stage:
         for json_path in files:
             sample_id = json_path.stem
+            if not sample_id or sample_id.startswith("."):
+                problems.append(Problem(str(json_path), "hidden file name: no usable ID; skipped"))
+                continue
             if sample_id in seen:
                 problems.append(
                     Problem(

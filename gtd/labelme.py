@@ -340,8 +340,10 @@ def doc_masks(doc: LabelmeDoc) -> np.ndarray:
         if s.shape_type == "mask" and s.mask is not None:
             (x0, y0), _ = np.floor(s.points).astype(int)
             mh, mw = s.mask.shape
-            ys, xs = slice(max(y0, 0), min(y0 + mh, h)), slice(max(x0, 0), min(x0 + mw, w))
-            masks[k, ys, xs] |= s.mask[ys.start - y0 : ys.stop - y0, xs.start - x0 : xs.stop - x0]
+            # the part of the mask's box inside the image (empty when the box lies outside)
+            y_lo, x_lo = max(y0, 0), max(x0, 0)
+            y_hi, x_hi = max(min(y0 + mh, h), y_lo), max(min(x0 + mw, w), x_lo)
+            masks[k, y_lo:y_hi, x_lo:x_hi] |= s.mask[y_lo - y0 : y_hi - y0, x_lo - x0 : x_hi - x0]
         else:
             masks[k] |= rasterize_shape(s.points, shape_type=s.shape_type, height=h, width=w)
     return masks

@@ -11,6 +11,7 @@ from collections.abc import Iterable, Sequence
 
 import cv2
 import numpy as np
+from scipy.spatial import cKDTree
 
 from gtd.taxonomy import COLOURS, GRASP_TYPES, IGNORE_BIT, NUM_CLASSES, class_index
 
@@ -109,10 +110,34 @@ def masks_from_shapes(
     return masks
 
 
+_DENSE_PAIRS = 1 << 20  # above this many vertex pairs, find the closest pair with a k-d tree
+
+
+def _closest_pair(outer: np.ndarray, hole: np.ndarray) -> tuple[int, int]:
+    """(i, j) minimising |outer[i] - hole[j]|, the first such pair in row-major order.
+
+    Dense for small contours; a k-d tree bounds time and memory for long ones (a jagged mask
+    can have contours of 10^5 vertices, whose dense distance matrix would take 80 GB).
+    """
+    if len(outer) * len(hole) <= _DENSE_PAIRS:
+        d = ((outer[:, None, :] - hole[None, :, :]) ** 2).sum(-1)  # (N, M)
+        i, j = np.unravel_index(int(np.argmin(d)), d.shape)
+        return int(i), int(j)
+    tree = cKDTree(outer)
+    dist, _ = tree.query(hole)
+    best = float(dist.min())
+    candidates: list[tuple[float, int, int]] = []
+    for hj in np.flatnonzero(dist <= best + 1e-6).tolist():
+        for oi in tree.query_ball_point(hole[hj], best + 1e-6):
+            candidates.append((float(((outer[oi] - hole[hj]) ** 2).sum()), int(oi), int(hj)))
+    d2 = min(c[0] for c in candidates)
+    _, oi, hj = min(c for c in candidates if c[0] == d2)
+    return oi, hj
+
+
 def _bridge(outer: np.ndarray, hole: np.ndarray) -> np.ndarray:
     """Splice `hole` into `outer` through their closest vertices (a zero-width "keyhole" cut)."""
-    d = ((outer[:, None, :] - hole[None, :, :]) ** 2).sum(-1)  # (N, M)
-    i, j = np.unravel_index(int(np.argmin(d)), d.shape)
+    i, j = _closest_pair(outer, hole)
     return np.concatenate([outer[: i + 1], hole[j:], hole[: j + 1], outer[i:]])
 
 
