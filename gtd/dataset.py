@@ -50,6 +50,7 @@ from gtd.taxonomy import GRASP_TYPES, IGNORE_BIT, NUM_CLASSES
 FORMAT_VERSION = "gtd-v1"
 MASK_ENCODING = "bitpacked-uint8-v1"
 IMAGE_EXTENSIONS = (".png", ".jpg", ".jpeg")
+MAX_INFO_BYTES = 1 << 20  # dataset.yaml is a few lines; a larger one is refused unread
 _UNUSED_BITS = 0xFF & ~((1 << NUM_CLASSES) - 1) & ~(1 << IGNORE_BIT)
 
 
@@ -122,7 +123,7 @@ def read_info(root: str | os.PathLike[str]) -> DatasetInfo:
             path,
             "not found; is this a gtd-v1 dataset folder? (`gtd-data import-labelme` makes one)",
         )
-    return parse_info(read_text(path, what="dataset.yaml"), source=path)
+    return parse_info(read_text(path, what="dataset.yaml", limit=MAX_INFO_BYTES), source=path)
 
 
 def parse_info(text: str, *, source: str | os.PathLike[str] = "dataset.yaml") -> DatasetInfo:
@@ -161,13 +162,25 @@ def parse_info(text: str, *, source: str | os.PathLike[str] = "dataset.yaml") ->
     return info
 
 
+class _NoAliasLoader(yaml.SafeLoader):
+    """`yaml.SafeLoader` that refuses aliases: `*name` expansion is a memory bomb."""
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        if self.check_event(yaml.AliasEvent):
+            raise _AliasFound
+        return super().compose_node(parent, index)
+
+
+class _AliasFound(Exception):
+    pass
+
+
 def _safe_yaml(text: str, *, source: str | os.PathLike[str]) -> Any:
-    """`yaml.safe_load` that also refuses aliases (their expansion is a memory bomb) and deep nesting."""
+    """`yaml.safe_load` that also refuses aliases and deep nesting, naming `source`."""
     try:
-        for event in yaml.parse(text, Loader=yaml.SafeLoader):
-            if isinstance(event, yaml.AliasEvent):
-                raise DatasetError(source, "YAML aliases (*name) are not allowed")
-        return yaml.safe_load(text)
+        return yaml.load(text, Loader=_NoAliasLoader)  # a SafeLoader: no tags run
+    except _AliasFound:
+        raise DatasetError(source, "YAML aliases (*name) are not allowed") from None
     except yaml.YAMLError as e:
         raise DatasetError(source, f"invalid YAML: {' '.join(str(e).split())}") from None
     except RecursionError:

@@ -282,8 +282,10 @@ def read_image(path: str | os.PathLike[str]) -> np.ndarray:
     return decode_image(read_bytes(path, what="image"), source=path)
 
 
-def read_bytes(path: str | os.PathLike[str], *, what: str = "file") -> bytes:
-    """Read a whole file, refusing one above `max_file_bytes()`.
+def read_bytes(
+    path: str | os.PathLike[str], *, what: str = "file", limit: int | None = None
+) -> bytes:
+    """Read a whole file, refusing one above `limit` bytes (default `max_file_bytes()`).
 
     Raises:
         DatasetError: missing, a folder, unreadable; LimitError: too large.
@@ -294,18 +296,22 @@ def read_bytes(path: str | os.PathLike[str], *, what: str = "file") -> bytes:
         raise DatasetError(path, "file not found") from None
     except OSError as e:
         raise DatasetError(path, f"cannot read ({e.strerror})") from None
-    if size > max_file_bytes():
+    allowed = max_file_bytes() if limit is None else limit
+    if size > allowed:
+        how = (
+            f"{BYTES_PER_PIXEL} per allowed pixel; raise it with --max-pixels or GTD_MAX_PIXELS"
+            if limit is None
+            else "no such file needs more"
+        )
         raise LimitError(
-            path,
-            f"{what} of {size} bytes is above the limit of {max_file_bytes()} bytes "
-            f"({BYTES_PER_PIXEL} per allowed pixel; raise it with --max-pixels or GTD_MAX_PIXELS)",
+            path, f"{what} of {size} bytes is above the limit of {allowed} bytes ({how})"
         )
     return _read_bytes(path)
 
 
-def read_text(path: str | os.PathLike[str], *, what: str = "file") -> str:
+def read_text(path: str | os.PathLike[str], *, what: str = "file", limit: int | None = None) -> str:
     """Read a whole UTF-8 file (see `read_bytes`); a file that is not UTF-8 is a named error."""
-    data = read_bytes(path, what=what)
+    data = read_bytes(path, what=what, limit=limit)
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as e:

@@ -1,0 +1,367 @@
+"""Property-based fuzzing of the three readers of outside input: labelme JSON, COCO JSON and
+dataset.yaml. Any input gives a result or a named error (`GtdError`), never another exception,
+and stays within a memory bound (the pixel limit is lowered for these tests, and the peak of
+traced allocations of every example is checked)."""
+
+from __future__ import annotations
+
+import base64
+import json
+import resource
+import shutil
+import struct
+import tempfile
+import tracemalloc
+import zlib
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from gtd import io as gtd_io
+from gtd.coco import import_coco
+from gtd.dataset import DatasetInfo, parse_info, read_info
+from gtd.errors import GtdError
+from gtd.io import encode_png, write_png
+from gtd.labelme import LabelmeDoc, doc_ignore, doc_masks, parse_labelme, read_labelme
+from gtd.taxonomy import GRASP_TYPES
+
+LIMIT = 1 << 14  # pixels: 128x128
+PEAK_MB = 48  # per example, traced by tracemalloc (numpy and Python allocations)
+SETTINGS = settings(
+    max_examples=150,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
+)
+
+
+@pytest.fixture(autouse=True, scope="module")
+def low_limit():
+    gtd_io.set_max_pixels(LIMIT)
+    rss_before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    yield
+    gtd_io.set_max_pixels(None)
+    grown_mb = (resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - rss_before) / 1024
+    assert grown_mb < 1024, f"the fuzzed readers grew the process by {grown_mb:.0f} MB"
+
+
+def bounded(fn):
+    """Run fn(); return its result or the GtdError it raised; fail on a memory peak above PEAK_MB."""
+    tracemalloc.start()
+    try:
+        try:
+            result = fn()
+        except GtdError as e:  # the one acceptable failure: a named error
+            assert str(e).strip()
+            result = e
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert peak / 2**20 < PEAK_MB, f"peak {peak / 2**20:.1f} MB"
+    return result
+
+
+def png_header(width: int, height: int) -> bytes:
+    """A PNG claiming width x height with a single row of data (a size bomb's header)."""
+
+    def chunk(kind: bytes, data: bytes) -> bytes:
+        crc = zlib.crc32(kind + data) & 0xFFFFFFFF
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", crc)
+
+    ihdr = struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)
+    return (
+        b"\x89PNG\r\n\x1a\n"
+        + chunk(b"IHDR", ihdr)
+        + chunk(b"IDAT", zlib.compress(b"\x00" * (min(width, 4096) + 1)))
+        + chunk(b"IEND", b"")
+    )
+
+
+# --- strategies ---------------------------------------------------------------------------
+
+json_values = st.recursive(
+    st.none()
+    | st.booleans()
+    | st.integers(min_value=-(2**70), max_value=2**70)
+    | st.floats(allow_nan=True, allow_infinity=True)
+    | st.text(max_size=12),
+    lambda inner: (
+        st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=8), inner, max_size=4)
+    ),
+    max_leaves=20,
+)
+sizes = st.one_of(
+    st.integers(-3, 70), st.sampled_from([0, 129, 15000, 10**5, 2**31, 2**64]), json_values
+)
+coordinates = st.one_of(
+    st.floats(-50, 150),
+    st.integers(-(10**7), 10**7),
+    st.sampled_from([float("nan"), float("inf"), 1e308, 2**21]),
+)
+points = st.one_of(
+    st.lists(st.lists(coordinates, min_size=2, max_size=2), max_size=8),
+    st.lists(st.lists(coordinates, max_size=3), max_size=4),
+    json_values,
+)
+small_png = st.builds(
+    lambda h, w, v: base64.b64encode(encode_png(np.full((h, w), v, np.uint8))).decode(),
+    st.integers(1, 12),
+    st.integers(1, 12),
+    st.sampled_from([0, 255]),
+)
+bomb_png = st.builds(
+    lambda w, h: base64.b64encode(png_header(w, h)).decode(),
+    st.integers(0, 40000),
+    st.integers(0, 40000),
+)
+base64_text = st.one_of(small_png, bomb_png, st.text(max_size=24), json_values)
+shape_types = st.one_of(
+    st.sampled_from(
+        ["polygon", "rectangle", "circle", "line", "point", "linestrip", "points", "mask"]
+    ),
+    json_values,
+)
+shapes = st.fixed_dictionaries(
+    {"label": st.one_of(st.sampled_from(GRASP_TYPES), json_values), "points": points},
+    optional={
+        "shape_type": shape_types,
+        "mask": base64_text,
+        "group_id": json_values,
+        "flags": st.one_of(st.just({"iscrowd": True}), json_values),
+        "description": json_values,
+    },
+)
+labelme_docs = st.fixed_dictionaries(
+    {
+        "shapes": st.one_of(st.lists(shapes, max_size=4), json_values),
+        "imageHeight": sizes,
+        "imageWidth": sizes,
+    },
+    optional={
+        "imagePath": json_values,
+        "imageData": base64_text,
+        "version": json_values,
+        "flags": json_values,
+    },
+)
+
+
+# --- labelme ------------------------------------------------------------------------------
+
+
+def _use(doc: LabelmeDoc) -> None:
+    """What the toolkit does with a parsed document: rasterise its shapes and crowd pixels."""
+    masks, ignore = doc_masks(doc), doc_ignore(doc)
+    assert masks.shape == (len(GRASP_TYPES), doc.image_height, doc.image_width)
+    assert ignore.shape == masks.shape[1:]
+
+
+@SETTINGS
+@given(labelme_docs)
+def test_labelme_reader_gives_a_document_or_a_named_error(obj):
+    def run():
+        doc = parse_labelme(obj, source="fuzz.json")
+        _use(doc)
+        return doc
+
+    result = bounded(run)
+    assert isinstance(result, LabelmeDoc | GtdError)
+    if isinstance(result, GtdError):
+        assert str(result).startswith("fuzz.json: ")
+
+
+@SETTINGS
+@given(st.one_of(st.binary(max_size=300), labelme_docs.map(lambda d: json.dumps(d).encode())))
+def test_labelme_files_give_a_document_or_a_named_error(tmp_path, data):
+    path = tmp_path / "f.json"
+    path.write_bytes(data)
+
+    def run():
+        doc = read_labelme(path)
+        _use(doc)
+        return doc
+
+    result = bounded(run)
+    if isinstance(result, GtdError):
+        assert str(path) in str(result)
+
+
+# --- COCO ---------------------------------------------------------------------------------
+
+file_names = st.one_of(
+    st.sampled_from(
+        [
+            "img.png",
+            "a/dup.png",
+            "b/dup.png",
+            "missing.png",
+            "",
+            ".hidden.png",
+            "bomb.png",
+            "empty.png",
+            "../img.png",
+        ]
+    ),
+    json_values,
+)
+rle_counts = st.one_of(
+    st.lists(st.integers(-3, 200), max_size=8),
+    st.text(alphabet=[chr(c) for c in range(40, 130)], max_size=16),
+    json_values,
+)
+rles = st.fixed_dictionaries(
+    {
+        "size": st.one_of(
+            st.lists(st.integers(-1, 10**6), min_size=2, max_size=2), st.just([10, 12]), json_values
+        ),
+        "counts": rle_counts,
+    }
+)
+segmentations = st.one_of(
+    st.lists(st.lists(coordinates, max_size=12), max_size=3), rles, json_values
+)
+coco_docs = st.fixed_dictionaries(
+    {
+        "images": st.one_of(
+            st.lists(
+                st.fixed_dictionaries(
+                    {"id": st.one_of(st.integers(0, 3), json_values), "file_name": file_names},
+                    optional={"width": sizes, "height": sizes},
+                ),
+                max_size=3,
+            ),
+            json_values,
+        ),
+        "annotations": st.one_of(
+            st.lists(
+                st.fixed_dictionaries(
+                    {
+                        "image_id": st.one_of(st.integers(0, 3), json_values),
+                        "category_id": st.one_of(st.integers(0, 3), json_values),
+                        "segmentation": segmentations,
+                    },
+                    optional={
+                        "id": st.one_of(st.integers(0, 9), json_values),
+                        "iscrowd": st.one_of(st.sampled_from([0, 1, 2]), json_values),
+                    },
+                ),
+                max_size=4,
+            ),
+            json_values,
+        ),
+        "categories": st.one_of(
+            st.lists(
+                st.fixed_dictionaries(
+                    {
+                        "id": st.one_of(st.integers(0, 3), json_values),
+                        "name": st.one_of(st.sampled_from(GRASP_TYPES), json_values),
+                    }
+                ),
+                max_size=3,
+            ),
+            json_values,
+        ),
+    }
+)
+
+
+@pytest.fixture(scope="module")
+def coco_images(tmp_path_factory):
+    base = tmp_path_factory.mktemp("coco_images")
+    image = np.random.default_rng(0).integers(0, 256, (10, 12, 3), dtype=np.uint8)
+    for name in ("img.png", "a/dup.png", "b/dup.png"):
+        write_png(base / name, image)
+    (base / "bomb.png").write_bytes(png_header(30000, 30000))
+    (base / "empty.png").write_bytes(b"")
+    return base
+
+
+def _import(base: Path, data: bytes):
+    work = Path(tempfile.mkdtemp(dir=base.parent))
+    try:
+        (work / "in.json").write_bytes(data)
+        root = work / "ds"
+        result = bounded(lambda: import_coco(work / "in.json", root, images_dir=base))
+        if isinstance(result, GtdError):
+            assert not root.exists(), "a failed import must leave nothing behind"
+        else:
+            assert isinstance(result, dict)
+            read_info(root)
+        assert [p.name for p in work.iterdir() if ".import-" in p.name] == []
+        return result
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+@SETTINGS
+@given(coco_docs)
+def test_coco_reader_gives_a_dataset_or_a_named_error(coco_images, doc):
+    _import(coco_images, json.dumps(doc).encode())
+
+
+@SETTINGS
+@given(st.binary(max_size=300))
+def test_coco_files_of_any_bytes_give_a_named_error(coco_images, data):
+    result = _import(coco_images, data)
+    assert isinstance(result, GtdError | dict)
+
+
+# --- dataset.yaml -------------------------------------------------------------------------
+
+info_values = st.one_of(
+    json_values,
+    st.just(list(GRASP_TYPES)),
+    st.just("gtd-v1"),
+    st.just("bitpacked-uint8-v1"),
+    st.lists(st.integers(-2, 700), min_size=2, max_size=2),
+    st.floats(allow_nan=True, allow_infinity=True),
+)
+info_docs = st.dictionaries(
+    st.sampled_from(
+        [
+            "name",
+            "version",
+            "classes",
+            "mask_encoding",
+            "image_size",
+            "depth_scale",
+            "objects",
+            "source",
+            "licence",
+            "intrinsics",
+            "other",
+        ]
+    ),
+    info_values,
+)
+
+
+@SETTINGS
+@given(
+    st.one_of(
+        info_docs.map(lambda d: yaml.safe_dump(d)),
+        st.text(max_size=200),
+        st.just("a: &x [1, 2]\nb: *x\n"),
+        st.just("!!python/object:os.system {}\n"),
+    )
+)
+def test_dataset_yaml_reader_gives_info_or_a_named_error(text):
+    result = bounded(lambda: parse_info(text, source="dataset.yaml"))
+    assert isinstance(result, DatasetInfo | GtdError)
+    if isinstance(result, DatasetInfo):
+        assert result.classes == list(GRASP_TYPES)
+        assert isinstance(result.depth_scale, float) and np.isfinite(result.depth_scale)
+        assert result.image_size is None or all(type(v) is int and v > 0 for v in result.image_size)
+    else:
+        assert str(result).startswith("dataset.yaml: ")
+
+
+@SETTINGS
+@given(st.binary(max_size=200))
+def test_dataset_yaml_files_of_any_bytes(tmp_path, data):
+    (tmp_path / "dataset.yaml").write_bytes(data)
+    result = bounded(lambda: read_info(tmp_path))
+    assert isinstance(result, DatasetInfo | GtdError)
