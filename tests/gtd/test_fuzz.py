@@ -82,6 +82,16 @@ def png_header(width: int, height: int) -> bytes:
 
 # --- strategies ---------------------------------------------------------------------------
 
+
+def mostly(valid, *others):
+    """`valid` four times in five, else one of `others`, so that the deeper checks are reached
+    as often as the first ones (`st.one_of` merges repeated branches, so it cannot weight)."""
+    other = st.one_of(*others)
+    return st.sampled_from([True, True, True, True, False]).flatmap(
+        lambda good: valid if good else other
+    )
+
+
 json_values = st.recursive(
     st.none()
     | st.booleans()
@@ -93,15 +103,19 @@ json_values = st.recursive(
     ),
     max_leaves=20,
 )
-sizes = st.one_of(
-    st.integers(-3, 70), st.sampled_from([0, 129, 15000, 10**5, 2**31, 2**64]), json_values
+sizes = mostly(
+    st.integers(1, 70),
+    st.integers(-3, 0),
+    st.sampled_from([129, 15000, 10**5, 2**31, 2**64]),
+    json_values,
 )
 coordinates = st.one_of(
     st.floats(-50, 150),
     st.integers(-(10**7), 10**7),
     st.sampled_from([float("nan"), float("inf"), 1e308, 2**21]),
 )
-points = st.one_of(
+points = mostly(
+    st.lists(st.lists(st.floats(-5, 80), min_size=2, max_size=2), min_size=1, max_size=8),
     st.lists(st.lists(coordinates, min_size=2, max_size=2), max_size=8),
     st.lists(st.lists(coordinates, max_size=3), max_size=4),
     json_values,
@@ -117,34 +131,34 @@ bomb_png = st.builds(
     st.integers(0, 40000),
     st.integers(0, 40000),
 )
-base64_text = st.one_of(small_png, bomb_png, st.text(max_size=24), json_values)
-shape_types = st.one_of(
+base64_text = mostly(small_png, bomb_png, st.text(max_size=24), json_values)
+shape_types = mostly(
     st.sampled_from(
         ["polygon", "rectangle", "circle", "line", "point", "linestrip", "points", "mask"]
     ),
     json_values,
 )
 shapes = st.fixed_dictionaries(
-    {"label": st.one_of(st.sampled_from(GRASP_TYPES), json_values), "points": points},
+    {"label": mostly(st.sampled_from(GRASP_TYPES), json_values), "points": points},
     optional={
         "shape_type": shape_types,
         "mask": base64_text,
-        "group_id": json_values,
-        "flags": st.one_of(st.just({"iscrowd": True}), json_values),
-        "description": json_values,
+        "group_id": mostly(st.none() | st.integers(0, 5), json_values),
+        "flags": mostly(st.sampled_from([{}, {"iscrowd": True}]), json_values),
+        "description": mostly(st.text(max_size=8), json_values),
     },
 )
 labelme_docs = st.fixed_dictionaries(
     {
-        "shapes": st.one_of(st.lists(shapes, max_size=4), json_values),
+        "shapes": mostly(st.lists(shapes, max_size=3), json_values),
         "imageHeight": sizes,
         "imageWidth": sizes,
     },
     optional={
-        "imagePath": json_values,
-        "imageData": base64_text,
-        "version": json_values,
-        "flags": json_values,
+        "imagePath": mostly(st.sampled_from(["", "a.png", "..\\\\x\\\\y.jpg"]), json_values),
+        "imageData": mostly(st.none(), base64_text),
+        "version": mostly(st.just("5.5.0"), json_values),
+        "flags": mostly(st.just({}), json_values),
     },
 )
 
@@ -191,74 +205,69 @@ def test_labelme_files_give_a_document_or_a_named_error(tmp_path, data):
 
 # --- COCO ---------------------------------------------------------------------------------
 
-file_names = st.one_of(
-    st.sampled_from(
-        [
-            "img.png",
-            "a/dup.png",
-            "b/dup.png",
-            "missing.png",
-            "",
-            ".hidden.png",
-            "bomb.png",
-            "empty.png",
-            "../img.png",
-        ]
-    ),
+file_names = mostly(
+    st.sampled_from(["img.png", "a/dup.png", "b/dup.png"]),
+    st.sampled_from(["missing.png", "", ".hidden.png", "bomb.png", "empty.png", "../img.png"]),
     json_values,
 )
 rle_counts = st.one_of(
+    st.lists(st.integers(0, 40), max_size=8).map(lambda c: [*c, max(0, 120 - sum(c))]),
     st.lists(st.integers(-3, 200), max_size=8),
     st.text(alphabet=[chr(c) for c in range(40, 130)], max_size=16),
     json_values,
 )
 rles = st.fixed_dictionaries(
     {
-        "size": st.one_of(
-            st.lists(st.integers(-1, 10**6), min_size=2, max_size=2), st.just([10, 12]), json_values
+        "size": mostly(
+            st.just([10, 12]), st.lists(st.integers(-1, 10**6), min_size=2, max_size=2), json_values
         ),
         "counts": rle_counts,
     }
 )
 segmentations = st.one_of(
-    st.lists(st.lists(coordinates, max_size=12), max_size=3), rles, json_values
+    st.lists(st.lists(st.floats(-3, 20), min_size=6, max_size=12), min_size=1, max_size=3),
+    st.lists(st.lists(coordinates, max_size=12), max_size=3),
+    rles,
+    rles,
+    json_values,
 )
+small_ids = mostly(st.integers(0, 3), json_values)
 coco_docs = st.fixed_dictionaries(
     {
-        "images": st.one_of(
+        "images": mostly(
             st.lists(
                 st.fixed_dictionaries(
-                    {"id": st.one_of(st.integers(0, 3), json_values), "file_name": file_names},
-                    optional={"width": sizes, "height": sizes},
+                    {"id": small_ids, "file_name": file_names},
+                    optional={
+                        "width": mostly(st.just(12), sizes),
+                        "height": mostly(st.just(10), sizes),
+                    },
                 ),
                 max_size=3,
             ),
             json_values,
         ),
-        "annotations": st.one_of(
+        "annotations": mostly(
             st.lists(
                 st.fixed_dictionaries(
                     {
-                        "image_id": st.one_of(st.integers(0, 3), json_values),
-                        "category_id": st.one_of(st.integers(0, 3), json_values),
+                        "image_id": small_ids,
+                        "category_id": small_ids,
                         "segmentation": segmentations,
                     },
                     optional={
-                        "id": st.one_of(st.integers(0, 9), json_values),
-                        "iscrowd": st.one_of(st.sampled_from([0, 1, 2]), json_values),
+                        "id": mostly(st.integers(0, 9), json_values),
+                        "iscrowd": mostly(st.sampled_from([0, 1]), st.just(2), json_values),
                     },
                 ),
                 max_size=4,
             ),
             json_values,
         ),
-        "categories": st.one_of(
+        "categories": mostly(
             st.lists(
                 st.fixed_dictionaries(
-                    {
-                        "id": st.one_of(st.integers(0, 3), json_values),
-                        "name": st.one_of(st.sampled_from(GRASP_TYPES), json_values),
-                    }
+                    {"id": small_ids, "name": mostly(st.sampled_from(GRASP_TYPES), json_values)}
                 ),
                 max_size=3,
             ),
