@@ -1,6 +1,7 @@
 """Tests for gtd.coco: COCO export/import that keeps overlapping grasp-type labels."""
 
 import json
+import warnings
 
 import cv2
 import numpy as np
@@ -326,3 +327,62 @@ def test_import_rejects_non_coco_files(tmp_path):
     (tmp_path / "other.json").write_text('{"images": []}')
     with pytest.raises(DatasetError, match=r"other.json: not COCO: needs"):
         import_coco(tmp_path / "other.json", tmp_path / "ds")
+
+
+# --- what pycocotools reads back --------------------------------------------------------------
+
+
+def _blob_dataset(root, n=3, h=24, w=32):
+    """Masks of overlapping blobs with holes and diagonal touches, as rendered data has."""
+    rng = np.random.default_rng(7)
+    create_dataset(root)
+    for i in range(n):
+        masks = np.zeros((NUM_CLASSES, h, w), bool)
+        for k in range(NUM_CLASSES):
+            noise = cv2.GaussianBlur(rng.random((h, w)).astype(np.float32), (0, 0), 2.0)
+            masks[k] = noise > np.quantile(noise, 0.7)
+        masks[0, 10:14, 10:14] = False  # a hole
+        masks[1, 0, 0] = masks[1, 1, 1] = True  # a diagonal touch at the corner
+        write_sample(root, f"s{i}", image=_image(h, w, i), masks=masks)
+    return root
+
+
+@pytest.mark.filterwarnings("ignore:__array__ implementation:DeprecationWarning")
+@pytest.mark.parametrize("rle", [False, True])
+def test_pycocotools_reads_back_our_masks(tmp_path, rle):
+    from pycocotools.coco import COCO
+
+    root = _blob_dataset(tmp_path / "ds")
+    export_coco(root, tmp_path / "out.json", rle=rle)
+    coco = COCO(str(tmp_path / "out.json"))
+    kinds = {type(a["segmentation"]) for a in coco.dataset["annotations"]}
+    assert kinds == ({dict} if rle else {list})
+    for img in coco.dataset["images"]:
+        masks = read_sample(root, img["file_name"].split("/")[-1][:-4]).masks
+        for k in range(NUM_CLASSES):
+            back = np.zeros(masks.shape[1:], bool)
+            for ann in coco.loadAnns(coco.getAnnIds(imgIds=img["id"], catIds=[k + 1])):
+                back |= coco.annToMask(ann).astype(bool)
+                assert ann["area"] == coco.annToMask(ann).sum()
+            np.testing.assert_array_equal(back, masks[k])  # pixel-exact, both modes
+
+
+def test_coco_polygons_trace_any_mask_exactly():
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+    from hypothesis.extra.numpy import arrays
+
+    from gtd.coco import mask_to_coco_polygons, polygons_to_mask
+
+    @settings(max_examples=150, deadline=None)
+    @given(arrays(np.bool_, st.tuples(st.integers(1, 12), st.integers(1, 12))))
+    def exact(mask):
+        polygons = mask_to_coco_polygons(mask)
+        back = np.zeros_like(mask)
+        for p in polygons:
+            back |= polygons_to_mask([p], height=mask.shape[0], width=mask.shape[1])
+        np.testing.assert_array_equal(back, mask)
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)  # pycocotools' Cython on numpy 2
+        exact()
