@@ -515,9 +515,18 @@ def import_coco(
                         raise LimitError(coco_json, f"{label}: {e.reason}") from None
                 elif isinstance(seg, dict):
                     try:
+                        declared = _rle_size(seg)
+                        check_pixels(*declared, source=coco_json, what="RLE")
+                        if declared != (h, w):
+                            raise DatasetError(
+                                coco_json,
+                                f"{label}: RLE size {declared} differs from the image's {(h, w)}",
+                            )
                         m = rle_decode(seg, source=coco_json)
                     except LimitError as e:
                         raise LimitError(coco_json, f"{label}: {e.reason}") from None
+                    except DatasetError:
+                        raise
                     except (ValueError, KeyError, TypeError) as e:
                         raise DatasetError(coco_json, f"{label}: bad RLE ({e})") from None
                     if m.shape != (h, w):
