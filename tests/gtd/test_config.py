@@ -184,3 +184,15 @@ def test_from_dict_direct():
     assert from_dict(Optim, {"lr": 2}, source="x") == Optim(lr=2.0)
     with pytest.raises(ConfigError, match=r"^x: top level must be a mapping"):
         from_dict(Optim, [1], source="x")
+
+
+def test_unreadable_config_files_name_the_file(tmp_path):
+    from gtd.config import ConfigError as Err
+    from gtd.config import read_yaml
+
+    bad = tmp_path / "latin1.yaml"
+    bad.write_bytes(b"name: caf\xe9\n")
+    with pytest.raises(Err, match=r"latin1\.yaml: not UTF-8"):
+        read_yaml(bad)
+    with pytest.raises(Err, match="is a folder"):
+        read_yaml(tmp_path)
