@@ -38,6 +38,7 @@ from gtd.io import atomic_write_text
 from gtd.sizes import size_type
 from models.checkpoint import load_checkpoint
 from models.networks import count_parameters
+from models.predictor import input_size_of
 
 FORMATS = ("onnx", "torchscript")
 FILENAMES = {"onnx": "model.onnx", "torchscript": "model.ts"}
@@ -294,6 +295,8 @@ def model_card(
             )
             + "then (x - mean) / std per channel",
             "normalization": _jsonable(ckpt["normalization"]),
+            # the size the network was trained at: `models.load_predictor` resizes frames to it
+            "trained_size": list(trained) if (trained := input_size_of(ckpt)) else None,
         },
         "output": {
             "name": OUTPUT_NAME,

@@ -7,49 +7,37 @@ screen pixels per image pixel so that mouse clicks land on exact image coordinat
 from __future__ import annotations
 
 import json
-import shutil
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import pytest
 
 from annotate.server import Preannotation
-from gtd.io import read_raw
-from gtd.masks import unpack_masks
 from gtd.taxonomy import class_index
-from tests.annotate.conftest import Live, make_dataset, serving
-from tests.annotate.test_server import RECT_A, RECT_B, square_predictor
+from tests.annotate.browser import (
+    SCALE,
+    click,
+    client,
+    draw,
+    mask_counts,
+    open_page,
+    saved,
+    set_view,
+    settle,
+    state,
+)
+from tests.annotate.live_server import (
+    RECT_A,
+    RECT_B,
+    FakePredictor,
+    Live,
+    serving,
+    square_predictor,
+)
+from tests.tiny_data import make_image_dataset
 
 pytestmark = pytest.mark.browser
-
-CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
-CHROMIUM_ARGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-]
-SCALE, OFFSET = 8, 20
-SETTLED = "() => { const s = gtdAnnotate.state; return !s.dirty && !s.saving && !s.saveTimer; }"
-
-
-@pytest.fixture(scope="module")
-def browser() -> Iterator[Any]:
-    if not Path(CHROMIUM).exists():
-        pytest.skip("Debian's chromium is not installed (apt-get install -y chromium)")
-    sync_api = pytest.importorskip(
-        "playwright.sync_api", reason="playwright is not installed (pip install playwright)"
-    )
-    with sync_api.sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
-        yield browser
-        browser.close()
 
 
 @pytest.fixture
@@ -59,7 +47,7 @@ def preannotation() -> Preannotation | None:
 
 @pytest.fixture
 def server(tmp_path: Path, preannotation: Preannotation | None) -> Iterator[Live]:
-    with serving(make_dataset(tmp_path / "ds"), preannotation=preannotation) as live:
+    with serving(make_image_dataset(tmp_path / "ds"), preannotation=preannotation) as live:
         yield live
 
 
@@ -73,56 +61,6 @@ def page(browser: Any, server: Live) -> Iterator[Any]:
     yield page
     context.close()
     assert errors == [], errors  # no uncaught JavaScript errors
-
-
-def open_page(page: Any, url: str) -> None:
-    page.goto(url)
-    page.evaluate("gtdAnnotate.ready")
-    set_view(page)
-
-
-def set_view(page: Any) -> None:
-    page.evaluate(f"gtdAnnotate.setView({SCALE}, {OFFSET}, {OFFSET})")
-
-
-def client(page: Any, x: float, y: float) -> tuple[float, float]:
-    q = page.evaluate(f"gtdAnnotate.imageToClient({x}, {y})")
-    return q["x"], q["y"]
-
-
-def click(page: Any, x: float, y: float) -> None:
-    page.mouse.click(*client(page, x, y))
-
-
-def draw(page: Any, points: list[list[int]], *, close: str = "enter") -> None:
-    """Draw a polygon by clicks; close with Enter, a click on the first point, or a double-click."""
-    for x, y in points[:-1]:
-        click(page, x, y)
-    if close == "dblclick":
-        page.mouse.dblclick(*client(page, *points[-1]))
-        return
-    click(page, *points[-1])
-    if close == "enter":
-        page.keyboard.press("Enter")
-    else:
-        click(page, *points[0])
-
-
-def settle(page: Any) -> None:
-    page.wait_for_function(SETTLED)
-
-
-def state(page: Any, expr: str) -> Any:
-    return page.evaluate(f"JSON.parse(JSON.stringify(gtdAnnotate.state.{expr}))")
-
-
-def saved(root: Path, image_id: str = "img_a") -> dict[str, Any]:
-    return json.loads((root / "labels" / f"{image_id}.json").read_text())
-
-
-def mask_counts(root: Path, image_id: str = "img_a") -> tuple[np.ndarray, np.ndarray]:
-    masks, _ = unpack_masks(read_raw(root / "masks" / f"{image_id}.png"))
-    return masks.sum(axis=(1, 2)), masks
 
 
 def test_draw_overlapping_polygons_save_reload(page: Any, server: Live) -> None:
@@ -152,7 +90,7 @@ def test_draw_overlapping_polygons_save_reload(page: Any, server: Live) -> None:
         "large_wrap",
         "pinch",
     ]
-    assert page.inner_text("#progress-text") == "1 / 3 labelled"
+    assert page.inner_text("#progress-text") == "1 / 3 labelled, 0 accepted"
     assert page.locator("#image-list li.labelled").count() == 1
 
 
@@ -208,7 +146,7 @@ def test_undo_redo_and_keyboard_navigation(page: Any, server: Live) -> None:
     set_view(page)
 
     # D/A walk the filtered list: unlabelled images only.
-    page.select_option("#filter-status", "unlabelled")
+    page.select_option("#filter-status", "todo")
     assert page.locator("#image-list li").evaluate_all("els => els.map(e => e.dataset.id)") == [
         "img_b",
         "img_c",
@@ -276,7 +214,9 @@ def test_refused_save_shows_the_server_message(page: Any, server: Live) -> None:
     assert not (server.root / "masks" / "img_a.png").exists()
 
 
-@pytest.mark.parametrize("preannotation", [Preannotation(predictor=square_predictor)])
+@pytest.mark.parametrize(
+    "preannotation", [Preannotation(predictor=FakePredictor(square_predictor))]
+)
 def test_preannotate_button_proposes_and_accepts(page: Any, server: Live) -> None:
     page.click("#preannotate")
     page.wait_for_function("() => gtdAnnotate.state.proposals.length > 0")
