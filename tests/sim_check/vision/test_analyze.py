@@ -403,7 +403,9 @@ def test_many_images_and_folders(
     assert not (tmp_path / "o2" / "f2" / "analysis.png").exists()
     # two images whose outputs would share a folder
     write_png(tmp_path / "f0.png", _scene())
-    assert main([str(folder), str(tmp_path / "f0.png"), "--out", str(tmp_path / "o3")]) == 1
+    assert (
+        main([str(folder), str(tmp_path / "f0.png"), "--out", str(tmp_path / "o3")]) == 2
+    )  # bad input: refused before any work
     assert "same name" in capsys.readouterr().err
 
 
