@@ -9,8 +9,11 @@ Every error a user can cause is a `GtdError` (a `ValueError`) that names the fil
     ├── ConfigError          a config file or option is wrong
     └── CheckFailed          the command ran and a check it makes failed  -> exit 1
 
-Packages above `gtd` (models, eval, train, sim_check, annotate) subclass these for their own
-errors. Exit codes of every command: 0 done, 1 problems found or a check failed, 2 bad input or
+The other packages subclass these where a caller needs to tell errors apart:
+`models.CheckpointError`, `WeightsError`, `PredictorError`, `eval.cli.EvalError`,
+`sim_check`'s `AnalyzeError`, `ExperimentError`, `HandError` and `gtd.offscreen.RenderError`
+are GtdErrors (exit 2); `models.export.ExportError` (a failed parity check) and
+`train.train.TrainingError` (a non-finite loss) are CheckFailed (exit 1). Exit codes of every command: 0 done, 1 problems found or a check failed, 2 bad input or
 usage; errors print one `error: FILE: reason` line and never a traceback.
 """
 

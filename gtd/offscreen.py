@@ -23,6 +23,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from gtd.errors import GtdError
 from gtd.masks import unpack_masks
 from gtd.taxonomy import NUM_CLASSES
 
@@ -33,7 +34,7 @@ SYSTEM_PACKAGES = {
 """Debian packages that provide each offscreen OpenGL backend (Mesa; llvmpipe renders on the CPU)."""
 
 
-class RenderError(RuntimeError):
+class RenderError(GtdError, RuntimeError):
     """Offscreen rendering is unavailable or failed; the message says what to install."""
 
 

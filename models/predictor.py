@@ -27,6 +27,7 @@ from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
+from gtd.errors import GtdError
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 from models.thresholds import resolve_thresholds
 
@@ -52,7 +53,7 @@ CARD_FORMAT = "gtd-model-card-v1"
 _BACKENDS = ("torch", "onnx")
 
 
-class PredictorError(ValueError):
+class PredictorError(GtdError):
     """A model file or folder that cannot be used, or an input it cannot take; names the file.
 
     Attributes:
@@ -61,9 +62,7 @@ class PredictorError(ValueError):
     """
 
     def __init__(self, path: str | os.PathLike[str] | None, reason: str) -> None:
-        self.path = None if path is None else os.fspath(path)
-        self.reason = reason
-        super().__init__(reason if path is None else f"{self.path}: {reason}")
+        super().__init__(path, reason)
 
 
 def check_normalization(
