@@ -3,7 +3,7 @@
 ```
 gtd-eval --checkpoint CKPT [--checkpoint CKPT2 ...] --data ROOT [--split test] [--out DIR]
          [--thresholds checkpoint|auto|0.5|0.4,0.5,...|FILE] [--val-split NAME] [--write-thresholds]
-         [--batch-size N] [--device auto|cpu|cuda[:i]] [--size HxW]
+         [--batch-size N] [--device auto|cpu|cuda[:i]] [--size WxH]
 gtd-eval --predictions DIR [--predictions DIR2 ...] --data ROOT [...]
 ```
 Writes metrics.json, per_class_iou.csv, table.md, confusion_matrix.png and iou_bars.png in DIR.
@@ -34,12 +34,14 @@ from eval.inference import (
 )
 from eval.metrics import MultiLabelMeter, ThresholdSweep
 from eval.report import write_reports
+from gtd.errors import GtdError, report_error
 from gtd.io import DatasetError, atomic_write_bytes
+from gtd.sizes import size_type
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 from models import Predictor, Size, load_predictor, read_checkpoint, resolve_thresholds
 
 
-class EvalError(ValueError):
+class EvalError(GtdError):
     """A problem with the command's inputs, reported as `error: ...` by `main`."""
 
 
@@ -53,42 +55,27 @@ class Candidate:
     predictor: Predictor | None = None
 
 
-def parse_size(text: str) -> tuple[int, int]:
-    """'HxW' -> (h, w), e.g. '120x160' -> (120, 160)."""
-    try:
-        h, w = (int(v) for v in text.lower().split("x"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(
-            f"size must be 'checkpoint', 'native' or HxW (e.g. 240x320), got {text!r}"
-        ) from None
-    if h < 1 or w < 1:
-        raise argparse.ArgumentTypeError(f"size must be positive, got {text!r}")
-    return h, w
+_size_arg = size_type(keywords=("checkpoint", "native"))
 
 
-def _size_arg(text: str) -> str:
-    if text not in ("checkpoint", "native"):
-        parse_size(text)
-    return text
-
-
-def _input_size(c: Candidate, spec: str) -> Size:
-    """The `Predictor` size rule of a --size value."""
+def _input_size(c: Candidate, spec: str | tuple[int, int]) -> Size:
+    """The `Predictor` size rule of a --size value ((h, w) from WIDTHxHEIGHT, or a keyword)."""
     if spec == "checkpoint":
         return "trained"
     if spec == "native":
         return "native"
-    return parse_size(spec)
+    assert isinstance(spec, tuple)  # size_type gives (h, w) or a keyword
+    return spec
 
 
-def _reported_size(c: Candidate, spec: str) -> list[int] | None:
+def _reported_size(c: Candidate, spec: str | tuple[int, int]) -> list[int] | None:
     """The network input size written into metrics.json (None: each image's own)."""
     if c.predictor is None or spec == "native":
         return None
     if spec == "checkpoint":
         size = c.predictor.fixed_size or c.predictor.input_size
         return list(size) if size else None
-    return list(parse_size(spec))
+    return list(spec) if isinstance(spec, tuple) else None
 
 
 def read_thresholds_file(path: str | Path, *, model_name: str | None = None) -> np.ndarray:
@@ -246,8 +233,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--size",
         type=_size_arg,
         default="checkpoint",
-        metavar="HxW",
-        help="network input size: HxW, 'native' (each image's own size) or 'checkpoint' (the size "
+        metavar="WxH",
+        help="network input size: WIDTHxHEIGHT (e.g. 320x240), 'native' (each image's own size) or 'checkpoint' (the size "
         "it was trained at, else native; default). Metrics are computed at the labels' resolution",
     )
     p.add_argument(
@@ -421,9 +408,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(e.code or 0)
     try:
         paths = evaluate(args)
-    except (EvalError, DatasetError, ValueError, OSError) as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 1
+    except (ValueError, OSError) as e:  # GtdError is a ValueError
+        return report_error(e)
     print(Path(paths["table"]).read_text(encoding="utf-8"))
     print("wrote " + ", ".join(str(p) for p in paths.values()))
     return 0

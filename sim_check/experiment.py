@@ -33,7 +33,6 @@ import json
 import math
 import multiprocessing
 import os
-import sys
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -42,6 +41,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from gtd.errors import GtdError, report_error
 from gtd.io import atomic_write_text, write_png
 from gtd.objects import OBJECTS, YCB6, footprint_radius
 
@@ -88,7 +88,7 @@ if TYPE_CHECKING:
     from sim_check.vision.analysis import Omega
 
 
-class ExperimentError(ValueError):
+class ExperimentError(GtdError):
     """Bad options or an output folder that belongs to another experiment."""
 
 
@@ -840,9 +840,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             run_vision(args)
             return 0
         result = merge_shards(Path(args.merge)) if args.merge else run_experiment(args)
-    except (ValueError, HandError, RenderError, OSError) as e:  # ExperimentError, AnalyzeError, ...
-        print(f"error: {e}", file=sys.stderr)
-        return 2
+    except (ValueError, OSError, HandError, RenderError) as e:
+        return report_error(e)
     out = Path(args.merge or args.out)
     if result["summary"] is None:
         print(f"{result['trials_run']} trials run, results in {result['results']}")

@@ -27,6 +27,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from gtd.errors import GtdError, report_error
 from gtd.io import (
     DatasetError,
     atomic_write_bytes,
@@ -48,7 +49,7 @@ if TYPE_CHECKING:
     from models.predictor import Predictor, Size
 
 
-class AnalyzeError(ValueError):
+class AnalyzeError(GtdError):
     """Bad input for gtd-analyze; the message names the file and the problem."""
 
 
@@ -509,13 +510,12 @@ def _batch_summary(result: dict[str, Any], out: str) -> str:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of `gtd-analyze`; returns the exit status (0 ok, 1 bad input, 2 usage)."""
+    """Entry point of `gtd-analyze`; returns the exit status (0 ok, 1 some frames of a batch failed, 2 bad input or usage)."""
     args = build_parser().parse_args(argv)
     try:
         result = run(args)
-    except (AnalyzeError, DatasetError, ValueError, OSError) as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 1
+    except (ValueError, OSError) as e:  # GtdError is a ValueError
+        return report_error(e)
     if result["batch"]:
         print(_batch_summary(result, args.out))
         return 1 if result["failed"] else 0
