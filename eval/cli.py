@@ -2,7 +2,7 @@
 
 ```
 gtd-eval --checkpoint CKPT [--checkpoint CKPT2 ...] --data ROOT [--split test] [--out DIR]
-         [--thresholds checkpoint|auto|0.5|0.4,0.5,...|FILE] [--val-split NAME] [--write-thresholds]
+         [--thresholds checkpoint|auto|0.5|0.4,0.5,...|FILE] [--val-split val] [--write-thresholds]
          [--batch-size N] [--device auto|cpu|cuda[:i]] [--size HxW]
 gtd-eval --predictions DIR [--predictions DIR2 ...] --data ROOT [...]
 ```
@@ -231,8 +231,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--val-split",
-        default=None,
-        help="split for --thresholds auto (default: a seeded subset of train)",
+        default="val",
+        help="split --thresholds auto tunes on (default: val; never the evaluated split)",
     )
     p.add_argument(
         "--val-images",
@@ -361,18 +361,19 @@ def _run(
 def _choose_thresholds(
     c: Candidate, args: argparse.Namespace, device: torch.device
 ) -> tuple[np.ndarray, dict[str, Any]]:
-    if args.val_split is not None:
-        if args.val_split == args.split:
-            print(
-                f"warning: choosing thresholds on the evaluated split {args.split!r} itself "
-                "overstates the result",
-                file=sys.stderr,
-            )
+    if args.val_split == args.split:
+        print(
+            f"warning: choosing thresholds on the evaluated split {args.split!r} itself "
+            "overstates the result",
+            file=sys.stderr,
+        )
+    try:
         ids = validation_ids(args.data, split=args.val_split, limit=args.val_images)
-        where = args.val_split
-    else:
-        ids = validation_ids(args.data, split="train", limit=args.val_images)
-        where = "train (subset; the model may have seen these images)"
+    except DatasetError as e:
+        raise EvalError(f"--thresholds auto tunes on split {args.val_split!r}: {e}") from None
+    where = args.val_split
+    if args.val_split == "train":
+        where += " (the model has seen these images)"
     sweep = ThresholdSweep(NUM_CLASSES)
     try:
         n = _run(c, args, [sweep], split=None, ids=ids, device=device, desc=f"{c.name} thresholds")

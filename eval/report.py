@@ -84,8 +84,9 @@ def model_summary(
         meta: extra run information stored under "run" (split, data root, checkpoint, ...).
 
     Returns:
-        {"per_class": {name: {"iou", "precision", "recall", "f1", "threshold", "tp", "fp", "fn",
-        "tn", "support"}}, "mean_iou", "mean_precision", "mean_recall", "mean_f1",
+        {"split" (meta's "split", else None), "per_class": {name: {"iou", "precision", "recall",
+        "f1", "threshold", "tp", "fp", "fn", "tn", "support"}}, "mean_iou", "mean_precision",
+        "mean_recall", "mean_f1",
         "pixel_accuracy", "num_images", "num_pixels", "empty_class", "prob_confusion": {"classes",
         "matrix" (rows = ground truth, columns = mean predicted probability), "no_label"}, "run"}.
         Undefined values (NaN) are null.
@@ -106,6 +107,8 @@ def model_summary(
             "support": _num(result["support"][i]),
         }
     return {
+        # the split these numbers were measured on ("val" for model selection, "test" for reports)
+        "split": (meta or {}).get("split"),
         "per_class": per_class,
         "mean_iou": _num(result["mean_iou"]),
         "mean_precision": _num(result["mean_precision"]),

@@ -11,7 +11,15 @@ from pathlib import Path
 from gtd.coco import export_coco, import_coco
 from gtd.config import ConfigError
 from gtd.convert import import_labelme, rebuild_masks
-from gtd.dataset import Problem, list_ids, random_split, read_info, validate_dataset, write_splits
+from gtd.dataset import (
+    Problem,
+    list_ids,
+    random_split,
+    read_info,
+    split_seed,
+    validate_dataset,
+    write_splits,
+)
 from gtd.io import DatasetError
 from gtd.stats import dataset_stats, pos_weight
 
@@ -56,12 +64,17 @@ def _export_coco(args: argparse.Namespace) -> int:
 
 
 def _split(args: argparse.Namespace) -> int:
-    read_info(args.root)
-    splits = random_split(list_ids(args.root), test_fraction=args.test_fraction, seed=args.seed)
-    write_splits(args.root, splits)
-    print(
-        f"{args.root}: train {len(splits['train'])}, test {len(splits['test'])} (seed {args.seed})"
+    info = read_info(args.root)
+    seed = split_seed(info) if args.seed is None else args.seed
+    splits = random_split(
+        list_ids(args.root),
+        test_fraction=args.test_fraction,
+        val_fraction=args.val_fraction,
+        seed=seed,
     )
+    write_splits(args.root, splits)
+    counts = ", ".join(f"{name} {len(ids)}" for name, ids in splits.items())
+    print(f"{args.root}: {counts} (seed {seed})")
     return 0
 
 
@@ -119,10 +132,23 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("root", type=Path)
     p.add_argument("out", type=Path)
     p.set_defaults(func=_export_coco)
-    p = sub.add_parser("split", help="seeded random train/test split")
+    p = sub.add_parser(
+        "split",
+        help="seeded random train/val/test split (rewrites splits/*.txt; after gtd-synth --shard)",
+    )
     p.add_argument("root", type=Path)
-    p.add_argument("--test-fraction", type=float, default=0.1)
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument(
+        "--test-fraction", type=float, default=0.1, help="share of images in test (default 0.1)"
+    )
+    p.add_argument(
+        "--val-fraction", type=float, default=0.1, help="share of images in val (default 0.1)"
+    )
+    p.add_argument(
+        "--seed",
+        type=int,
+        default=None,
+        help="split seed (default: a gtd-synth dataset's own seed, else 0)",
+    )
     p.set_defaults(func=_split)
     p = sub.add_parser("masks", help="re-derive mask PNGs from the labelme labels")
     p.add_argument("root", type=Path)

@@ -317,19 +317,43 @@ def read_sample(
     return Sample(sample_id, image, depth, masks, ignore, labels)
 
 
+SPLITS = ("train", "val", "test")
+"""The three splits every gtd-v1 dataset has: models learn on train, are selected on val (best
+checkpoint, early stopping, thresholds) and reported on test."""
+
+
 def random_split(
-    ids: list[str], *, test_fraction: float = 0.1, seed: int = 0
+    ids: list[str], *, test_fraction: float = 0.1, val_fraction: float = 0.1, seed: int = 0
 ) -> dict[str, list[str]]:
-    """Seeded random train/test split of `ids` (the paper's 90/10 by default); each list sorted."""
-    if not 0.0 <= test_fraction < 1.0:
-        raise ValueError(f"test_fraction must be in [0, 1), got {test_fraction}")
+    """Seeded random train/val/test split of `ids`; each list sorted.
+
+    Both fractions are shares of all images (the paper's 10 % test by default, and 10 % val). The
+    test IDs depend only on (ids, seed, test_fraction), so adding val to a dataset split before
+    val existed keeps its test split and moves images from train to val. A non-zero fraction
+    gets at least one image while train keeps one.
+    """
+    for name, value in (("test_fraction", test_fraction), ("val_fraction", val_fraction)):
+        if not 0.0 <= value < 1.0:
+            raise ValueError(f"{name} must be in [0, 1), got {value}")
+    if test_fraction + val_fraction >= 1.0:
+        raise ValueError(
+            f"test_fraction + val_fraction must leave images for train, got {test_fraction} + {val_fraction}"
+        )
     order = np.random.default_rng(seed).permutation(len(ids))
     n_test = round(len(ids) * test_fraction)
     if test_fraction > 0 and n_test == 0 and len(ids) >= 2:
         n_test = 1
+    n_val = round(len(ids) * val_fraction)
+    if val_fraction > 0 and n_val == 0 and len(ids) - n_test >= 2:
+        n_val = 1
+    n_val = min(n_val, max(0, len(ids) - n_test - 1))
     ordered = sorted(ids)
     shuffled = [ordered[i] for i in order]
-    return {"train": sorted(shuffled[n_test:]), "test": sorted(shuffled[:n_test])}
+    return {
+        "train": sorted(shuffled[n_test + n_val :]),
+        "val": sorted(shuffled[n_test : n_test + n_val]),
+        "test": sorted(shuffled[:n_test]),
+    }
 
 
 def write_splits(root: str | os.PathLike[str], splits: dict[str, list[str]]) -> None:
@@ -346,12 +370,27 @@ def read_split(root: str | os.PathLike[str], name: str) -> list[str]:
     """
     path = Path(root) / "splits" / f"{name}.txt"
     if not path.is_file():
+        if name == "val" and (Path(root) / "splits" / "train.txt").is_file():
+            raise DatasetError(
+                path,
+                "split 'val' not found: this dataset has only train/test (made before val "
+                f"existed); add it with `gtd-data split {root}` (same --seed and --test-fraction "
+                "keep the test split; --val-fraction, default 0.1, moves images from train to val)",
+            )
         raise DatasetError(path, f"split {name!r} not found; run `gtd-data split {root}`")
     ids = [line.strip() for line in path.read_text(encoding="utf-8").splitlines() if line.strip()]
     missing = sorted(set(ids) - set(list_ids(root)))
     if missing:
         raise DatasetError(path, f"{len(missing)} IDs have no image, e.g. {missing[0]!r}")
     return ids
+
+
+def split_seed(info: DatasetInfo) -> int:
+    """The seed `gtd-data split` uses by default: a gtd-synth dataset's own seed (the one its
+    splits were drawn with), else 0."""
+    synth = info.extra.get("synth")
+    seed = synth.get("seed") if isinstance(synth, dict) else None
+    return seed if isinstance(seed, int) and not isinstance(seed, bool) else 0
 
 
 def validate_dataset(root: str | os.PathLike[str]) -> list[Problem]:
@@ -492,13 +531,16 @@ def _validate_splits(root: Path, id_set: set[str]) -> list[Problem]:
         for i in sorted(set(ids)):
             if i not in id_set:
                 problems.append(Problem(str(path), f"ID {i!r} has no image"))
-            elif i in seen and {seen[i], path.stem} == {"train", "test"}:
-                problems.append(Problem(str(path), f"ID {i!r} is in both train and test"))
-            seen.setdefault(i, path.stem)
+            elif i in seen and seen[i] != path.stem and path.stem in SPLITS:
+                pair = sorted((seen[i], path.stem), key=SPLITS.index)
+                problems.append(Problem(str(path), f"ID {i!r} is in both {pair[0]} and {pair[1]}"))
+            if path.stem in SPLITS:
+                seen.setdefault(i, path.stem)
     return problems
 
 
 __all__ = [
+    "SPLITS",
     "DatasetInfo",
     "Problem",
     "Sample",
@@ -512,6 +554,7 @@ __all__ = [
     "read_masks",
     "read_sample",
     "read_split",
+    "split_seed",
     "validate_dataset",
     "write_info",
     "write_sample",

@@ -3,9 +3,14 @@
 Each sample `i` of a dataset made with `seed` comes from `gtd.render.sample_rng(seed, i)` alone, so
 re-running, resuming or changing the number of workers writes byte-identical files. A sample is
 complete once its image exists (`gtd.dataset.write_sample` writes it last); a re-run renders only
-the missing ones, then rewrites the train/test split over all samples.
+the missing ones, then rewrites the train/val/test splits over all samples.
+
+`--shard I/N` renders only the indices that are I modulo N, so N processes or machines can write
+into one folder; `gtd-data split ROOT` then writes the splits of the union, byte-identical to a
+one-process run.
 
     gtd-synth --out data/synth --n 2000 --seed 0 --workers 2 --size 640x480 --preview
+    gtd-synth --out /shared/synth --n 100000 --shard 3/16     # one of 16 array jobs
 """
 
 from __future__ import annotations
@@ -24,6 +29,7 @@ import cv2
 import numpy as np
 
 from gtd.dataset import (
+    SPLITS,
     DatasetInfo,
     create_dataset,
     list_ids,
@@ -45,6 +51,7 @@ from gtd.render import (
     labelme_from_masks,
     scene_record,
 )
+from gtd.shard import Shard, parse_shard
 from gtd.taxonomy import COLOURS, GRASP_TYPES
 
 SYNTH_VERSION = 1
@@ -186,8 +193,14 @@ def synthesize(
     progress: bool = True,
     preview: bool = False,
     test_fraction: float = 0.1,
+    val_fraction: float = 0.1,
+    shard: Shard | None = None,
 ) -> SynthStats:
     """Render samples 0..n-1 that are not complete yet, then write the splits (and a preview).
+
+    With a `shard` I/N other than the whole job, only the indices that are I modulo N are
+    rendered, and neither splits nor preview are written: run `gtd-data split ROOT` once every
+    shard has finished.
 
     Args:
         root: dataset folder (created if missing).
@@ -197,7 +210,9 @@ def synthesize(
         workers: rendering processes; 1 renders in this process.
         progress: show a tqdm progress bar.
         preview: write `ROOT/preview.png`, a contact sheet of the first samples with masks overlaid.
-        test_fraction: share of the seeded random test split (the paper's 10 %).
+        test_fraction: share of the images in the seeded random test split (the paper's 10 %).
+        val_fraction: share of the images in the val split (model selection).
+        shard: the part of the indices this call renders (default: all).
 
     Raises:
         DatasetError: `root` holds a dataset made with other settings.
@@ -206,11 +221,15 @@ def synthesize(
     from tqdm import tqdm
 
     config = config or SceneConfig()
+    shard = shard or Shard()
     if n < 0 or workers < 1:
         raise ValueError(f"need n >= 0 and workers >= 1, got n={n}, workers={workers}")
+    # fail before rendering on fractions the split would refuse
+    random_split([], test_fraction=test_fraction, val_fraction=val_fraction)
     root = prepare_dataset(root, seed=seed, config=config)
-    _remove_stale_temporaries(root)
-    todo = [i for i in range(n) if not is_complete(root, i)]
+    _remove_stale_temporaries(root, shard)
+    mine = shard.select(range(n))
+    todo = [i for i in mine if not is_complete(root, i)]
     totals = np.zeros(3)
     start = time.perf_counter()
     bar = tqdm(
@@ -241,19 +260,26 @@ def synthesize(
                 os.environ.pop("LP_NUM_THREADS", None)
     bar.close()
     seconds = time.perf_counter() - start
-    ids = list_ids(root)
-    write_splits(root, random_split(ids, test_fraction=test_fraction, seed=seed))
-    if preview and ids:
-        write_png(root / "preview.png", contact_sheet(root, ids[:8]))
-    return SynthStats(root, len(todo), n - len(todo), seconds, *(float(t) for t in totals))
+    if shard.whole:
+        ids = list_ids(root)
+        splits = random_split(
+            ids, test_fraction=test_fraction, val_fraction=val_fraction, seed=seed
+        )
+        write_splits(root, splits)
+        if preview and ids:
+            write_png(root / "preview.png", contact_sheet(root, ids[:8]))
+    return SynthStats(root, len(todo), len(mine) - len(todo), seconds, *(float(t) for t in totals))
 
 
-def _remove_stale_temporaries(root: Path) -> None:
-    """Delete temporary files an interrupted run left behind (`gtd.io`'s atomic writes name them
-    `.NAME.*.tmp`); complete files are never touched."""
+def _remove_stale_temporaries(root: Path, shard: Shard) -> None:
+    """Delete temporary files an interrupted run of this shard left behind (`gtd.io`'s atomic
+    writes name them `.ID.EXT.*.tmp`); complete files, and other shards' files in flight, are
+    never touched."""
     for sub in ("images", "depth", "labels", "masks"):
         for p in (root / sub).glob(".*.tmp"):
-            p.unlink(missing_ok=True)
+            stem = p.name[1:].split(".", 1)[0]
+            if not stem.isdigit() or shard.owns(int(stem)):
+                p.unlink(missing_ok=True)
 
 
 def contact_sheet(
@@ -315,7 +341,7 @@ def ensure_synthetic(
     """
     root = Path(root)
     config = SceneConfig(width=size[0], height=size[1])
-    complete = (root / "splits" / "train.txt").is_file() and all(
+    complete = all((root / "splits" / f"{name}.txt").is_file() for name in SPLITS) and all(
         is_complete(root, i) for i in range(n)
     )
     if complete:
@@ -380,6 +406,26 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="P",
         help="share of images with cast shadows (default 0.5; each costs an extra render pass)",
     )
+    p.add_argument(
+        "--test-fraction",
+        type=float,
+        default=0.1,
+        help="share of the images in splits/test.txt (default 0.1)",
+    )
+    p.add_argument(
+        "--val-fraction",
+        type=float,
+        default=0.1,
+        help="share of the images in splits/val.txt (default 0.1; model selection)",
+    )
+    p.add_argument(
+        "--shard",
+        type=parse_shard,
+        default=Shard(),
+        metavar="I/N",
+        help="render only the indices that are I modulo N (N processes or machines, one --out); "
+        "no splits are written: run `gtd-data split ROOT` once all shards are done",
+    )
     p.add_argument("--preview", action="store_true", help="write ROOT/preview.png, a contact sheet")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     return p
@@ -405,6 +451,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             workers=args.workers,
             progress=not args.quiet,
             preview=args.preview,
+            test_fraction=args.test_fraction,
+            val_fraction=args.val_fraction,
+            shard=args.shard,
         )
     except (DatasetError, RenderError, ValueError) as e:
         print(f"error: {e}", file=sys.stderr)
@@ -422,7 +471,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         )
     else:
         print()
-    if args.preview:
+    if not args.shard.whole:
+        print(
+            f"shard {args.shard}: no splits written; once all {args.shard.count} shards are done, "
+            f"run `gtd-data split {stats.root}`"
+            + (f" with --test-fraction {args.test_fraction}" if args.test_fraction != 0.1 else "")
+            + (f" --val-fraction {args.val_fraction}" if args.val_fraction != 0.1 else "")
+        )
+    elif args.preview:
         print(f"preview: {stats.root / 'preview.png'}")
     return 0
 

@@ -15,7 +15,8 @@ class DataConfig:
     root: str = "data/synth"  # gtd-v1 dataset folder
     size: tuple[int, int] = (120, 160)  # (height, width) the network sees, train and eval
     train_split: str = "train"
-    val_split: str = "test"
+    val_split: str = "val"  # selects best.pt and early stopping; never the test split
+    test_split: str | None = "test"  # best.pt is evaluated on it at the end; None = skip
     use_depth: bool = False  # RGB-D input (4 channels)
     workers: int = 2  # DataLoader worker processes
     scale: tuple[float, float] = (0.5, 2.0)  # random scale range of RandomScaleCrop

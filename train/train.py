@@ -4,7 +4,9 @@ The loop follows torchvision's segmentation reference: `train_one_epoch`, `evalu
 One process, or `torchrun --nproc_per_node=N gtd-train ...` for DDP (NCCL on GPUs, gloo on CPUs).
 A run folder holds `config.yaml` (resolved), `last.pt` and `best.pt` (model checkpoints, see
 `models.save_checkpoint`), `state.pt` (optimiser, scheduler, scaler, epoch, history: what `--resume`
-needs; random streams are reseeded from (seed, epoch, rank)), `metrics.json` (the best epoch's evaluation), `history.json` and `tb/` (TensorBoard).
+needs; random streams are reseeded from (seed, epoch, rank)), `metrics.json` (the best epoch's
+evaluation on the val split, which selects best.pt and early stopping), `test_metrics.json` (best.pt
+on the test split, once at the end), `history.json` and `tb/` (TensorBoard).
 """
 
 from __future__ import annotations
@@ -301,6 +303,11 @@ def _check_config(cfg: TrainConfig) -> None:
         raise ConfigError(f"optim.lr must be > 0, got {cfg.optim.lr}")
     if min(cfg.data.size) < 16:
         raise ConfigError(f"data.size must be at least 16x16, got {cfg.data.size}")
+    if cfg.data.val_split in (cfg.data.train_split, cfg.data.test_split):
+        raise ConfigError(
+            f"data.val_split {cfg.data.val_split!r} is also the train or test split; models are "
+            "selected on a split of their own (splits/val.txt; `gtd-data split ROOT` writes it)"
+        )
     if isinstance(cfg.loss.pos_weight, list) and len(cfg.loss.pos_weight) != NUM_CLASSES:
         raise ConfigError(
             f"loss.pos_weight must list {NUM_CLASSES} numbers, got {len(cfg.loss.pos_weight)}"
@@ -627,10 +634,81 @@ def _run(
     finally:
         if writer is not None:
             writer.close()
+    test_result = _test_best(
+        cfg, model, out, device, rank=rank, world_size=world_size, normalization=normalization
+    )
     if is_main:
-        print(f"checkpoints: {out / 'best.pt'} (best mean IoU {best_iou:.4f}), {out / 'last.pt'}")
-        print(f"evaluation: {out / 'metrics.json'}; TensorBoard: tensorboard --logdir {out / 'tb'}")
-    return {"out": str(out), "best_mean_iou": best_iou, "history": history, "best": best_result}
+        print(
+            f"checkpoints: {out / 'best.pt'} (best {cfg.data.val_split} mean IoU {best_iou:.4f}), "
+            f"{out / 'last.pt'}"
+        )
+        if test_result is not None:
+            print(f"{cfg.data.test_split} split, best.pt: {_summary(test_result)}")
+        print(
+            f"evaluation: {out / 'metrics.json'} ({cfg.data.val_split})"
+            + (f", {out / 'test_metrics.json'} ({cfg.data.test_split})" if test_result else "")
+            + f"; TensorBoard: tensorboard --logdir {out / 'tb'}"
+        )
+    return {
+        "out": str(out),
+        "best_mean_iou": best_iou,
+        "history": history,
+        "best": best_result,
+        "test": test_result,
+    }
+
+
+def _test_best(
+    cfg: TrainConfig,
+    model: nn.Module,
+    out: Path,
+    device: torch.device,
+    *,
+    rank: int,
+    world_size: int,
+    normalization: dict[str, list[float]],
+) -> dict[str, Any] | None:
+    """Evaluate best.pt once on the test split (the number to report; nothing is chosen on it) and
+    write `test_metrics.json`; None when the dataset has no (or an empty) test split."""
+    if dist.is_available() and dist.is_initialized():
+        dist.barrier()  # rank 0 writes best.pt; every rank decides on the same files
+    split = cfg.data.test_split
+    if split is None or not (out / "best.pt").is_file():
+        return None
+    path = Path(cfg.data.root) / "splits" / f"{split}.txt"
+    if not path.is_file() or not path.read_text(encoding="utf-8").strip():
+        return None
+    from models import read_checkpoint
+
+    best = read_checkpoint(out / "best.pt", map_location=device)
+    model.load_state_dict(best["state_dict"])
+    h, w = cfg.data.size
+    test_set = GTDSegmentation(
+        cfg.data.root,
+        split=split,
+        transforms=eval_transforms(
+            (h, w), normalization=normalization, use_depth=cfg.data.use_depth
+        ),
+    )
+    part = Subset(test_set, list(range(rank, len(test_set), world_size)))
+    loader = DataLoader(part, batch_size=cfg.batch_size, shuffle=False, num_workers=0)
+    meter, _ = evaluate(model, loader, device, thresholds=cfg.threshold, show_progress=False)
+    result = meter.compute()
+    if rank == 0:
+        doc = metrics_document(
+            {cfg.model.name: result},
+            meta={
+                cfg.model.name: {
+                    "epoch": (best.get("metrics") or {}).get("epoch"),
+                    "split": split,
+                    "data": cfg.data.root,
+                    "checkpoint": str(out / "best.pt"),
+                    "selected_on": cfg.data.val_split,
+                }
+            },
+        )
+        atomic_write_text(out / "test_metrics.json", json.dumps(doc, indent=2) + "\n")
+    return result
 
 
 def _training_state(

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import re
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -16,7 +17,7 @@ from eval.metrics import MultiLabelMeter, ThresholdSweep
 from gtd.dataset import read_sample, write_splits
 from gtd.io import write_png
 from gtd.masks import pack_masks
-from tests.eval.tiny_data import TEST_IDS, TRAIN_IDS
+from tests.eval.tiny_data import TEST_IDS, TRAIN_IDS, VAL_IDS
 
 
 def _noisy_probs(masks: np.ndarray, rng: np.random.Generator) -> np.ndarray:
@@ -119,7 +120,7 @@ def test_two_prediction_folders_png_and_npy_are_compared(tiny_dataset, tmp_path)
 
 def test_auto_thresholds_maximise_iou_on_the_validation_split(tiny_dataset, tmp_path):
     preds = tmp_path / "preds"
-    _write_npy(preds, tiny_dataset, TRAIN_IDS + TEST_IDS)
+    _write_npy(preds, tiny_dataset, TRAIN_IDS + VAL_IDS + TEST_IDS)
     out = tmp_path / "out"
     rc = _run(
         "--predictions",
@@ -134,7 +135,7 @@ def test_auto_thresholds_maximise_iou_on_the_validation_split(tiny_dataset, tmp_
     assert rc == 0
     doc = json.loads((out / "metrics.json").read_text())
     sweep = ThresholdSweep()
-    for sid in TRAIN_IDS:
+    for sid in VAL_IDS:  # the default --val-split
         s = read_sample(tiny_dataset, sid)
         sweep.update(
             torch.from_numpy(np.load(preds / f"{sid}.npy"))[None],
@@ -144,8 +145,10 @@ def test_auto_thresholds_maximise_iou_on_the_validation_split(tiny_dataset, tmp_
     expected_thr, _ = sweep.best_thresholds()
     got = [doc["per_class"][t]["threshold"] for t in doc["per_class"]]
     np.testing.assert_allclose(got, expected_thr)
-    assert all(0.3 <= t <= 0.45 for t in got[:5]) and got[5] == 0.5
-    assert doc["run"]["threshold_selection"]["num_images"] == len(TRAIN_IDS)
+    assert all(0.3 <= t < 0.5 for t in got[:5]) and got[5] == 0.5, got
+    assert doc["run"]["threshold_selection"]["num_images"] == len(VAL_IDS)
+    assert doc["run"]["threshold_selection"]["split"] == "val"
+    assert doc["split"] == "test" and doc["run"]["split"] == "test"
     exp = _expected(tiny_dataset, preds, TEST_IDS, thresholds=expected_thr)
     assert doc["mean_iou"] == pytest.approx(exp["mean_iou"])
     assert doc["mean_iou"] > _expected(tiny_dataset, preds, TEST_IDS)["mean_iou"]
@@ -167,6 +170,20 @@ def test_auto_thresholds_maximise_iou_on_the_validation_split(tiny_dataset, tmp_
     assert json.loads((out2 / "metrics.json").read_text())["mean_iou"] == pytest.approx(
         doc["mean_iou"]
     )
+
+
+def test_auto_thresholds_on_a_dataset_without_val_say_how_to_add_it(tiny_dataset, tmp_path, capsys):
+    old = tmp_path / "old"
+    shutil.copytree(tiny_dataset, old)
+    (old / "splits" / "val.txt").unlink()  # as written before val existed
+    preds = tmp_path / "preds"
+    _write_npy(preds, old, TRAIN_IDS + TEST_IDS)
+    args = ("--predictions", str(preds), "--data", str(old), "--out", str(tmp_path / "o"))
+    assert _run(*args, "--thresholds", "auto") != 0
+    err = capsys.readouterr().err
+    assert "--thresholds auto tunes on split 'val'" in err
+    assert "only train/test" in err and f"gtd-data split {old}" in err
+    assert _run(*args) == 0  # fixed thresholds need no val split
 
 
 @pytest.mark.parametrize(

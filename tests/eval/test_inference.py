@@ -155,4 +155,4 @@ def test_validation_ids_is_a_seeded_subset(tiny_dataset):
     assert len(sub) == 3 and set(sub) <= set(TRAIN_IDS) and sub == sorted(sub)
     assert sub == validation_ids(tiny_dataset, split="train", limit=3)
     with pytest.raises(DatasetError, match="not found"):
-        validation_ids(tiny_dataset, split="val")
+        validation_ids(tiny_dataset, split="nope")

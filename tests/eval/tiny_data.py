@@ -10,6 +10,7 @@ from gtd.dataset import DatasetInfo, create_dataset, write_sample, write_splits
 
 TRAIN_IDS = [f"tr{i}" for i in range(5)]
 TEST_IDS = ["te0", "te1", "te2"]
+VAL_IDS = ["va0", "va1", "va2", "va3"]
 
 
 def _sample(rng: np.random.Generator, h: int, w: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -30,12 +31,12 @@ def _sample(rng: np.random.Generator, h: int, w: int) -> tuple[np.ndarray, np.nd
 
 
 def make_dataset(root: Path, *, seed: int = 0, odd_size_test: bool = True) -> Path:
-    """Write a tiny dataset: 5 train and 3 test images of 12x16 (one test image 10x14)."""
+    """Write a tiny dataset: 5 train, 4 val and 3 test images of 12x16 (one test image 10x14)."""
     rng = np.random.default_rng(seed)
     create_dataset(root, DatasetInfo(name="tiny"))
-    for sid in TRAIN_IDS + TEST_IDS:
+    for sid in TRAIN_IDS + TEST_IDS + VAL_IDS:
         h, w = (10, 14) if (odd_size_test and sid == "te2") else (12, 16)
         image, masks, ignore = _sample(rng, h, w)
         write_sample(root, sid, image=image, masks=masks, ignore=ignore)
-    write_splits(root, {"train": TRAIN_IDS, "test": TEST_IDS})
+    write_splits(root, {"train": TRAIN_IDS, "val": VAL_IDS, "test": TEST_IDS})
     return root

@@ -57,13 +57,27 @@ def test_validate_a_folder_that_is_not_a_dataset(tmp_path, capsys):
 def test_split(tiny, capsys):
     code, out, _ = _run(capsys, "split", tiny, "--test-fraction", "0.5", "--seed", "3")
     assert code == 0
-    assert out == f"{tiny}: train 3, test 3 (seed 3)\n"
-    train, test = read_split(tiny, "train"), read_split(tiny, "test")
-    assert sorted(train + test) == list_ids(tiny)
+    assert out == f"{tiny}: train 2, val 1, test 3 (seed 3)\n"
+    train, val, test = (read_split(tiny, k) for k in ("train", "val", "test"))
+    assert sorted(train + val + test) == list_ids(tiny)
     _run(capsys, "split", tiny, "--test-fraction", "0.5", "--seed", "3")
     assert read_split(tiny, "train") == train  # seeded: the same split again
+    code, out, _ = _run(capsys, "split", tiny, "--val-fraction", "0.34")
+    assert code == 0 and out == f"{tiny}: train 3, val 2, test 1 (seed 0)\n"
+    assert main(["validate", str(tiny)]) == 0
     code, _, err = _run(capsys, "split", tiny, "--test-fraction", "1.5")
     assert code == 2 and err.startswith("error: test_fraction must be in [0, 1)")
+    code, _, err = _run(capsys, "split", tiny, "--val-fraction", "0.95")
+    assert code == 2 and "must leave images for train" in err
+
+
+def test_split_adds_val_to_an_old_dataset_keeping_test(tiny, capsys):
+    (tiny / "splits" / "val.txt").unlink()  # as written before val existed
+    test = read_split(tiny, "test")
+    code, _, err = _run(capsys, "stats", tiny, "--split", "val")
+    assert code == 2 and "has only train/test" in err and f"gtd-data split {tiny}" in err
+    assert _run(capsys, "split", tiny, "--test-fraction", "0.34")[0] == 0
+    assert read_split(tiny, "test") == test and len(read_split(tiny, "val")) == 1
 
 
 def test_masks(tiny, capsys):
@@ -111,8 +125,8 @@ def test_stats_errors(tmp_path, tiny, capsys):
     code, out, err = _run(capsys, "stats", tmp_path / "none")
     assert code == 2 and out == ""
     assert err.startswith("error: ") and "dataset.yaml: not found" in err
-    code, _, err = _run(capsys, "stats", tiny, "--split", "val")
-    assert code == 2 and "split 'val' not found" in err
+    code, _, err = _run(capsys, "stats", tiny, "--split", "nope")
+    assert code == 2 and "split 'nope' not found" in err
 
 
 def test_export_and_import_coco(tiny, tmp_path, capsys):

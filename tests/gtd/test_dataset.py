@@ -326,13 +326,14 @@ def test_upper_case_extension_is_found(tmp_path):
 # --- splits ---------------------------------------------------------------------------------
 
 
-def test_seeded_split_is_90_10_and_deterministic():
+def test_seeded_split_is_80_10_10_disjoint_and_deterministic():
     ids = [f"img{i:04d}" for i in range(200)]
     split = random_split(ids, seed=0)
-    assert len(split["train"]) == 180 and len(split["test"]) == 20
-    assert set(split["train"]) | set(split["test"]) == set(ids)
-    assert not set(split["train"]) & set(split["test"])
-    assert split["train"] == sorted(split["train"]) and split["test"] == sorted(split["test"])
+    assert [len(split[k]) for k in ("train", "val", "test")] == [160, 20, 20]
+    assert set(split["train"]) | set(split["val"]) | set(split["test"]) == set(ids)
+    for a, b in (("train", "val"), ("train", "test"), ("val", "test")):
+        assert not set(split[a]) & set(split[b])
+    assert all(split[k] == sorted(split[k]) for k in split)
     assert random_split(list(reversed(ids)), seed=0) == split  # input order does not matter
     assert random_split(ids, seed=1) != split
     assert random_split(ids, seed=1) == random_split(ids, seed=1)
@@ -341,17 +342,36 @@ def test_seeded_split_is_90_10_and_deterministic():
     assert ids == before
 
 
+def test_adding_val_keeps_the_test_split():
+    """Re-splitting a train/test dataset (made before val existed) moves images from train to val
+    and leaves test as it was, given the same seed and test fraction."""
+    ids = [f"img{i:04d}" for i in range(50)]
+    old = random_split(ids, val_fraction=0.0, seed=4)
+    assert old["val"] == [] and len(old["test"]) == 5
+    new = random_split(ids, seed=4)
+    assert new["test"] == old["test"]
+    assert set(new["val"]) <= set(old["train"]) and len(new["val"]) == 5
+    assert set(new["train"]) == set(old["train"]) - set(new["val"])
+
+
 def test_split_edge_cases():
-    assert random_split(["a", "b", "c"], test_fraction=0.0) == {
+    assert random_split(["a", "b", "c"], test_fraction=0.0, val_fraction=0.0) == {
         "train": ["a", "b", "c"],
+        "val": [],
         "test": [],
     }
-    small = random_split(["a", "b", "c"], test_fraction=0.1)  # rounds to 0: one test image anyway
-    assert len(small["test"]) == 1 and len(small["train"]) == 2
-    assert random_split(["a"], test_fraction=0.1) == {"train": ["a"], "test": []}
+    small = random_split(["a", "b", "c"])  # both round to 0: one image each anyway
+    assert [len(small[k]) for k in ("train", "val", "test")] == [1, 1, 1]
+    two = random_split(["a", "b"])  # train keeps one: no room for val
+    assert [len(two[k]) for k in ("train", "val", "test")] == [1, 0, 1]
+    assert random_split(["a"]) == {"train": ["a"], "val": [], "test": []}
     for bad in (1.0, -0.1):
         with pytest.raises(ValueError, match="test_fraction must be in"):
             random_split(["a", "b"], test_fraction=bad)
+        with pytest.raises(ValueError, match="val_fraction must be in"):
+            random_split(["a", "b"], val_fraction=bad)
+    with pytest.raises(ValueError, match="must leave images for train"):
+        random_split(["a", "b"], test_fraction=0.5, val_fraction=0.5)
 
 
 def test_write_and_read_splits(tmp_path):
@@ -362,8 +382,15 @@ def test_write_and_read_splits(tmp_path):
     assert (tmp_path / "splits" / "train.txt").read_text() == "a\nb\n"
     assert read_split(tmp_path, "train") == ["a", "b"]
     assert read_split(tmp_path, "test") == ["c"]
-    with pytest.raises(DatasetError, match=r"splits/val.txt: split 'val' not found; run `gtd-data"):
+    # a dataset split before val existed: the message says how to add it
+    with pytest.raises(
+        DatasetError,
+        match=r"splits/val.txt: split 'val' not found: this dataset has only train/test .* "
+        r"add it with `gtd-data split .*--val-fraction",
+    ):
         read_split(tmp_path, "val")
+    with pytest.raises(DatasetError, match=r"splits/extra.txt: split 'extra' not found; run"):
+        read_split(tmp_path, "extra")
     write_splits(tmp_path, {"val": ["a", "zz"]})
     with pytest.raises(DatasetError, match=r"splits/val.txt: 1 IDs have no image, e.g. 'zz'"):
         read_split(tmp_path, "val")
@@ -399,7 +426,10 @@ def test_validate_lists_every_problem_at_once(tmp_path):
     # a split naming a missing ID, and an ID in both train and test
     train = read_split(root, "train")
     test = read_split(root, "test")
-    write_splits(root, {"train": [*train, test[0]], "test": [*test, "lost"]})
+    val = read_split(root, "val")
+    write_splits(
+        root, {"train": [*train, test[0]], "val": [*val, train[0]], "test": [*test, "lost"]}
+    )
     # and a few more kinds
     (root / "labels" / "s3.json").write_text("{not json")
     write_png(root / "depth" / "s0.png", np.zeros((6, 8), np.uint8))
@@ -417,6 +447,7 @@ def test_validate_lists_every_problem_at_once(tmp_path):
         (os.path.join("splits", "test.txt"), "ID 'lost' has no image"),
         # reported against the second of the two files read (test.txt sorts before train.txt)
         (os.path.join("splits", "train.txt"), f"ID {test[0]!r} is in both train and test"),
+        (os.path.join("splits", "val.txt"), f"ID {train[0]!r} is in both train and val"),
         (os.path.join("masks", "readme.txt"), "unexpected file in masks/ (expected *.png)"),
         (os.path.join("depth", "s0.png"), "must be single-channel uint16, got (6, 8) uint8"),
     }

@@ -1,5 +1,6 @@
 """Tests for gtd.synth: a tiny synthetic dataset validates, matches the renderer, resumes exactly."""
 
+import argparse
 import shutil
 from pathlib import Path
 
@@ -12,6 +13,7 @@ from gtd.dataset import list_ids, read_sample, read_split, validate_dataset
 from gtd.io import DatasetError
 from gtd.objects import HOUSEHOLD, YCB6
 from gtd.render import SceneConfig, SceneRenderer, intrinsics
+from gtd.shard import Shard, parse_shard
 from gtd.synth import (
     ensure_synthetic,
     main,
@@ -31,10 +33,12 @@ def made(tmp_path_factory):
     return root, stats
 
 
-def _files(root: Path) -> dict[str, bytes]:
+def _files(
+    root: Path, subs: tuple[str, ...] = ("images", "depth", "masks", "labels")
+) -> dict[str, bytes]:
     return {
         str(p.relative_to(root)): p.read_bytes()
-        for sub in ("images", "depth", "masks", "labels")
+        for sub in subs
         for p in sorted((root / sub).iterdir())
     }
 
@@ -49,7 +53,11 @@ def test_output_is_a_valid_gtd_dataset(made):
     assert info["intrinsics"] == pytest.approx(intrinsics(TINY))
     assert info["synth"]["seed"] == 0 and info["synth"]["config"]["width"] == 64
     assert list_ids(root) == ["000000", "000001"]
-    assert sorted(read_split(root, "train") + read_split(root, "test")) == ["000000", "000001"]
+    splits = [read_split(root, k) for k in ("train", "val", "test")]
+    assert sorted(i for ids in splits for i in ids) == [
+        "000000",
+        "000001",
+    ]  # disjoint, together all images
     assert (root / "preview.png").is_file()
 
 
@@ -93,6 +101,46 @@ def test_worker_processes_give_the_same_bytes(made, tmp_path):
     stats = synthesize(other, n=2, seed=0, config=TINY, workers=2, progress=False)
     assert stats.rendered == 2
     assert _files(other) == _files(root)
+
+
+def test_two_shards_into_one_folder_equal_one_machine(tmp_path, capsys):
+    """`--shard 0/2` and `--shard 1/2` into one --out, then `gtd-data split`: every file, splits and
+    dataset.yaml included, is byte-identical to a one-process run."""
+    one = tmp_path / "a" / "ds"  # same folder name: dataset.yaml records it
+    synthesize(one, n=5, seed=3, config=TINY, progress=False)
+    both = tmp_path / "b" / "ds"
+    args = ["--out", str(both), "--n", "5", "--seed", "3", "--size", "64x48", "--quiet"]
+    assert main([*args, "--shard", "1/2"]) == 0
+    out = capsys.readouterr().out
+    assert "2 rendered" in out and f"run `gtd-data split {both}`" in out
+    assert list_ids(both) == ["000001", "000003"] and not list((both / "splits").iterdir())
+    # a stale temporary of the other shard (in flight) survives; this shard's own is removed
+    (both / "masks" / ".000000.png.x1.tmp").write_bytes(b"in flight")
+    (both / "masks" / ".000003.png.x2.tmp").write_bytes(b"stale")
+    assert main([*args, "--shard", "1/2"]) == 0
+    assert "0 rendered, 2 already there" in capsys.readouterr().out
+    assert (both / "masks" / ".000000.png.x1.tmp").exists()
+    assert not (both / "masks" / ".000003.png.x2.tmp").exists()
+    (both / "masks" / ".000000.png.x1.tmp").unlink()
+    assert main([*args, "--shard", "0/2"]) == 0
+    assert list_ids(both) == list_ids(one)
+    assert cli.main(["split", str(both)]) == 0  # the split seed is the dataset's own
+    subs = ("images", "depth", "masks", "labels", "splits")
+    assert _files(both, subs) == _files(one, subs)
+    assert (both / "dataset.yaml").read_bytes() == (one / "dataset.yaml").read_bytes()
+
+
+def test_shard_parsing():
+    assert parse_shard("3/4") == Shard(3, 4) and Shard(3, 4).select(range(10)) == [3, 7]
+    assert Shard().whole and Shard().select(range(3)) == [0, 1, 2]
+    parts = [Shard(i, 3).select(range(10)) for i in range(3)]
+    assert sorted(i for part in parts for i in part) == list(range(10))
+    for bad in ("4/4", "-1/2", "1", "a/b", "0/0"):
+        with pytest.raises(argparse.ArgumentTypeError, match="I/N"):
+            parse_shard(bad)
+    with pytest.raises(SystemExit) as stop:  # argparse's usage error
+        main(["--out", "x", "--shard", "2/2"])
+    assert stop.value.code == 2
 
 
 def test_other_settings_are_refused(made, capsys):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -12,6 +13,7 @@ import pytest
 import torch
 
 from gtd.config import ConfigError, load_config
+from gtd.dataset import list_ids, random_split, read_split, write_splits
 from tests.conftest import make_tiny_dataset
 from train.config import NAMED_CONFIGS, TrainConfig
 from train.train import TrainingError, lr_factor, main, multilabel_loss, run, train_one_epoch
@@ -31,7 +33,24 @@ TINY = [
 
 @pytest.fixture(scope="module")
 def tiny_root(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return make_tiny_dataset(tmp_path_factory.mktemp("data") / "tiny", n=8)
+    root = make_tiny_dataset(tmp_path_factory.mktemp("data") / "tiny", n=8)
+    ids = list_ids(root)  # 4 train, 2 val, 2 test
+    write_splits(root, random_split(ids, test_fraction=0.25, val_fraction=0.25, seed=0))
+    return root
+
+
+def _meter_on(root: Path, split: str, model: torch.nn.Module) -> dict:
+    from eval.metrics import MultiLabelMeter
+    from gtd.data import GTDSegmentation
+    from gtd.transforms import eval_transforms
+
+    model.eval()
+    meter = MultiLabelMeter(6, thresholds=0.5)
+    for item in GTDSegmentation(root, split=split, transforms=eval_transforms((48, 64))):
+        with torch.no_grad():
+            probs = torch.sigmoid(model(item["image"][None]))
+        meter.update(probs, item["masks"][None] > 0.5, item["ignore"][None])
+    return meter.compute()
 
 
 def _cfg(root: Path, out: Path, *extra: str) -> TrainConfig:
@@ -61,6 +80,43 @@ def test_two_epochs_lower_the_loss_and_write_checkpoints(tiny_root: Path, tmp_pa
         "tripod",
     }
     assert list((out / "tb").iterdir())
+
+
+def test_best_is_selected_on_val_and_reported_on_test(tiny_root: Path, tmp_path: Path) -> None:
+    """best.pt is the epoch with the best val IoU; test_metrics.json is best.pt on test, once."""
+    from models import load_checkpoint
+
+    out = tmp_path / "run"
+    result = run(_cfg(tiny_root, out, "epochs=3"), config_name="test")
+    val = json.loads((out / "metrics.json").read_text())
+    assert val["split"] == "val" and val["run"]["split"] == "val"
+    assert val["num_images"] == len(read_split(tiny_root, "val"))
+    best_epoch = max(result["history"], key=lambda h: h["mean_iou"])["epoch"]
+    assert val["run"]["epoch"] == best_epoch
+    model, ckpt = load_checkpoint(out / "best.pt")
+    assert ckpt["metrics"]["epoch"] == best_epoch
+    assert _meter_on(tiny_root, "val", model)["mean_iou"] == pytest.approx(val["mean_iou"])
+    test = json.loads((out / "test_metrics.json").read_text())
+    assert test["split"] == "test" and test["run"]["selected_on"] == "val"
+    assert test["num_images"] == len(read_split(tiny_root, "test"))
+    assert test["run"]["epoch"] == best_epoch
+    assert _meter_on(tiny_root, "test", model)["mean_iou"] == pytest.approx(test["mean_iou"])
+    assert result["test"]["mean_iou"] == pytest.approx(test["mean_iou"])
+
+
+def test_a_dataset_without_val_is_refused_with_how_to_add_it(
+    tiny_root: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    old = tmp_path / "old"
+    shutil.copytree(tiny_root, old)
+    (old / "splits" / "val.txt").unlink()  # as written before val existed
+    assert main(["--data", str(old), "--out", str(tmp_path / "r"), *TINY]) == 2
+    err = capsys.readouterr().err
+    assert "only train/test" in err and f"gtd-data split {old}" in err
+    assert (
+        main(["--data", str(old), "--out", str(tmp_path / "r"), *TINY, "data.val_split=test"]) == 2
+    )
+    assert "also the train or test split" in capsys.readouterr().err
 
 
 def test_resume_matches_an_uninterrupted_run(tiny_root: Path, tmp_path: Path) -> None:
@@ -96,20 +152,13 @@ def test_ddp_two_processes_on_cpu(tiny_root: Path, tmp_path: Path) -> None:
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert proc.stdout.count("epoch 0: loss") == 1  # only rank 0 reports and writes
     # rank 0's reduced metrics are those of one process evaluating the whole split
-    from eval.metrics import MultiLabelMeter
-    from gtd.data import GTDSegmentation
-    from gtd.transforms import eval_transforms
     from models import load_checkpoint
 
     model, ckpt = load_checkpoint(out / "last.pt")
-    model.eval()
-    meter = MultiLabelMeter(6, thresholds=0.5)
-    for item in GTDSegmentation(tiny_root, split="test", transforms=eval_transforms((48, 64))):
-        with torch.no_grad():
-            probs = torch.sigmoid(model(item["image"][None]))
-        meter.update(probs, item["masks"][None] > 0.5, item["ignore"][None])
-    expected = meter.compute()["mean_iou"]
+    expected = _meter_on(tiny_root, "val", model)["mean_iou"]
     assert ckpt["metrics"]["mean_iou"] == pytest.approx(expected, abs=1e-6)
+    test = json.loads((out / "test_metrics.json").read_text())  # every rank took its stride
+    assert test["mean_iou"] == pytest.approx(_meter_on(tiny_root, "test", model)["mean_iou"])
 
 
 @pytest.mark.parametrize(
