@@ -174,6 +174,18 @@ def _gl_context(width: int, height: int) -> Any:
 # configuration and the random scene description
 
 
+LAYOUTS = ("tabletop", "experiment")
+
+# The grasping experiment's view (sim_check.scene.Camera's defaults, its table and light); the
+# "experiment" layout varies its frames around these (tests/gtd/test_render.py checks they agree).
+EXPERIMENT_LOOKAT = (0.0, 0.0, 0.04)
+EXPERIMENT_DISTANCE = 0.5
+EXPERIMENT_ELEVATION = 50.0  # degrees down
+EXPERIMENT_TABLE_HALF = (0.8, 0.8)
+EXPERIMENT_TABLE_RGBA = (0.62, 0.6, 0.56, 1.0)
+EXPERIMENT_XY = 0.06  # the experiment places its object within 6 cm of the table centre
+
+
 @dataclass(frozen=True)
 class SceneConfig:
     """What scenes may contain; fixed for a dataset (it goes into dataset.yaml).
@@ -188,6 +200,10 @@ class SceneConfig:
         shadow_probability: share of images in which the key light casts shadows (a shadow pass
             costs about as much CPU as the colour pass).
         max_noise: largest standard deviation of the RGB sensor noise, in 8-bit levels.
+        layout: "tabletop" (clutter from any view, the GTD stand-in) or "experiment": frames like
+            those of the grasping experiment (`gtd-sim-check`): one object standing near the
+            centre of a large table, seen by its camera (0.5 m away, 50 degrees down), with
+            the pose, colours and lights varied around the experiment's; no distractors.
     """
 
     width: int = 640
@@ -200,6 +216,7 @@ class SceneConfig:
     fovy: float = 45.0
     shadow_probability: float = 0.5
     max_noise: float = 3.0
+    layout: str = "tabletop"
 
     def __post_init__(self) -> None:
         unknown = [n for n in self.objects if n not in OBJECTS]
@@ -223,6 +240,8 @@ class SceneConfig:
             raise ValueError("max_noise must be >= 0")
         if not 0.0 <= self.shadow_probability <= 1.0:
             raise ValueError("shadow_probability must be in [0, 1]")
+        if self.layout not in LAYOUTS:
+            raise ValueError(f"layout {self.layout!r} is not one of {', '.join(LAYOUTS)}")
 
     def to_dict(self) -> dict[str, Any]:
         """Plain-YAML form (lists, not tuples)."""
@@ -237,6 +256,8 @@ class SceneConfig:
             "fovy": self.fovy,
             "shadow_probability": self.shadow_probability,
             "max_noise": self.max_noise,
+            # only when not the default, so datasets made before layouts existed keep their record
+            **({"layout": self.layout} if self.layout != "tabletop" else {}),
         }
 
 
@@ -466,6 +487,8 @@ def sample_scene(rng: np.random.Generator, config: SceneConfig) -> Scene:
     Returns:
         The scene; it does not depend on anything but `rng`'s state and `config`.
     """
+    if config.layout == "experiment":
+        return _sample_experiment_scene(rng, config)
     n_objects = int(rng.integers(config.min_objects, config.max_objects + 1))
     spread = float(rng.uniform(0.10, 0.25))  # radius of the placement disc
     centre = rng.uniform(-0.06, 0.06, 2)
@@ -576,6 +599,81 @@ def sample_scene(rng: np.random.Generator, config: SceneConfig) -> Scene:
         table_size=(float(rng.uniform(0.5, 0.9)), float(rng.uniform(0.45, 0.7))),
         table_rgba=_rand_colour(rng),
         table_look=_rand_look(rng, p_plain=0.2, repeat=(1.5, 20.0)),
+        floor_rgba=_rand_colour(rng),
+        floor_look=_rand_look(rng, p_plain=0.2, repeat=(0.5, 8.0)),
+        noise=float(rng.uniform(0.0, config.max_noise)),
+        shadows=bool(rng.uniform() < config.shadow_probability),
+    )
+
+
+def _sample_experiment_scene(rng: np.random.Generator, config: SceneConfig) -> Scene:
+    """One object from `config.objects`, standing at any yaw within 8 cm of the table centre (the
+    experiment's 6 cm and a margin), its own colour jittered (sometimes a random one), the
+    experiment's camera moved a little (distance x0.9-1.1, 45-55 degrees down, +-15 degrees of
+    azimuth, +-1.5 cm of target), its grey table and light varied around theirs."""
+    name = config.objects[int(rng.integers(len(config.objects)))]
+    spec = OBJECTS[name]
+    lo, _ = _rotated_bounds(spec, (1.0, 0.0, 0.0, 0.0))
+    reach = EXPERIMENT_XY + 0.02
+    xy = rng.uniform(-reach, reach, 2)
+    yaw = float(rng.uniform(0, 2 * math.pi))
+    colour = _jitter_colour(rng, spec.rgba) if rng.uniform() < 0.75 else _rand_colour(rng)
+    placement = Placement(
+        instance=f"{name}_0",
+        object=name,
+        pos=(float(xy[0]), float(xy[1]), float(-lo[2])),
+        quat=_yaw_quat(yaw),
+        rgba={p.name: colour for p in spec.parts},
+        look=_rand_look(rng, p_plain=0.8, repeat=(4.0, 40.0)),
+    )
+    # camera: the experiment's (azimuth 180 in MuJoCo's convention = on the +x side, looking -x)
+    target = np.asarray(EXPERIMENT_LOOKAT) + np.append(rng.uniform(-0.015, 0.015, 2), 0.0)
+    elevation = math.radians(EXPERIMENT_ELEVATION + rng.uniform(-5, 5))
+    azimuth = math.radians(rng.uniform(-15, 15))
+    distance = EXPERIMENT_DISTANCE * rng.uniform(0.9, 1.1)
+    offset = distance * np.array(
+        [
+            math.cos(elevation) * math.cos(azimuth),
+            math.cos(elevation) * math.sin(azimuth),
+            math.sin(elevation),
+        ]
+    )
+    cam_pos = target + offset
+    cam_quat = look_at_quat(cam_pos, target, roll=math.radians(rng.normal(0, 1)))
+    # the experiment's light (0.3, 0.3, 1.2) pointing down, moved and dimmed or brightened
+    lights = []
+    for i in range(int(rng.integers(1, 3))):
+        if i == 0:
+            lpos = np.array([0.3, 0.3, 1.2]) + rng.normal(0, 0.3, 3)
+        else:
+            la, le = rng.uniform(0, 2 * math.pi), math.radians(rng.uniform(35, 90))
+            lpos = rng.uniform(1.0, 2.0) * np.array(
+                [math.cos(le) * math.cos(la), math.cos(le) * math.sin(la), math.sin(le)]
+            )
+        ldir = (target - lpos) / np.linalg.norm(target - lpos)
+        level = rng.uniform(0.4, 0.8) if i == 0 else rng.uniform(0.05, 0.3)
+        lights.append(
+            Light(
+                pos=_t3(lpos),
+                dir=_t3(ldir),
+                diffuse=_t3(np.full(3, level)),
+                ambient=_t3(np.full(3, rng.uniform(0.0, 0.1))),
+                specular=_t3(np.full(3, rng.uniform(0.0, 0.3))),
+                cutoff=float(rng.uniform(50, 80)),
+                exponent=float(rng.uniform(0.0, 4.0)),
+            )
+        )
+    table = _jitter_colour(rng, EXPERIMENT_TABLE_RGBA) if rng.uniform() < 0.7 else _rand_colour(rng)
+    return Scene(
+        placements=(placement,),
+        distractors=(),
+        lights=tuple(lights),
+        headlight=(float(rng.uniform(0.25, 0.45)), float(rng.uniform(0.3, 0.6))),
+        camera_pos=_t3(cam_pos),
+        camera_quat=cam_quat,
+        table_size=EXPERIMENT_TABLE_HALF,
+        table_rgba=table,
+        table_look=_rand_look(rng, p_plain=0.7, repeat=(1.5, 20.0)),
         floor_rgba=_rand_colour(rng),
         floor_look=_rand_look(rng, p_plain=0.2, repeat=(0.5, 8.0)),
         noise=float(rng.uniform(0.0, config.max_noise)),

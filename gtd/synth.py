@@ -20,7 +20,7 @@ import multiprocessing
 import os
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -43,6 +43,7 @@ from gtd.io import DatasetError, write_png
 from gtd.masks import overlay_masks
 from gtd.objects import HOUSEHOLD, OBJECTS, YCB6
 from gtd.render import (
+    LAYOUTS,
     RenderError,
     SceneConfig,
     SceneRenderer,
@@ -326,6 +327,8 @@ def ensure_synthetic(
     n: int = 200,
     seed: int = 0,
     size: tuple[int, int] = (160, 120),
+    scene: Mapping[str, Any] | None = None,
+    workers: int = 1,
 ) -> Path:
     """Return a synthetic dataset at `root` with samples 0..n-1, rendering only what is missing.
 
@@ -334,21 +337,42 @@ def ensure_synthetic(
         n: number of samples.
         seed: dataset seed.
         size: (width, height) of the images.
+        scene: more `SceneConfig` fields (e.g. {"objects": ["ycb"], "layout": "experiment",
+            "max_distractors": 0}); object groups (all, household, ycb) are expanded.
+        workers: rendering processes (the files do not depend on it).
 
     Raises:
         DatasetError: `root` holds a dataset made with other settings.
         RenderError: offscreen rendering is unavailable.
+        ValueError: unknown or invalid scene fields.
     """
     root = Path(root)
-    config = SceneConfig(width=size[0], height=size[1])
+    config = scene_config(size, scene)
     complete = all((root / "splits" / f"{name}.txt").is_file() for name in SPLITS) and all(
         is_complete(root, i) for i in range(n)
     )
     if complete:
         prepare_dataset(root, seed=seed, config=config)  # still refuse a dataset made otherwise
         return root
-    synthesize(root, n=n, seed=seed, config=config, workers=1, progress=False)
+    synthesize(root, n=n, seed=seed, config=config, workers=workers, progress=False)
     return root
+
+
+def scene_config(size: tuple[int, int], scene: Mapping[str, Any] | None = None) -> SceneConfig:
+    """`SceneConfig` of (width, height) `size` and the fields in `scene` (object groups expanded).
+
+    Raises:
+        ValueError: an unknown field or value, naming it.
+    """
+    fields = dict(scene or {})
+    known = set(SceneConfig.__dataclass_fields__) - {"width", "height"}
+    unknown = sorted(set(fields) - known)
+    if unknown:
+        raise ValueError(f"unknown scene option(s) {unknown}; known: {', '.join(sorted(known))}")
+    if "objects" in fields:
+        objects = fields["objects"]
+        fields["objects"] = parse_objects([objects] if isinstance(objects, str) else objects)
+    return SceneConfig(width=size[0], height=size[1], **fields)
 
 
 def parse_size(text: str) -> tuple[int, int]:
@@ -407,6 +431,13 @@ def build_parser() -> argparse.ArgumentParser:
         help="share of images with cast shadows (default 0.5; each costs an extra render pass)",
     )
     p.add_argument(
+        "--layout",
+        choices=LAYOUTS,
+        default="tabletop",
+        help="tabletop (default: clutter from any view) or experiment (one object, the grasping "
+        "experiment's table and camera, varied)",
+    )
+    p.add_argument(
         "--test-fraction",
         type=float,
         default=0.1,
@@ -442,6 +473,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             max_objects=args.max_objects,
             max_distractors=args.max_distractors,
             shadow_probability=args.shadows,
+            layout=args.layout,
         )
         stats = synthesize(
             args.out,

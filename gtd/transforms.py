@@ -75,18 +75,31 @@ class Resize:
 
 
 class RandomScaleCrop:
-    """Scale by a random factor of the output size, pad (ignored) if needed, crop `size` = (h, w)."""
+    """Scale by a random factor of the output size, pad (ignored) if needed, crop `size` = (h, w).
 
-    def __init__(self, size: tuple[int, int], *, scale: tuple[float, float] = (0.5, 2.0)) -> None:
+    With `base` = (h, w), the factor is relative to the image scaled to fit `base` instead, and
+    `size` may be smaller: crops of frames at the network's inference size (cheaper steps, same
+    object scale).
+    """
+
+    def __init__(
+        self,
+        size: tuple[int, int],
+        *,
+        scale: tuple[float, float] = (0.5, 2.0),
+        base: tuple[int, int] | None = None,
+    ) -> None:
         self.size = size
         self.scale = scale
+        self.base = base or size
 
     def __call__(self, sample: Sample) -> Sample:
         h, w = self.size
         s = self.scale[0] + float(torch.rand(())) * (self.scale[1] - self.scale[0])
         ih, iw = sample["image"].shape[:2]
-        # scale relative to the image that would exactly fit the output size
-        factor = s * max(h / ih, w / iw)
+        # scale relative to the image that would exactly fit the base (default: output) size
+        bh, bw = self.base
+        factor = s * max(bh / ih, bw / iw)
         sh, sw = max(1, round(ih * factor)), max(1, round(iw * factor))
         out = _resize_sample(sample, (sh, sw))
         ph, pw = max(h - sh, 0), max(w - sw, 0)
@@ -209,11 +222,15 @@ def train_transforms(
     jitter: float = 0.3,
     normalization: dict[str, list[float]] | None = None,
     use_depth: bool = False,
+    crop: tuple[int, int] | None = None,
 ) -> Compose:
-    """Training pipeline: random scale and crop to `size` (h, w), flip, colour jitter, tensors."""
+    """Training pipeline: random scale and crop to `size` (h, w), flip, colour jitter, tensors.
+
+    With `crop` (h, w), images are scaled relative to `size` and cropped to `crop`.
+    """
     norm = normalization or default_normalization(4 if use_depth else 3)
     steps: list[Callable[[Sample], Any]] = [
-        RandomScaleCrop(size, scale=scale),
+        RandomScaleCrop(crop or size, scale=scale, base=size),
         RandomHorizontalFlip(flip),
     ]
     if jitter > 0:

@@ -14,6 +14,7 @@ NAMED_CONFIGS = {p.stem: p for p in sorted(CONFIG_DIR.glob("*.yaml"))}
 class DataConfig:
     root: str = "data/synth"  # gtd-v1 dataset folder
     size: tuple[int, int] = (120, 160)  # (height, width) the network sees, train and eval
+    crop: tuple[int, int] | None = None  # train on random (h, w) crops of frames scaled to `size`
     train_split: str = "train"
     val_split: str = "val"  # selects best.pt and early stopping; never the test split
     test_split: str | None = "test"  # best.pt is evaluated on it at the end; None = skip
@@ -24,6 +25,10 @@ class DataConfig:
     jitter: float = 0.3  # colour jitter strength, 0 = off
     synth_n: int = 300  # images rendered by gtd-synth when `root` is missing; 0 = never render
     synth_size: tuple[int, int] = (240, 320)  # (height, width) of those rendered images
+    synth_scene: dict[str, Any] = field(
+        default_factory=dict
+    )  # more gtd.render.SceneConfig fields for them, e.g. {layout: experiment, objects: [ycb]}
+    synth_workers: int = 2  # rendering processes (the files do not depend on it)
 
 
 @dataclass

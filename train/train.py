@@ -328,7 +328,17 @@ def _ensure_data(cfg: TrainConfig, *, is_main: bool) -> None:
             flush=True,
         )
         h, w = cfg.data.synth_size
-        ensure_synthetic(root, n=cfg.data.synth_n, seed=cfg.seed, size=(w, h))
+        try:
+            ensure_synthetic(
+                root,
+                n=cfg.data.synth_n,
+                seed=cfg.seed,
+                size=(w, h),
+                scene=cfg.data.synth_scene,
+                workers=max(1, cfg.data.synth_workers),
+            )
+        except ValueError as e:
+            raise ConfigError(f"data.synth_scene: {e}") from None
     if dist.is_available() and dist.is_initialized():
         dist.barrier()
 
@@ -348,6 +358,7 @@ def build_loaders(
             jitter=cfg.data.jitter,
             normalization=normalization,
             use_depth=cfg.data.use_depth,
+            crop=(cfg.data.crop[0], cfg.data.crop[1]) if cfg.data.crop else None,
         ),
     )
     val_set = GTDSegmentation(

@@ -253,3 +253,44 @@ def test_look_at_points_the_camera_axis_at_the_target():
     forward = -rot.reshape(3, 3)[:, 2]
     np.testing.assert_allclose(forward, (target - pos) / np.linalg.norm(target - pos), atol=1e-12)
     assert math.isclose(np.linalg.det(rot.reshape(3, 3)), 1.0, rel_tol=1e-9)
+
+
+def test_experiment_layout_shows_one_object_as_the_grasping_experiment_sees_it():
+    """The "experiment" layout's constants are those of sim_check's trial scene, and its scenes hold
+    one standing object near the centre, seen from around the experiment's camera."""
+    from gtd.objects import YCB6
+    from gtd.render import (
+        EXPERIMENT_DISTANCE,
+        EXPERIMENT_ELEVATION,
+        EXPERIMENT_LOOKAT,
+        EXPERIMENT_TABLE_HALF,
+        EXPERIMENT_XY,
+    )
+    from sim_check import scene as trial
+
+    cam = trial.Camera()
+    assert (cam.lookat, cam.distance, -cam.elevation) == (
+        EXPERIMENT_LOOKAT,
+        EXPERIMENT_DISTANCE,
+        EXPERIMENT_ELEVATION,
+    )
+    assert trial.TABLE_HALF[:2] == EXPERIMENT_TABLE_HALF and cam.fovy == SceneConfig().fovy
+    ref_pos, ref_rot = cam.pose()
+    config = SceneConfig(width=64, height=48, objects=YCB6, layout="experiment")
+    assert config.to_dict()["layout"] == "experiment" and "layout" not in TINY.to_dict()
+    seen = set()
+    for i in range(40):
+        scene = sample_scene(sample_rng(5, i), config)
+        assert len(scene.placements) == 1 and not scene.distractors
+        (p,) = scene.placements
+        seen.add(p.object)
+        assert max(abs(p.pos[0]), abs(p.pos[1])) <= EXPERIMENT_XY + 0.02
+        assert p.quat[1] == p.quat[2] == 0.0  # standing: a turn about z only
+        assert np.linalg.norm(np.array(scene.camera_pos) - ref_pos) < 0.12
+        # the viewing direction (camera -z) within 16 degrees of the experiment's
+        w, x, y, z = scene.camera_quat
+        minus_z = -np.array([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)])
+        assert np.degrees(np.arccos(np.clip(minus_z @ -ref_rot[:, 2], -1, 1))) < 16
+    assert seen == set(YCB6)
+    with pytest.raises(ValueError, match="layout 'shelf'"):
+        SceneConfig(layout="shelf")

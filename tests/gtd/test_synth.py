@@ -159,6 +159,23 @@ def test_ensure_synthetic_renders_only_when_missing(tmp_path):
     assert (root / "images" / "000001.png").stat().st_mtime_ns == stamp
 
 
+def test_ensure_synthetic_takes_scene_options(tmp_path):
+    root = ensure_synthetic(
+        tmp_path / "sim",
+        n=2,
+        size=(64, 48),
+        scene={"objects": "ycb", "layout": "experiment", "max_distractors": 0},
+    )
+    info = yaml.safe_load((root / "dataset.yaml").read_text())
+    assert info["synth"]["config"]["layout"] == "experiment"
+    assert info["objects"] == list(YCB6)
+    for sid in list_ids(root):
+        objects = read_sample(root, sid).labels.extra["gtd_synth"]["objects"]
+        assert len(objects) == 1 and objects[0]["object"] in YCB6
+    with pytest.raises(ValueError, match=r"unknown scene option\(s\) \['colour'\]"):
+        ensure_synthetic(tmp_path / "x", n=1, scene={"colour": "red"})
+
+
 def test_cli_writes_the_chosen_objects(tmp_path, capsys):
     out = tmp_path / "cli"
     args = [

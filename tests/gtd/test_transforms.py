@@ -117,6 +117,35 @@ def test_scale_crop_is_deterministic_for_a_seed():
         np.testing.assert_array_equal(outs[0][key], outs[1][key])
 
 
+@pytest.mark.parametrize("seed", range(4))
+def test_crops_of_frames_at_the_base_size_keep_the_object_scale(seed):
+    """With base = the frame's own size and scale 1, a crop is a window of the frame, unresized."""
+    sample = _sample(12, 16, seed)
+    with torch.random.fork_rng():
+        torch.manual_seed(seed)
+        out = RandomScaleCrop((6, 8), scale=(1.0, 1.0), base=(12, 16))(sample)
+    assert out["image"].shape == (6, 8, 3)
+    windows = [
+        (r, c)
+        for r in range(7)
+        for c in range(9)
+        if np.array_equal(sample["image"][r : r + 6, c : c + 8], out["image"])
+        and np.array_equal(sample["masks"][:, r : r + 6, c : c + 8], out["masks"])
+    ]
+    assert windows
+    # base twice the frame: the frame is doubled first, then cropped
+    with torch.random.fork_rng():
+        torch.manual_seed(seed)
+        big = RandomScaleCrop((6, 8), scale=(1.0, 1.0), base=(24, 32))(sample)
+    doubled = sample["masks"].repeat(2, 1).repeat(2, 2)  # nearest-neighbour, as masks resize
+    assert any(
+        np.array_equal(doubled[:, r : r + 6, c : c + 8], big["masks"])
+        for r in range(19)
+        for c in range(25)
+    )
+    _assert_consistent(big)
+
+
 def test_padding_is_marked_ignore():
     sample = _sample(16, 16)
     sample["ignore"] = np.zeros((16, 16), bool)
