@@ -1,6 +1,6 @@
 """`gtd-synth`: render a synthetic, labelled grasp-type dataset in the `gtd-v1` format.
 
-Each sample `i` of a dataset made with `seed` comes from `gtd.render.sample_rng(seed, i)` alone, so
+Each sample `i` of a dataset made with `seed` comes from `gtd.synthetic_scene.sample_rng(seed, i)` alone, so
 re-running, resuming or changing the number of workers writes byte-identical files. A sample is
 complete once its image exists (`gtd.dataset.write_sample` writes it last); a re-run renders only
 the missing ones, then rewrites the train/val/test splits over all samples.
@@ -40,19 +40,13 @@ from gtd.dataset import (
     write_splits,
 )
 from gtd.io import DatasetError, write_png
+from gtd.labelme import labelme_from_masks
 from gtd.masks import overlay_masks
 from gtd.objects import HOUSEHOLD, OBJECTS, YCB6
-from gtd.render import (
-    LAYOUTS,
-    RenderError,
-    SceneConfig,
-    SceneRenderer,
-    gl_backend,
-    intrinsics,
-    labelme_from_masks,
-    scene_record,
-)
+from gtd.offscreen import RenderError, gl_backend
 from gtd.shard import Shard, parse_shard
+from gtd.synthetic_render import SyntheticRenderer
+from gtd.synthetic_scene import LAYOUTS, SceneConfig, intrinsics, scene_record
 from gtd.taxonomy import COLOURS, GRASP_TYPES
 
 SYNTH_VERSION = 1
@@ -141,7 +135,7 @@ def is_complete(root: Path, index: int) -> bool:
 
 
 def render_and_write(
-    renderer: SceneRenderer, root: Path, *, seed: int, index: int
+    renderer: SyntheticRenderer, root: Path, *, seed: int, index: int
 ) -> tuple[float, float, float]:
     """Render sample `index` and write its image, depth, masks and labelme JSON.
 
@@ -172,7 +166,7 @@ _WORKER: dict[str, Any] = {}
 
 
 def _worker_init(config: SceneConfig, root: str, seed: int) -> None:
-    _WORKER["renderer"] = SceneRenderer(config)
+    _WORKER["renderer"] = SyntheticRenderer(config)
     _WORKER["root"] = Path(root)
     _WORKER["seed"] = seed
 
@@ -237,7 +231,7 @@ def synthesize(
         total=len(todo), desc=f"gtd-synth {root}", unit="img", disable=not progress or not todo
     )
     if todo and workers == 1:
-        with SceneRenderer(config) as renderer:
+        with SyntheticRenderer(config) as renderer:
             for i in todo:
                 totals += render_and_write(renderer, root, seed=seed, index=i)
                 bar.update()
