@@ -24,7 +24,7 @@ def _snapshot(root):
 
 def test_raw_items(tiny):
     ds = GTDSegmentation(tiny, split="train")
-    assert len(ds) == len(read_split(tiny, "train")) == 4
+    assert len(ds) == len(read_split(tiny, "train")) == 3  # 6 images: 3 train, 1 val, 2 test
     assert ds.ids == read_split(tiny, "train")
     item = ds[0]
     assert item["id"] == ds.ids[0]

@@ -14,6 +14,7 @@ import torch
 
 from gtd.config import ConfigError, load_config
 from gtd.dataset import list_ids, random_split, read_split, write_splits
+from gtd.objects import YCB6
 from tests.tiny_data import make_tiny_dataset
 from train.config import NAMED_CONFIGS, TrainConfig
 from train.train import TrainingError, lr_factor, main, multilabel_loss, run, train_one_epoch
@@ -196,7 +197,15 @@ def test_shipped_configs_load() -> None:
         "step",
     )
     quick = load_config(TrainConfig, "quickstart", named=NAMED_CONFIGS)
-    assert quick.data.root == "data/synth" and quick.model.weights is None  # learns from scratch
+    assert quick.data.root == "data/synth" and quick.model.weights == "imagenet"
+    assert (quick.data.val_split, quick.data.test_split) == ("val", "test")
+    scratch = load_config(TrainConfig, "scratch", named=NAMED_CONFIGS)
+    assert scratch.model.weights is None  # learns from scratch
+    sim = load_config(TrainConfig, "sim", named=NAMED_CONFIGS)
+    assert sim.data.synth_scene["layout"] == "experiment" and sim.data.crop == (120, 160)
+    from gtd.synth import scene_config
+
+    assert scene_config((320, 240), sim.data.synth_scene).objects == YCB6
     finetune = load_config(TrainConfig, "finetune", named=NAMED_CONFIGS)
     assert (finetune.model.name, finetune.model.weights) == ("lraspp_mobilenet_v2", "imagenet")
 
