@@ -33,6 +33,7 @@ def main() -> int:
     args = p.parse_args()
 
     import cv2
+    from sim_check.vision_check import oracle_omega
 
     from gtd.objects import OBJECTS, YCB6
     from sim_check.analysis import analyze_image
@@ -40,7 +41,6 @@ def main() -> int:
     from sim_check.hands import get_hand
     from sim_check.saliency import saliency_map
     from sim_check.scene import TrialRenderer, TrialScene, oracle_masks, trial_camera
-    from sim_check.vision_check import oracle_omega
 
     errors: dict[str, list[float]] = {}
     same = 0
