@@ -21,6 +21,7 @@ from gtd.dataset import (
     write_splits,
 )
 from gtd.io import DatasetError
+from gtd.review import REVIEW_STATES, filter_by_status
 from gtd.stats import dataset_stats, pos_weight
 
 
@@ -66,14 +67,17 @@ def _export_coco(args: argparse.Namespace) -> int:
 def _split(args: argparse.Namespace) -> int:
     info = read_info(args.root)
     seed = split_seed(info) if args.seed is None else args.seed
+    ids = list_ids(args.root)
+    if args.status:
+        ids = filter_by_status(args.root, ids, args.status)
     splits = random_split(
-        list_ids(args.root),
+        ids,
         test_fraction=args.test_fraction,
         val_fraction=args.val_fraction,
         seed=seed,
     )
     write_splits(args.root, splits)
-    counts = ", ".join(f"{name} {len(ids)}" for name, ids in splits.items())
+    counts = ", ".join(f"{name} {len(members)}" for name, members in splits.items())
     print(f"{args.root}: {counts} (seed {seed})")
     return 0
 
@@ -87,7 +91,7 @@ def _masks(args: argparse.Namespace) -> int:
 
 def _stats(args: argparse.Namespace) -> int:
     read_info(args.root)
-    stats = dataset_stats(args.root, split=args.split)
+    stats = dataset_stats(args.root, split=args.split, status=args.status)
     stats["pos_weight"] = pos_weight(stats)
     if args.json:
         print(json.dumps(stats, indent=2))
@@ -103,6 +107,15 @@ def _stats(args: argparse.Namespace) -> int:
             f"{name:<12} {row['pixels']:>12} {row['frequency']:>10.4f} {row['images']:>8} {row['polygons']:>9} {w:>11.2f}"
         )
     return 0
+
+
+def _add_status_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--status",
+        action="append",
+        choices=REVIEW_STATES,
+        help="only images of this review status (gtd-annotate's flags.review; repeatable)",
+    )
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -149,6 +162,7 @@ def build_parser() -> argparse.ArgumentParser:
         default=None,
         help="split seed (default: a gtd-synth dataset's own seed, else 0)",
     )
+    _add_status_option(p)
     p.set_defaults(func=_split)
     p = sub.add_parser("masks", help="re-derive mask PNGs from the labelme labels")
     p.add_argument("root", type=Path)
@@ -158,6 +172,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("root", type=Path)
     p.add_argument("--split", default=None)
+    _add_status_option(p)
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
     p.set_defaults(func=_stats)
     return parser

@@ -220,7 +220,7 @@ def test_experiment_layout_shows_one_object_as_the_grasping_experiment_sees_it()
         EXPERIMENT_XY,
     )
     from sim_check import experiment
-    from sim_check import scene as trial
+    from sim_check.grasp import scene as trial
 
     cam = trial.trial_camera()
     target = np.asarray(EXPERIMENT_LOOKAT)

@@ -1,0 +1,132 @@
+"""The baseline planner of Veres et al. (2017), as the paper ran it: random normal sampling.
+
+Each attempt samples a random point of the object's surface with its normal, puts the palm (its
+contact point, the centre of the palm's contact surface: the site `palm_centre` of every hand) along
+the normal at 0.07 m from the surface with random jitter (+-3 cm along the normal, +-10 degrees about
+the palm's x and y axes, any angle about z) and tries the power grasp, up to 40 attempts. From that
+stand-off the hand approaches along the normal until it first touches the object (a guarded move:
+without it the Shadow hand's fingers, which curl in front of the palm, cannot reach an object 7 cm
+away and the baseline would close on air). Unlike ours it
+knows the object's geometry (the simulator's model), not the picture. Surface points come from rays
+cast at the object from random directions outside it; a ray that meets the table or misses is drawn
+again (those points cannot be reached by a hand), which does not count as an attempt. Every
+candidate is sampled on the freshly reset scene (the object at rest where the trial put it, the hand
+parked out of the way), never on the state a previous attempt left.
+
+It shares `sim_check.grasp.planner.search`, `execute` and the kinematic pre-filter (`TableFilter`: a pose
+whose palm would touch the table is skipped without an attempt) with ours: the same scene, attempt,
+budget and counting rule. What it does not get is ours' palm `shift` (the Shadow pre-shapes' 5 cm
+towards the fingers): that is part of our method, the baseline's palm contact point faces the
+surface point as Veres et al. place it.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Iterator
+
+import mujoco
+import numpy as np
+
+from sim_check.grasp.planner import (
+    AttemptConfig,
+    Grasp,
+    PlanResult,
+    TableFilter,
+    grasp_at,
+    palm_frame,
+    perturb,
+    search,
+)
+from sim_check.grasp.scene import TrialScene
+
+OFFSET = 0.07
+JITTER = 0.03
+TILT = math.radians(10)
+
+
+def sample_surface(
+    scene: TrialScene, rng: np.random.Generator, *, tries: int = 1000
+) -> tuple[np.ndarray, np.ndarray]:
+    """A random surface point of the object with its outward unit normal.
+
+    Args:
+        scene: the scene (its current state; call after `reset()`).
+        rng: random generator.
+        tries: rays to cast before giving up.
+
+    Returns:
+        point (3,), normal (3,) in world.
+
+    Raises:
+        RuntimeError: no ray hit the object (e.g. it is not in the scene).
+    """
+    m, d = scene.model, scene.data
+    centre = d.xipos[scene.object_body].copy()
+    obj = set(scene.object_geoms.tolist())
+    geomid = np.zeros(1, dtype=np.int32)
+    normal = np.zeros(3)
+    for _ in range(tries):
+        u = rng.normal(size=3)
+        u /= np.linalg.norm(u)
+        origin = centre + 0.5 * u
+        dist = mujoco.mj_ray(m, d, origin, -u, None, 1, -1, geomid, normal)
+        if dist >= 0 and int(geomid[0]) in obj:
+            return origin - dist * u, normal / np.linalg.norm(normal)
+    raise RuntimeError(f"no ray of {tries} hit the object")
+
+
+def baseline_candidates(scene: TrialScene, rng: np.random.Generator) -> Iterator[Grasp]:
+    """Random-normal grasps, forever: power pre-shape, palm along the normal at 0.07 m +- jitter.
+
+    Args:
+        scene: the scene; it is reset before every sample, so each candidate comes from the settled
+            start whatever the attempts in between did to the scene.
+        rng: random generator.
+    """
+    while True:
+        scene.reset()
+        point, normal = sample_surface(scene, rng)
+        rot = palm_frame(-normal)
+        base = grasp_at("power", point, rot, OFFSET, guarded=True)
+        yield perturb(
+            base,
+            point,
+            d=float(rng.uniform(-JITTER, JITTER)),
+            alpha=float(rng.uniform(-TILT, TILT)),
+            beta=float(rng.uniform(-TILT, TILT)),
+            gamma=float(rng.uniform(-math.pi, math.pi)),
+        )
+
+
+def plan_baseline(
+    scene: TrialScene,
+    *,
+    rng: np.random.Generator,
+    max_attempts: int = 40,
+    n_feasible: int = 1,
+    config: AttemptConfig | None = None,
+    clearance: float = 0.005,
+) -> PlanResult:
+    """The baseline's search on a scene.
+
+    Args:
+        scene: the trial scene (the same one ours plans in).
+        rng: random generator of the samples.
+        max_attempts: attempt budget (40, as ours).
+        n_feasible: feasible grasps to collect before stopping (ranked as ours).
+        config: attempt settings (the same as ours).
+        clearance: palm-table distance (m) of the shared pre-filter (the same as ours).
+    """
+    t0 = time.perf_counter()
+    return search(
+        scene,
+        baseline_candidates(scene, rng),
+        method="baseline",
+        max_attempts=max_attempts,
+        n_feasible=n_feasible,
+        config=config,
+        started=t0,
+        prefilter=TableFilter(scene, clearance=clearance),
+    )
