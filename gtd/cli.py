@@ -10,7 +10,15 @@ from pathlib import Path
 
 from gtd.coco import export_coco, import_coco
 from gtd.convert import import_labelme, rebuild_masks
-from gtd.dataset import Problem, list_ids, random_split, read_info, validate_dataset, write_splits
+from gtd.dataset import (
+    Problem,
+    list_ids,
+    random_split,
+    read_info,
+    split_seed,
+    validate_dataset,
+    write_splits,
+)
 from gtd.errors import DatasetError, report_error
 from gtd.io import BYTES_PER_PIXEL, DEFAULT_MAX_PIXELS, set_max_pixels
 from gtd.review import REVIEW_STATES, filter_by_status
@@ -62,15 +70,20 @@ def _export_coco(args: argparse.Namespace) -> int:
 
 
 def _split(args: argparse.Namespace) -> int:
-    read_info(args.root)
+    info = read_info(args.root)
+    seed = split_seed(info) if args.seed is None else args.seed
     ids = list_ids(args.root)
     if args.status:
         ids = filter_by_status(args.root, ids, args.status)
-    splits = random_split(ids, test_fraction=args.test_fraction, seed=args.seed)
-    write_splits(args.root, splits)
-    print(
-        f"{args.root}: train {len(splits['train'])}, test {len(splits['test'])} (seed {args.seed})"
+    splits = random_split(
+        ids,
+        test_fraction=args.test_fraction,
+        val_fraction=args.val_fraction,
+        seed=seed,
     )
+    write_splits(args.root, splits)
+    counts = ", ".join(f"{name} {len(members)}" for name, members in splits.items())
+    print(f"{args.root}: {counts} (seed {seed})")
     return 0
 
 
@@ -168,10 +181,23 @@ def build_parser() -> argparse.ArgumentParser:
         help="one exact compressed-RLE annotation per image and type instead of polygons",
     )
     p.set_defaults(func=_export_coco)
-    p = sub.add_parser("split", help="seeded random train/test split")
+    p = sub.add_parser(
+        "split",
+        help="seeded random train/val/test split (rewrites splits/*.txt; after gtd-synth --shard)",
+    )
     p.add_argument("root", type=Path)
-    p.add_argument("--test-fraction", type=float, default=0.1)
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument(
+        "--test-fraction", type=float, default=0.1, help="share of images in test (default 0.1)"
+    )
+    p.add_argument(
+        "--val-fraction", type=float, default=0.1, help="share of images in val (default 0.1)"
+    )
+    p.add_argument(
+        "--seed",
+        type=int,
+        default=None,
+        help="split seed (default: a gtd-synth dataset's own seed, else 0)",
+    )
     _add_status_option(p)
     p.set_defaults(func=_split)
     p = sub.add_parser(

@@ -63,6 +63,7 @@ def make_tiny_dataset(
 
 MASK_TRAIN_IDS = [f"tr{i}" for i in range(5)]
 MASK_TEST_IDS = ["te0", "te1", "te2"]
+MASK_VAL_IDS = ["va0", "va1", "va2", "va3"]
 
 
 def _mask_sample(
@@ -85,14 +86,14 @@ def _mask_sample(
 
 
 def make_mask_dataset(root: Path, *, seed: int = 0, odd_size_test: bool = True) -> Path:
-    """Write a tiny dataset: 5 train and 3 test images of 12x16 (one test image 10x14)."""
+    """Write a tiny dataset: 5 train, 4 val and 3 test images of 12x16 (one test image 10x14)."""
     rng = np.random.default_rng(seed)
     create_dataset(root, DatasetInfo(name="tiny"))
-    for sid in MASK_TRAIN_IDS + MASK_TEST_IDS:
+    for sid in MASK_TRAIN_IDS + MASK_TEST_IDS + MASK_VAL_IDS:
         h, w = (10, 14) if (odd_size_test and sid == "te2") else (12, 16)
         image, masks, ignore = _mask_sample(rng, h, w)
         write_sample(root, sid, image=image, masks=masks, ignore=ignore)
-    write_splits(root, {"train": MASK_TRAIN_IDS, "test": MASK_TEST_IDS})
+    write_splits(root, {"train": MASK_TRAIN_IDS, "val": MASK_VAL_IDS, "test": MASK_TEST_IDS})
     return root
 
 

@@ -206,3 +206,44 @@ def test_config_is_validated():
         SceneConfig(min_objects=3, max_objects=2)
     with pytest.raises(ValueError, match="too small"):
         SceneConfig(width=4)
+
+
+def test_experiment_layout_shows_one_object_as_the_grasping_experiment_sees_it():
+    """The "experiment" layout's constants are those of sim_check's trial scene, and its scenes hold
+    one standing object near the centre, seen from around the experiment's camera."""
+    from gtd.objects import YCB6
+    from gtd.synthetic_scene import (
+        EXPERIMENT_DISTANCE,
+        EXPERIMENT_ELEVATION,
+        EXPERIMENT_LOOKAT,
+        EXPERIMENT_TABLE_HALF,
+        EXPERIMENT_XY,
+    )
+    from sim_check import experiment
+    from sim_check.grasp import scene as trial
+
+    cam = trial.trial_camera()
+    target = np.asarray(EXPERIMENT_LOOKAT)
+    ref_pos, ref_forward = np.asarray(cam.pos), np.asarray(cam.forward)
+    assert np.linalg.norm(ref_pos - target) == pytest.approx(EXPERIMENT_DISTANCE)
+    assert np.degrees(np.arcsin(-ref_forward[2])) == pytest.approx(EXPERIMENT_ELEVATION)
+    assert np.cross(ref_forward, target - ref_pos) == pytest.approx(np.zeros(3), abs=1e-9)
+    assert trial.TABLE_HALF[:2] == EXPERIMENT_TABLE_HALF and cam.fovy == SceneConfig().fovy
+    xy, _ = experiment.placement(0, "banana", 3)
+    assert max(map(abs, xy)) <= EXPERIMENT_XY
+    config = SceneConfig(width=64, height=48, objects=YCB6, layout="experiment")
+    assert config.to_dict()["layout"] == "experiment" and "layout" not in SceneConfig().to_dict()
+    seen = set()
+    for i in range(40):
+        scene = sample_scene(sample_rng(5, i), config)
+        assert len(scene.placements) == 1 and not scene.distractors
+        (p,) = scene.placements
+        seen.add(p.object)
+        assert max(abs(p.pos[0]), abs(p.pos[1])) <= EXPERIMENT_XY + 0.02
+        assert p.quat[1] == p.quat[2] == 0.0  # standing: a turn about z only
+        assert np.linalg.norm(np.asarray(scene.camera.pos) - ref_pos) < 0.12
+        angle = np.degrees(np.arccos(np.clip(np.dot(scene.camera.forward, ref_forward), -1, 1)))
+        assert angle < 16
+    assert seen == set(YCB6)
+    with pytest.raises(ValueError, match="layout 'shelf'"):
+        SceneConfig(layout="shelf")
