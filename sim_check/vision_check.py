@@ -5,11 +5,16 @@ For each frame: one VOCUS2 saliency map gives the ROI both analyses share; s* an
 model's maps (`models.Predictor`, at its training size) and from the oracle's; p' is each point
 back-projected on the depth frame. `gtd-sim-check --vision-only` writes `vision.csv`:
 
-    object, trial, grasp_type, oracle_grasp_type, point_error_mm, roi_on_object
+    object, trial, grasp_type, oracle_grasp_type, oracle_tied_types, point_error_mm, roi_on_object
 
 `point_error_mm`: 3D distance between the model's p' and the oracle's (empty where the depth at
 either point is unknown); `roi_on_object`: 1 when the ROI holds at least half of the object's
-visible pixels. The summary is s* agreement, the median point error and the ROI hit rate.
+visible pixels; `oracle_tied_types`: every type whose oracle score equals the best one ("|"-joined).
+Some parts carry two types on exactly the same pixels (the apple's and the orange's bodies are
+power and precision), so the oracle's scores tie and its s* is only the lower index: s* agreement
+counts the model as agreeing when its s* is any of the oracle's tied types (`agreement`), and
+`agreement_strict` requires the oracle's tie-break too. The summary is s* agreement, the median
+point error and the ROI hit rate.
 """
 
 from __future__ import annotations
@@ -38,9 +43,12 @@ VISION_FIELDS = (
     "trial",
     "grasp_type",
     "oracle_grasp_type",
+    "oracle_tied_types",
     "point_error_mm",
     "roi_on_object",
 )
+TIE_TOLERANCE = 1e-6
+"""Oracle scores (mean ground-truth maps in the ROI) this close to the best one are a tie."""
 ROI_HIT_FRACTION = 0.5
 """The ROI is "on the object" when it holds at least this fraction of the object's visible pixels."""
 Placement = Callable[[int, str, int], tuple[tuple[float, float], float]]
@@ -58,14 +66,23 @@ def oracle_omega(
     return analyze_image(frame["image"], probs=probs, saliency=saliency, mode=mode).omegas[0]  # type: ignore[arg-type]
 
 
+def tied_types(omega: Omega) -> tuple[str, ...]:
+    """The grasp types whose ROI score ties with s*'s (s* first)."""
+    from gtd.taxonomy import GRASP_TYPES
+
+    best = omega.scores[omega.grasp_index]
+    tied = [t for t, s in zip(GRASP_TYPES, omega.scores, strict=True) if best - s <= TIE_TOLERANCE]
+    return (omega.grasp_type, *(t for t in tied if t != omega.grasp_type))
+
+
 def compare_frame(
     frame: dict[str, np.ndarray], scene: TrialScene, predictor: Predictor, *, mode: str = "fast"
 ) -> dict[str, Any]:
     """The model's Ω against the oracle's on one frame (same ROI).
 
     Returns:
-        {"grasp_type", "oracle_grasp_type", "point_error_mm" (float, nan if depth is unknown at
-        a point), "roi_on_object" (0/1), "model": Ω, "oracle": Ω}.
+        {"grasp_type", "oracle_grasp_type", "oracle_tied_types" (tuple), "point_error_mm" (float,
+        nan if depth is unknown at a point), "roi_on_object" (0/1), "model": Ω, "oracle": Ω}.
     """
     from sim_check.vision.analysis import analyze_image
     from sim_check.vision.saliency import saliency_map
@@ -84,6 +101,7 @@ def compare_frame(
     return {
         "grasp_type": ours.grasp_type,
         "oracle_grasp_type": truth.grasp_type,
+        "oracle_tied_types": tied_types(truth),
         "point_error_mm": error,
         "roi_on_object": int(total > 0 and inside >= ROI_HIT_FRACTION * total),
         "model": ours,
@@ -121,6 +139,7 @@ def vision_trial(
         "trial": trial,
         "grasp_type": result["grasp_type"],
         "oracle_grasp_type": result["oracle_grasp_type"],
+        "oracle_tied_types": "|".join(result["oracle_tied_types"]),
         "point_error_mm": round(err, 2) if math.isfinite(err) else "",
         "roi_on_object": result["roi_on_object"],
     }
@@ -130,9 +149,15 @@ def vision_summary(rows: Sequence[dict[str, Any]]) -> dict[str, Any]:
     """s* agreement, median point error (mm, over frames where it is known) and ROI hit rate."""
     n = len(rows)
     errors = [float(r["point_error_mm"]) for r in rows if r["point_error_mm"] not in ("", None)]
+
+    def agrees(r: dict[str, Any]) -> bool:
+        tied = str(r.get("oracle_tied_types") or r["oracle_grasp_type"]).split("|")
+        return r["grasp_type"] in tied
+
     return {
         "frames": n,
-        "agreement": sum(r["grasp_type"] == r["oracle_grasp_type"] for r in rows) / n
+        "agreement": sum(agrees(r) for r in rows) / n if n else math.nan,
+        "agreement_strict": sum(r["grasp_type"] == r["oracle_grasp_type"] for r in rows) / n
         if n
         else math.nan,
         "median_point_error_mm": float(np.median(errors)) if errors else math.nan,
@@ -144,7 +169,8 @@ def vision_summary(rows: Sequence[dict[str, Any]]) -> dict[str, Any]:
 def summary_line(summary: dict[str, Any]) -> str:
     """One line: s* agreement, median point error, ROI hit rate."""
     return (
-        f"vision on {summary['frames']} frames: s* agreement {100 * summary['agreement']:.1f} %, "
+        f"vision on {summary['frames']} frames: s* agreement {100 * summary['agreement']:.1f} % "
+        f"({100 * summary['agreement_strict']:.1f} % with the oracle's tie-break), "
         f"median point error {summary['median_point_error_mm']:.1f} mm "
         f"({100 * summary['within_20mm']:.1f} % within 20 mm), "
         f"ROI hit rate {100 * summary['roi_hit_rate']:.1f} %"

@@ -75,6 +75,32 @@ def test_the_oracle_against_itself_and_against_a_wrong_model(frame_and_scene: An
     assert far["point_error_mm"] > 20
 
 
+def test_a_model_choosing_either_of_the_oracles_tied_types_agrees() -> None:
+    from sim_check.grasp.hands import get_hand
+    from sim_check.grasp.scene import TrialRenderer, TrialScene, oracle_masks, trial_camera
+
+    # the apple's body carries power and precision on the same pixels: the oracle's scores tie
+    scene = TrialScene(
+        get_hand("gripper"), OBJECTS["apple"], camera=trial_camera(width=320, height=240)
+    )
+    renderer = TrialRenderer(scene)
+    try:
+        scene.reset()
+        frame = renderer.render()
+    finally:
+        renderer.close()
+    truth = oracle_masks(frame["geom"], scene).astype(np.float32)
+    precision_only = truth.copy()
+    precision_only[2] = 0.0  # the model sees precision where the labels say power and precision
+    result = compare_frame(frame, scene, _Stub(precision_only))  # type: ignore[arg-type]
+    assert result["oracle_grasp_type"] == "power"
+    assert result["oracle_tied_types"] == ("power", "precision")
+    assert result["grasp_type"] == "precision"
+    row = {**result, "oracle_tied_types": "|".join(result["oracle_tied_types"])}
+    s = vision_summary([row])
+    assert s["agreement"] == 1.0 and s["agreement_strict"] == 0.0
+
+
 def test_summary_counts() -> None:
     rows = [
         {
@@ -98,6 +124,11 @@ def test_summary_counts() -> None:
     ]
     s = vision_summary(rows)
     assert s["frames"] == 3 and s["agreement"] == pytest.approx(2 / 3)
+    assert s["agreement_strict"] == pytest.approx(2 / 3)
+    # the second frame's oracle had pinch tied with power: pinch agrees, but not strictly
+    rows[1]["oracle_tied_types"] = "power|pinch"
+    s = vision_summary(rows)
+    assert s["agreement"] == 1.0 and s["agreement_strict"] == pytest.approx(2 / 3)
     assert s["median_point_error_mm"] == pytest.approx(17.5)
     assert s["within_20mm"] == pytest.approx(1 / 3) and s["roi_hit_rate"] == pytest.approx(2 / 3)
 
