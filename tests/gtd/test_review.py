@@ -82,8 +82,8 @@ def test_cli_split_and_stats_keep_only_accepted(
     reviewed: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     assert main(["split", str(reviewed), "--status", "accepted", "--test-fraction", "0.25"]) == 0
-    train, test = read_split(reviewed, "train"), read_split(reviewed, "test")
-    assert sorted(train + test) == ["s0", "s1", "s2", "s3"] and len(test) == 1
+    train, val, test = (read_split(reviewed, name) for name in ("train", "val", "test"))
+    assert sorted(train + val + test) == ["s0", "s1", "s2", "s3"] and len(test) == 1
     capsys.readouterr()
     assert main(["stats", str(reviewed), "--status", "accepted", "--json"]) == 0
     stats = json.loads(capsys.readouterr().out)
