@@ -57,6 +57,7 @@ import numpy as np
 from annotate import assist
 from gtd import dataset as gtd_dataset
 from gtd import labelme, review
+from gtd.errors import report_error
 from gtd.io import DatasetError, encode_png, read_image, read_raw
 from gtd.masks import masks_to_polygons, pack_masks
 from gtd.taxonomy import GRASP_TYPES, IGNORE_BIT, TAXONOMY
@@ -1474,9 +1475,8 @@ def main(argv: list[str] | None = None) -> int:
             allow_origins=allowed,
             quiet=not args.verbose,
         )
-    except (DatasetError, OSError, ValueError) as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
+    except (ValueError, OSError) as e:  # GtdError is a ValueError
+        return report_error(e)
     host, port = str(server.server_address[0]), int(server.server_address[1])
     shown = f"[{host}]" if ":" in host else host
     if not _is_loopback(args.host):

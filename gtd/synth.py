@@ -3,9 +3,14 @@
 Each sample `i` of a dataset made with `seed` comes from `gtd.synthetic_scene.sample_rng(seed, i)` alone, so
 re-running, resuming or changing the number of workers writes byte-identical files. A sample is
 complete once its image exists (`gtd.dataset.write_sample` writes it last); a re-run renders only
-the missing ones, then rewrites the train/test split over all samples.
+the missing ones, then rewrites the train/val/test splits over all samples.
+
+`--shard I/N` renders only the indices that are I modulo N, so N processes or machines can write
+into one folder; `gtd-data split ROOT` then writes the splits of the union, byte-identical to a
+one-process run.
 
     gtd-synth --out data/synth --n 2000 --seed 0 --workers 2 --size 640x480 --preview
+    gtd-synth --out /shared/synth --n 100000 --shard 3/16     # one of 16 array jobs
 """
 
 from __future__ import annotations
@@ -15,7 +20,7 @@ import multiprocessing
 import os
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -24,6 +29,7 @@ import cv2
 import numpy as np
 
 from gtd.dataset import (
+    SPLITS,
     DatasetInfo,
     create_dataset,
     list_ids,
@@ -33,13 +39,16 @@ from gtd.dataset import (
     write_sample,
     write_splits,
 )
+from gtd.errors import report_error
 from gtd.io import DatasetError, write_png
 from gtd.labelme import labelme_from_masks
 from gtd.masks import overlay_masks
 from gtd.objects import HOUSEHOLD, OBJECTS, YCB6
 from gtd.offscreen import RenderError, gl_backend
+from gtd.shard import Shard, parse_shard
+from gtd.sizes import size_type
 from gtd.synthetic_render import SyntheticRenderer
-from gtd.synthetic_scene import SceneConfig, intrinsics, scene_record
+from gtd.synthetic_scene import LAYOUTS, SceneConfig, intrinsics, scene_record
 from gtd.taxonomy import COLOURS, GRASP_TYPES
 
 SYNTH_VERSION = 1
@@ -181,8 +190,14 @@ def synthesize(
     progress: bool = True,
     preview: bool = False,
     test_fraction: float = 0.1,
+    val_fraction: float = 0.1,
+    shard: Shard | None = None,
 ) -> SynthStats:
     """Render samples 0..n-1 that are not complete yet, then write the splits (and a preview).
+
+    With a `shard` I/N other than the whole job, only the indices that are I modulo N are
+    rendered, and neither splits nor preview are written: run `gtd-data split ROOT` once every
+    shard has finished.
 
     Args:
         root: dataset folder (created if missing).
@@ -192,7 +207,9 @@ def synthesize(
         workers: rendering processes; 1 renders in this process.
         progress: show a tqdm progress bar.
         preview: write `ROOT/preview.png`, a contact sheet of the first samples with masks overlaid.
-        test_fraction: share of the seeded random test split (the paper's 10 %).
+        test_fraction: share of the images in the seeded random test split (the paper's 10 %).
+        val_fraction: share of the images in the val split (model selection).
+        shard: the part of the indices this call renders (default: all).
 
     Raises:
         DatasetError: `root` holds a dataset made with other settings.
@@ -201,11 +218,15 @@ def synthesize(
     from tqdm import tqdm
 
     config = config or SceneConfig()
+    shard = shard or Shard()
     if n < 0 or workers < 1:
         raise ValueError(f"need n >= 0 and workers >= 1, got n={n}, workers={workers}")
+    # fail before rendering on fractions the split would refuse
+    random_split([], test_fraction=test_fraction, val_fraction=val_fraction)
     root = prepare_dataset(root, seed=seed, config=config)
-    _remove_stale_temporaries(root)
-    todo = [i for i in range(n) if not is_complete(root, i)]
+    _remove_stale_temporaries(root, shard)
+    mine = shard.select(range(n))
+    todo = [i for i in mine if not is_complete(root, i)]
     totals = np.zeros(3)
     start = time.perf_counter()
     bar = tqdm(
@@ -236,19 +257,26 @@ def synthesize(
                 os.environ.pop("LP_NUM_THREADS", None)
     bar.close()
     seconds = time.perf_counter() - start
-    ids = list_ids(root)
-    write_splits(root, random_split(ids, test_fraction=test_fraction, seed=seed))
-    if preview and ids:
-        write_png(root / "preview.png", contact_sheet(root, ids[:8]))
-    return SynthStats(root, len(todo), n - len(todo), seconds, *(float(t) for t in totals))
+    if shard.whole:
+        ids = list_ids(root)
+        splits = random_split(
+            ids, test_fraction=test_fraction, val_fraction=val_fraction, seed=seed
+        )
+        write_splits(root, splits)
+        if preview and ids:
+            write_png(root / "preview.png", contact_sheet(root, ids[:8]))
+    return SynthStats(root, len(todo), len(mine) - len(todo), seconds, *(float(t) for t in totals))
 
 
-def _remove_stale_temporaries(root: Path) -> None:
-    """Delete temporary files an interrupted run left behind (`gtd.io`'s atomic writes name them
-    `.NAME.*.tmp`); complete files are never touched."""
+def _remove_stale_temporaries(root: Path, shard: Shard) -> None:
+    """Delete temporary files an interrupted run of this shard left behind (`gtd.io`'s atomic
+    writes name them `.ID.EXT.*.tmp`); complete files, and other shards' files in flight, are
+    never touched."""
     for sub in ("images", "depth", "labels", "masks"):
         for p in (root / sub).glob(".*.tmp"):
-            p.unlink(missing_ok=True)
+            stem = p.name[1:].split(".", 1)[0]
+            if not stem.isdigit() or shard.owns(int(stem)):
+                p.unlink(missing_ok=True)
 
 
 def contact_sheet(
@@ -294,7 +322,9 @@ def ensure_synthetic(
     *,
     n: int = 200,
     seed: int = 0,
-    size: tuple[int, int] = (160, 120),
+    size: tuple[int, int] = (120, 160),
+    scene: Mapping[str, Any] | None = None,
+    workers: int = 1,
 ) -> Path:
     """Return a synthetic dataset at `root` with samples 0..n-1, rendering only what is missing.
 
@@ -302,33 +332,43 @@ def ensure_synthetic(
         root: dataset folder.
         n: number of samples.
         seed: dataset seed.
-        size: (width, height) of the images.
+        size: (height, width) of the images.
+        scene: more `SceneConfig` fields (e.g. {"objects": ["ycb"], "layout": "experiment",
+            "max_distractors": 0}); object groups (all, household, ycb) are expanded.
+        workers: rendering processes (the files do not depend on it).
 
     Raises:
         DatasetError: `root` holds a dataset made with other settings.
         RenderError: offscreen rendering is unavailable.
+        ValueError: unknown or invalid scene fields.
     """
     root = Path(root)
-    config = SceneConfig(width=size[0], height=size[1])
-    complete = (root / "splits" / "train.txt").is_file() and all(
+    config = scene_config(size, scene)
+    complete = all((root / "splits" / f"{name}.txt").is_file() for name in SPLITS) and all(
         is_complete(root, i) for i in range(n)
     )
     if complete:
         prepare_dataset(root, seed=seed, config=config)  # still refuse a dataset made otherwise
         return root
-    synthesize(root, n=n, seed=seed, config=config, workers=1, progress=False)
+    synthesize(root, n=n, seed=seed, config=config, workers=workers, progress=False)
     return root
 
 
-def parse_size(text: str) -> tuple[int, int]:
-    """Parse "WIDTHxHEIGHT" (e.g. "640x480") into (width, height)."""
-    try:
-        w, h = (int(v) for v in text.lower().split("x"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"size must look like 640x480, got {text!r}") from None
-    if w < 8 or h < 8:
-        raise argparse.ArgumentTypeError(f"size {text!r} is too small (at least 8x8)")
-    return w, h
+def scene_config(size: tuple[int, int], scene: Mapping[str, Any] | None = None) -> SceneConfig:
+    """`SceneConfig` of (height, width) `size` and the fields in `scene` (object groups expanded).
+
+    Raises:
+        ValueError: an unknown field or value, naming it.
+    """
+    fields = dict(scene or {})
+    known = set(SceneConfig.__dataclass_fields__) - {"width", "height"}
+    unknown = sorted(set(fields) - known)
+    if unknown:
+        raise ValueError(f"unknown scene option(s) {unknown}; known: {', '.join(sorted(known))}")
+    if "objects" in fields:
+        objects = fields["objects"]
+        fields["objects"] = parse_objects([objects] if isinstance(objects, str) else objects)
+    return SceneConfig(height=size[0], width=size[1], **fields)
 
 
 def parse_objects(names: Sequence[str]) -> tuple[str, ...]:
@@ -356,7 +396,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0, help="dataset seed (default 0)")
     p.add_argument("--workers", type=int, default=1, help="rendering processes (default 1)")
     p.add_argument(
-        "--size", type=parse_size, default=(640, 480), help="WIDTHxHEIGHT (default 640x480)"
+        "--size",
+        type=size_type(minimum=8),
+        default=(480, 640),
+        help="WIDTHxHEIGHT (default 640x480)",
     )
     p.add_argument(
         "--objects",
@@ -375,6 +418,33 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="P",
         help="share of images with cast shadows (default 0.5; each costs an extra render pass)",
     )
+    p.add_argument(
+        "--layout",
+        choices=LAYOUTS,
+        default="tabletop",
+        help="tabletop (default: clutter from any view) or experiment (one object, the grasping "
+        "experiment's table and camera, varied)",
+    )
+    p.add_argument(
+        "--test-fraction",
+        type=float,
+        default=0.1,
+        help="share of the images in splits/test.txt (default 0.1)",
+    )
+    p.add_argument(
+        "--val-fraction",
+        type=float,
+        default=0.1,
+        help="share of the images in splits/val.txt (default 0.1; model selection)",
+    )
+    p.add_argument(
+        "--shard",
+        type=parse_shard,
+        default=Shard(),
+        metavar="I/N",
+        help="render only the indices that are I modulo N (N processes or machines, one --out); "
+        "no splits are written: run `gtd-data split ROOT` once all shards are done",
+    )
     p.add_argument("--preview", action="store_true", help="write ROOT/preview.png, a contact sheet")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     return p
@@ -385,12 +455,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         config = SceneConfig(
-            width=args.size[0],
-            height=args.size[1],
+            height=args.size[0],
+            width=args.size[1],
             objects=parse_objects(args.objects),
             max_objects=args.max_objects,
             max_distractors=args.max_distractors,
             shadow_probability=args.shadows,
+            layout=args.layout,
         )
         stats = synthesize(
             args.out,
@@ -400,10 +471,12 @@ def main(argv: Sequence[str] | None = None) -> int:
             workers=args.workers,
             progress=not args.quiet,
             preview=args.preview,
+            test_fraction=args.test_fraction,
+            val_fraction=args.val_fraction,
+            shard=args.shard,
         )
-    except (DatasetError, RenderError, ValueError) as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
+    except (ValueError, OSError, RenderError) as e:  # GtdError is a ValueError
+        return report_error(e)
     except KeyboardInterrupt:
         print("interrupted; re-run the same command to continue", file=sys.stderr)
         return 130
@@ -417,7 +490,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         )
     else:
         print()
-    if args.preview:
+    if not args.shard.whole:
+        print(
+            f"shard {args.shard}: no splits written; once all {args.shard.count} shards are done, "
+            f"run `gtd-data split {stats.root}`"
+            + (f" with --test-fraction {args.test_fraction}" if args.test_fraction != 0.1 else "")
+            + (f" --val-fraction {args.val_fraction}" if args.val_fraction != 0.1 else "")
+        )
+    elif args.preview:
         print(f"preview: {stats.root / 'preview.png'}")
     return 0
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import re
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -18,6 +19,7 @@ from gtd.io import write_png
 from gtd.masks import pack_masks
 from tests.tiny_data import MASK_TEST_IDS as TEST_IDS
 from tests.tiny_data import MASK_TRAIN_IDS as TRAIN_IDS
+from tests.tiny_data import MASK_VAL_IDS as VAL_IDS
 
 
 def _noisy_probs(masks: np.ndarray, rng: np.random.Generator) -> np.ndarray:
@@ -120,7 +122,7 @@ def test_two_prediction_folders_png_and_npy_are_compared(tiny_dataset, tmp_path)
 
 def test_auto_thresholds_maximise_iou_on_the_validation_split(tiny_dataset, tmp_path):
     preds = tmp_path / "preds"
-    _write_npy(preds, tiny_dataset, TRAIN_IDS + TEST_IDS)
+    _write_npy(preds, tiny_dataset, TRAIN_IDS + VAL_IDS + TEST_IDS)
     out = tmp_path / "out"
     rc = _run(
         "--predictions",
@@ -135,7 +137,7 @@ def test_auto_thresholds_maximise_iou_on_the_validation_split(tiny_dataset, tmp_
     assert rc == 0
     doc = json.loads((out / "metrics.json").read_text())
     sweep = ThresholdSweep()
-    for sid in TRAIN_IDS:
+    for sid in VAL_IDS:  # the default --val-split
         s = read_sample(tiny_dataset, sid)
         sweep.update(
             torch.from_numpy(np.load(preds / f"{sid}.npy"))[None],
@@ -145,8 +147,10 @@ def test_auto_thresholds_maximise_iou_on_the_validation_split(tiny_dataset, tmp_
     expected_thr, _ = sweep.best_thresholds()
     got = [doc["per_class"][t]["threshold"] for t in doc["per_class"]]
     np.testing.assert_allclose(got, expected_thr)
-    assert all(0.3 <= t <= 0.45 for t in got[:5]) and got[5] == 0.5
-    assert doc["run"]["threshold_selection"]["num_images"] == len(TRAIN_IDS)
+    assert all(0.3 <= t < 0.5 for t in got[:5]) and got[5] == 0.5, got
+    assert doc["run"]["threshold_selection"]["num_images"] == len(VAL_IDS)
+    assert doc["run"]["threshold_selection"]["split"] == "val"
+    assert doc["split"] == "test" and doc["run"]["split"] == "test"
     exp = _expected(tiny_dataset, preds, TEST_IDS, thresholds=expected_thr)
     assert doc["mean_iou"] == pytest.approx(exp["mean_iou"])
     assert doc["mean_iou"] > _expected(tiny_dataset, preds, TEST_IDS)["mean_iou"]
@@ -168,6 +172,20 @@ def test_auto_thresholds_maximise_iou_on_the_validation_split(tiny_dataset, tmp_
     assert json.loads((out2 / "metrics.json").read_text())["mean_iou"] == pytest.approx(
         doc["mean_iou"]
     )
+
+
+def test_auto_thresholds_on_a_dataset_without_val_say_how_to_add_it(tiny_dataset, tmp_path, capsys):
+    old = tmp_path / "old"
+    shutil.copytree(tiny_dataset, old)
+    (old / "splits" / "val.txt").unlink()  # as written before val existed
+    preds = tmp_path / "preds"
+    _write_npy(preds, old, TRAIN_IDS + TEST_IDS)
+    args = ("--predictions", str(preds), "--data", str(old), "--out", str(tmp_path / "o"))
+    assert _run(*args, "--thresholds", "auto") != 0
+    err = capsys.readouterr().err
+    assert "--thresholds auto tunes on split 'val'" in err
+    assert "only train/test" in err and f"gtd-data split {old}" in err
+    assert _run(*args) == 0  # fixed thresholds need no val split
 
 
 @pytest.mark.parametrize(
@@ -223,7 +241,7 @@ def test_missing_predictions_are_counted(tiny_dataset, tmp_path, capsys):
     _write_npy(preds, tiny_dataset, TEST_IDS[:1])
     assert (
         _run("--predictions", str(preds), "--data", str(tiny_dataset), "--out", str(tmp_path / "o"))
-        == 1
+        == 2
     )
     err = _error(capsys)
     assert "error:" in err and "no prediction" in err and "2 of 3" in err
@@ -244,7 +262,7 @@ def test_bad_prediction_files_name_the_file(tiny_dataset, tmp_path, capsys, bad,
     np.save(preds / "te0.npy", bad)
     assert (
         _run("--predictions", str(preds), "--data", str(tiny_dataset), "--out", str(tmp_path / "o"))
-        == 1
+        == 2
     )
     err = _error(capsys)
     assert "te0.npy" in err
@@ -257,33 +275,33 @@ def test_empty_split_is_a_clear_error(tiny_dataset, tmp_path, capsys):
     preds.mkdir()
     assert (
         _run("--predictions", str(preds), "--data", str(tiny_dataset), "--out", str(tmp_path / "o"))
-        == 1
+        == 2
     )
     err = _error(capsys)
     assert "test.txt" in err and "no images" in err
 
 
 def test_usage_errors(tiny_dataset, tmp_path, capsys):
-    assert _run("--data", str(tiny_dataset)) == 1
+    assert _run("--data", str(tiny_dataset)) == 2
     assert "at least one --checkpoint or --predictions" in _error(capsys)
     assert (
-        _run("--predictions", str(tmp_path), "--data", str(tiny_dataset), "--write-thresholds") == 1
+        _run("--predictions", str(tmp_path), "--data", str(tiny_dataset), "--write-thresholds") == 2
     )
     assert "--write-thresholds needs a --checkpoint" in _error(capsys)
-    assert _run("--predictions", str(tmp_path / "nope"), "--data", str(tiny_dataset)) == 1
+    assert _run("--predictions", str(tmp_path / "nope"), "--data", str(tiny_dataset)) == 2
     assert "predictions folder not found" in _error(capsys)
     assert (
-        _run("--predictions", str(tmp_path), "--data", str(tiny_dataset), "--thresholds", "2") == 1
+        _run("--predictions", str(tmp_path), "--data", str(tiny_dataset), "--thresholds", "2") == 2
     )
     assert "[0, 1]" in _error(capsys)
     assert (
         _run("--predictions", str(tmp_path), "--data", str(tiny_dataset), "--thresholds", "x.json")
-        == 1
+        == 2
     )
     assert "not 'checkpoint', 'auto'" in _error(capsys)
     assert _run("--predictions", str(tmp_path), "--data", str(tiny_dataset), "--size", "big") == 2
-    assert "HxW" in capsys.readouterr().err
-    assert _run("--predictions", str(tmp_path), "--data", str(tmp_path / "none")) == 1
+    assert "WIDTHxHEIGHT" in capsys.readouterr().err
+    assert _run("--predictions", str(tmp_path), "--data", str(tmp_path / "none")) == 2
     assert "dataset.yaml" in _error(capsys)
 
 
@@ -418,8 +436,8 @@ def test_checkpoints_and_predictions_side_by_side_and_bad_checkpoint(
     }
     junk = tmp_path / "junk.pt"
     junk.write_bytes(b"nope")
-    assert _run("--checkpoint", str(junk), "--data", str(tiny_dataset), "--out", str(out)) == 1
+    assert _run("--checkpoint", str(junk), "--data", str(tiny_dataset), "--out", str(out)) == 2
     err = _error(capsys)
     assert "error:" in err and "junk.pt" in err
-    assert _run("--checkpoint", str(tmp_path / "missing.pt"), "--data", str(tiny_dataset)) == 1
+    assert _run("--checkpoint", str(tmp_path / "missing.pt"), "--data", str(tiny_dataset)) == 2
     assert "missing.pt" in _error(capsys)

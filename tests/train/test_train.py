@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -12,12 +13,15 @@ import pytest
 import torch
 
 from gtd.config import ConfigError, load_config
+from gtd.dataset import list_ids, random_split, read_split, write_splits
+from gtd.objects import YCB6
 from tests.tiny_data import make_tiny_dataset
 from train.config import NAMED_CONFIGS, TrainConfig
 from train.train import TrainingError, lr_factor, main, multilabel_loss, run, train_one_epoch
 
 TINY = [
     "model.name=lraspp_mobilenet_v3",
+    "model.weights=null",  # the default recipe starts from ImageNet MobileNetV2 weights
     "data.size=[48,64]",
     "data.workers=0",
     "data.jitter=0",
@@ -31,7 +35,24 @@ TINY = [
 
 @pytest.fixture(scope="module")
 def tiny_root(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return make_tiny_dataset(tmp_path_factory.mktemp("data") / "tiny", n=8)
+    root = make_tiny_dataset(tmp_path_factory.mktemp("data") / "tiny", n=8)
+    ids = list_ids(root)  # 4 train, 2 val, 2 test
+    write_splits(root, random_split(ids, test_fraction=0.25, val_fraction=0.25, seed=0))
+    return root
+
+
+def _meter_on(root: Path, split: str, model: torch.nn.Module) -> dict:
+    from eval.metrics import MultiLabelMeter
+    from gtd.data import GTDSegmentation
+    from gtd.transforms import eval_transforms
+
+    model.eval()
+    meter = MultiLabelMeter(6, thresholds=0.5)
+    for item in GTDSegmentation(root, split=split, transforms=eval_transforms((48, 64))):
+        with torch.no_grad():
+            probs = torch.sigmoid(model(item["image"][None]))
+        meter.update(probs, item["masks"][None] > 0.5, item["ignore"][None])
+    return meter.compute()
 
 
 def _cfg(root: Path, out: Path, *extra: str) -> TrainConfig:
@@ -61,6 +82,43 @@ def test_two_epochs_lower_the_loss_and_write_checkpoints(tiny_root: Path, tmp_pa
         "tripod",
     }
     assert list((out / "tb").iterdir())
+
+
+def test_best_is_selected_on_val_and_reported_on_test(tiny_root: Path, tmp_path: Path) -> None:
+    """best.pt is the epoch with the best val IoU; test_metrics.json is best.pt on test, once."""
+    from models import load_checkpoint
+
+    out = tmp_path / "run"
+    result = run(_cfg(tiny_root, out, "epochs=3"), config_name="test")
+    val = json.loads((out / "metrics.json").read_text())
+    assert val["split"] == "val" and val["run"]["split"] == "val"
+    assert val["num_images"] == len(read_split(tiny_root, "val"))
+    best_epoch = max(result["history"], key=lambda h: h["mean_iou"])["epoch"]
+    assert val["run"]["epoch"] == best_epoch
+    model, ckpt = load_checkpoint(out / "best.pt")
+    assert ckpt["metrics"]["epoch"] == best_epoch
+    assert _meter_on(tiny_root, "val", model)["mean_iou"] == pytest.approx(val["mean_iou"])
+    test = json.loads((out / "test_metrics.json").read_text())
+    assert test["split"] == "test" and test["run"]["selected_on"] == "val"
+    assert test["num_images"] == len(read_split(tiny_root, "test"))
+    assert test["run"]["epoch"] == best_epoch
+    assert _meter_on(tiny_root, "test", model)["mean_iou"] == pytest.approx(test["mean_iou"])
+    assert result["test"]["mean_iou"] == pytest.approx(test["mean_iou"])
+
+
+def test_a_dataset_without_val_is_refused_with_how_to_add_it(
+    tiny_root: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    old = tmp_path / "old"
+    shutil.copytree(tiny_root, old)
+    (old / "splits" / "val.txt").unlink()  # as written before val existed
+    assert main(["--data", str(old), "--out", str(tmp_path / "r"), *TINY]) == 2
+    err = capsys.readouterr().err
+    assert "only train/test" in err and f"gtd-data split {old}" in err
+    assert (
+        main(["--data", str(old), "--out", str(tmp_path / "r"), *TINY, "data.val_split=test"]) == 2
+    )
+    assert "also the train or test split" in capsys.readouterr().err
 
 
 def test_resume_matches_an_uninterrupted_run(tiny_root: Path, tmp_path: Path) -> None:
@@ -96,20 +154,13 @@ def test_ddp_two_processes_on_cpu(tiny_root: Path, tmp_path: Path) -> None:
     assert proc.returncode == 0, proc.stderr[-3000:]
     assert proc.stdout.count("epoch 0: loss") == 1  # only rank 0 reports and writes
     # rank 0's reduced metrics are those of one process evaluating the whole split
-    from eval.metrics import MultiLabelMeter
-    from gtd.data import GTDSegmentation
-    from gtd.transforms import eval_transforms
     from models import load_checkpoint
 
     model, ckpt = load_checkpoint(out / "last.pt")
-    model.eval()
-    meter = MultiLabelMeter(6, thresholds=0.5)
-    for item in GTDSegmentation(tiny_root, split="test", transforms=eval_transforms((48, 64))):
-        with torch.no_grad():
-            probs = torch.sigmoid(model(item["image"][None]))
-        meter.update(probs, item["masks"][None] > 0.5, item["ignore"][None])
-    expected = meter.compute()["mean_iou"]
+    expected = _meter_on(tiny_root, "val", model)["mean_iou"]
     assert ckpt["metrics"]["mean_iou"] == pytest.approx(expected, abs=1e-6)
+    test = json.loads((out / "test_metrics.json").read_text())  # every rank took its stride
+    assert test["mean_iou"] == pytest.approx(_meter_on(tiny_root, "test", model)["mean_iou"])
 
 
 @pytest.mark.parametrize(
@@ -147,7 +198,15 @@ def test_shipped_configs_load() -> None:
         "step",
     )
     quick = load_config(TrainConfig, "quickstart", named=NAMED_CONFIGS)
-    assert quick.data.root == "data/synth" and quick.model.weights is None  # learns from scratch
+    assert quick.data.root == "data/synth" and quick.model.weights == "imagenet"
+    assert (quick.data.val_split, quick.data.test_split) == ("val", "test")
+    scratch = load_config(TrainConfig, "scratch", named=NAMED_CONFIGS)
+    assert scratch.model.weights is None  # learns from scratch
+    sim = load_config(TrainConfig, "sim", named=NAMED_CONFIGS)
+    assert sim.data.synth_scene["layout"] == "experiment" and sim.data.crop == (120, 160)
+    from gtd.synth import scene_config
+
+    assert scene_config((240, 320), sim.data.synth_scene).objects == YCB6
     finetune = load_config(TrainConfig, "finetune", named=NAMED_CONFIGS)
     assert (finetune.model.name, finetune.model.weights) == ("lraspp_mobilenet_v2", "imagenet")
 
@@ -235,6 +294,27 @@ def test_lr_schedules() -> None:
     assert lr_factor(0, cfg=cfg, steps_per_epoch=10) == pytest.approx(0.01)
 
 
+def test_a_mistyped_data_root_is_an_error_and_nothing_is_rendered(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import gtd.synth
+
+    rendered: list[Path] = []
+    monkeypatch.setattr(gtd.synth, "ensure_synthetic", lambda root, **kw: rendered.append(root))
+    monkeypatch.chdir(tmp_path)
+    typo = tmp_path / "data" / "sytnh"
+    assert main(["--data", str(typo), "--out", str(tmp_path / "run")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: {typo}: data root not found") and "data/synth" in err
+    assert not typo.exists() and not (tmp_path / "run").exists() and rendered == []
+    # the recipe's own root is rendered on first use (rendering stubbed out here)
+    from train.train import _ensure_data
+
+    cfg = load_config(TrainConfig, "quickstart", named=NAMED_CONFIGS)
+    _ensure_data(cfg, is_main=True)
+    assert rendered == [Path("data/synth")]
+
+
 def test_the_checkpoints_metrics_are_what_gtd_eval_reports(tiny_root: Path, tmp_path: Path) -> None:
     """Training evaluates through the Predictor (training size in, label resolution out), so the
     metrics stored with best.pt equal a gtd-eval run of the checkpoint on the same split."""
@@ -249,7 +329,10 @@ def test_the_checkpoints_metrics_are_what_gtd_eval_reports(tiny_root: Path, tmp_
     predictor = load_predictor(out / "best.pt")
     assert predictor.input_size == (24, 32)
     meter = MultiLabelMeter(thresholds=0.5)
-    n = evaluate_model(predictor, tiny_root, [meter], split="test", progress=False)
+    n = evaluate_model(
+        predictor, tiny_root, [meter], split="val", progress=False
+    )  # selects best.pt
     result = meter.compute()
-    assert n == 3 and result["num_pixels"] == 3 * 48 * 64  # scored at the labels' resolution
+    n_val = len(read_split(tiny_root, "val"))
+    assert n == n_val and result["num_pixels"] == n_val * 48 * 64  # at the labels' resolution
     assert ckpt["metrics"]["mean_iou"] == pytest.approx(float(result["mean_iou"]), abs=1e-6)

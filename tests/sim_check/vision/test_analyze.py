@@ -159,7 +159,7 @@ def test_errors_are_one_line(
         assert info.value.code == 2
         assert "error: argument" in capsys.readouterr().err
         return
-    assert main(argv) == 1
+    assert main(argv) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and message in err and "Traceback" not in err
 
@@ -221,10 +221,10 @@ def test_checkpoint_problems(
     ckpt = tmp_path / "model.pt"
     torch.save({}, ckpt)
     _use(monkeypatch, _fake_loader(class_names=["a"] * 6))
-    assert main([str(image_path), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o")]) == 1
+    assert main([str(image_path), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o")]) == 2
     assert "are not the grasp types" in capsys.readouterr().err
     _use(monkeypatch, _fake_loader(in_channels=4))
-    assert main([str(image_path), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o")]) == 1
+    assert main([str(image_path), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o")]) == 2
     assert "--depth" in capsys.readouterr().err
 
 
@@ -259,7 +259,7 @@ def test_rgbd_checkpoint_uses_depth(
     write_png(small, cv2.resize(depth, (32, 24), interpolation=cv2.INTER_NEAREST))
     assert (
         main([str(image_path), "--checkpoint", str(ckpt), "--depth", str(small), "--out", str(out)])
-        == 1
+        == 2
     )
 
 
@@ -305,7 +305,7 @@ def test_broken_checkpoint_is_a_clear_error(
 ) -> None:
     ckpt = tmp_path / "broken.pt"
     ckpt.write_bytes(b"\x00" * 64)
-    assert main([str(image_path), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o")]) == 1
+    assert main([str(image_path), "--checkpoint", str(ckpt), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and "broken.pt" in err
 
@@ -403,7 +403,9 @@ def test_many_images_and_folders(
     assert not (tmp_path / "o2" / "f2" / "analysis.png").exists()
     # two images whose outputs would share a folder
     write_png(tmp_path / "f0.png", _scene())
-    assert main([str(folder), str(tmp_path / "f0.png"), "--out", str(tmp_path / "o3")]) == 1
+    assert (
+        main([str(folder), str(tmp_path / "f0.png"), "--out", str(tmp_path / "o3")]) == 2
+    )  # bad input: refused before any work
     assert "same name" in capsys.readouterr().err
 
 
