@@ -298,6 +298,34 @@ class _Rect:
         return True
 
 
+def _camera_around(
+    target: np.ndarray,
+    *,
+    distance: float,
+    elevation: float,
+    azimuth: float,
+    roll: float,
+    config: SceneConfig,
+) -> Camera:
+    """The camera `distance` m from `target` at `elevation`/`azimuth` (radians; azimuth from +x
+    towards +y), looking at it with `roll`, with `config`'s field of view and image size."""
+    offset = distance * np.array(
+        [
+            math.cos(elevation) * math.cos(azimuth),
+            math.cos(elevation) * math.sin(azimuth),
+            math.sin(elevation),
+        ]
+    )
+    return Camera.look_at(
+        target + offset,
+        target,
+        roll=roll,
+        fovy=config.fovy,
+        width=config.width,
+        height=config.height,
+    )
+
+
 def sample_scene(rng: np.random.Generator, config: SceneConfig) -> SyntheticScene:
     """Draw a random scene: objects, clutter, distractors, materials, lights, table, camera.
 
@@ -380,20 +408,13 @@ def sample_scene(rng: np.random.Generator, config: SceneConfig) -> SyntheticScen
     target = np.array([centre[0], centre[1], rng.uniform(0.0, 0.06)]) + np.append(
         rng.normal(0, 0.02, 2), 0.0
     )
-    offset = distance * np.array(
-        [
-            math.cos(elevation) * math.cos(azimuth),
-            math.cos(elevation) * math.sin(azimuth),
-            math.sin(elevation),
-        ]
-    )
-    camera = Camera.look_at(
-        target + offset,
+    camera = _camera_around(
         target,
+        distance=distance,
+        elevation=elevation,
+        azimuth=azimuth,
         roll=math.radians(rng.normal(0, 5)),
-        fovy=config.fovy,
-        width=config.width,
-        height=config.height,
+        config=config,
     )
 
     # lights: one key light that may cast shadows, up to two more
@@ -461,20 +482,13 @@ def _sample_experiment_scene(rng: np.random.Generator, config: SceneConfig) -> S
     elevation = math.radians(EXPERIMENT_ELEVATION + rng.uniform(-5, 5))
     azimuth = math.radians(rng.uniform(-15, 15))
     distance = EXPERIMENT_DISTANCE * rng.uniform(0.9, 1.1)
-    offset = distance * np.array(
-        [
-            math.cos(elevation) * math.cos(azimuth),
-            math.cos(elevation) * math.sin(azimuth),
-            math.sin(elevation),
-        ]
-    )
-    camera = Camera.look_at(
-        target + offset,
+    camera = _camera_around(
         target,
+        distance=distance,
+        elevation=elevation,
+        azimuth=azimuth,
         roll=math.radians(rng.normal(0, 1)),
-        fovy=config.fovy,
-        width=config.width,
-        height=config.height,
+        config=config,
     )
     # the experiment's light (0.3, 0.3, 1.2) pointing down, moved and dimmed or brightened
     lights = []

@@ -305,6 +305,18 @@ def surface_normal(
     return centre, normal / np.linalg.norm(normal)
 
 
+def _region_points(depth: np.ndarray, region: np.ndarray, camera: Camera) -> np.ndarray | None:
+    """(N, 3) world points of up to about 3000 of `region`'s pixels with known depth; None when
+    fewer than 10 pixels or points."""
+    ys, xs = np.nonzero(region)
+    if len(xs) < 10:
+        return None
+    step = max(1, len(xs) // 3000)
+    pts = camera.backproject(depth, np.stack([xs[::step], ys[::step]], axis=1))
+    pts = pts[np.isfinite(pts).all(axis=1)]
+    return pts if len(pts) >= 10 else None
+
+
 def region_axis(depth: np.ndarray, region: np.ndarray, camera: Camera) -> np.ndarray | None:
     """Principal axis (3,) in world of the back-projected pixels of a region, or None if empty.
 
@@ -313,13 +325,8 @@ def region_axis(depth: np.ndarray, region: np.ndarray, camera: Camera) -> np.nda
         region: (H, W) bool, e.g. the Ω grasp-type region inside the ROI.
         camera: camera of `depth`.
     """
-    ys, xs = np.nonzero(region)
-    if len(xs) < 10:
-        return None
-    step = max(1, len(xs) // 3000)
-    pts = camera.backproject(depth, np.stack([xs[::step], ys[::step]], axis=1))
-    pts = pts[np.isfinite(pts).all(axis=1)]
-    if len(pts) < 10:
+    pts = _region_points(depth, region, camera)
+    if pts is None:
         return None
     _, _, vt = np.linalg.svd(pts - pts.mean(axis=0), full_matrices=False)
     return vt[0]
@@ -907,13 +914,8 @@ def region_top(
 ) -> np.ndarray | None:
     """Centre (3,) in world of the highest part of a region: the mean of its back-projected points
     within `band` metres of its highest point (e.g. the visible lid of a can); None if empty."""
-    ys, xs = np.nonzero(region)
-    if len(xs) < 10:
-        return None
-    step = max(1, len(xs) // 3000)
-    pts = camera.backproject(depth, np.stack([xs[::step], ys[::step]], axis=1))
-    pts = pts[np.isfinite(pts).all(axis=1)]
-    if len(pts) < 10:
+    pts = _region_points(depth, region, camera)
+    if pts is None:
         return None
     return pts[pts[:, 2] >= pts[:, 2].max() - band].mean(axis=0)
 
