@@ -188,6 +188,21 @@ def _shift(
     return new, total
 
 
+def _checked_points(points: np.ndarray, weights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(N, 2) points and (N,) weights as float64, validated for Mean Shift.
+
+    Raises:
+        ValueError: no points, shapes that do not match, negative or all-zero weights.
+    """
+    points = np.asarray(points, np.float64)
+    weights = np.asarray(weights, np.float64)
+    if points.ndim != 2 or len(points) == 0 or weights.shape != (len(points),):
+        raise ValueError("need (N, 2) points with N >= 1 and (N,) weights")
+    if (weights < 0).any() or not weights.sum() > 0:
+        raise ValueError("weights must be non-negative and not all zero")
+    return points, weights
+
+
 def weighted_mean_shift(
     points: np.ndarray, weights: np.ndarray, *, bandwidth: float, max_iter: int = 300
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -209,12 +224,7 @@ def weighted_mean_shift(
     Raises:
         ValueError: no points, bad weights or bandwidth.
     """
-    points = np.asarray(points, np.float64)
-    weights = np.asarray(weights, np.float64)
-    if points.ndim != 2 or len(points) == 0 or weights.shape != (len(points),):
-        raise ValueError("need (N, 2) points with N >= 1 and (N,) weights")
-    if (weights < 0).any() or not weights.sum() > 0:
-        raise ValueError("weights must be non-negative and not all zero")
+    points, weights = _checked_points(points, weights)
     if not bandwidth > 0:
         raise ValueError(f"bandwidth must be > 0, got {bandwidth}")
     from scipy.spatial import cKDTree
@@ -259,12 +269,7 @@ def sklearn_mean_shift(
     from scipy.spatial import cKDTree
     from sklearn.cluster import MeanShift  # imported on use: it is slow to import
 
-    points = np.asarray(points, np.float64)
-    weights = np.asarray(weights, np.float64)
-    if points.ndim != 2 or len(points) == 0 or weights.shape != (len(points),):
-        raise ValueError("need (N, 2) points with N >= 1 and (N,) weights")
-    if (weights < 0).any() or not weights.sum() > 0:
-        raise ValueError("weights must be non-negative and not all zero")
+    points, weights = _checked_points(points, weights)
     reps = np.rint(levels * weights / weights.max()).astype(int)
     fit_points = np.repeat(points, reps, axis=0)
     ms = MeanShift(bandwidth=bandwidth, bin_seeding=True, cluster_all=True).fit(fit_points)
