@@ -35,17 +35,14 @@ import base64
 import binascii
 import contextlib
 import dataclasses
-import io
 import ipaddress
 import json
 import os
 import re
-import struct
 import sys
 import tempfile
 import threading
 import urllib.parse
-import warnings
 from collections import OrderedDict
 from collections.abc import Callable, Sequence
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
@@ -58,7 +55,7 @@ from annotate import assist
 from gtd import dataset as gtd_dataset
 from gtd import labelme, review
 from gtd.errors import report_error
-from gtd.io import DatasetError, encode_png, read_image, read_raw
+from gtd.io import DatasetError, LimitError, encode_png, image_header_size, read_image, read_raw
 from gtd.masks import masks_to_polygons, pack_masks
 from gtd.taxonomy import GRASP_TYPES, IGNORE_BIT, TAXONOMY
 
@@ -270,7 +267,7 @@ def prepare_root(root: str | os.PathLike[str]) -> tuple[Path, list[str]]:
     for p in images.iterdir():
         if p.suffix.lower() in IMAGE_SUFFIXES:
             with contextlib.suppress(ValueError, OSError):
-                sizes.add(declared_image_size(p.read_bytes())[::-1])
+                sizes.add(image_header_size(p.read_bytes())[::-1])
     if not sizes:
         raise DatasetError(images, "no readable images")
     info = gtd_dataset.DatasetInfo(
@@ -284,44 +281,6 @@ def prepare_root(root: str | os.PathLike[str]) -> tuple[Path, list[str]]:
 
 
 # ---------------------------------------------------------------------- embedded images
-class ImageTooLarge(ValueError):
-    """An encoded image declares more pixels than any reader here will decode."""
-
-
-_PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
-
-
-def declared_image_size(data: bytes) -> tuple[int, int]:
-    """(height, width) that encoded image bytes declare in their header; nothing is decoded.
-
-    PNG headers are read directly (the IHDR chunk comes first, by the format's rules); other
-    formats through Pillow, which reads only the header here (matplotlib depends on it).
-
-    Raises:
-        ImageTooLarge: Pillow's own decompression-bomb limit was hit while reading the header.
-        ValueError: not an image that can be identified.
-    """
-    if data[:8] == _PNG_SIGNATURE:
-        if len(data) < 24 or data[12:16] != b"IHDR":
-            raise ValueError("not a readable image (PNG without IHDR)")
-        width, height = struct.unpack(">II", data[16:24])
-        return int(height), int(width)
-    from PIL import Image
-
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")  # DecompressionBombWarning: we check sizes ourselves
-            with Image.open(io.BytesIO(data)) as im:
-                width, height = im.size
-    except Image.DecompressionBombError:
-        raise ImageTooLarge(
-            f"declares more than {2 * (Image.MAX_IMAGE_PIXELS or 0)} pixels"
-        ) from None
-    except Exception as e:  # Pillow raises many kinds for broken headers
-        raise ValueError(f"not a readable image ({type(e).__name__})") from None
-    return int(height), int(width)
-
-
 def check_embedded_images(
     obj: Any, *, height: int, width: int, max_pixels: int = DEFAULT_MAX_PIXELS
 ) -> None:
@@ -380,17 +339,17 @@ def _declared_b64(text: str, what: str) -> tuple[int | None, int | None]:
     head = head[: len(head) - len(head) % 4]
     try:
         try:
-            return declared_image_size(base64.b64decode(head))
+            return image_header_size(base64.b64decode(head))
         except (ValueError, binascii.Error) as e:
-            if isinstance(e, ImageTooLarge):
+            if isinstance(e, LimitError):
                 raise
         try:  # a header beyond the first 64 KiB (JPEG with large metadata): decode all of it
-            return declared_image_size(base64.b64decode(text))
+            return image_header_size(base64.b64decode(text))
         except (ValueError, binascii.Error) as e:
-            if isinstance(e, ImageTooLarge):
+            if isinstance(e, LimitError):
                 raise
             return None, None  # not an image: the reader says so
-    except ImageTooLarge as e:
+    except LimitError as e:
         raise HttpError(413, f"{what} {e}: not decoded") from None
 
 
@@ -525,7 +484,7 @@ class AnnotationStore:
         size = self._sizes.get(key)
         if size is None:
             try:
-                size = declared_image_size(path.read_bytes())
+                size = image_header_size(path.read_bytes())
             except ValueError:
                 raise HttpError(422, f"images/{path.name}: not a readable image") from None
             if size[0] * size[1] > self.max_pixels:
@@ -773,7 +732,7 @@ class AnnotationStore:
             return None
         try:
             path = contained(self.root, mask_file)
-            if declared_image_size(path.read_bytes()) != (height, width):
+            if image_header_size(path.read_bytes()) != (height, width):
                 return None
             packed = read_raw(path)
         except (DatasetError, HttpError, ValueError, OSError):
@@ -947,7 +906,7 @@ class AnnotationStore:
             raise HttpError(422, f"this model takes RGB-D input, and depth/{path.name} is missing")
         resolved = contained(self.root, path)
         try:
-            h, w = declared_image_size(resolved.read_bytes())
+            h, w = image_header_size(resolved.read_bytes())
         except ValueError:
             raise HttpError(422, f"depth/{path.name}: not a readable image") from None
         if h * w > self.max_pixels:
@@ -1508,7 +1467,7 @@ __all__ = [
     "DEFAULT_TIMEOUT",
     "AnnotationStore",
     "HttpError",
-    "ImageTooLarge",
+    "LimitError",
     "Preannotation",
     "ProbsPredictor",
     "allowed_netlocs",
@@ -1516,7 +1475,6 @@ __all__ = [
     "check_embedded_images",
     "check_id",
     "contained",
-    "declared_image_size",
     "load_preannotation",
     "main",
     "make_server",

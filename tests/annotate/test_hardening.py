@@ -22,13 +22,12 @@ import annotate.server
 from annotate.server import (
     allowed_netlocs,
     check_embedded_images,
-    declared_image_size,
     main,
     origin_netloc,
     prepare_root,
 )
 from gtd import labelme
-from gtd.io import encode_png, write_png
+from gtd.io import encode_png, image_header_size, write_png
 from gtd.taxonomy import class_index
 from tests.annotate.live_server import RECT_A, RECT_B, Live, doc, read_mask, serving
 from tests.tiny_data import IMAGE_HEIGHT as HEIGHT
@@ -249,10 +248,10 @@ def mask_shape(png: bytes, box: tuple[int, int, int, int]) -> dict[str, Any]:
 
 
 def test_declared_sizes_are_read_from_headers() -> None:
-    assert declared_image_size(png_header_bomb(15000, 12000)) == (12000, 15000)
-    assert declared_image_size(encode_png(np.zeros((7, 9), np.uint8))) == (7, 9)
+    assert image_header_size(png_header_bomb(15000, 12000)) == (12000, 15000)
+    assert image_header_size(encode_png(np.zeros((7, 9), np.uint8))) == (7, 9)
     with pytest.raises(ValueError, match="not a readable image"):
-        declared_image_size(b"not an image")
+        image_header_size(b"not an image")
 
 
 def test_mask_and_image_data_bombs_are_refused_before_decoding(
