@@ -26,16 +26,13 @@ from sim_check.experiment import _probs, placement, seed_kind
 from sim_check.grasp import planner as P
 from sim_check.grasp.baseline import baseline_candidates
 from sim_check.grasp.hands import get_hand
-from sim_check.grasp.scene import TrialRenderer, TrialScene, trial_camera
+from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
 from sim_check.vision.analysis import visual_analysis
 
 
 def ours_candidates(scene: TrialScene, f: P.TableFilter) -> Iterator[P.Grasp]:
     """Our local-search candidates of the trial's Ω (oracle prior), as `plan_from_prior`."""
-    renderer = TrialRenderer(scene)
-    scene.reset()
-    frame = renderer.render()
-    renderer.close()
+    frame = start_frame(scene)
     probs, thresholds = _probs(frame, scene, None)
     om = visual_analysis(frame["image"], probs, count=1, mode="fast", thresholds=thresholds)[0][0]
     x, y, w, h = om.roi

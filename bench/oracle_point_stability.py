@@ -37,7 +37,7 @@ def main() -> int:
     from gtd.objects import OBJECTS, YCB6
     from sim_check.experiment import placement
     from sim_check.grasp.hands import get_hand
-    from sim_check.grasp.scene import TrialRenderer, TrialScene, oracle_masks, trial_camera
+    from sim_check.grasp.scene import TrialScene, oracle_masks, start_frame, trial_camera
     from sim_check.vision.analysis import analyze_image
     from sim_check.vision.saliency import saliency_map
     from sim_check.vision_check import oracle_omega
@@ -49,12 +49,7 @@ def main() -> int:
             xy, yaw = placement(args.seed, obj, t)
             camera = trial_camera()
             scene = TrialScene(get_hand(args.hand), OBJECTS[obj], xy=xy, yaw=yaw, camera=camera)
-            renderer = TrialRenderer(scene)
-            try:
-                scene.reset()
-                frame = renderer.render()
-            finally:
-                renderer.close()
+            frame = start_frame(scene)
             sal = saliency_map(frame["image"], mode="fast")
             truth = oracle_omega(frame, scene, saliency=sal)
             gt = oracle_masks(frame["geom"], scene).astype(np.float32)

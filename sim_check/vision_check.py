@@ -122,16 +122,11 @@ def vision_trial(
 ) -> dict[str, Any]:
     """Render a trial's frame as the experiment does (same scene, same reset) and compare."""
     from sim_check.grasp.hands import get_hand
-    from sim_check.grasp.scene import TrialRenderer, TrialScene, trial_camera
+    from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
 
     camera = trial_camera(width=width, height=height)
     scene = TrialScene(get_hand(hand), OBJECTS[obj], xy=xy, yaw=yaw, camera=camera)
-    renderer = TrialRenderer(scene)
-    try:
-        scene.reset()
-        frame = renderer.render()
-    finally:
-        renderer.close()
+    frame = start_frame(scene)
     result = compare_frame(frame, scene, predictor)
     err = result["point_error_mm"]
     return {

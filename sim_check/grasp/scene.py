@@ -350,6 +350,17 @@ class TrialRenderer:
         return {"image": image, "depth": depth, "geom": geom}
 
 
+def start_frame(scene: TrialScene) -> dict[str, np.ndarray]:
+    """Reset `scene` to its settled start and render the trial's frame (`TrialRenderer.render`),
+    with a renderer opened and closed for it."""
+    renderer = TrialRenderer(scene)
+    try:
+        scene.reset()
+        return renderer.render()
+    finally:
+        renderer.close()
+
+
 def oracle_masks(geom: np.ndarray, scene: TrialScene) -> np.ndarray:
     """Ground-truth grasp-type masks of the object from a segmentation frame.
 

@@ -41,7 +41,7 @@ class _Stub:
 @pytest.fixture(scope="module")
 def frame_and_scene() -> tuple[dict[str, np.ndarray], Any]:
     from sim_check.grasp.hands import get_hand
-    from sim_check.grasp.scene import TrialRenderer, TrialScene, trial_camera
+    from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
 
     xy, yaw = placement(3, "tomato_soup_can", 0)
     scene = TrialScene(
@@ -51,12 +51,7 @@ def frame_and_scene() -> tuple[dict[str, np.ndarray], Any]:
         yaw=yaw,
         camera=trial_camera(width=320, height=240),
     )
-    renderer = TrialRenderer(scene)
-    try:
-        scene.reset()
-        frame = renderer.render()
-    finally:
-        renderer.close()
+    frame = start_frame(scene)
     return frame, scene
 
 
@@ -85,18 +80,13 @@ def test_the_oracle_against_itself_and_against_a_wrong_model(frame_and_scene: An
 
 def test_a_model_choosing_either_of_the_oracles_tied_types_agrees() -> None:
     from sim_check.grasp.hands import get_hand
-    from sim_check.grasp.scene import TrialRenderer, TrialScene, oracle_masks, trial_camera
+    from sim_check.grasp.scene import TrialScene, oracle_masks, start_frame, trial_camera
 
     # the apple's body carries power and precision on the same pixels: the oracle's scores tie
     scene = TrialScene(
         get_hand("gripper"), OBJECTS["apple"], camera=trial_camera(width=320, height=240)
     )
-    renderer = TrialRenderer(scene)
-    try:
-        scene.reset()
-        frame = renderer.render()
-    finally:
-        renderer.close()
+    frame = start_frame(scene)
     truth = oracle_masks(frame["geom"], scene).astype(np.float32)
     precision_only = truth.copy()
     precision_only[2] = 0.0  # the model sees precision where the labels say power and precision
