@@ -10,6 +10,8 @@
 from __future__ import annotations
 
 import os
+import struct
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -120,3 +122,21 @@ def make_image_dataset(folder: Path, ids: tuple[str, ...] = ("img_a", "img_b", "
         write_png(folder / "images" / f"{image_id}.png", make_image(i))
     root, _ = prepare_root(folder)
     return root
+
+
+def png_size_bomb(width: int, height: int, *, rows: int = 1) -> bytes:
+    """A PNG whose header claims `width` x `height` 8-bit grey pixels but whose data is a real
+    zlib stream of zeros for the first `rows` rows only: what a size bomb looks like before
+    decoding (enough for a decoder to start allocating)."""
+
+    def chunk(kind: bytes, data: bytes) -> bytes:
+        return (
+            struct.pack(">I", len(data))
+            + kind
+            + data
+            + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+        )
+
+    ihdr = struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)
+    idat = zlib.compress(b"\x00" * ((width + 1) * rows), 9)
+    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", idat) + chunk(b"IEND", b"")

@@ -10,8 +10,6 @@ import errno
 import json
 import os
 import socket
-import struct
-import zlib
 from pathlib import Path
 from typing import Any
 
@@ -32,6 +30,7 @@ from gtd.taxonomy import class_index
 from tests.annotate.live_server import RECT_A, RECT_B, Live, doc, read_mask, serving
 from tests.tiny_data import IMAGE_HEIGHT as HEIGHT
 from tests.tiny_data import IMAGE_WIDTH as WIDTH
+from tests.tiny_data import png_size_bomb
 
 
 def saved_files(root: Path, image_id: str = "img_a") -> tuple[bytes | None, bytes | None]:
@@ -218,23 +217,6 @@ def test_stalled_senders_are_timed_out(dataset: Path) -> None:
 
 
 # ------------------------------------------------------------------ size bombs
-def png_header_bomb(width: int, height: int) -> bytes:
-    """A PNG that declares `width` x `height` grey pixels; its data is a real zlib stream of
-    zeros for the first rows only (enough for any decoder to start allocating)."""
-
-    def chunk(kind: bytes, data: bytes) -> bytes:
-        return (
-            struct.pack(">I", len(data))
-            + kind
-            + data
-            + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
-        )
-
-    ihdr = struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)
-    rows = zlib.compress(b"\x00" * ((width + 1) * 16), 9)
-    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", rows) + chunk(b"IEND", b"")
-
-
 def mask_shape(png: bytes, box: tuple[int, int, int, int]) -> dict[str, Any]:
     x0, y0, x1, y1 = box
     return {
@@ -248,7 +230,7 @@ def mask_shape(png: bytes, box: tuple[int, int, int, int]) -> dict[str, Any]:
 
 
 def test_declared_sizes_are_read_from_headers() -> None:
-    assert image_header_size(png_header_bomb(15000, 12000)) == (12000, 15000)
+    assert image_header_size(png_size_bomb(15000, 12000, rows=16)) == (12000, 15000)
     assert image_header_size(encode_png(np.zeros((7, 9), np.uint8))) == (7, 9)
     with pytest.raises(ValueError, match="not a readable image"):
         image_header_size(b"not an image")
@@ -260,7 +242,7 @@ def test_mask_and_image_data_bombs_are_refused_before_decoding(
     def no_decoding(*args: Any, **kwargs: Any) -> None:
         raise AssertionError("an oversized embedded image was decoded")
 
-    bomb = png_header_bomb(15000, 15000)
+    bomb = png_size_bomb(15000, 15000, rows=16)
     monkeypatch.setattr(labelme, "decode_image", no_decoding)
     obj = doc(("power", RECT_A))
     obj["shapes"].append(mask_shape(bomb, (5, 5, 14, 14)))

@@ -4,10 +4,8 @@ leftovers. Every case ends in a result or a named error, within bounded memory."
 import base64
 import json
 import os
-import struct
 import time
 import tracemalloc
-import zlib
 
 import cv2
 import numpy as np
@@ -23,25 +21,9 @@ from gtd.io import atomic_open, remove_stale_temps
 from gtd.labelme import parse_labelme
 from gtd.staging import staged_dataset
 from gtd.taxonomy import IGNORE_BIT, NUM_CLASSES, class_index
+from tests.tiny_data import png_size_bomb
 
 MB = 2**20
-
-
-def png_header(width: int, height: int) -> bytes:
-    """A PNG whose header claims width x height (8-bit grey) but holds one row of data: what a
-    size bomb looks like before decoding."""
-
-    def chunk(kind: bytes, data: bytes) -> bytes:
-        return (
-            struct.pack(">I", len(data))
-            + kind
-            + data
-            + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
-        )
-
-    ihdr = struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)
-    idat = zlib.compress(b"\x00" * (width + 1))
-    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", idat) + chunk(b"IEND", b"")
 
 
 def _image(h=10, w=12, seed=0):
@@ -124,7 +106,7 @@ def _mask_doc(mask_png: bytes, *, box=((0, 0), (9, 9)), h=10, w=12):
 
 
 def test_a_mask_shape_holding_a_huge_png_is_refused_unread():
-    bomb = png_header(15000, 15000)
+    bomb = png_size_bomb(15000, 15000)
     doc = _mask_doc(bomb)
 
     def parse():
@@ -152,7 +134,7 @@ def test_declared_labelme_size_and_image_data_bombs_are_named_and_skipped(tmp_pa
     (src / "big.json").write_text(
         json.dumps({"shapes": [], "imageHeight": 10**5, "imageWidth": 10**5})
     )
-    data = base64.b64encode(png_header(15000, 15000)).decode()
+    data = base64.b64encode(png_size_bomb(15000, 15000)).decode()
     (src / "embed.json").write_text(
         json.dumps({"shapes": [], "imageHeight": 15000, "imageWidth": 15000, "imageData": data})
     )
