@@ -72,12 +72,14 @@ FIELDS = (
 )
 OPTIONAL_FIELDS = ("oracle_grasp_type",)
 """Columns that older results.csv files lack (read back as empty)."""
-EXTRA_FIELDS = ("cause", "causes", "roi_on_target", "phase_steps")
+EXTRA_FIELDS = ("cause", "causes", "roi_on_target", "phase_steps", "seconds_first")
 """Columns written since issue 14, optional when reading (older folders resume without them):
 `cause` of the trial (`sim_check.grasp.planner.CAUSES`: the executed grasp's, or for a trial
 without a held grasp the best attempt's), `causes` (every attempt's cause, `name=count;...`),
 `roi_on_target` (ours: Ω's grasp point lies on the intended object; blank for the baseline) and
-`phase_steps` (simulation steps per attempt phase summed over the trial, `name=steps;...`)."""
+`phase_steps` (simulation steps per attempt phase summed over the trial, `name=steps;...`) and
+`seconds_first` (seconds until the first feasible grasp, vision included: what a search that
+stops there, `--n-feasible 1`, would take; blank when none was found)."""
 OBJECT_SETS = {"ycb6": YCB6, "household": HOUSEHOLD}
 DEVELOPMENT_SEEDS = range(0, 10)
 """Seeds the planner may be tuned on (the development seeds)."""
@@ -333,6 +335,9 @@ def run_trial(spec: TrialSpec) -> list[Row]:
                 "causes": _pairs(Counter(r.cause for r in res.tried)),
                 "roi_on_target": on_target if res.method == "prior" else "",
                 "phase_steps": _pairs(sum((Counter(r.phase_steps) for r in res.tried), Counter())),
+                "seconds_first": ""
+                if math.isnan(res.seconds_first)
+                else round(res.seconds_first + vis, 4),
             }
         )
     return rows
@@ -740,9 +745,10 @@ def _causes_markdown(
 
 
 def timing(rows: Sequence[Row]) -> dict[str, dict[str, Any]]:
-    """Seconds per plan (mean, median, max) and per attempt, per method, and the mean simulation
-    steps per attempt in each phase (approach, close, squeeze, lift, hold, push) where the rows
-    have them."""
+    """Seconds per plan (mean, median, max) and per attempt, per method, the median seconds until
+    the first feasible grasp over the trials that found one (where the rows have
+    `seconds_first`), and the mean simulation steps per attempt in each phase (approach, close,
+    squeeze, lift, hold, push) where the rows have them."""
     out: dict[str, dict[str, Any]] = {}
     for method in ("prior", "baseline"):
         s = np.array([float(r["seconds"]) for r in rows if r["method"] == method])
@@ -756,6 +762,10 @@ def timing(rows: Sequence[Row]) -> dict[str, dict[str, Any]]:
                 "seconds_per_attempt_mean": float(a.mean()),
             }
             sel = [r for r in rows if r["method"] == method]
+            first = [float(r["seconds_first"]) for r in sel if r.get("seconds_first", "") != ""]
+            if first:
+                out[method]["seconds_first_median"] = float(np.median(first))
+                out[method]["seconds_first_plans"] = len(first)
             steps = sum((parse_pairs(r.get("phase_steps", "")) for r in sel), Counter())
             n_att = sum(int(r["attempts_total"]) for r in sel if r.get("phase_steps"))
             if steps and n_att:

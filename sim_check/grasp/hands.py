@@ -19,6 +19,7 @@ a pre-shape: the open pose of every actuator and the palm offset d of the pre-gr
 
 from __future__ import annotations
 
+import dataclasses
 import importlib.util
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -66,15 +67,19 @@ class PreShape:
         ctrl: open pose, (actuator name, ctrl) for every actuator of the hand.
         offset: palm distance d (m) of the palm contact point from the surface point at the
             pre-grasp, along the normal.
+            Negative: the approach is meant to end on the touch (it stops early on a firm one,
+            `AttemptConfig.stop_force`), with the palm pressed onto the object.
         shift: where on the palm the pre-shape closes on an object: metres along the palm's x
             (towards the fingers) from the palm contact point; the pre-grasp puts that spot, not
             the palm centre, in front of the surface point.
+        side: and metres along the palm's y (negative: towards the Shadow thumb, at -y).
     """
 
     fingers: tuple[str, ...]
     ctrl: tuple[tuple[str, float], ...]
     offset: float
     shift: float = 0.0
+    side: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -176,6 +181,7 @@ SHADOW_PALM_CONTACT = (0.0, -0.0111, 0.038)
 the face y = -0.0111 of its collision boxes (C_palm0, C_palm1 and the little-finger metacarpal span
 x -0.043..0.043 and z -0.011..0.087 from wrist to knuckles)."""
 _SHADOW_CLOSING_SHIFT = 0.05
+_SHADOW_CLOSING_SIDE = -0.02
 _SHADOW_PALM_SITE_QUAT = np.empty(4)
 # palm body frame: fingers extend along +z and curl towards -y (the palm face is at y = -0.0111);
 # the palm site has x = body z (along the fingers), y = -body x, z = -body y (out of the palm).
@@ -260,16 +266,22 @@ def _shadow_preshapes() -> dict[str, PreShape]:
     wrap = _shadow_ctrl(THJ4=0.5)
     tuck = {f"{k}{j}": v for k in ("RF", "LF") for j, v in _TUCK.items()}
     tuck_mf = {f"MF{j}": v for j, v in _TUCK.items()}
-    # the fingers close around the upper palm, just below the knuckles (body z 0.095): every
-    # pre-shape aims that spot, 5 cm above the palm contact point, at the surface point
-    up = _SHADOW_CLOSING_SHIFT
+    # the fingers close around the upper palm, just below the knuckles (body z 0.095), and the
+    # thumb closes onto them 2 cm from the palm's middle towards its own side: every pre-shape
+    # aims that spot, 5 cm above and 2 cm beside the palm contact point, at the surface point.
+    # Aimed at the middle (side 0), the thumb of a side wrap on a short can lands on its lid and
+    # presses it into the table (development seeds, issue 14). Wraps end the approach on the
+    # touch, the palm pressed on (offset -1 cm): a palm 8 mm away let the can turn in the hand.
+    up, side = _SHADOW_CLOSING_SHIFT, _SHADOW_CLOSING_SIDE
     pre = {
-        "large_wrap": PreShape((), wrap, 0.008, up),
-        "small_wrap": PreShape((), wrap, 0.008, up),
-        "power": PreShape((), wrap, 0.008, up),
-        "pinch": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up),
-        "precision": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, RFJ2=0.3), 0.03, up),
-        "tripod": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, **tuck), 0.03, up),
+        "large_wrap": PreShape((), wrap, -0.01, up, side),
+        "small_wrap": PreShape((), wrap, -0.01, up, side),
+        "power": PreShape((), wrap, -0.01, up, side),
+        "pinch": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up, side),
+        "precision": PreShape(
+            (), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, RFJ2=0.3), 0.03, up, side
+        ),
+        "tripod": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, **tuck), 0.03, up, side),
     }
     return _with_fingers(pre, _SHADOW_MAP, _SHADOW_FINGERS)
 
@@ -351,7 +363,7 @@ def _with_fingers(
 ) -> dict[str, PreShape]:
     """Fill each pre-shape's closing fingers from the taxonomy through the hand's finger map."""
     return {
-        t: PreShape(_closing(finger_map, fingers, t), pre[t].ctrl, pre[t].offset, pre[t].shift)
+        t: dataclasses.replace(pre[t], fingers=_closing(finger_map, fingers, t))
         for t in GRASP_TYPES
     }
 

@@ -170,6 +170,8 @@ class PlanResult:
         checks: kinematic pre-filter checks made (`TableFilter`; no attempt, not counted in
             `attempts`).
         rejected: candidates the pre-filter skipped.
+        seconds_first: wall time until the first feasible grasp was found (the plan an
+            unranked search, `n_feasible` 1, would return); NaN when none was found.
     """
 
     method: str
@@ -180,6 +182,7 @@ class PlanResult:
     tried: tuple[AttemptResult, ...] = field(default=())
     checks: int = 0
     rejected: int = 0
+    seconds_first: float = math.nan
 
     @property
     def best(self) -> AttemptResult | None:
@@ -236,6 +239,7 @@ def grasp_at(
     rotation: np.ndarray,
     offset: float,
     shift: float = 0.0,
+    side: float = 0.0,
     *,
     guarded: bool = False,
 ) -> Grasp:
@@ -248,12 +252,13 @@ def grasp_at(
         offset: distance d of the palm contact point from the surface along the approach.
         shift: where on the palm the point lands: `shift` metres along the palm's x (towards the
             fingers) from the palm contact point (a pre-shape's `shift`; 0 for the baseline).
+        side: and `side` metres along the palm's y (a pre-shape's `side`; 0 for the baseline).
         guarded: the approach goes on past the pre-grasp towards the surface point until the
             first touch (the baseline's stand-off pre-grasp); False: it ends at the pre-grasp.
     """
     point = np.asarray(point, dtype=np.float64)
     rotation = np.asarray(rotation, dtype=np.float64)
-    on_surface = point - shift * rotation[:, 0]
+    on_surface = point - shift * rotation[:, 0] - side * rotation[:, 1]
     return Grasp(
         grasp_type,
         on_surface - offset * rotation[:, 2],
@@ -340,6 +345,7 @@ def pregrasp(
     *,
     offset: float,
     shift: float = 0.0,
+    side: float = 0.0,
     region: np.ndarray | None = None,
 ) -> tuple[Grasp, np.ndarray]:
     """The pre-grasp of Ω: palm at p' + d n facing the surface.
@@ -350,7 +356,8 @@ def pregrasp(
         grasp_type: Ω's s*.
         camera: camera of `depth`.
         offset: palm distance d along the normal (the hand's pre-shape offset).
-        shift: the pre-shape's closing spot on the palm (`sim_check.grasp.hands.PreShape.shift`).
+        shift: the pre-shape's closing spot on the palm (`sim_check.grasp.hands.PreShape.shift`)
+        side: and its offset along the palm's y (`PreShape.side`).
         region: (H, W) bool, pixels of the s* region (sets the palm's y axis); optional.
 
     Returns:
@@ -359,7 +366,18 @@ def pregrasp(
     point, normal = surface_normal(depth, point_xy, camera)
     axis = region_axis(depth, region, camera) if region is not None else None
     rot = palm_frame(-normal, axis)
-    return grasp_at(grasp_type, point, rot, offset, shift), point
+    return grasp_at(grasp_type, point, rot, offset, shift, side), point
+
+
+def _palm_offsets(grasp: Grasp, pivot: np.ndarray) -> tuple[float, float, float]:
+    """Where `pivot` lies in the grasp's palm frame: (offset along z, shift along x, side along
+    y), the arguments that `grasp_at` rebuilds the grasp from about that pivot."""
+    rel = np.asarray(pivot, dtype=np.float64) - grasp.position
+    return (
+        float(rel @ grasp.rotation[:, 2]),
+        float(rel @ grasp.rotation[:, 0]),
+        float(rel @ grasp.rotation[:, 1]),
+    )
 
 
 def perturb(
@@ -373,10 +391,10 @@ def perturb(
         @ rotation_about(1, beta)
         @ rotation_about(0, alpha)
     )
-    rel = np.asarray(pivot, dtype=np.float64) - grasp.position
-    offset = float(rel @ grasp.rotation[:, 2]) + d
-    shift = float(rel @ grasp.rotation[:, 0])
-    return grasp_at(grasp.grasp_type, pivot, rot, offset, shift, guarded=grasp.target is not None)
+    offset, shift, side = _palm_offsets(grasp, pivot)
+    return grasp_at(
+        grasp.grasp_type, pivot, rot, offset + d, shift, side, guarded=grasp.target is not None
+    )
 
 
 # ---------------------------------------------------------------------------------------------
@@ -749,6 +767,7 @@ def search(
     tried: list[AttemptResult] = []
     feasible: list[AttemptResult] = []
     first = None
+    seconds_first = math.nan
     streak = 0
     for grasp in candidates:
         if len(tried) >= max_attempts or streak >= max_rejected:
@@ -761,7 +780,9 @@ def search(
         tried.append(res)
         if res.success:
             feasible.append(res)
-            first = len(tried) if first is None else first
+            if first is None:
+                first = len(tried)
+                seconds_first = time.perf_counter() - t0
             if len(feasible) >= n_feasible:
                 break
     ranked = _rank(feasible)
@@ -780,6 +801,7 @@ def search(
         tuple(tried),
         prefilter.checks if prefilter is not None else 0,
         prefilter.rejected if prefilter is not None else 0,
+        seconds_first,
     )
 
 
@@ -855,10 +877,9 @@ def tilted_towards_table(grasp: Grasp, pivot: np.ndarray, angle: float) -> Grasp
     a = min(angle, turn_max)
     r = np.eye(3) + math.sin(a) * k + (1 - math.cos(a)) * (k @ k)
     rot = r @ grasp.rotation
-    rel = np.asarray(pivot, dtype=np.float64) - grasp.position
-    offset = float(rel @ grasp.rotation[:, 2])
-    shift = float(rel @ grasp.rotation[:, 0])
-    return grasp_at(grasp.grasp_type, pivot, rot, offset, shift, guarded=grasp.target is not None)
+    return grasp_at(
+        grasp.grasp_type, pivot, rot, *_palm_offsets(grasp, pivot), guarded=grasp.target is not None
+    )
 
 
 def clear_pregrasp(
@@ -889,13 +910,11 @@ def clear_pregrasp(
         tilted = tilted_towards_table(grasp, pivot, k * step)
         aim = pivot
         if k > 0 and top is not None:
-            rel = pivot - grasp.position
             tilted = grasp_at(
                 grasp.grasp_type,
                 top,
                 tilted.rotation,
-                float(rel @ grasp.rotation[:, 2]),
-                float(rel @ grasp.rotation[:, 0]),
+                *_palm_offsets(grasp, pivot),
                 guarded=grasp.target is not None,
             )
             aim = np.asarray(top, dtype=np.float64)
@@ -1017,6 +1036,7 @@ def plan_from_prior(
         scene.camera,
         offset=pre.offset,
         shift=pre.shift,
+        side=pre.side,
         region=region,
     )
     top = region_top(depth, region, scene.camera) if region is not None else None

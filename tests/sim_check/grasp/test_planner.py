@@ -38,7 +38,7 @@ def side_grasp(hand_name: str, shift=(0.0, 0.0, 0.0)):
     rot = palm_frame(np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
     surface = np.array([SOUP_R, 0.0, 0.05]) + np.asarray(shift)
     pre = hand.preshape("large_wrap")
-    return grasp_at("large_wrap", surface, rot, pre.offset, pre.shift)
+    return grasp_at("large_wrap", surface, rot, pre.offset, pre.shift, pre.side)
 
 
 @pytest.mark.parametrize(
