@@ -78,8 +78,9 @@ EXTRA_FIELDS = ("cause", "causes", "roi_on_target", "phase_steps", "seconds_firs
 without a held grasp the best attempt's), `causes` (every attempt's cause, `name=count;...`),
 `roi_on_target` (ours: Ω's grasp point lies on the intended object; blank for the baseline) and
 `phase_steps` (simulation steps per attempt phase summed over the trial, `name=steps;...`) and
-`seconds_first` (seconds until the first feasible grasp, vision included: what a search that
-stops there, `--n-feasible 1`, would take; blank when none was found)."""
+`seconds_first` (planning seconds until the first feasible grasp, vision apart, see
+`vision_seconds`: what a search that stops there, `--n-feasible 1`, would take; blank when none
+was found)."""
 OBJECT_SETS = {"ycb6": YCB6, "household": HOUSEHOLD}
 DEVELOPMENT_SEEDS = range(0, 10)
 """Seeds the planner may be tuned on (the development seeds)."""
@@ -337,7 +338,7 @@ def run_trial(spec: TrialSpec) -> list[Row]:
                 "phase_steps": _pairs(sum((Counter(r.phase_steps) for r in res.tried), Counter())),
                 "seconds_first": ""
                 if math.isnan(res.seconds_first)
-                else round(res.seconds_first + vis, 4),
+                else round(res.seconds_first, 4),
             }
         )
     return rows

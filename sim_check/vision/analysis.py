@@ -125,6 +125,14 @@ def best_grasp_type(probs: np.ndarray, roi: Sequence[int]) -> int:
 # Mean Shift
 
 
+BANDWIDTH_QUANTILE = 0.5
+"""The quantile of `estimate_bandwidth` that sets Ω's Mean Shift radius (scikit-learn's default
+is 0.3). With 0.3 a can's or a banana's region splits into modes of nearly equal weight, and p
+jumps between them when the map changes a little: the sim model's p' was within 2 cm of the
+oracle's in 81.7 % and 91.7 % of the frames of development seeds 1 and 2, 100 % and 100 % with
+0.5 (`gtd-sim-check --vision-only`; README, "Ω's grasp point")."""
+
+
 def estimate_bandwidth(points: np.ndarray, *, quantile: float = 0.3, n_samples: int = 500) -> float:
     """scikit-learn's `estimate_bandwidth`: the mean, over a seeded sample of up to `n_samples`
     points, of the distance to their k-th nearest point of the sample, k = quantile * size; with
@@ -330,7 +338,7 @@ def grasp_point_clusters(
         roi: (x, y, w, h).
         threshold: what counts as high (a checkpoint's per-class threshold, or 0.5).
         bandwidth: kernel radius in pixels; None estimates it as scikit-learn's
-            `estimate_bandwidth` does (quantile 0.3; at least 2 pixels).
+            `estimate_bandwidth` does, with quantile `BANDWIDTH_QUANTILE` (at least 2 pixels).
         method: "weighted" (our weighted Mean Shift) or "sklearn" (MeanShift on repeated pixels).
         max_points: cap on the pixels clustered.
 
@@ -362,7 +370,7 @@ def grasp_point_clusters(
     points = np.stack([cols + x, rows + y], axis=1).astype(np.float64)  # (N, 2) as (x, y)
     weights = crop[rows, cols]
     if bandwidth is None:
-        bandwidth = max(estimate_bandwidth(points), 2.0 * stride)
+        bandwidth = max(estimate_bandwidth(points, quantile=BANDWIDTH_QUANTILE), 2.0 * stride)
     if not bandwidth > 0:
         raise ValueError(f"bandwidth must be > 0, got {bandwidth}")
     if method == "sklearn":
