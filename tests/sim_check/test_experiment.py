@@ -26,6 +26,7 @@ from sim_check.experiment import (
     shard_trials,
     summarise,
     table2_markdown,
+    timing,
     wilson,
 )
 
@@ -189,6 +190,21 @@ def test_summary_and_table_follow_the_rows():
     assert np.isnan(summarise(rows[1:2], ["apple"])["prior"]["apple"]["attempts_success"])
     with pytest.raises(KeyError):
         summarise([{"object": "apple"}], ["apple"])
+
+
+def test_timing_reports_the_median_time_to_the_first_feasible_grasp_of_the_plans_that_found_one():
+    rows = [
+        _row("prior", "apple", 0, 1, 2, seconds=3.0, seconds_per_attempt=0.5, seconds_first=0.4),
+        _row("prior", "apple", 1, 1, 5, seconds=5.0, seconds_per_attempt=0.5, seconds_first=2.0),
+        _row("prior", "apple", 2, 1, 3, seconds=4.0, seconds_per_attempt=0.5, seconds_first=0.8),
+        _row("prior", "apple", 3, 0, 40, seconds=9.0, seconds_per_attempt=0.2, seconds_first=""),
+        _row("baseline", "apple", 0, 0, 40, seconds=8.0, seconds_per_attempt=0.2),
+    ]
+    t = timing(rows)
+    assert t["prior"]["seconds_first_median"] == 0.8 and t["prior"]["seconds_first_plans"] == 3
+    assert t["prior"]["seconds_per_plan_median"] == 4.5
+    # rows written before the column existed have no time to the first grasp
+    assert "seconds_first_median" not in t["baseline"]
 
 
 def test_wilson_interval_and_seed_kinds():

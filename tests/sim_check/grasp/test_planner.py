@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from gtd.objects import OBJECTS
+from gtd.taxonomy import GRASP_TYPES
 from sim_check.grasp.baseline import OFFSET
 from sim_check.grasp.hands import get_hand
 from sim_check.grasp.planner import (
@@ -72,8 +73,11 @@ def test_search_stops_at_the_first_feasible_grasp_and_counts_attempts():
     res = search(scene, iter([air, air, good, good]), method="prior", max_attempts=40, config=cfg)
     assert res.success and res.attempts == 3 and len(res.tried) == 3
     assert res.best is not None and res.best.success
+    # the strict test runs after the search: the plan's first-grasp time excludes it
+    assert 0 < res.seconds_first < res.seconds
     res = search(scene, iter([air] * 5), method="prior", max_attempts=2, config=cfg)
     assert not res.success and res.attempts == 2 and len(res.tried) == 2
+    assert np.isnan(res.seconds_first)
 
 
 def test_search_goes_on_to_k_held_grasps_counting_every_attempt_and_executes_the_best():
@@ -162,6 +166,25 @@ def test_perturb_pivots_about_the_surface_point():
     assert np.allclose(to_pivot / np.linalg.norm(to_pivot), turned.rotation[:, 2])
     assert np.linalg.norm(to_pivot) == pytest.approx(np.linalg.norm(pivot - g.position) + 0.01)
     assert np.allclose(rotation_about(2, 0.3) @ rotation_about(2, -0.3), np.eye(3))
+
+
+def test_a_preshape_side_moves_the_palm_along_its_y_and_the_search_keeps_it():
+    rot = palm_frame(np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
+    pivot = np.array([SOUP_R, 0.0, 0.05])
+    plain = grasp_at("large_wrap", pivot, rot, 0.01, 0.05)
+    beside = grasp_at("large_wrap", pivot, rot, 0.01, 0.05, -0.02)
+    # the closing spot (shift along x, side along y from the palm centre) faces the pivot
+    np.testing.assert_allclose(beside.position - plain.position, 0.02 * rot[:, 1])
+    spot = beside.position + 0.05 * rot[:, 0] - 0.02 * rot[:, 1] + 0.01 * rot[:, 2]
+    np.testing.assert_allclose(spot, pivot, atol=1e-12)
+    turned = perturb(beside, pivot, d=0.0, alpha=0.0, beta=0.0, gamma=math.pi)
+    r = turned.rotation
+    spot = turned.position + 0.05 * r[:, 0] - 0.02 * r[:, 1] + 0.01 * r[:, 2]
+    np.testing.assert_allclose(spot, pivot, atol=1e-12)
+    # the Shadow pre-shapes put the spot 2 cm towards the thumb; the baseline's grasps have none
+    if HAS_SHADOW:
+        assert {get_hand("shadow").preshape(t).side for t in GRASP_TYPES} == {-0.02}
+    assert {get_hand("gripper").preshape(t).side for t in GRASP_TYPES} == {0.0}
 
 
 def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():

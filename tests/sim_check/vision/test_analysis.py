@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 import pytest
 from sklearn.cluster import MeanShift
 
 from gtd.taxonomy import GRASP_TYPES
+from sim_check.vision import analysis
 from sim_check.vision.analysis import (
     analyse_roi,
     best_grasp_type,
@@ -110,6 +112,27 @@ def test_more_pixels_beat_brighter_pixels_when_they_hold_more_probability() -> N
     assert clusters[0].weight == pytest.approx(240.0, rel=1e-6)
     assert clusters[1].weight == pytest.approx(100.0, rel=1e-6)
     assert 5 <= clusters[0].point[0] < 25 and 10 <= clusters[0].point[1] < 30
+
+
+def test_the_point_of_a_tall_uniform_region_survives_a_blur(monkeypatch) -> None:
+    # a tall can seen from the side: a uniform 15 x 120 px band. With scikit-learn's quantile 0.3
+    # it splits into 4 Mean Shift modes of nearly equal weight and p jumps between them when the
+    # edges soften by a pixel; with BANDWIDTH_QUANTILE (0.5) it stays put
+    prob = np.zeros((160, 100), np.float32)
+    prob[20:140, 30:45] = 1.0
+    roi = (0, 0, 100, 160)
+
+    def moves() -> list[float]:
+        p0 = grasp_point_clusters(prob, roi)[0].point
+        out = []
+        for sigma in (1.0, 2.0):
+            p1 = grasp_point_clusters(cv2.GaussianBlur(prob, (0, 0), sigma), roi)[0].point
+            out.append(float(np.hypot(p0[0] - p1[0], p0[1] - p1[1])))
+        return out
+
+    assert max(moves()) <= 3
+    monkeypatch.setattr(analysis, "BANDWIDTH_QUANTILE", 0.3)
+    assert max(moves()) > 10
 
 
 def test_point_lies_on_the_predicted_pixels() -> None:
