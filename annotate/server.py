@@ -508,6 +508,20 @@ class AnnotationStore:
             raise HttpError(409, f"images/{path.name} changed while being read; try again")
         return image
 
+    def _parse_document(
+        self, obj: Any, *, height: int, width: int, source: str, prefix: str
+    ) -> labelme.LabelmeDoc:
+        """A labelme document checked (embedded image sizes, schema) against its image; errors
+        are HttpErrors whose message starts with `prefix`."""
+        try:
+            check_embedded_images(obj, height=height, width=width, max_pixels=self.max_pixels)
+        except HttpError as e:
+            raise HttpError(e.status, f"{prefix}: {e.message}") from None
+        try:
+            return labelme.parse_labelme(obj, source=source)
+        except labelme.LabelmeError as e:
+            raise HttpError(422, f"{prefix}: {e.reason}") from None
+
     def _read_label_file(self, path: Path, height: int, width: int) -> labelme.LabelmeDoc:
         """Parse an existing label file; embedded images are size-checked before decoding.
 
@@ -529,14 +543,9 @@ class AnnotationStore:
             raise HttpError(
                 422, f"{name} cannot be opened: invalid JSON at line {e.lineno} column {e.colno}"
             ) from None
-        try:
-            check_embedded_images(obj, height=height, width=width, max_pixels=self.max_pixels)
-        except HttpError as e:
-            raise HttpError(e.status, f"{name} cannot be opened: {e.message}") from None
-        try:
-            doc = labelme.parse_labelme(obj, source=name)
-        except labelme.LabelmeError as e:
-            raise HttpError(422, f"{name} cannot be opened: {e.reason}") from None
+        doc = self._parse_document(
+            obj, height=height, width=width, source=name, prefix=f"{name} cannot be opened"
+        )
         if (doc.image_height, doc.image_width) != (height, width):
             raise HttpError(
                 422,
@@ -622,14 +631,9 @@ class AnnotationStore:
             obj = json.loads(body.decode("utf-8"))
         except (UnicodeDecodeError, json.JSONDecodeError) as e:
             raise HttpError(400, f"not a JSON document: {e}") from None
-        try:
-            check_embedded_images(obj, height=height, width=width, max_pixels=self.max_pixels)
-        except HttpError as e:
-            raise HttpError(e.status, f"not saved: {e.message}") from None
-        try:
-            doc = labelme.parse_labelme(obj, source=f"labels/{labels_file.name}")
-        except labelme.LabelmeError as e:
-            raise HttpError(422, f"not saved: {e.reason}") from None
+        doc = self._parse_document(
+            obj, height=height, width=width, source=f"labels/{labels_file.name}", prefix="not saved"
+        )
         if (doc.image_height, doc.image_width) != (height, width):
             raise HttpError(
                 422,

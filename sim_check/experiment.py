@@ -746,9 +746,11 @@ def _causes_markdown(
 
 
 def timing(rows: Sequence[Row]) -> dict[str, dict[str, Any]]:
-    """Seconds per plan (mean, median, max) and per attempt, per method, the median seconds until
-    the first feasible grasp over the trials that found one (where the rows have
-    `seconds_first`), and the mean simulation steps per attempt in each phase (approach, close,
+    """Seconds per plan (mean, median, max) and per attempt, per method; where the rows have
+    `seconds_first`, the median planning seconds until the first feasible grasp over the trials
+    that found one (`seconds_first_median`) and over every trial, a trial without one counting
+    its whole search (`seconds_unranked_median`: what a search stopping at the first feasible
+    grasp takes); and the mean simulation steps per attempt in each phase (approach, close,
     squeeze, lift, hold, push) where the rows have them."""
     out: dict[str, dict[str, Any]] = {}
     for method in ("prior", "baseline"):
@@ -763,10 +765,19 @@ def timing(rows: Sequence[Row]) -> dict[str, dict[str, Any]]:
                 "seconds_per_attempt_mean": float(a.mean()),
             }
             sel = [r for r in rows if r["method"] == method]
-            first = [float(r["seconds_first"]) for r in sel if r.get("seconds_first", "") != ""]
-            if first:
-                out[method]["seconds_first_median"] = float(np.median(first))
-                out[method]["seconds_first_plans"] = len(first)
+            if all("seconds_first" in r for r in sel):
+                found = [float(r["seconds_first"]) for r in sel if r["seconds_first"] != ""]
+                # an unranked search (n_feasible 1) stops at the first feasible grasp, or runs
+                # its whole budget when there is none
+                unranked = [
+                    float(r["seconds_first"])
+                    if r["seconds_first"] != ""
+                    else float(r["seconds"]) - float(r.get("vision_seconds") or 0.0)
+                    for r in sel
+                ]
+                out[method]["seconds_first_median"] = float(np.median(found)) if found else None
+                out[method]["seconds_first_plans"] = len(found)
+                out[method]["seconds_unranked_median"] = float(np.median(unranked))
             steps = sum((parse_pairs(r.get("phase_steps", "")) for r in sel), Counter())
             n_att = sum(int(r["attempts_total"]) for r in sel if r.get("phase_steps"))
             if steps and n_att:

@@ -200,8 +200,11 @@ def test_timing_reports_the_median_time_to_the_first_feasible_grasp_of_the_plans
         _row("prior", "apple", 3, 0, 40, seconds=9.0, seconds_per_attempt=0.2, seconds_first=""),
         _row("baseline", "apple", 0, 0, 40, seconds=8.0, seconds_per_attempt=0.2),
     ]
+    rows[3]["vision_seconds"] = 1.0
     t = timing(rows)
     assert t["prior"]["seconds_first_median"] == 0.8 and t["prior"]["seconds_first_plans"] == 3
+    # over every trial, the failed one counting its whole search (vision apart): 0.4 0.8 2.0 8.0
+    assert t["prior"]["seconds_unranked_median"] == pytest.approx(1.4)
     assert t["prior"]["seconds_per_plan_median"] == 4.5
     # rows written before the column existed have no time to the first grasp
     assert "seconds_first_median" not in t["baseline"]
