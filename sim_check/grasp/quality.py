@@ -42,7 +42,8 @@ def primitive_wrenches(
 
     Args:
         points: (N, 3) contact points.
-        normals: (N, 3) contact normals pointing into the object (need not be unit length).
+        normals: (N, 3) contact normals pointing into the object (need not be unit length; a
+            zero normal drops its contact).
         friction: Coulomb coefficient mu >= 0; 0 gives frictionless contacts (one wrench each).
         edges: number of cone edges (pyramid sides) per contact, >= 3.
         torsion: soft-finger torsional coefficient (m): adds the moments +-torsion * n per contact
@@ -60,9 +61,11 @@ def primitive_wrenches(
         raise ValueError(f"points {p.shape} and normals {n.shape} must have the same shape")
     if friction < 0 or torsion < 0 or edges < 3:
         raise ValueError("friction and torsion must be >= 0 and edges >= 3")
+    # a contact without a direction (merged opposite normals cancel exactly) carries no wrench
+    length = np.linalg.norm(n, axis=1)
+    p, n = p[length > _TOL], n[length > _TOL] / length[length > _TOL, None]
     if len(p) == 0:
         return np.zeros((0, 6))
-    n = n / np.linalg.norm(n, axis=1, keepdims=True)
     c = p.mean(axis=0) if centre is None else np.asarray(centre, dtype=np.float64)
     r = p - c
     scale = float(np.linalg.norm(r, axis=1).max()) if rho is None else float(rho)

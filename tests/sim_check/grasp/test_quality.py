@@ -31,6 +31,15 @@ def test_antipodal_soft_fingers_are_force_closure_with_uniform_weights():
     assert eps > 0
 
 
+def test_a_contact_whose_normal_vanished_is_dropped_not_nan():
+    # merging a finger's opposite contacts can cancel their normals exactly (a thin knife or pen)
+    p, n = two_contacts(0.0)
+    with_zero = (np.vstack([p, [0.0, 0.0, R]]), np.vstack([n, [0.0, 0.0, 0.0]]))
+    kw = {"friction": 0.5, "torsion": 0.01, "centre": np.zeros(3)}
+    assert grasp_quality(*with_zero, **kw) == pytest.approx(grasp_quality(p, n, **kw))
+    assert grasp_quality(np.zeros((1, 3)), np.zeros((1, 3)), **kw) == (0.0, 0.0)
+
+
 def test_antipodal_point_contacts_cannot_resist_twist_about_the_chord():
     p, n = two_contacts(0.0)
     assert grasp_quality(p, n, friction=0.5, torsion=0.0, centre=np.zeros(3)) == (0.0, 0.0)
