@@ -181,7 +181,6 @@ SHADOW_PALM_CONTACT = (0.0, -0.0111, 0.038)
 the face y = -0.0111 of its collision boxes (C_palm0, C_palm1 and the little-finger metacarpal span
 x -0.043..0.043 and z -0.011..0.087 from wrist to knuckles)."""
 _SHADOW_CLOSING_SHIFT = 0.05
-_SHADOW_CLOSING_SIDE = -0.02
 _SHADOW_PALM_SITE_QUAT = np.empty(4)
 # palm body frame: fingers extend along +z and curl towards -y (the palm face is at y = -0.0111);
 # the palm site has x = body z (along the fingers), y = -body x, z = -body y (out of the palm).
@@ -266,22 +265,20 @@ def _shadow_preshapes() -> dict[str, PreShape]:
     wrap = _shadow_ctrl(THJ4=0.5)
     tuck = {f"{k}{j}": v for k in ("RF", "LF") for j, v in _TUCK.items()}
     tuck_mf = {f"MF{j}": v for j, v in _TUCK.items()}
-    # the fingers close around the upper palm, just below the knuckles (body z 0.095), and the
-    # thumb closes onto them 2 cm from the palm's middle towards its own side: every pre-shape
-    # aims that spot, 5 cm above and 2 cm beside the palm contact point, at the surface point.
-    # Aimed at the middle (side 0), the thumb of a side wrap on a short can lands on its lid and
-    # presses it into the table (development seeds, issue 14). Wraps end the approach on the
-    # touch, the palm pressed on (offset -1 cm): a palm 8 mm away let the can turn in the hand.
-    up, side = _SHADOW_CLOSING_SHIFT, _SHADOW_CLOSING_SIDE
+    # the fingers close around the upper palm, just below the knuckles (body z 0.095): every
+    # pre-shape aims that spot, 5 cm above the palm contact point, at the surface point. Power
+    # ends the approach on the touch, the palm pressed on (offset -1 cm): 8 mm away, a sphere
+    # turned in the hand under the strict test's push. On development seeds (README, "Grasp
+    # planning") pressing the wraps on lost the lying banana, and aiming 2 cm towards the thumb
+    # (`side`, which kept the thumb off a short can's lid) cost the tall chips can its attempts.
+    up = _SHADOW_CLOSING_SHIFT
     pre = {
-        "large_wrap": PreShape((), wrap, -0.01, up, side),
-        "small_wrap": PreShape((), wrap, -0.01, up, side),
-        "power": PreShape((), wrap, -0.01, up, side),
-        "pinch": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up, side),
-        "precision": PreShape(
-            (), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, RFJ2=0.3), 0.03, up, side
-        ),
-        "tripod": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, **tuck), 0.03, up, side),
+        "large_wrap": PreShape((), wrap, 0.008, up),
+        "small_wrap": PreShape((), wrap, 0.008, up),
+        "power": PreShape((), wrap, -0.01, up),
+        "pinch": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up),
+        "precision": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, RFJ2=0.3), 0.03, up),
+        "tripod": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, **tuck), 0.03, up),
     }
     return _with_fingers(pre, _SHADOW_MAP, _SHADOW_FINGERS)
 

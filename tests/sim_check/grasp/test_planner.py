@@ -9,12 +9,12 @@ import numpy as np
 import pytest
 
 from gtd.objects import OBJECTS
-from gtd.taxonomy import GRASP_TYPES
 from sim_check.grasp.baseline import OFFSET
 from sim_check.grasp.hands import get_hand
 from sim_check.grasp.planner import (
     AttemptConfig,
     TableFilter,
+    _palm_offsets,
     clear_pregrasp,
     execute,
     grasp_at,
@@ -181,10 +181,8 @@ def test_a_preshape_side_moves_the_palm_along_its_y_and_the_search_keeps_it():
     r = turned.rotation
     spot = turned.position + 0.05 * r[:, 0] - 0.02 * r[:, 1] + 0.01 * r[:, 2]
     np.testing.assert_allclose(spot, pivot, atol=1e-12)
-    # the Shadow pre-shapes put the spot 2 cm towards the thumb; the baseline's grasps have none
-    if HAS_SHADOW:
-        assert {get_hand("shadow").preshape(t).side for t in GRASP_TYPES} == {-0.02}
-    assert {get_hand("gripper").preshape(t).side for t in GRASP_TYPES} == {0.0}
+    # the baseline's grasps have none
+    assert _palm_offsets(grasp_at("power", pivot, rot, OFFSET), pivot)[2] == 0.0
 
 
 def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
