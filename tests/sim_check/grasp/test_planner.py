@@ -12,6 +12,7 @@ from gtd.objects import OBJECTS
 from sim_check.grasp.baseline import OFFSET
 from sim_check.grasp.hands import get_hand
 from sim_check.grasp.planner import (
+    ALONG_FINGERS,
     AttemptConfig,
     TableFilter,
     _palm_offsets,
@@ -23,6 +24,7 @@ from sim_check.grasp.planner import (
     perturb,
     pregrasp,
     push_test,
+    region_axis,
     rotation_about,
     search,
     table_clearance,
@@ -183,6 +185,25 @@ def test_a_preshape_side_moves_the_palm_along_its_y_and_the_search_keeps_it():
     np.testing.assert_allclose(spot, pivot, atol=1e-12)
     # the baseline's grasps have none
     assert _palm_offsets(grasp_at("power", pivot, rot, OFFSET), pivot)[2] == 0.0
+
+
+def test_a_small_wrap_lays_the_lying_banana_along_the_fingers_a_large_wrap_across_them():
+    camera = trial_camera(width=320, height=240)
+    scene = TrialScene(get_hand("gripper"), OBJECTS["banana"], yaw=0.6, camera=camera)
+    renderer = TrialRenderer(scene)
+    try:
+        frame = renderer.render()
+    finally:
+        renderer.close()
+    body = np.isin(frame["geom"], scene.object_geoms)
+    ys, xs = np.nonzero(body)
+    centre = (int(np.median(xs)), int(np.median(ys)))
+    axis = region_axis(frame["depth"], body, camera)
+    assert axis is not None and abs(axis[2]) < 0.3  # the banana lies on the table
+    for grasp_type, column in (("small_wrap", 0), ("large_wrap", 1)):
+        assert (grasp_type == "small_wrap") == (grasp_type in ALONG_FINGERS)
+        grasp, _ = pregrasp(frame["depth"], centre, grasp_type, camera, offset=0.01, region=body)
+        assert abs(grasp.rotation[:, column] @ axis) > 0.9
 
 
 def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
