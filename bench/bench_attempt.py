@@ -41,7 +41,7 @@ def ours_candidates(scene: TrialScene, f: P.TableFilter) -> Iterator[P.Grasp]:
     pre = scene.hand.preshape(om.grasp_type)
     base, pivot = P.pregrasp(
         frame["depth"], om.point, om.grasp_type, scene.camera, offset=pre.offset,
-        shift=pre.shift, side=pre.side, region=region,
+        shift=pre.shift, side=pre.side, along_x=pre.along_x, region=region,
     )  # fmt: skip
     top = P.region_top(frame["depth"], region, scene.camera)
     base, pivot = P.clear_pregrasp(scene, base, pivot, top=top, gap=f.gap)

@@ -73,6 +73,9 @@ class PreShape:
             (towards the fingers) from the palm contact point; the pre-grasp puts that spot, not
             the palm centre, in front of the surface point.
         side: and metres along the palm's y (negative: towards the Shadow thumb, at -y).
+        along_x: the part lies along the palm's x (for the Shadow and Barrett-like hands: along
+            the fingers, the thumb pressing it against them) instead of along y (wrapped, or
+            between a gripper's jaws).
     """
 
     fingers: tuple[str, ...]
@@ -80,6 +83,7 @@ class PreShape:
     offset: float
     shift: float = 0.0
     side: float = 0.0
+    along_x: bool = False
 
 
 @dataclass(frozen=True)
@@ -274,7 +278,7 @@ def _shadow_preshapes() -> dict[str, PreShape]:
     up = _SHADOW_CLOSING_SHIFT
     pre = {
         "large_wrap": PreShape((), wrap, 0.008, up),
-        "small_wrap": PreShape((), wrap, 0.008, up),
+        "small_wrap": PreShape((), wrap, 0.008, up, along_x=True),
         "power": PreShape((), wrap, -0.01, up),
         "pinch": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up),
         "precision": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, RFJ2=0.3), 0.03, up),
@@ -323,13 +327,15 @@ def _barrett_preshapes() -> dict[str, PreShape]:
     wide = _barrett_ctrl(0.0, -0.2)
     pre = {
         "large_wrap": PreShape((), wide, 0.005),
-        "small_wrap": PreShape((), wide, 0.005),
+        "small_wrap": PreShape((), wide, 0.005, along_x=True),
         "power": PreShape((), wide, 0.005),
-        # precision types: fingertips first, slightly curled; f1 and f2 spread a little (pinch:
-        # f3 against f1) or to a three-way star (tripod: 60 degrees each)
-        "pinch": PreShape((), _barrett_ctrl(0.5, 0.3), 0.05),
-        "precision": PreShape((), _barrett_ctrl(0.5, 0.3), 0.05),
-        "tripod": PreShape((), _barrett_ctrl(1.05, 0.3), 0.05),
+        # precision types: fingertips first, opened as wide as the wraps and straight (j2 = 0), so
+        # that the tips straddle a part as wide as the palm (the 8.5 cm tuna can's rim: curled,
+        # they landed on its lid); f1 and f2 spread a little (pinch: f3 against f1) or to a
+        # three-way star (tripod: 60 degrees each)
+        "pinch": PreShape((), _barrett_ctrl(0.5, -0.2, 0.0), 0.05),
+        "precision": PreShape((), _barrett_ctrl(0.5, -0.2, 0.0), 0.05),
+        "tripod": PreShape((), _barrett_ctrl(1.05, -0.2, 0.0), 0.05),
     }
     return _with_fingers(pre, _BARRETT_MAP, _BARRETT_FINGERS)
 
@@ -351,7 +357,8 @@ _GRIPPER_MAP = {
 
 def _gripper_preshapes() -> dict[str, PreShape]:
     open_ = (("left", 0.0), ("right", 0.0))
-    pre = {t: PreShape((), open_, 0.03 if i < 3 else 0.05) for i, t in enumerate(GRASP_TYPES)}
+    offsets = {"large_wrap": 0.03, "small_wrap": 0.06, "power": 0.03}
+    pre = {t: PreShape((), open_, offsets.get(t, 0.05)) for t in GRASP_TYPES}
     return _with_fingers(pre, _GRIPPER_MAP, _GRIPPER_FINGERS)
 
 

@@ -6,13 +6,14 @@ facing the surface, with the grasp type's pre-shape and fingers. Offsets are mea
 hand's palm contact point (the site `palm_centre`, the centre of the palm's contact surface); a
 pre-shape's `shift` says which spot of the palm (e.g. the Shadow hand's upper palm, where its
 fingers close) faces p'. For wraps the palm's y axis (along which a wrapped cylinder lies, see
-`sim_check.grasp.hands`) follows the principal axis of the Ω region (small wraps: its x, the
-fingers, `ALONG_FINGERS`). When the palm would then reach into
-the table (a low side face), the approach is tilted towards top-down and aimed at the top of the Ω
-region (`clear_pregrasp`). A local search over S = {d, alpha, beta, gamma} (palm offset and rotations
-about the hand's x, y, z, pivoting about p') tries the pre-grasp's neighbours nearest first, skips
-poses whose palm would touch the table (`TableFilter`: a kinematic check, no attempt; the baseline
-uses the same filter under the same rule), and simulates at most `max_attempts` grasps; an attempt
+`sim_check.grasp.hands`) follows the principal axis of the Ω region (its x instead for the
+pre-shapes with `along_x`, e.g. the Shadow hand's small wrap along the fingers). When the palm
+would then reach into the table (a low side face), the approach is tilted towards top-down and
+aimed at the top of the Ω region (`clear_pregrasp`). A local search over
+S = {d, alpha, beta, gamma} (palm offset and rotations about the hand's x, y, z, pivoting about
+p') tries the pre-grasp's neighbours nearest first, skips poses whose palm would touch the table
+(`TableFilter`: a kinematic check, no attempt; the baseline uses the same filter under the same
+rule), and simulates at most `max_attempts` grasps; an attempt
 approaches, closes each finger until its contact force passes the hand's threshold, squeezes, lifts
 by h and checks that the object is still held. A held grasp then gets the strict test (`push_test`,
 as DexGraspBench and DexGraspNet): an external force of k times the object's weight along +x, -x,
@@ -338,14 +339,6 @@ def region_axis(depth: np.ndarray, region: np.ndarray, camera: Camera) -> np.nda
     return vt[0]
 
 
-ALONG_FINGERS = frozenset({"small_wrap"})
-"""Grasp types whose part lies along the fingers (the palm's x follows the region's principal
-axis) instead of across them (y, wrapped). A thin part such as a lying banana cannot be wrapped
-where it rests on the table: along the fingers, the thumb presses it against them. On development
-seeds 1-3 (15 banana trials, oracle prior) the Shadow hand held it in 12 against 7, after 6.1
-against 22.3 attempts (README, "How these runs came about")."""
-
-
 def pregrasp(
     depth: np.ndarray,
     point_xy: tuple[float, float],
@@ -355,6 +348,7 @@ def pregrasp(
     offset: float,
     shift: float = 0.0,
     side: float = 0.0,
+    along_x: bool = False,
     region: np.ndarray | None = None,
 ) -> tuple[Grasp, np.ndarray]:
     """The pre-grasp of Ω: palm at p' + d n facing the surface.
@@ -367,16 +361,17 @@ def pregrasp(
         offset: palm distance d along the normal (the hand's pre-shape offset).
         shift: the pre-shape's closing spot on the palm (`sim_check.grasp.hands.PreShape.shift`)
         side: and its offset along the palm's y (`PreShape.side`).
-        region: (H, W) bool, pixels of the s* region (sets the palm's axes: y along the region's
-            principal axis, or x for the types in `ALONG_FINGERS`); optional.
+        along_x: the palm's x, not its y, follows the region's principal axis
+            (`PreShape.along_x`).
+        region: (H, W) bool, pixels of the s* region (sets the palm's axes); optional.
 
     Returns:
         (grasp, surface point p' (3,)).
     """
     point, normal = surface_normal(depth, point_xy, camera)
     axis = region_axis(depth, region, camera) if region is not None else None
-    if axis is not None and grasp_type in ALONG_FINGERS:
-        axis = np.cross(normal, axis)  # the palm's y across the part: its x (fingers) along it
+    if axis is not None and along_x:
+        axis = np.cross(normal, axis)  # the palm's y across the part: its x along it
     rot = palm_frame(-normal, axis)
     return grasp_at(grasp_type, point, rot, offset, shift, side), point
 
@@ -1049,6 +1044,7 @@ def plan_from_prior(
         offset=pre.offset,
         shift=pre.shift,
         side=pre.side,
+        along_x=pre.along_x,
         region=region,
     )
     top = region_top(depth, region, scene.camera) if region is not None else None

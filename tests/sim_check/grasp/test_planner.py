@@ -12,7 +12,6 @@ from gtd.objects import OBJECTS
 from sim_check.grasp.baseline import OFFSET
 from sim_check.grasp.hands import get_hand
 from sim_check.grasp.planner import (
-    ALONG_FINGERS,
     AttemptConfig,
     TableFilter,
     _palm_offsets,
@@ -187,7 +186,7 @@ def test_a_preshape_side_moves_the_palm_along_its_y_and_the_search_keeps_it():
     assert _palm_offsets(grasp_at("power", pivot, rot, OFFSET), pivot)[2] == 0.0
 
 
-def test_a_small_wrap_lays_the_lying_banana_along_the_fingers_a_large_wrap_across_them():
+def test_along_x_lays_the_lying_banana_along_the_palms_x_otherwise_along_its_y():
     camera = trial_camera(width=320, height=240)
     scene = TrialScene(get_hand("gripper"), OBJECTS["banana"], yaw=0.6, camera=camera)
     renderer = TrialRenderer(scene)
@@ -200,10 +199,32 @@ def test_a_small_wrap_lays_the_lying_banana_along_the_fingers_a_large_wrap_acros
     centre = (int(np.median(xs)), int(np.median(ys)))
     axis = region_axis(frame["depth"], body, camera)
     assert axis is not None and abs(axis[2]) < 0.3  # the banana lies on the table
-    for grasp_type, column in (("small_wrap", 0), ("large_wrap", 1)):
-        assert (grasp_type == "small_wrap") == (grasp_type in ALONG_FINGERS)
-        grasp, _ = pregrasp(frame["depth"], centre, grasp_type, camera, offset=0.01, region=body)
+    for along_x, column in ((True, 0), (False, 1)):
+        grasp, _ = pregrasp(
+            frame["depth"], centre, "small_wrap", camera, offset=0.01, along_x=along_x, region=body
+        )
         assert abs(grasp.rotation[:, column] @ axis) > 0.9
+
+
+@pytest.mark.parametrize(("hand", "along"), [("shadow", True), ("barrett", True), ("gripper", False)])
+def test_small_wraps_lie_along_the_fingers_except_between_the_grippers_jaws(hand, along):
+    """The gripper's jaws close along the palm's x: a thin part must lie across them (y)."""
+    if hand == "shadow" and not HAS_SHADOW:
+        pytest.skip("needs gymnasium-robotics")
+    assert get_hand(hand).preshape("small_wrap").along_x is along
+    assert not any(get_hand(hand).preshape(t).along_x for t in ("large_wrap", "power"))
+
+
+def test_the_barrett_precision_preshape_straddles_the_tuna_cans_rim_from_above():
+    """Fingers opened and straight, the tips pass the 8.5 cm rim and close on the mantle; curled
+    (the old pre-shape) they landed on the lid and the can stayed on the table."""
+    hand = get_hand("barrett")
+    scene = TrialScene(hand, OBJECTS["tuna_fish_can"])
+    top = scene.object_pos() + np.array([0.0, 0.0, 0.033])
+    rot = palm_frame(np.array([0.0, 0.0, -1.0]), np.array([1.0, 0.0, 0.0]))
+    grasp = grasp_at("precision", top, rot, hand.preshape("precision").offset)
+    result = execute(scene, grasp, strict=False)
+    assert result.success, result.cause
 
 
 def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
