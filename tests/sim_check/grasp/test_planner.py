@@ -206,7 +206,9 @@ def test_along_x_lays_the_lying_banana_along_the_palms_x_otherwise_along_its_y()
         assert abs(grasp.rotation[:, column] @ axis) > 0.9
 
 
-@pytest.mark.parametrize(("hand", "along"), [("shadow", True), ("barrett", True), ("gripper", False)])
+@pytest.mark.parametrize(
+    ("hand", "along"), [("shadow", True), ("barrett", True), ("gripper", False)]
+)
 def test_small_wraps_lie_along_the_fingers_except_between_the_grippers_jaws(hand, along):
     """The gripper's jaws close along the palm's x: a thin part must lie across them (y)."""
     if hand == "shadow" and not HAS_SHADOW:
