@@ -1,8 +1,8 @@
 """Pre-shape probe: a grid of top-down grasps at the top centre of a part, per open pose.
 
 For each open pose given (JSON: actuator name -> ctrl, replacing the grasp type's pre-shape ctrl),
-each palm offset above the top and each `shift` (where the top centre lands on the palm, metres
-along its x), it executes the grasp once per trial scene (development seeds) with the strict
+each palm offset above the top, each `shift` and `side` (where the top centre lands on the palm,
+metres along its x and y), it executes the grasp once per trial scene (development seeds) with the strict
 test and counts the causes (`sim_check.grasp.planner.CAUSES`). It answers "can this hand hold
 this part from above at all, and with which open pose?" in a minute, before any planner change;
 tune on development seeds (0-9) only.
@@ -29,7 +29,7 @@ from sim_check.grasp import planner as P
 from sim_check.grasp.hands import get_hand
 from sim_check.grasp.scene import TrialScene, trial_camera
 
-Job = tuple[str, str, str, int, int, str, tuple[float, ...], tuple[float, ...]]
+Job = tuple[str, str, str, int, int, str, tuple[float, ...], tuple[float, ...], tuple[float, ...]]
 
 
 def top_centre(scene: TrialScene) -> np.ndarray:
@@ -45,9 +45,9 @@ def top_centre(scene: TrialScene) -> np.ndarray:
     return start - np.array([0.0, 0.0, dist])
 
 
-def outcomes(job: Job) -> tuple[str, Counter[tuple[float, float, str]]]:
-    """Causes per (offset, shift) of one open pose on one trial scene."""
-    hand_name, obj, gtype, seed, trial, pose, offsets, shifts = job
+def outcomes(job: Job) -> tuple[str, Counter[tuple[float, float, float, str]]]:
+    """Causes per (offset, shift, side) of one open pose on one trial scene."""
+    hand_name, obj, gtype, seed, trial, pose, offsets, shifts, sides = job
     hand = get_hand(hand_name)
     if pose:
         pre = hand.preshape(gtype)
@@ -63,10 +63,10 @@ def outcomes(job: Job) -> tuple[str, Counter[tuple[float, float, str]]]:
     scene = TrialScene(hand, OBJECTS[obj], xy=xy, yaw=yaw, camera=trial_camera())
     top = top_centre(scene)
     rot = P.palm_frame(np.array([0.0, 0.0, -1.0]), np.array([np.cos(yaw), np.sin(yaw), 0.0]))
-    counts: Counter[tuple[float, float, str]] = Counter()
-    for offset, shift in itertools.product(offsets, shifts):
-        r = P.execute(scene, P.grasp_at(gtype, top, rot, offset, shift), strict=True)
-        counts[(offset, shift, r.cause)] += 1
+    counts: Counter[tuple[float, float, float, str]] = Counter()
+    for offset, shift, side in itertools.product(offsets, shifts, sides):
+        r = P.execute(scene, P.grasp_at(gtype, top, rot, offset, shift, side), strict=True)
+        counts[(offset, shift, side, r.cause)] += 1
     return pose or "(pre-shape as is)", counts
 
 
@@ -78,21 +78,23 @@ def main() -> None:
     p.add_argument("--poses", default="[{}]", help="JSON list of {actuator: ctrl} open poses")
     p.add_argument("--offsets", default="0.01,0.03,0.05,0.07", help="palm above the top (m)")
     p.add_argument("--shifts", default="0.0,0.03,0.05", help="top centre along the palm's x (m)")
+    p.add_argument("--sides", default="0.0", help="and along its y (m; Shadow thumb at -y)")
     p.add_argument("--seeds", default="1", help="comma-separated; 0-9 are development seeds")
     p.add_argument("--trials", type=int, default=2)
     p.add_argument("--workers", type=int, default=2)
     args = p.parse_args()
     offsets = tuple(float(v) for v in args.offsets.split(","))
     shifts = tuple(float(v) for v in args.shifts.split(","))
+    sides = tuple(float(v) for v in args.sides.split(","))
     seeds = [int(s) for s in args.seeds.split(",")]
     poses = [json.dumps(d, sort_keys=True) if d else "" for d in json.loads(args.poses)]
     jobs = [
-        (args.hand, args.object, args.type, s, t, pose, offsets, shifts)
+        (args.hand, args.object, args.type, s, t, pose, offsets, shifts, sides)
         for pose in poses
         for s in seeds
         for t in range(args.trials)
     ]
-    per: dict[str, Counter[tuple[float, float, str]]] = {}
+    per: dict[str, Counter[tuple[float, float, float, str]]] = {}
     with Pool(args.workers) as pool:
         for pose, counts in pool.imap_unordered(outcomes, jobs):
             per.setdefault(pose, Counter()).update(counts)
@@ -100,12 +102,11 @@ def main() -> None:
     print(f"{args.hand}, {args.object}, {args.type}, seeds {kinds}, {args.trials} trials each")
     for pose, counts in per.items():
         total: Counter[str] = Counter()
-        for (_, _, c), n in counts.items():
+        for (*_, c), n in counts.items():
             total[c] += n
-        held = sorted({(o, s) for (o, s, c) in counts if c in ("held", "strict")})
-        print(
-            f"  {pose}: {dict(sorted(total.items()))}; lifted at (offset, shift): {held or 'none'}"
-        )
+        held = sorted({k[:3] for k in counts if k[3] in ("held", "strict")})
+        print(f"  {pose}: {dict(sorted(total.items()))}")
+        print(f"    lifted at (offset, shift, side): {held or 'none'}")
 
 
 if __name__ == "__main__":
