@@ -37,11 +37,13 @@ def ours_candidates(scene: TrialScene, f: P.TableFilter) -> Iterator[P.Grasp]:
     om = visual_analysis(frame["image"], probs, count=1, mode="fast", thresholds=thresholds)[0][0]
     x, y, w, h = om.roi
     region = np.zeros(probs.shape[1:], dtype=bool)
-    region[y : y + h, x : x + w] = probs[om.grasp_index, y : y + h, x : x + w] >= 0.5
+    mask = probs[om.grasp_index] >= 0.5
+    region[y : y + h, x : x + w] = mask[y : y + h, x : x + w]
     pre = scene.hand.preshape(om.grasp_type)
     base, pivot = P.pregrasp(
         frame["depth"], om.point, om.grasp_type, scene.camera, offset=pre.offset,
-        shift=pre.shift, side=pre.side, along_x=pre.along_x, region=region,
+        shift=pre.shift, side=pre.side, along_x=pre.along_x,
+        top_down=pre.top_down, region=region, part=P.part_mask(mask, region),
     )  # fmt: skip
     top = P.region_top(frame["depth"], region, scene.camera)
     base, pivot = P.clear_pregrasp(scene, base, pivot, top=top, gap=f.gap)

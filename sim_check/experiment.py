@@ -236,7 +236,7 @@ def run_trial(spec: TrialSpec) -> list[Row]:
     """
     from sim_check.grasp.baseline import plan_baseline
     from sim_check.grasp.hands import get_hand
-    from sim_check.grasp.planner import AttemptConfig, plan_from_prior
+    from sim_check.grasp.planner import AttemptConfig, part_mask, plan_from_prior
     from sim_check.grasp.scene import TrialRenderer, TrialScene, trial_camera
     from sim_check.vision.analysis import visual_analysis
     from sim_check.vision_check import oracle_omega
@@ -268,7 +268,8 @@ def run_trial(spec: TrialSpec) -> list[Row]:
         x, y, w, h = omega.roi
         region = np.zeros(probs.shape[1:], dtype=bool)
         level = 0.5 if thresholds is None else thresholds[omega.grasp_index]
-        region[y : y + h, x : x + w] = probs[omega.grasp_index, y : y + h, x : x + w] >= level
+        mask = probs[omega.grasp_index] >= level
+        region[y : y + h, x : x + w] = mask[y : y + h, x : x + w]
         px, py = (round(float(v)) for v in omega.point)
         on_target = int(
             np.isin(
@@ -283,6 +284,7 @@ def run_trial(spec: TrialSpec) -> list[Row]:
             omega.point,
             omega.grasp_type,
             region=region,
+            part=part_mask(mask, region),
             rng=np.random.default_rng([*base, 1]),
             max_attempts=spec.max_attempts,
             n_feasible=spec.n_feasible,

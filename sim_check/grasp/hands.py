@@ -76,6 +76,9 @@ class PreShape:
         along_x: the part lies along the palm's x (for the Shadow and Barrett-like hands: along
             the fingers, the thumb pressing it against them) instead of along y (wrapped, or
             between a gripper's jaws).
+        top_down: the approach comes straight down onto the top of the grasp region
+            (`sim_check.grasp.planner.region_top`) instead of along the normal at p': for
+            fingertips that hang below the palm and close around a part from above.
     """
 
     fingers: tuple[str, ...]
@@ -84,6 +87,7 @@ class PreShape:
     shift: float = 0.0
     side: float = 0.0
     along_x: bool = False
+    top_down: bool = False
 
 
 @dataclass(frozen=True)
@@ -263,6 +267,7 @@ def _shadow_ctrl(**joints: float) -> tuple[tuple[str, float], ...]:
 
 _SHADOW_MAP = {f: f for f in ("thumb", "index", "middle", "ring", "little")}
 _TUCK = {"J2": 1.571, "J1": 1.571}  # a finger that takes no part curls into the palm
+_RIM = _shadow_ctrl(THJ4=-0.5, THJ3=1.2, THJ1=0.5, FFJ2=1.1, MFJ2=1.1, RFJ2=1.1)
 
 
 def _shadow_preshapes() -> dict[str, PreShape]:
@@ -281,7 +286,7 @@ def _shadow_preshapes() -> dict[str, PreShape]:
         "small_wrap": PreShape((), wrap, 0.008, up, along_x=True),
         "power": PreShape((), wrap, -0.01, up),
         "pinch": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up),
-        "precision": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, RFJ2=0.3), 0.03, up),
+        "precision": PreShape((), _RIM, 0.05, 0.045, -0.045, top_down=True),
         "tripod": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, **tuck), 0.03, up),
     }
     return _with_fingers(pre, _SHADOW_MAP, _SHADOW_FINGERS)

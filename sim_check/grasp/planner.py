@@ -349,7 +349,9 @@ def pregrasp(
     shift: float = 0.0,
     side: float = 0.0,
     along_x: bool = False,
+    top_down: bool = False,
     region: np.ndarray | None = None,
+    part: np.ndarray | None = None,
 ) -> tuple[Grasp, np.ndarray]:
     """The pre-grasp of Ω: palm at p' + d n facing the surface.
 
@@ -363,17 +365,41 @@ def pregrasp(
         side: and its offset along the palm's y (`PreShape.side`).
         along_x: the palm's x, not its y, follows the region's principal axis
             (`PreShape.along_x`).
+        top_down: the palm faces straight down onto the top of `part` (`region_top`) instead
+            of along the normal at p' (`PreShape.top_down`; needs `part` or `region`). Near a
+            rim, the depth normal at p' mixes the lid's and the side's.
         region: (H, W) bool, pixels of the s* region (sets the palm's axes); optional.
+        part: (H, W) bool, the whole part the region lies on (`part_mask`: the ROI may cut
+            the region to a strip of it); default `region`.
 
     Returns:
-        (grasp, surface point p' (3,)).
+        (grasp, the surface point it faces (3,): p', or the region's top).
     """
     point, normal = surface_normal(depth, point_xy, camera)
+    part = region if part is None else part
+    top = region_top(depth, part, camera) if top_down and part is not None else None
+    if top is not None:
+        point, normal = top, np.array([0.0, 0.0, 1.0])
     axis = region_axis(depth, region, camera) if region is not None else None
     if axis is not None and along_x:
         axis = np.cross(normal, axis)  # the palm's y across the part: its x along it
     rot = palm_frame(-normal, axis)
     return grasp_at(grasp_type, point, rot, offset, shift, side), point
+
+
+def part_mask(mask: np.ndarray, region: np.ndarray) -> np.ndarray:
+    """The connected components (8-neighbourhood) of `mask` that `region` overlaps: the whole
+    part that a ROI-clipped grasp-type region belongs to.
+
+    Args:
+        mask: (H, W) bool, a grasp type's mask over the whole frame.
+        region: (H, W) bool, e.g. that mask inside the ROI.
+    """
+    from scipy import ndimage
+
+    labels, _ = ndimage.label(mask, structure=np.ones((3, 3), dtype=bool))
+    keep = np.unique(labels[region & mask])
+    return np.isin(labels, keep[keep > 0])
 
 
 def _palm_offsets(grasp: Grasp, pivot: np.ndarray) -> tuple[float, float, float]:
@@ -1008,6 +1034,7 @@ def plan_from_prior(
     grasp_type: str,
     *,
     region: np.ndarray | None = None,
+    part: np.ndarray | None = None,
     rng: np.random.Generator,
     max_attempts: int = 40,
     n_feasible: int = 1,
@@ -1028,6 +1055,8 @@ def plan_from_prior(
         point_xy: Ω's grasp point p (x, y) in pixels.
         grasp_type: Ω's s*.
         region: (H, W) bool Ω region of s* (palm axis for wraps), optional.
+        part: (H, W) bool, the whole part the region lies on (`part_mask`; the top of a
+            `top_down` pre-shape), optional.
         rng: random generator of the local search (order of equally near neighbours).
         max_attempts: attempt budget (40 in the paper).
         n_feasible: feasible grasps to collect before stopping (ranked in the result).
@@ -1045,7 +1074,9 @@ def plan_from_prior(
         shift=pre.shift,
         side=pre.side,
         along_x=pre.along_x,
+        top_down=pre.top_down,
         region=region,
+        part=part,
     )
     top = region_top(depth, region, scene.camera) if region is not None else None
     prefilter = TableFilter(scene, clearance=clearance)

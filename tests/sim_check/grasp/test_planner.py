@@ -20,6 +20,7 @@ from sim_check.grasp.planner import (
     grasp_at,
     local_search_candidates,
     palm_frame,
+    part_mask,
     perturb,
     pregrasp,
     push_test,
@@ -227,6 +228,61 @@ def test_the_barrett_precision_preshape_straddles_the_tuna_cans_rim_from_above()
     grasp = grasp_at("precision", top, rot, hand.preshape("precision").offset)
     result = execute(scene, grasp, strict=False)
     assert result.success, result.cause
+
+
+def test_part_mask_grows_a_roi_clipped_region_to_its_whole_components_only():
+    mask = np.zeros((8, 12), dtype=bool)
+    mask[1:4, 1:6] = True  # the part the ROI cuts
+    mask[5:7, 8:11] = True  # another part, untouched by the region
+    region = np.zeros_like(mask)
+    region[3, 4:6] = True
+    before = region.copy()
+    part = part_mask(mask, region)
+    assert part[1:4, 1:6].all() and not part[5:7, 8:11].any()
+    assert part.sum() == 15 and np.array_equal(region, before)
+    assert not part_mask(mask, np.zeros_like(mask)).any()
+
+
+def test_a_top_down_pregrasp_faces_down_onto_the_parts_top_not_the_rim_normal():
+    """Ω's point on the tuna can's front rim has a depth normal halfway between lid and side;
+    `top_down` faces the palm straight down at the centre of the part's top instead."""
+    camera = trial_camera(width=320, height=240)
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tuna_fish_can"], camera=camera)
+    renderer = TrialRenderer(scene)
+    try:
+        frame = renderer.render()
+    finally:
+        renderer.close()
+    can = np.isin(frame["geom"], scene.object_geoms)
+    ys, xs = np.nonzero(can)
+    rim = (int(np.median(xs)), int(ys.max()) - 3)  # on the side, just below the front rim
+    band = can & (np.arange(can.shape[0])[:, None] > ys.max() - 8)  # what a small ROI keeps
+    tilted, _ = pregrasp(frame["depth"], rim, "precision", camera, offset=0.05, region=band)
+    assert tilted.rotation[2, 2] > -0.95  # the normal at the rim is far from vertical
+    grasp, top = pregrasp(
+        frame["depth"], rim, "precision", camera, offset=0.05, top_down=True,
+        region=band, part=part_mask(can, band),
+    )  # fmt: skip
+    assert grasp.rotation[:, 2] == pytest.approx([0.0, 0.0, -1.0])
+    assert np.hypot(top[0], top[1]) < 0.01 and top[2] == pytest.approx(0.033, abs=0.003)
+    assert grasp.position[2] == pytest.approx(top[2] + 0.05)
+
+
+@pytest.mark.skipif(not HAS_SHADOW, reason="needs gymnasium-robotics")
+def test_the_shadow_precision_preshape_lifts_the_tuna_can_by_its_rim_from_above():
+    """Thumb and fingers hang below the palm on either side of the 8.5 cm can, and the local
+    search around the top-down pre-grasp finds a lift within a few attempts (the old fingertip
+    pre-shape, fingers straight out, lifted it from none of 350 top-down poses tried)."""
+    hand = get_hand("shadow")
+    pre = hand.preshape("precision")
+    assert pre.top_down
+    scene = TrialScene(hand, OBJECTS["tuna_fish_can"])
+    top = scene.object_pos() + np.array([0.0, 0.0, 0.033])
+    rot = palm_frame(np.array([0.0, 0.0, -1.0]), np.array([1.0, 0.0, 0.0]))
+    base = grasp_at("precision", top, rot, pre.offset, pre.shift, pre.side)
+    candidates = local_search_candidates(base, top, rng=np.random.default_rng(0))
+    plan = search(scene, candidates, method="prior", max_attempts=6)
+    assert plan.success, [r.cause for r in plan.tried]
 
 
 def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
