@@ -267,6 +267,10 @@ def _shadow_ctrl(**joints: float) -> tuple[tuple[str, float], ...]:
 
 _SHADOW_MAP = {f: f for f in ("thumb", "index", "middle", "ring", "little")}
 _TUCK = {"J2": 1.571, "J1": 1.571}  # a finger that takes no part curls into the palm
+# precision by the rim from above: the thumb turned away from the fingers and flexed hangs below
+# the palm's wrist end, the fingers flexed at the knuckles hang below its far end, so a part as
+# wide as the 8.5 cm tuna can fits between them (the opposed thumb, THJ4 > 0, ends next to the
+# fingertips: no pose of that kind lifted the can; README, "Grasp planning")
 _RIM = _shadow_ctrl(THJ4=-0.5, THJ3=1.2, THJ1=0.5, FFJ2=1.1, MFJ2=1.1, RFJ2=1.1)
 
 
@@ -274,8 +278,9 @@ def _shadow_preshapes() -> dict[str, PreShape]:
     wrap = _shadow_ctrl(THJ4=0.5)
     tuck = {f"{k}{j}": v for k in ("RF", "LF") for j, v in _TUCK.items()}
     tuck_mf = {f"MF{j}": v for j, v in _TUCK.items()}
-    # the fingers close around the upper palm, just below the knuckles (body z 0.095): every
-    # pre-shape aims that spot, 5 cm above the palm contact point, at the surface point. Power
+    # the fingers close around the upper palm, just below the knuckles (body z 0.095): the
+    # pre-shapes aim that spot, 5 cm above the palm contact point, at the surface point (the rim
+    # grasp: the part's top 4.5 cm up and 4.5 cm towards the thumb, between thumb and fingers). Power
     # ends the approach on the touch, the palm pressed on (offset -1 cm): 8 mm away, a sphere
     # turned in the hand under the strict test's push. On development seeds (README, "Grasp
     # planning") pressing the wraps on lost the lying banana, and aiming 2 cm towards the thumb
