@@ -267,10 +267,12 @@ def _shadow_ctrl(**joints: float) -> tuple[tuple[str, float], ...]:
 
 _SHADOW_MAP = {f: f for f in ("thumb", "index", "middle", "ring", "little")}
 _TUCK = {"J2": 1.571, "J1": 1.571}  # a finger that takes no part curls into the palm
-# precision by the rim from above: the thumb turned away from the fingers and flexed hangs below
-# the palm's wrist end, the fingers flexed at the knuckles hang below its far end, so a part as
-# wide as the 8.5 cm tuna can fits between them (the opposed thumb, THJ4 > 0, ends next to the
-# fingertips: no pose of that kind lifted the can; README, "Grasp planning")
+# from above, by the rim (precision) or around a thin lying part (small wrap): the thumb turned
+# away from the fingers and flexed hangs below the palm's wrist end, the fingers flexed at the
+# knuckles hang below its far end, so a part as wide as the 8.5 cm tuna can fits between them
+# (the opposed thumb, THJ4 > 0, ends next to the fingertips: no pose of that kind lifted the
+# can; README, "Grasp planning"). Wrapped along the fingers instead (`along_x`), the lying
+# banana slipped more often (development seeds 1-5: held in 29 of 35 against 35).
 _RIM = _shadow_ctrl(THJ4=-0.5, THJ3=1.2, THJ1=0.5, FFJ2=1.1, MFJ2=1.1, RFJ2=1.1)
 
 
@@ -279,8 +281,8 @@ def _shadow_preshapes() -> dict[str, PreShape]:
     tuck = {f"{k}{j}": v for k in ("RF", "LF") for j, v in _TUCK.items()}
     tuck_mf = {f"MF{j}": v for j, v in _TUCK.items()}
     # the fingers close around the upper palm, just below the knuckles (body z 0.095): the
-    # pre-shapes aim that spot, 5 cm above the palm contact point, at the surface point (the rim
-    # grasp: the part's top 4.5 cm up and 4.5 cm towards the thumb, between thumb and fingers). Power
+    # pre-shapes aim that spot, 5 cm above the palm contact point, at the surface point (from
+    # above: the part's top 4.5 cm up and 4.5 cm towards the thumb, between thumb and fingers). Power
     # ends the approach on the touch, the palm pressed on (offset -1 cm): 8 mm away, a sphere
     # turned in the hand under the strict test's push. On development seeds (README, "Grasp
     # planning") pressing the wraps on lost the lying banana, and aiming 2 cm towards the thumb
@@ -288,7 +290,7 @@ def _shadow_preshapes() -> dict[str, PreShape]:
     up = _SHADOW_CLOSING_SHIFT
     pre = {
         "large_wrap": PreShape((), wrap, 0.008, up),
-        "small_wrap": PreShape((), wrap, 0.008, up, along_x=True),
+        "small_wrap": PreShape((), _RIM, 0.05, 0.045, -0.045, top_down=True),
         "power": PreShape((), wrap, -0.01, up),
         "pinch": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up),
         "precision": PreShape((), _RIM, 0.05, 0.045, -0.045, top_down=True),

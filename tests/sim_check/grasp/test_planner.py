@@ -208,10 +208,11 @@ def test_along_x_lays_the_lying_banana_along_the_palms_x_otherwise_along_its_y()
 
 
 @pytest.mark.parametrize(
-    ("hand", "along"), [("shadow", True), ("barrett", True), ("gripper", False)]
+    ("hand", "along"), [("shadow", False), ("barrett", True), ("gripper", False)]
 )
-def test_small_wraps_lie_along_the_fingers_except_between_the_grippers_jaws(hand, along):
-    """The gripper's jaws close along the palm's x: a thin part must lie across them (y)."""
+def test_small_wraps_lie_along_the_fingers_only_where_a_thumb_presses_them_on(hand, along):
+    """The gripper's jaws close along the palm's x: a thin part must lie across them (y); the
+    Shadow hand takes it from above between thumb and fingers, across x as well."""
     if hand == "shadow" and not HAS_SHADOW:
         pytest.skip("needs gymnasium-robotics")
     assert get_hand(hand).preshape("small_wrap").along_x is along
