@@ -272,7 +272,8 @@ _TUCK = {"J2": 1.571, "J1": 1.571}  # a finger that takes no part curls into the
 # knuckles hang below its far end, so a part as wide as the 8.5 cm tuna can fits between them
 # (the opposed thumb, THJ4 > 0, ends next to the fingertips: no pose of that kind lifted the
 # can; README, "Grasp planning"). Wrapped along the fingers instead (`along_x`), the lying
-# banana slipped more often (development seeds 1-5: held in 29 of 35 against 35).
+# banana slipped more often (development seeds 1-5: held in 29 of 35 against 35, after 10.0
+# attempts against 5.3).
 _RIM = _shadow_ctrl(THJ4=-0.5, THJ3=1.2, THJ1=0.5, FFJ2=1.1, MFJ2=1.1, RFJ2=1.1)
 
 
