@@ -7,9 +7,11 @@ hand's palm contact point (the site `palm_centre`, the centre of the palm's cont
 pre-shape's `shift` says which spot of the palm (e.g. the Shadow hand's upper palm, where its
 fingers close) faces p'. For wraps the palm's y axis (along which a wrapped cylinder lies, see
 `sim_check.grasp.hands`) follows the principal axis of the Ω region (its x instead for the
-pre-shapes with `along_x`, e.g. the Shadow hand's small wrap along the fingers). When the palm
-would then reach into the table (a low side face), the approach is tilted towards top-down and
-aimed at the top of the Ω region (`clear_pregrasp`). A local search over
+pre-shapes with `along_x`, e.g. the Barrett-like small wrap along the fingers). Pre-shapes with
+`top_down` (the Shadow hand's grasps from above) face straight down onto the top of the whole
+part instead (`part_mask`, `region_top`). When the palm would reach into the table (a low side
+face), the approach is tilted towards top-down and aimed at the top of the Ω region
+(`clear_pregrasp`). A local search over
 S = {d, alpha, beta, gamma} (palm offset and rotations about the hand's x, y, z, pivoting about
 p') tries the pre-grasp's neighbours nearest first, skips poses whose palm would touch the table
 (`TableFilter`: a kinematic check, no attempt; the baseline uses the same filter under the same
@@ -373,7 +375,7 @@ def pregrasp(
             the region to a strip of it); default `region`.
 
     Returns:
-        (grasp, the surface point it faces (3,): p', or the region's top).
+        (grasp, the surface point it faces (3,): p', or the part's top).
     """
     point, normal = surface_normal(depth, point_xy, camera)
     part = region if part is None else part
