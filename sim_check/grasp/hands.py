@@ -344,11 +344,12 @@ def _barrett_preshapes() -> dict[str, PreShape]:
         "power": PreShape((), wide, 0.005),
         # precision types: fingertips first, opened as wide as the wraps and straight (j2 = 0), so
         # that the tips straddle a part as wide as the palm (the 8.5 cm tuna can's rim: curled,
-        # they landed on its lid); f1 and f2 spread a little (pinch: f3 against f1) or to a
-        # three-way star (tripod: 60 degrees each)
-        "pinch": PreShape((), _barrett_ctrl(0.5, -0.2, 0.0), 0.05),
-        "precision": PreShape((), _barrett_ctrl(0.5, -0.2, 0.0), 0.05),
-        "tripod": PreShape((), _barrett_ctrl(1.05, -0.2, 0.0), 0.05),
+        # they landed on its lid), coming straight down onto the part's top (`top_down`: at a
+        # rim, the normal at p' points halfway off the lid); f1 and f2 spread a little (pinch:
+        # f3 against f1) or to a three-way star (tripod: 60 degrees each)
+        "pinch": PreShape((), _barrett_ctrl(0.5, -0.2, 0.0), 0.05, top_down=True),
+        "precision": PreShape((), _barrett_ctrl(0.5, -0.2, 0.0), 0.05, top_down=True),
+        "tripod": PreShape((), _barrett_ctrl(1.05, -0.2, 0.0), 0.05, top_down=True),
     }
     return _with_fingers(pre, _BARRETT_MAP, _BARRETT_FINGERS)
 
@@ -370,8 +371,11 @@ _GRIPPER_MAP = {
 
 def _gripper_preshapes() -> dict[str, PreShape]:
     open_ = (("left", 0.0), ("right", 0.0))
+    # the precision types come straight down onto the part's top (`top_down`), jaws either side
     offsets = {"large_wrap": 0.03, "small_wrap": 0.06, "power": 0.03}
-    pre = {t: PreShape((), open_, offsets.get(t, 0.05)) for t in GRASP_TYPES}
+    pre = {
+        t: PreShape((), open_, offsets.get(t, 0.05), top_down=t not in offsets) for t in GRASP_TYPES
+    }
     return _with_fingers(pre, _GRIPPER_MAP, _GRIPPER_FINGERS)
 
 

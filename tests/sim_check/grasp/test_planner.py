@@ -219,6 +219,14 @@ def test_small_wraps_lie_along_the_fingers_only_where_a_thumb_presses_them_on(ha
     assert not any(get_hand(hand).preshape(t).along_x for t in ("large_wrap", "power"))
 
 
+@pytest.mark.parametrize("hand", ["shadow", "barrett", "gripper"])
+def test_every_hand_takes_a_precision_grasp_from_above_and_wraps_along_the_normal(hand):
+    if hand == "shadow" and not HAS_SHADOW:
+        pytest.skip("needs gymnasium-robotics")
+    assert get_hand(hand).preshape("precision").top_down
+    assert not any(get_hand(hand).preshape(t).top_down for t in ("large_wrap", "power"))
+
+
 def test_the_barrett_precision_preshape_straddles_the_tuna_cans_rim_from_above():
     """Fingers opened and straight, the tips pass the 8.5 cm rim and close on the mantle; curled
     (the old pre-shape) they landed on the lid and the can stayed on the table."""
