@@ -73,12 +73,12 @@ class PreShape:
             (towards the fingers) from the palm contact point; the pre-grasp puts that spot, not
             the palm centre, in front of the surface point.
         side: and metres along the palm's y (negative: towards the Shadow thumb, at -y).
-        along_x: the part lies along the palm's x (for the Shadow and Barrett-like hands: along
-            the fingers, the thumb pressing it against them) instead of along y (wrapped, or
-            between a gripper's jaws).
-        top_down: the approach comes straight down onto the top of the grasp region
-            (`sim_check.grasp.planner.region_top`) instead of along the normal at p': for
-            fingertips that hang below the palm and close around a part from above.
+        along_x: the part lies along the palm's x (the Barrett-like small wrap: along the
+            fingers, f3 pressing it against them) instead of along y (wrapped, between the
+            Shadow thumb and fingers, or between a gripper's jaws).
+        top_down: the approach comes straight down onto the top of the whole part
+            (`sim_check.grasp.planner.part_mask`, `region_top`) instead of along the normal at
+            p': for fingers that hang below the palm, or jaws, that straddle a part from above.
     """
 
     fingers: tuple[str, ...]
