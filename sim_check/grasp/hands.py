@@ -285,13 +285,15 @@ def _shadow_preshapes() -> dict[str, PreShape]:
     # pre-shapes aim that spot, 5 cm above the palm contact point, at the surface point (from
     # above: the part's top 4.5 cm up and 4.5 cm towards the thumb, between thumb and fingers). Power
     # ends the approach on the touch, the palm pressed on (offset -1 cm): 8 mm away, a sphere
-    # turned in the hand under the strict test's push. On development seeds (README, "Grasp
-    # planning") pressing the wraps on lost the lying banana, and aiming 2 cm towards the thumb
-    # (`side`, which kept the thumb off a short can's lid) cost the tall chips can its attempts.
+    # turned in the hand under the strict test's push. Large wraps end 2 mm inside the surface
+    # (the palm just on it) and small wraps 6 cm above the part: the offsets of the local-search
+    # neighbour that held first on development seed 1 (chips can, banana), checked on seeds 2-3
+    # (README, "Grasp planning"); 1 cm further in (-1 cm) cost the chips can attempts, and aiming
+    # 2 cm towards the thumb (`side`) cost it more.
     up = _SHADOW_CLOSING_SHIFT
     pre = {
-        "large_wrap": PreShape((), wrap, 0.008, up),
-        "small_wrap": PreShape((), _RIM, 0.05, 0.045, -0.045, top_down=True),
+        "large_wrap": PreShape((), wrap, -0.002, up),
+        "small_wrap": PreShape((), _RIM, 0.06, 0.045, -0.045, top_down=True),
         "power": PreShape((), wrap, -0.01, up),
         "pinch": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up),
         "precision": PreShape((), _RIM, 0.05, 0.045, -0.045, top_down=True),
