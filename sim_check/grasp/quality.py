@@ -63,7 +63,8 @@ def primitive_wrenches(
         raise ValueError("friction and torsion must be >= 0 and edges >= 3")
     # a contact without a direction (merged opposite normals cancel exactly) carries no wrench
     length = np.linalg.norm(n, axis=1)
-    p, n = p[length > _TOL], n[length > _TOL] / length[length > _TOL, None]
+    keep = length > _TOL
+    p, n = p[keep], n[keep] / length[keep, None]
     if len(p) == 0:
         return np.zeros((0, 6))
     c = p.mean(axis=0) if centre is None else np.asarray(centre, dtype=np.float64)

@@ -29,7 +29,7 @@ from sim_check.grasp.planner import (
     search,
     table_clearance,
 )
-from sim_check.grasp.scene import TrialRenderer, TrialScene, trial_camera
+from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
 
 HAS_SHADOW = importlib.util.find_spec("gymnasium_robotics") is not None
 SOUP_R = 0.033
@@ -195,11 +195,7 @@ def test_a_preshape_side_moves_the_palm_along_its_y_and_the_search_keeps_it():
 def test_along_x_lays_the_lying_banana_along_the_palms_x_otherwise_along_its_y():
     camera = trial_camera(width=320, height=240)
     scene = TrialScene(get_hand("gripper"), OBJECTS["banana"], yaw=0.6, camera=camera)
-    renderer = TrialRenderer(scene)
-    try:
-        frame = renderer.render()
-    finally:
-        renderer.close()
+    frame = start_frame(scene)
     body = np.isin(frame["geom"], scene.object_geoms)
     ys, xs = np.nonzero(body)
     centre = (int(np.median(xs)), int(np.median(ys)))
@@ -262,11 +258,7 @@ def test_a_top_down_pregrasp_faces_down_onto_the_parts_top_not_the_rim_normal():
     `top_down` faces the palm straight down at the centre of the part's top instead."""
     camera = trial_camera(width=320, height=240)
     scene = TrialScene(get_hand("gripper"), OBJECTS["tuna_fish_can"], camera=camera)
-    renderer = TrialRenderer(scene)
-    try:
-        frame = renderer.render()
-    finally:
-        renderer.close()
+    frame = start_frame(scene)
     can = np.isin(frame["geom"], scene.object_geoms)
     ys, xs = np.nonzero(can)
     rim = (int(np.median(xs)), int(ys.max()) - 3)  # on the side, just below the front rim
@@ -302,11 +294,7 @@ def test_the_shadow_precision_preshape_lifts_the_tuna_can_by_its_rim_from_above(
 def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
     camera = trial_camera(width=320, height=240)
     scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
-    renderer = TrialRenderer(scene)
-    try:
-        frame = renderer.render()
-    finally:
-        renderer.close()
+    frame = start_frame(scene)
     body = frame["geom"] == scene.object_geoms[0]
     ys, xs = np.nonzero(body)
     centre = (int(np.median(xs)), int(np.median(ys)))
