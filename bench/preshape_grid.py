@@ -1,14 +1,20 @@
-"""Pre-shape probe: a grid of top-down grasps at the top centre of a part, per open pose.
+"""Pre-shape probe: a grid of top-down grasps at the top centre of a part, or of side wraps of an
+upright cylinder, per open pose.
 
 For each open pose given (JSON: actuator name -> ctrl, replacing the grasp type's pre-shape ctrl),
 each palm offset above the top, each `shift` and `side` (where the top centre lands on the palm,
 metres along its x and y), it executes the grasp once per trial scene (development seeds) with the strict
 test and counts the causes (`sim_check.grasp.planner.CAUSES`). It answers "can this hand hold
 this part from above at all, and with which open pose?" in a minute, before any planner change;
-tune on development seeds (0-9) only.
+tune on development seeds (0-9) only. With `--side` the grasps are side wraps of the object's
+first part, an upright cylinder: the palm comes horizontally from the camera's side towards its
+axis, palm y down, and `--sides` are heights of the palm contact point above the part's middle.
 
     OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 python bench/preshape_grid.py --hand shadow \
         --object tuna_fish_can --type precision --poses '[{"THJ4": 1.0, "FFJ2": 1.0}]'
+    OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 python bench/preshape_grid.py --hand shadow \
+        --object tomato_soup_can --type large_wrap --side --offsets=-0.002,0.005 \
+        --shifts 0.03,0.035,0.04,0.045,0.05 --sides=-0.02,-0.01,0,0.01 --seeds 1,2
 """
 
 from __future__ import annotations
@@ -29,7 +35,9 @@ from sim_check.grasp import planner as P
 from sim_check.grasp.hands import get_hand
 from sim_check.grasp.scene import TrialScene, trial_camera
 
-Job = tuple[str, str, str, int, int, str, tuple[float, ...], tuple[float, ...], tuple[float, ...]]
+Job = tuple[
+    str, str, str, int, int, str, tuple[float, ...], tuple[float, ...], tuple[float, ...], bool
+]
 
 
 def top_centre(scene: TrialScene) -> np.ndarray:
@@ -45,9 +53,25 @@ def top_centre(scene: TrialScene) -> np.ndarray:
     return start - np.array([0.0, 0.0, dist])
 
 
+def side_frame(scene: TrialScene, height: float) -> tuple[np.ndarray, np.ndarray]:
+    """A side wrap's surface point and palm rotation on the object's first part (an upright
+    cylinder): the point of its mantle nearest the camera, `height` above the part's middle;
+    the approach horizontal towards its axis, palm y down."""
+    part = scene.obj.parts[0]
+    if part.geom != "cylinder":
+        raise SystemExit(f"{scene.obj.name}: --side needs an upright cylinder as its first part")
+    base = scene.object_pos()
+    cam, _ = scene.camera.pose()
+    approach = base - cam
+    approach[2] = 0.0
+    approach /= np.linalg.norm(approach)
+    point = base + np.array([0.0, 0.0, part.pos[2] + height]) - part.size[0] * approach
+    return point, P.palm_frame(approach, np.array([0.0, 0.0, 1.0]))
+
+
 def outcomes(job: Job) -> tuple[str, Counter[tuple[float, float, float, str]]]:
     """Causes per (offset, shift, side) of one open pose on one trial scene."""
-    hand_name, obj, gtype, seed, trial, pose, offsets, shifts, sides = job
+    hand_name, obj, gtype, seed, trial, pose, offsets, shifts, sides, side_wrap = job
     hand = get_hand(hand_name)
     if pose:
         pre = hand.preshape(gtype)
@@ -61,12 +85,17 @@ def outcomes(job: Job) -> tuple[str, Counter[tuple[float, float, float, str]]]:
         hand = dataclasses.replace(hand, preshapes={**hand.preshapes, gtype: pre})
     xy, yaw = placement(seed, obj, trial)
     scene = TrialScene(hand, OBJECTS[obj], xy=xy, yaw=yaw, camera=trial_camera())
-    top = top_centre(scene)
-    rot = P.palm_frame(np.array([0.0, 0.0, -1.0]), np.array([np.cos(yaw), np.sin(yaw), 0.0]))
+    if not side_wrap:
+        top = top_centre(scene)
+        rot = P.palm_frame(np.array([0.0, 0.0, -1.0]), np.array([np.cos(yaw), np.sin(yaw), 0.0]))
     counts: Counter[tuple[float, float, float, str]] = Counter()
     for offset, shift, side in itertools.product(offsets, shifts, sides):
-        r = P.execute(scene, P.grasp_at(gtype, top, rot, offset, shift, side), strict=True)
-        counts[(offset, shift, side, r.cause)] += 1
+        if side_wrap:
+            point, rot = side_frame(scene, side)
+            grasp = P.grasp_at(gtype, point, rot, offset, shift)
+        else:
+            grasp = P.grasp_at(gtype, top, rot, offset, shift, side)
+        counts[(offset, shift, side, P.execute(scene, grasp, strict=True).cause)] += 1
     return pose or "(pre-shape as is)", counts
 
 
@@ -78,7 +107,10 @@ def main() -> None:
     p.add_argument("--poses", default="[{}]", help="JSON list of {actuator: ctrl} open poses")
     p.add_argument("--offsets", default="0.01,0.03,0.05,0.07", help="palm above the top (m)")
     p.add_argument("--shifts", default="0.0,0.03,0.05", help="top centre along the palm's x (m)")
-    p.add_argument("--sides", default="0.0", help="and along its y (m; Shadow thumb at -y)")
+    p.add_argument(
+        "--sides", default="0.0", help="and along its y (m; Shadow thumb at -y); --side: heights"
+    )
+    p.add_argument("--side", action="store_true", help="side wraps of an upright cylinder")
     p.add_argument("--seeds", default="1", help="comma-separated; 0-9 are development seeds")
     p.add_argument("--trials", type=int, default=2)
     p.add_argument("--workers", type=int, default=2)
@@ -89,7 +121,7 @@ def main() -> None:
     seeds = [int(s) for s in args.seeds.split(",")]
     poses = [json.dumps(d, sort_keys=True) if d else "" for d in json.loads(args.poses)]
     jobs = [
-        (args.hand, args.object, args.type, s, t, pose, offsets, shifts, sides)
+        (args.hand, args.object, args.type, s, t, pose, offsets, shifts, sides, args.side)
         for pose in poses
         for s in seeds
         for t in range(args.trials)
@@ -105,8 +137,10 @@ def main() -> None:
         for (*_, c), n in counts.items():
             total[c] += n
         held = sorted({k[:3] for k in counts if k[3] in ("held", "strict")})
+        strict = {k[:3]: n for k, n in sorted(counts.items()) if k[3] == "held"}
         print(f"  {pose}: {dict(sorted(total.items()))}")
         print(f"    lifted at (offset, shift, side): {held or 'none'}")
+        print(f"    passed the strict test (times) at (offset, shift, side): {strict or 'none'}")
 
 
 if __name__ == "__main__":

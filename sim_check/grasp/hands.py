@@ -79,6 +79,13 @@ class PreShape:
         top_down: the approach comes straight down onto the top of the whole part
             (`sim_check.grasp.planner.part_mask`, `region_top`) instead of along the normal at
             p': for fingers that hang below the palm, or jaws, that straddle a part from above.
+        cover: a wrap that keeps this much of the palm's y (m; the palm's width) on the part:
+            p' moves along the part's axis as little as it can until it does, or to the middle
+            of a shorter part (`sim_check.grasp.planner.pregrasp`); 0: p' as it is.
+        squeeze: extra closure after contact in radians on every closing actuator (MuJoCo
+            clips it at the actuator's range), for pre-shapes whose open pose is already
+            flexed, where a fraction of the closing range is little; None: the hand's
+            `Hand.squeeze` fraction.
     """
 
     fingers: tuple[str, ...]
@@ -88,6 +95,8 @@ class PreShape:
     side: float = 0.0
     along_x: bool = False
     top_down: bool = False
+    cover: float = 0.0
+    squeeze: float | None = None
 
 
 @dataclass(frozen=True)
@@ -189,6 +198,7 @@ SHADOW_PALM_CONTACT = (0.0, -0.0111, 0.038)
 the face y = -0.0111 of its collision boxes (C_palm0, C_palm1 and the little-finger metacarpal span
 x -0.043..0.043 and z -0.011..0.087 from wrist to knuckles)."""
 _SHADOW_CLOSING_SHIFT = 0.05
+_SHADOW_PALM_WIDTH = 0.086  # the palm's collision boxes, across the fingers (see above)
 _SHADOW_PALM_SITE_QUAT = np.empty(4)
 # palm body frame: fingers extend along +z and curl towards -y (the palm face is at y = -0.0111);
 # the palm site has x = body z (along the fingers), y = -body x, z = -body y (out of the palm).
@@ -282,21 +292,28 @@ def _shadow_preshapes() -> dict[str, PreShape]:
     tuck = {f"{k}{j}": v for k in ("RF", "LF") for j, v in _TUCK.items()}
     tuck_mf = {f"MF{j}": v for j, v in _TUCK.items()}
     # the fingers close around the upper palm, just below the knuckles (body z 0.095): the
-    # pre-shapes aim that spot, 5 cm above the palm contact point, at the surface point (from
-    # above: the part's top 4.5 cm up and 4.5 cm towards the thumb, between thumb and fingers). Power
+    # pre-shapes aim that spot, 5 cm above the palm contact point, at the surface point. Power
     # ends the approach on the touch, the palm pressed on (offset -1 cm): 8 mm away, a sphere
-    # turned in the hand under the strict test's push. Large wraps end 2 mm inside the surface
-    # (the palm just on it) and small wraps 6 cm above the part: the offsets of the local-search
-    # neighbour that held first on development seed 1 (chips can, banana), checked on seeds 2-3
-    # (README, "Grasp planning"); 1 cm further in (-1 cm) cost the chips can attempts, and aiming
-    # 2 cm towards the thumb (`side`) cost it more.
+    # turned in the hand under the strict test's push. The large wrap holds a can through the
+    # strict test when the palm covers it (`cover`: the palm's width, or the middle of a part
+    # shorter than that) with the part's axis 3.5 cm above the palm contact point, the palm
+    # 5 mm off (development seeds 1-2: a grid of side wraps, `bench/preshape_grid.py --side`;
+    # Omega's point lies 1-2 cm above a soup can's middle, where the thumb lies on the lid).
+    # From above (precision, small wrap) the part's top lies 4.5-5 cm up the palm and 4-4.5 cm
+    # towards the thumb, between thumb and fingers, the palm 5.6 cm above it for precision
+    # (the middle of the cells where the tuna can passed the strict test; at 5.0 cm, 1 mm lower
+    # or 3 mm aside, as far as the depth-estimated top is off, failed it) and 6 cm
+    # for the small wrap (the offsets of the local-search neighbour that held first on the lying
+    # banana, development seed 1). Pre-shapes whose open pose is flexed squeeze by an angle:
+    # 0.15 of the closing range is 0.07 rad from the rim pose, and the grip let the tuna can
+    # and the banana turn under the push (README, "Grasp planning").
     up = _SHADOW_CLOSING_SHIFT
     pre = {
-        "large_wrap": PreShape((), wrap, -0.002, up),
-        "small_wrap": PreShape((), _RIM, 0.06, 0.045, -0.045, top_down=True),
-        "power": PreShape((), wrap, -0.01, up),
+        "large_wrap": PreShape((), wrap, 0.005, 0.035, cover=_SHADOW_PALM_WIDTH),
+        "small_wrap": PreShape((), _RIM, 0.06, 0.045, -0.045, top_down=True, squeeze=1.2),
+        "power": PreShape((), wrap, -0.01, up, squeeze=0.6),
         "pinch": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up),
-        "precision": PreShape((), _RIM, 0.05, 0.045, -0.045, top_down=True),
+        "precision": PreShape((), _RIM, 0.056, 0.0475, -0.0425, top_down=True, squeeze=1.2),
         "tripod": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, **tuck), 0.03, up),
     }
     return _with_fingers(pre, _SHADOW_MAP, _SHADOW_FINGERS)

@@ -352,6 +352,7 @@ def pregrasp(
     side: float = 0.0,
     along_x: bool = False,
     top_down: bool = False,
+    cover: float = 0.0,
     region: np.ndarray | None = None,
     part: np.ndarray | None = None,
 ) -> tuple[Grasp, np.ndarray]:
@@ -370,6 +371,9 @@ def pregrasp(
         top_down: the palm faces straight down onto the top of `part` (`region_top`) instead
             of along the normal at p' (`PreShape.top_down`; needs `part` or `region`). Near a
             rim, the depth normal at p' mixes the lid's and the side's.
+        cover: the surface point moves along the part's axis (the palm's y), as little as it
+            can, until the palm's `cover` metres along y lie on `part`; on a part shorter than
+            that, to its middle (`PreShape.cover`; 0: p' as it is).
         region: (H, W) bool, pixels of the s* region (sets the palm's axes); optional.
         part: (H, W) bool, the whole part the region lies on (`part_mask`: the ROI may cut
             the region to a strip of it); default `region`.
@@ -386,7 +390,23 @@ def pregrasp(
     if axis is not None and along_x:
         axis = np.cross(normal, axis)  # the palm's y across the part: its x along it
     rot = palm_frame(-normal, axis)
+    if cover > 0 and axis is not None and part is not None and top is None:
+        point = point + _covering_move(_region_points(depth, part, camera), point, rot[:, 1], cover)
     return grasp_at(grasp_type, point, rot, offset, shift, side), point
+
+
+def _covering_move(
+    points: np.ndarray | None, point: np.ndarray, axis: np.ndarray, cover: float
+) -> np.ndarray:
+    """The shortest move (3,) of `point` along the unit `axis` that puts a hand `cover` metres
+    wide along it, centred at the point, wholly on the part whose points are `points` (the part's
+    middle when the part is shorter than that; no move without points)."""
+    if points is None:
+        return np.zeros(3)
+    t = (points - point) @ axis
+    lo, hi = t.min() + cover / 2, t.max() - cover / 2
+    move = 0.5 * (lo + hi) if lo > hi else float(np.clip(0.0, lo, hi))
+    return move * axis
 
 
 def part_mask(mask: np.ndarray, region: np.ndarray) -> np.ndarray:
@@ -437,13 +457,20 @@ def perturb(
 
 
 def _set_finger_ctrl(
-    scene: TrialScene, closing: list[int], s: np.ndarray, open_ctrl: np.ndarray
+    scene: TrialScene,
+    closing: list[int],
+    s: np.ndarray,
+    open_ctrl: np.ndarray,
+    *,
+    beyond: float = 0.0,
 ) -> None:
+    """Closing fingers at fraction `s` of the way from the open pose to closed, and `beyond`
+    further on in each actuator's own unit (radians), towards closed (MuJoCo clips at ctrlrange)."""
     for k, fi in enumerate(closing):
         finger = scene.hand.fingers[fi]
         ids = scene.finger_actuators[fi]
-        target = open_ctrl[ids] + s[k] * (np.asarray(finger.closed) - open_ctrl[ids])
-        scene.data.ctrl[ids] = target
+        span = np.asarray(finger.closed) - open_ctrl[ids]
+        scene.data.ctrl[ids] = open_ctrl[ids] + s[k] * span + beyond * np.sign(span)
 
 
 def _set_joints_to_ctrl(scene: TrialScene) -> None:
@@ -558,7 +585,10 @@ def execute(
         moving &= (s < 1.0) & (force[closing] < hand.force_threshold)
     # squeeze: a little more closure than where contact was made
     phase = "squeeze"
-    _set_finger_ctrl(scene, closing, s + hand.squeeze, open_ctrl)
+    if pre.squeeze is None:
+        _set_finger_ctrl(scene, closing, s + hand.squeeze, open_ctrl)
+    else:
+        _set_finger_ctrl(scene, closing, s, open_ctrl, beyond=pre.squeeze)
     step(int(cfg.squeeze_s / dt))
     if on_phase:
         on_phase("squeezed")
@@ -757,8 +787,10 @@ def push_test(
     return held, moved, turned, steps
 
 
-def _rank(feasible: list[AttemptResult]) -> tuple[AttemptResult, ...]:
-    return tuple(sorted(feasible, key=lambda r: (r.fc_margin, r.epsilon), reverse=True))
+def rank_held(feasible: list[AttemptResult]) -> tuple[AttemptResult, ...]:
+    """Held grasps best first: those that passed the strict test (when it ran), then by the
+    force-closure margin and the Ferrari-Canny epsilon of their contacts."""
+    return tuple(sorted(feasible, key=lambda r: (r.strict, r.fc_margin, r.epsilon), reverse=True))
 
 
 def search(
@@ -820,13 +852,13 @@ def search(
                 seconds_first = time.perf_counter() - t0
             if len(feasible) >= n_feasible:
                 break
-    ranked = _rank(feasible)
-    if strict and ranked:
-        # the strict test only decides something for the executed grasp and the first held one
-        # (`first_strict`); each runs from its kept held state, the others are not pushed
-        tested = {id(r): strict_test(scene, r, config=config) for r in (ranked[0], feasible[0])}
-        ranked = tuple(tested.get(id(r), r) for r in ranked)
+    if strict and feasible:
+        # every held grasp gets the strict test from its kept held state, so that the grasp
+        # executed is one that withstands it when any does
+        tested = {id(r): strict_test(scene, r, config=config) for r in feasible}
+        feasible = [tested[id(r)] for r in feasible]
         tried = [tested.get(id(r), r) for r in tried]
+    ranked = rank_held(feasible)
     return PlanResult(
         method,
         bool(feasible),
@@ -926,10 +958,15 @@ def clear_pregrasp(
     clearance: float = 0.005,
     step: float = math.radians(15),
     gap: Callable[[Grasp], float] | None = None,
+    slide: float = 0.0,
+    slide_step: float = 0.005,
 ) -> tuple[Grasp, np.ndarray]:
     """The pre-grasp tilted (in `step`s, up to straight down) until the hand clears the table.
 
-    The approach along the surface normal is kept when it is clear; otherwise the first tilt
+    With `slide` > 0 (a wrap that covers its part, `PreShape.cover`) the pre-grasp first moves
+    straight up in `slide_step`s, up to `slide`, keeping its approach: raised a little along
+    an upright part, the palm still covers it. The approach along the surface normal is kept
+    when it is clear; otherwise the first tilt
     towards a top-down approach whose pre-grasp keeps `clearance` from the table, trying the palm
     turned by 180 degrees about its normal as well (the thumb side then faces up). A tilted
     approach aims at `top` (the top of the grasp region, `region_top`) when given: coming more
@@ -941,6 +978,13 @@ def clear_pregrasp(
         (pre-grasp, the surface point it pivots about).
     """
     best, best_gap = (grasp, pivot), -math.inf
+    measure = gap if gap is not None else (lambda g: table_clearance(scene, g))
+    for i in range(round(slide / slide_step) + 1 if slide > 0 else 0):
+        up = np.array([0.0, 0.0, i * slide_step])
+        target = None if grasp.target is None else grasp.target + up
+        slid = Grasp(grasp.grasp_type, grasp.position + up, grasp.rotation, target)
+        if measure(slid) >= clearance:
+            return slid, pivot + up
     for k in range(int(math.pi / 2 / step) + 1):
         tilted = tilted_towards_table(grasp, pivot, k * step)
         aim = pivot
@@ -955,7 +999,7 @@ def clear_pregrasp(
             aim = np.asarray(top, dtype=np.float64)
         for flip in (0.0, math.pi):
             cand = perturb(tilted, aim, d=0.0, alpha=0.0, beta=0.0, gamma=flip)
-            g = gap(cand) if gap is not None else table_clearance(scene, cand)
+            g = measure(cand)
             if g >= clearance:
                 return cand, aim
             if g > best_gap:
@@ -1077,13 +1121,14 @@ def plan_from_prior(
         side=pre.side,
         along_x=pre.along_x,
         top_down=pre.top_down,
+        cover=pre.cover,
         region=region,
         part=part,
     )
     top = region_top(depth, region, scene.camera) if region is not None else None
     prefilter = TableFilter(scene, clearance=clearance)
     base, pivot = clear_pregrasp(
-        scene, base, pivot, top=top, clearance=clearance, gap=prefilter.gap
+        scene, base, pivot, top=top, clearance=clearance, gap=prefilter.gap, slide=pre.cover / 2
     )
     return search(
         scene,

@@ -2,6 +2,7 @@
 it decides something, clutter scenes, the household set and failure snapshots."""
 
 import csv
+import dataclasses
 import math
 
 import numpy as np
@@ -27,10 +28,12 @@ from sim_check.grasp.hands import get_hand
 from sim_check.grasp.planner import (
     CAUSES,
     AttemptConfig,
+    AttemptResult,
     execute,
     grasp_at,
     palm_frame,
     push_test,
+    rank_held,
     search,
     strict_test,
 )
@@ -85,16 +88,23 @@ def test_the_strict_test_from_the_kept_state_equals_pushing_right_after_the_hold
     assert later.phase_steps["push"] == now.phase_steps["push"] > 0
 
 
-def test_search_pushes_only_the_executed_and_the_first_held_grasp():
+def test_search_pushes_every_held_grasp_and_executes_one_that_passed():
     scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
     cfg = AttemptConfig(push_s=0.2)
     grasps = [side_grasp(z) for z in (0.03, 0.05, 0.07)]
     res = search(scene, iter(grasps), method="prior", n_feasible=3, config=cfg)
-    assert len(res.feasible) == 3
-    tested = [r for r in res.tried if r.tested]
-    assert {id(r) for r in tested} == {id(res.best), id(res.first)}
-    assert any(r is res.best for r in res.tried) and res.first is res.tried[0]
-    assert all(r.tested == (r is res.best or r is res.first) for r in res.feasible)
+    assert len(res.feasible) == 3 and res.first is res.tried[0]
+    assert all(r.tested for r in res.feasible) and any(r is res.best for r in res.tried)
+    passed = [r.strict for r in res.feasible]
+    assert passed == sorted(passed, reverse=True)  # those that passed come first
+
+
+def test_ranking_puts_a_grasp_that_passed_the_strict_test_before_a_larger_margin():
+    g = side_grasp()
+    weak = AttemptResult(g, True, 0.1, 0.05, 0.01, 3, 10, strict=True, tested=True)
+    firm = AttemptResult(g, True, 0.1, 0.4, 0.2, 4, 10, strict=False, tested=True)
+    firmer = dataclasses.replace(firm, fc_margin=0.5)
+    assert rank_held([firm, weak, firmer]) == (weak, firmer, firm)
 
 
 def test_clutter_objects_stand_apart_beside_or_behind_the_target():

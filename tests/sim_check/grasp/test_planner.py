@@ -1,6 +1,7 @@
 """Planner: a known good grasp holds the soup can, the same grasp in the air fails, the strict push
 test, the pre-filter, K held grasps ranked, pre-grasp geometry."""
 
+import dataclasses
 import importlib.util
 import itertools
 import math
@@ -14,6 +15,7 @@ from sim_check.grasp.hands import get_hand
 from sim_check.grasp.planner import (
     AttemptConfig,
     TableFilter,
+    _covering_move,
     _palm_offsets,
     clear_pregrasp,
     execute,
@@ -291,6 +293,22 @@ def test_the_shadow_precision_preshape_lifts_the_tuna_can_by_its_rim_from_above(
     assert plan.success, [r.cause for r in plan.tried]
 
 
+@pytest.mark.skipif(not HAS_SHADOW, reason="needs gymnasium-robotics")
+def test_the_shadow_rim_grasp_squeezes_by_an_angle_and_withstands_the_push():
+    """From the flexed rim pose, 0.15 of the closing range is 0.07 rad of squeeze: the can
+    turned or moved out of that grip under the strict test's push, and holds with 1.2 rad."""
+    hand = get_hand("shadow")
+    pre = hand.preshape("precision")
+    weak = dataclasses.replace(pre, squeeze=None)
+    loose = dataclasses.replace(hand, preshapes={**hand.preshapes, "precision": weak})
+    for h, cause in ((hand, "held"), (loose, "strict")):
+        scene = TrialScene(h, OBJECTS["tuna_fish_can"])
+        top = scene.object_pos() + np.array([0.0, 0.0, 0.033])
+        rot = palm_frame(np.array([0.0, 0.0, -1.0]), np.array([1.0, 1.0, 0.0]))
+        res = execute(scene, grasp_at("precision", top, rot, pre.offset, pre.shift, pre.side))
+        assert res.cause == cause, (res.moved, res.turned)
+
+
 def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
     camera = trial_camera(width=320, height=240)
     scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
@@ -304,6 +322,45 @@ def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
     assert abs(grasp.rotation[2, 2]) < 0.1
     assert abs(grasp.rotation[2, 1]) > 0.95
     assert np.linalg.norm(grasp.position - point) == pytest.approx(0.01)
+
+
+def test_a_covering_wrap_moves_p_to_a_short_parts_middle_and_only_onto_a_long_one():
+    """Ω's point near the soup can's top: `cover` (the palm's width) puts the palm at the can's
+    middle; on a part longer than the palm it moves the point only as far as the palm needs."""
+    camera = trial_camera(width=320, height=240)
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
+    frame = start_frame(scene)
+    body = frame["geom"] == scene.object_geoms[0]
+    # on the mantle facing the camera (at +x), 8.5 cm up the 10.1 cm can
+    high = tuple(float(v) for v in camera.project(np.array([[SOUP_R, 0.0, 0.085]]))[0])
+    _, near_top = pregrasp(frame["depth"], high, "large_wrap", camera, offset=0.0, region=body)
+    grasp, middle = pregrasp(
+        frame["depth"], high, "large_wrap", camera, offset=0.0, region=body, part=body, cover=0.086
+    )
+    assert near_top[2] > 0.07 and middle[2] == pytest.approx(0.101 / 2, abs=0.006)
+    assert grasp.position == pytest.approx(middle)
+    axis = np.array([0.0, 0.0, -1.0])
+    rod = np.stack([np.zeros(50), np.zeros(50), np.linspace(0.0, 0.25, 50)], axis=1)
+    for z, up in ((0.23, -0.023), (0.2, 0.0), (0.1, 0.0), (0.02, 0.023)):  # palm 4.3 cm each side
+        step = _covering_move(rod, np.array([0.0, 0.0, z]), axis, 0.086)
+        assert step == pytest.approx([0.0, 0.0, up], abs=1e-9)
+    assert not _covering_move(None, np.zeros(3), axis, 0.086).any()
+
+
+def test_clear_pregrasp_slides_a_covering_wrap_up_before_it_tilts():
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    rot = palm_frame(np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
+    pivot = np.array([SOUP_R, 0.0, 0.05])
+    low = grasp_at("large_wrap", pivot, rot, 0.03)
+
+    def gap(g):
+        return g.position[2] - 0.062  # clear from 6.7 cm up (clearance 5 mm)
+
+    slid, aim = clear_pregrasp(scene, low, pivot, gap=gap, slide=0.043)
+    assert slid.rotation == pytest.approx(rot) and slid.position[2] == pytest.approx(0.07)
+    assert aim == pytest.approx(pivot + np.array([0.0, 0.0, 0.02]))
+    tilted, _ = clear_pregrasp(scene, low, pivot, gap=gap, slide=0.01)  # too little to slide
+    assert tilted.rotation[2, 2] < -0.2  # tilted towards top-down instead
 
 
 @pytest.mark.skipif(not HAS_SHADOW, reason="needs gymnasium-robotics")
