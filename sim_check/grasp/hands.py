@@ -301,17 +301,17 @@ def _shadow_preshapes() -> dict[str, PreShape]:
     # Omega's point lies 1-2 cm above a soup can's middle, where the thumb lies on the lid).
     # From above (precision, small wrap) the part's top lies 4.5-5 cm up the palm and 4-4.5 cm
     # towards the thumb, between thumb and fingers, the palm 5.6 cm above it for precision
-    # (the middle of the cells where the tuna can passed the strict test; at 5.0 cm, 1 mm lower
-    # or 3 mm aside, as far as the depth-estimated top is off, failed it) and 6 cm
+    # (the middle of the cells where the tuna can passed the strict test at its true top centre;
+    # the planner aims at the top estimated from depth, a few mm off, where 5.0 cm failed it) and 6 cm
     # for the small wrap (the offsets of the local-search neighbour that held first on the lying
-    # banana, development seed 1). Pre-shapes whose open pose is flexed squeeze by an angle:
-    # 0.15 of the closing range is 0.07 rad from the rim pose, and the grip let the tuna can
-    # and the banana turn under the push (README, "Grasp planning").
+    # banana, development seed 1). The grasps from above squeeze by an angle: from the flexed
+    # rim pose 0.15 of the closing range is 0.07 rad, and that grip let the tuna can and the
+    # banana turn under the push (README, "Grasp planning").
     up = _SHADOW_CLOSING_SHIFT
     pre = {
         "large_wrap": PreShape((), wrap, 0.005, 0.035, cover=_SHADOW_PALM_WIDTH),
         "small_wrap": PreShape((), _RIM, 0.06, 0.045, -0.045, top_down=True, squeeze=1.2),
-        "power": PreShape((), wrap, -0.01, up, squeeze=0.6),
+        "power": PreShape((), wrap, -0.01, up),
         "pinch": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up),
         "precision": PreShape((), _RIM, 0.056, 0.0475, -0.0425, top_down=True, squeeze=1.2),
         "tripod": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, **tuck), 0.03, up),

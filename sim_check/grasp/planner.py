@@ -9,9 +9,10 @@ fingers close) faces p'. For wraps the palm's y axis (along which a wrapped cyli
 `sim_check.grasp.hands`) follows the principal axis of the Ω region (its x instead for the
 pre-shapes with `along_x`, e.g. the Barrett-like small wrap along the fingers). Pre-shapes with
 `top_down` (the Shadow hand's grasps from above) face straight down onto the top of the whole
-part instead (`part_mask`, `region_top`). When the palm would reach into the table (a low side
-face), the approach is tilted towards top-down and aimed at the top of the Ω region
-(`clear_pregrasp`). A local search over
+part instead (`part_mask`, `region_top`); those with `cover` (the Shadow large wrap) move p'
+along the part's axis until the palm's width lies on the part. When the palm would reach into
+the table (a low side face), a covering wrap first slides up, then the approach is tilted
+towards top-down and aimed at the top of the Ω region (`clear_pregrasp`). A local search over
 S = {d, alpha, beta, gamma} (palm offset and rotations about the hand's x, y, z, pivoting about
 p') tries the pre-grasp's neighbours nearest first, skips poses whose palm would touch the table
 (`TableFilter`: a kinematic check, no attempt; the baseline uses the same filter under the same
@@ -19,8 +20,9 @@ rule), and simulates at most `max_attempts` grasps; an attempt
 approaches, closes each finger until its contact force passes the hand's threshold, squeezes, lifts
 by h and checks that the object is still held. A held grasp then gets the strict test (`push_test`,
 as DexGraspBench and DexGraspNet): an external force of k times the object's weight along +x, -x,
-+y, -y, +z, -z in turn. The search goes on to `n_feasible` held grasps (each attempt counted) and
-ranks them by the force-closure LP margin and the Ferrari-Canny epsilon of their contacts
++y, -y, +z, -z in turn. The search goes on to `n_feasible` held grasps (each attempt counted),
+pushes each, and ranks them (`rank_held`): those that withstood the push first, then by the
+force-closure LP margin and the Ferrari-Canny epsilon of their contacts
 (`sim_check.grasp.quality`); the best-ranked one is the grasp executed.
 """
 
@@ -465,7 +467,8 @@ def _set_finger_ctrl(
     beyond: float = 0.0,
 ) -> None:
     """Closing fingers at fraction `s` of the way from the open pose to closed, and `beyond`
-    further on in each actuator's own unit (radians), towards closed (MuJoCo clips at ctrlrange)."""
+    further on in each actuator's own unit (radians for joints), towards closed (MuJoCo clips
+    the target at the actuator's ctrlrange)."""
     for k, fi in enumerate(closing):
         finger = scene.hand.fingers[fi]
         ids = scene.finger_actuators[fi]
@@ -699,7 +702,7 @@ def strict_test(
     """The attempt with the strict test (`push_test`) run from its held state.
 
     Restores the physics state `execute` kept right after the held lift, so the test can run
-    after the search, on the grasps that need it (the executed one and the first held one).
+    after the search, on every held grasp of it (`search`).
 
     Args:
         scene: the scene the attempt ran in.
@@ -823,9 +826,8 @@ def search(
         prefilter: the kinematic check (`TableFilter`); None: every candidate is attempted.
         max_rejected: stop after this many rejected candidates in a row (an endless generator
             whose every pose is rejected).
-        strict: run the strict test on the executed (best-ranked) grasp and on the first held
-            one, from their kept held states; the other held grasps are not pushed (nothing
-            reported depends on them).
+        strict: run the strict test on every held grasp, from its kept held state, and rank
+            those that passed first (`rank_held`).
 
     Returns:
         The plan result; `attempts` counts attempts up to the first feasible grasp.
@@ -966,8 +968,8 @@ def clear_pregrasp(
     With `slide` > 0 (a wrap that covers its part, `PreShape.cover`) the pre-grasp first moves
     straight up in `slide_step`s, up to `slide`, keeping its approach: raised a little along
     an upright part, the palm still covers it. The approach along the surface normal is kept
-    when it is clear; otherwise the first tilt
-    towards a top-down approach whose pre-grasp keeps `clearance` from the table, trying the palm
+    when it is clear; otherwise the first tilt towards a top-down approach whose pre-grasp
+    keeps `clearance` from the table, trying the palm
     turned by 180 degrees about its normal as well (the thumb side then faces up). A tilted
     approach aims at `top` (the top of the grasp region, `region_top`) when given: coming more
     from above, the hand closes across the part rather than on its low side edge. When no tilt
