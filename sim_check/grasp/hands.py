@@ -302,9 +302,9 @@ def _shadow_preshapes() -> dict[str, PreShape]:
     # From above (precision, small wrap) the part's top lies 4.5-5 cm up the palm and 4-4.5 cm
     # towards the thumb, between thumb and fingers, the palm 5.6 cm above it for precision
     # (the middle of the cells where the tuna can passed the strict test at its true top centre;
-    # the planner aims at the top estimated from depth, a few mm off, where 5.0 cm failed it) and 6 cm
-    # for the small wrap (the offsets of the local-search neighbour that held first on the lying
-    # banana, development seed 1). The grasps from above squeeze by an angle: from the flexed
+    # the planner aims at the top estimated from depth, a few mm off, and there 5.0 cm passed in
+    # 3 of 10 development trials, 5.6 cm in 10) and 6 cm for the small wrap (the offset of the
+    # local-search neighbour that held first on the lying banana, development seed 1). The grasps from above squeeze by an angle: from the flexed
     # rim pose 0.15 of the closing range is 0.07 rad, and that grip let the tuna can and the
     # banana turn under the push (README, "Grasp planning").
     up = _SHADOW_CLOSING_SHIFT
