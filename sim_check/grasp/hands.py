@@ -298,15 +298,16 @@ def _shadow_preshapes() -> dict[str, PreShape]:
     # strict test when the palm covers it (`cover`: the palm's width, or the middle of a part
     # shorter than that) with the part's axis 3.5 cm above the palm contact point, the palm
     # 5 mm off (development seeds 1-2: a grid of side wraps, `bench/preshape_grid.py --side`;
-    # Omega's point lies 1-2 cm above a soup can's middle, where the thumb lies on the lid).
+    # Omega's point lies about 1 cm above a soup can's middle, where the thumb lies on the lid).
     # From above (precision, small wrap) the part's top lies 4.5-5 cm up the palm and 4-4.5 cm
     # towards the thumb, between thumb and fingers, the palm 5.6 cm above it for precision
     # (the middle of the cells where the tuna can passed the strict test at its true top centre;
     # the planner aims at the top estimated from depth, a few mm off, and there 5.0 cm passed in
     # 3 of 10 development trials, 5.6 cm in 10) and 6 cm for the small wrap (the offset of the
-    # local-search neighbour that held first on the lying banana, development seed 1). The grasps from above squeeze by an angle: from the flexed
-    # rim pose 0.15 of the closing range is 0.07 rad, and that grip let the tuna can and the
-    # banana turn under the push (README, "Grasp planning").
+    # local-search neighbour that held first on the lying banana, development seed 1). The
+    # grasps from above squeeze by an angle: from the flexed rim pose 0.15 of the closing range
+    # is 0.07 rad, and that grip let the tuna can and the banana turn under the push (README,
+    # "Grasp planning").
     up = _SHADOW_CLOSING_SHIFT
     pre = {
         "large_wrap": PreShape((), wrap, 0.005, 0.035, cover=_SHADOW_PALM_WIDTH),
