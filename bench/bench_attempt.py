@@ -39,14 +39,10 @@ def ours_candidates(scene: TrialScene, f: P.TableFilter) -> Iterator[P.Grasp]:
     region = np.zeros(probs.shape[1:], dtype=bool)
     mask = probs[om.grasp_index] >= 0.5
     region[y : y + h, x : x + w] = mask[y : y + h, x : x + w]
-    pre = scene.hand.preshape(om.grasp_type)
-    base, pivot = P.pregrasp(
-        frame["depth"], om.point, om.grasp_type, scene.camera, offset=pre.offset,
-        shift=pre.shift, side=pre.side, along_x=pre.along_x,
-        top_down=pre.top_down, cover=pre.cover, region=region, part=P.part_mask(mask, region),
+    base, pivot = P.prior_pregrasp(
+        scene, frame["depth"], om.point, om.grasp_type,
+        region=region, part=P.part_mask(mask, region), gap=f.gap,
     )  # fmt: skip
-    top = P.region_top(frame["depth"], region, scene.camera)
-    base, pivot = P.clear_pregrasp(scene, base, pivot, top=top, gap=f.gap, slide=pre.cover / 2)
     return P.local_search_candidates(base, pivot, rng=np.random.default_rng(0))
 
 

@@ -1075,6 +1075,48 @@ def local_search_candidates(
             yield cand
 
 
+def prior_pregrasp(
+    scene: TrialScene,
+    depth: np.ndarray,
+    point_xy: tuple[float, float],
+    grasp_type: str,
+    *,
+    region: np.ndarray | None = None,
+    part: np.ndarray | None = None,
+    clearance: float = 0.005,
+    gap: Callable[[Grasp], float] | None = None,
+) -> tuple[Grasp, np.ndarray]:
+    """The pre-grasp our local search starts from: `pregrasp` with the hand's pre-shape for
+    `grasp_type`, cleared of the table (`clear_pregrasp`: a covering wrap slides up by at most
+    half its `cover`, then the approach tilts towards the top of `region`).
+
+    Args: as `plan_from_prior`; `gap` measures a candidate's table clearance (`TableFilter.gap`
+    counts the checks).
+
+    Returns:
+        (pre-grasp, the surface point the search pivots about).
+    """
+    pre = scene.hand.preshape(grasp_type)
+    base, pivot = pregrasp(
+        depth,
+        point_xy,
+        grasp_type,
+        scene.camera,
+        offset=pre.offset,
+        shift=pre.shift,
+        side=pre.side,
+        along_x=pre.along_x,
+        top_down=pre.top_down,
+        cover=pre.cover,
+        region=region,
+        part=part,
+    )
+    top = region_top(depth, region, scene.camera) if region is not None else None
+    return clear_pregrasp(
+        scene, base, pivot, top=top, clearance=clearance, gap=gap, slide=pre.cover / 2
+    )
+
+
 def plan_from_prior(
     scene: TrialScene,
     depth: np.ndarray,
@@ -1112,25 +1154,16 @@ def plan_from_prior(
         clearance: hand-table distance (m) a candidate must keep at its pre-grasp.
     """
     t0 = time.perf_counter()
-    pre = scene.hand.preshape(grasp_type)
-    base, pivot = pregrasp(
+    prefilter = TableFilter(scene, clearance=clearance)
+    base, pivot = prior_pregrasp(
+        scene,
         depth,
         point_xy,
         grasp_type,
-        scene.camera,
-        offset=pre.offset,
-        shift=pre.shift,
-        side=pre.side,
-        along_x=pre.along_x,
-        top_down=pre.top_down,
-        cover=pre.cover,
         region=region,
         part=part,
-    )
-    top = region_top(depth, region, scene.camera) if region is not None else None
-    prefilter = TableFilter(scene, clearance=clearance)
-    base, pivot = clear_pregrasp(
-        scene, base, pivot, top=top, clearance=clearance, gap=prefilter.gap, slide=pre.cover / 2
+        clearance=clearance,
+        gap=prefilter.gap,
     )
     return search(
         scene,
