@@ -79,9 +79,12 @@ class PreShape:
         top_down: the approach comes straight down onto the top of the whole part
             (`sim_check.grasp.planner.part_mask`, `region_top`) instead of along the normal at
             p': for fingers that hang below the palm, or jaws, that straddle a part from above.
-        cover: a wrap that keeps this much of the palm's y (m; the palm's width) on the part:
-            p' moves along the part's axis as little as it can until it does, or to the middle
-            of a shorter part (`sim_check.grasp.planner.pregrasp`); 0: p' as it is.
+        middle: a wrap that takes its part at the middle: p' moves along the part's axis (the
+            palm's y) to the middle of the part (`sim_check.grasp.planner.pregrasp`); False:
+            p' as it is.
+        slide: where the palm would reach into the table, the pre-grasp first moves straight up
+            by up to this much (m) before it is tilted (`sim_check.grasp.planner.clear_pregrasp`;
+            for a wrap along an upright part, which still lies in the hand a little higher up).
         squeeze: extra closure after contact in radians on every closing actuator (MuJoCo
             clips it at the actuator's range), for pre-shapes whose open pose is already
             flexed, where a fraction of the closing range is little; None: the hand's
@@ -95,7 +98,8 @@ class PreShape:
     side: float = 0.0
     along_x: bool = False
     top_down: bool = False
-    cover: float = 0.0
+    middle: bool = False
+    slide: float = 0.0
     squeeze: float | None = None
 
 
@@ -289,16 +293,21 @@ _RIM = _shadow_ctrl(THJ4=-0.5, THJ3=1.2, THJ1=0.5, FFJ2=1.1, MFJ2=1.1, RFJ2=1.1)
 
 def _shadow_preshapes() -> dict[str, PreShape]:
     wrap = _shadow_ctrl(THJ4=0.5)
+    post = _shadow_ctrl(THJ4=-0.25, THJ3=1.222)
     tuck = {f"{k}{j}": v for k in ("RF", "LF") for j, v in _TUCK.items()}
     tuck_mf = {f"MF{j}": v for j, v in _TUCK.items()}
     # the fingers close around the upper palm, just below the knuckles (body z 0.095): the
     # pre-shapes aim that spot, 5 cm above the palm contact point, at the surface point. Power
     # ends the approach on the touch, the palm pressed on (offset -1 cm): 8 mm away, a sphere
-    # turned in the hand under the strict test's push. The large wrap holds a can through the
-    # strict test when the palm covers it (`cover`: the palm's width, or the middle of a part
-    # shorter than that) with the part's axis 3.5 cm above the palm contact point, the palm
-    # 5 mm off (development seeds 1-2: a grid of side wraps, `bench/preshape_grid.py --side`;
-    # Omega's point lies about 1 cm above a soup can's middle, where the thumb lies on the lid).
+    # turned in the hand under the strict test's push. The large wrap raises the thumb
+    # straight out of the palm beside the wrist (THJ3 at its limit, THJ4 -0.25): the fingers
+    # alone reach less than halfway round a 7.5 cm can and their tips push it towards the
+    # wrist, where the raised thumb stops it; opposed and flat (THJ4 0.5, as for power), the
+    # thumb hit the side of the tall chips can on the approach and knocked it over. The wrap
+    # takes its part at the middle, the palm 1 cm lower, the part's axis 4.5 cm above the
+    # palm contact point, the palm 5 mm off (development seeds 1-3, side-wrap grids,
+    # `bench/preshape_grid.py --side`: the chips can passed with the palm 0-6 cm below its
+    # middle and none of the cells above it, the soup can 0-2 cm below; axis 4-5.5 cm up).
     # From above (precision, small wrap) the part's top lies 4.5-5 cm up the palm and 4-4.5 cm
     # towards the thumb, between thumb and fingers, the palm 5.6 cm above it for precision
     # (the middle of the cells where the tuna can passed the strict test at its true top centre;
@@ -310,7 +319,9 @@ def _shadow_preshapes() -> dict[str, PreShape]:
     # "Grasp planning").
     up = _SHADOW_CLOSING_SHIFT
     pre = {
-        "large_wrap": PreShape((), wrap, 0.005, 0.035, cover=_SHADOW_PALM_WIDTH),
+        "large_wrap": PreShape(
+            (), post, 0.005, 0.045, -0.01, middle=True, slide=_SHADOW_PALM_WIDTH / 2
+        ),
         "small_wrap": PreShape((), _RIM, 0.06, 0.045, -0.045, top_down=True, squeeze=1.2),
         "power": PreShape((), wrap, -0.01, up),
         "pinch": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up),

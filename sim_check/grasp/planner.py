@@ -9,10 +9,10 @@ fingers close) faces p'. For wraps the palm's y axis (along which a wrapped cyli
 `sim_check.grasp.hands`) follows the principal axis of the Ω region (its x instead for the
 pre-shapes with `along_x`, e.g. the Barrett-like small wrap along the fingers). Pre-shapes with
 `top_down` (the Shadow hand's grasps from above) face straight down onto the top of the whole
-part instead (`part_mask`, `region_top`); those with `cover` (the Shadow large wrap) move p'
-along the part's axis until the palm's width lies on the part. When the palm would reach into
-the table (a low side face), a covering wrap first slides up, then the approach is tilted
-towards top-down and aimed at the top of the Ω region (`clear_pregrasp`). A local search over
+part instead (`part_mask`, `region_top`); those with `middle` (the Shadow large wrap) move p'
+along the part's axis to the part's middle. When the palm would reach into the table (a low
+side face), a pre-shape with `slide` first slides up, then the approach is tilted towards
+top-down and aimed at the top of the Ω region (`clear_pregrasp`). A local search over
 S = {d, alpha, beta, gamma} (palm offset and rotations about the hand's x, y, z, pivoting about
 p') tries the pre-grasp's neighbours nearest first, skips poses whose palm would touch the table
 (`TableFilter`: a kinematic check, no attempt; the baseline uses the same filter under the same
@@ -354,7 +354,7 @@ def pregrasp(
     side: float = 0.0,
     along_x: bool = False,
     top_down: bool = False,
-    cover: float = 0.0,
+    middle: bool = False,
     region: np.ndarray | None = None,
     part: np.ndarray | None = None,
 ) -> tuple[Grasp, np.ndarray]:
@@ -373,9 +373,8 @@ def pregrasp(
         top_down: the palm faces straight down onto the top of `part` (`region_top`) instead
             of along the normal at p' (`PreShape.top_down`; needs `part` or `region`). Near a
             rim, the depth normal at p' mixes the lid's and the side's.
-        cover: the surface point moves along the part's axis (the palm's y), as little as it
-            can, until the palm's `cover` metres along y lie on `part`; on a part shorter than
-            that, to its middle (`PreShape.cover`; 0: p' as it is).
+        middle: the surface point moves along the part's axis (the palm's y) to the middle of
+            `part` (`PreShape.middle`).
         region: (H, W) bool, pixels of the s* region (sets the palm's axes); optional.
         part: (H, W) bool, the whole part the region lies on (`part_mask`: the ROI may cut
             the region to a strip of it); default `region`.
@@ -392,23 +391,18 @@ def pregrasp(
     if axis is not None and along_x:
         axis = np.cross(normal, axis)  # the palm's y across the part: its x along it
     rot = palm_frame(-normal, axis)
-    if cover > 0 and axis is not None and part is not None and top is None:
-        point = point + _covering_move(_region_points(depth, part, camera), point, rot[:, 1], cover)
+    if middle and axis is not None and part is not None and top is None:
+        point = point + _middle_move(_region_points(depth, part, camera), point, rot[:, 1])
     return grasp_at(grasp_type, point, rot, offset, shift, side), point
 
 
-def _covering_move(
-    points: np.ndarray | None, point: np.ndarray, axis: np.ndarray, cover: float
-) -> np.ndarray:
-    """The shortest move (3,) of `point` along the unit `axis` that puts a hand `cover` metres
-    wide along it, centred at the point, wholly on the part whose points are `points` (the part's
-    middle when the part is shorter than that; no move without points)."""
+def _middle_move(points: np.ndarray | None, point: np.ndarray, axis: np.ndarray) -> np.ndarray:
+    """The move (3,) of `point` along the unit `axis` to the middle of the extent along it of
+    the part whose points are `points` (no move without points)."""
     if points is None:
         return np.zeros(3)
     t = (points - point) @ axis
-    lo, hi = t.min() + cover / 2, t.max() - cover / 2
-    move = 0.5 * (lo + hi) if lo > hi else float(np.clip(0.0, lo, hi))
-    return move * axis
+    return 0.5 * float(t.min() + t.max()) * axis
 
 
 def part_mask(mask: np.ndarray, region: np.ndarray) -> np.ndarray:
@@ -965,9 +959,9 @@ def clear_pregrasp(
 ) -> tuple[Grasp, np.ndarray]:
     """The pre-grasp tilted (in `step`s, up to straight down) until the hand clears the table.
 
-    With `slide` > 0 (a wrap that covers its part, `PreShape.cover`) the pre-grasp first moves
+    With `slide` > 0 (`PreShape.slide`, a wrap along an upright part) the pre-grasp first moves
     straight up in `slide_step`s, up to `slide`, keeping its approach: raised a little along
-    an upright part, the palm still covers it. The approach along the surface normal is kept
+    the part, the part still lies in the hand. The approach along the surface normal is kept
     when it is clear; otherwise the first tilt towards a top-down approach whose pre-grasp
     keeps `clearance` from the table, trying the palm
     turned by 180 degrees about its normal as well (the thumb side then faces up). A tilted
@@ -1087,8 +1081,8 @@ def prior_pregrasp(
     gap: Callable[[Grasp], float] | None = None,
 ) -> tuple[Grasp, np.ndarray]:
     """The pre-grasp our local search starts from: `pregrasp` with the hand's pre-shape for
-    `grasp_type`, cleared of the table (`clear_pregrasp`: a covering wrap slides up by at most
-    half its `cover`, then the approach tilts towards the top of `region`).
+    `grasp_type`, cleared of the table (`clear_pregrasp`: the pre-grasp slides up by at most
+    the pre-shape's `slide`, then the approach tilts towards the top of `region`).
 
     Args: as `plan_from_prior`; `gap` measures a candidate's table clearance (`TableFilter.gap`
     counts the checks).
@@ -1107,13 +1101,13 @@ def prior_pregrasp(
         side=pre.side,
         along_x=pre.along_x,
         top_down=pre.top_down,
-        cover=pre.cover,
+        middle=pre.middle,
         region=region,
         part=part,
     )
     top = region_top(depth, region, scene.camera) if region is not None else None
     return clear_pregrasp(
-        scene, base, pivot, top=top, clearance=clearance, gap=gap, slide=pre.cover / 2
+        scene, base, pivot, top=top, clearance=clearance, gap=gap, slide=pre.slide
     )
 
 

@@ -15,7 +15,7 @@ from sim_check.grasp.hands import get_hand
 from sim_check.grasp.planner import (
     AttemptConfig,
     TableFilter,
-    _covering_move,
+    _middle_move,
     _palm_offsets,
     clear_pregrasp,
     execute,
@@ -309,6 +309,22 @@ def test_the_shadow_rim_grasp_squeezes_by_an_angle_and_withstands_the_push():
         assert res.cause == cause, (res.moved, res.turned)
 
 
+def test_the_shadow_large_wrap_holds_the_tall_can_on_its_raised_thumb():
+    """At the chips can's middle the fingertips push the can towards the wrist: the raised thumb
+    stops it and the grasp withstands the push; with the thumb opposed and flat (the power
+    pre-shape's open pose) the thumb meets the can on the approach and the can is not held."""
+    hand = get_hand("shadow")
+    pre = hand.preshape("large_wrap")
+    flat = dataclasses.replace(pre, ctrl=hand.preshape("power").ctrl)
+    opposed = dataclasses.replace(hand, preshapes={**hand.preshapes, "large_wrap": flat})
+    for h, held in ((hand, True), (opposed, False)):
+        scene = TrialScene(h, OBJECTS["chips_can"])
+        middle = scene.object_pos() + np.array([0.0375, 0.0, 0.123])
+        rot = palm_frame(np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
+        res = execute(scene, grasp_at("large_wrap", middle, rot, pre.offset, pre.shift, pre.side))
+        assert (res.cause == "held") == held, (res.cause, res.moved, res.turned)
+
+
 def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
     camera = trial_camera(width=320, height=240)
     scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
@@ -324,9 +340,9 @@ def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
     assert np.linalg.norm(grasp.position - point) == pytest.approx(0.01)
 
 
-def test_a_covering_wrap_moves_p_to_a_short_parts_middle_and_only_onto_a_long_one():
-    """Ω's point near the soup can's top: `cover` (the palm's width) puts the palm at the can's
-    middle; on a part longer than the palm it moves the point only as far as the palm needs."""
+def test_a_middle_wrap_moves_p_to_the_parts_middle():
+    """Ω's point near the soup can's top: `middle` puts the palm at the middle of the can, and
+    the move goes along the part's axis to the middle of its extent from wherever the point is."""
     camera = trial_camera(width=320, height=240)
     scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
     frame = start_frame(scene)
@@ -335,19 +351,19 @@ def test_a_covering_wrap_moves_p_to_a_short_parts_middle_and_only_onto_a_long_on
     high = tuple(float(v) for v in camera.project(np.array([[SOUP_R, 0.0, 0.085]]))[0])
     _, near_top = pregrasp(frame["depth"], high, "large_wrap", camera, offset=0.0, region=body)
     grasp, middle = pregrasp(
-        frame["depth"], high, "large_wrap", camera, offset=0.0, region=body, part=body, cover=0.086
+        frame["depth"], high, "large_wrap", camera, offset=0.0, region=body, part=body, middle=True
     )
     assert near_top[2] > 0.07 and middle[2] == pytest.approx(0.101 / 2, abs=0.006)
     assert grasp.position == pytest.approx(middle)
     axis = np.array([0.0, 0.0, -1.0])
     rod = np.stack([np.zeros(50), np.zeros(50), np.linspace(0.0, 0.25, 50)], axis=1)
-    for z, up in ((0.23, -0.023), (0.2, 0.0), (0.1, 0.0), (0.02, 0.023)):  # palm 4.3 cm each side
-        step = _covering_move(rod, np.array([0.0, 0.0, z]), axis, 0.086)
-        assert step == pytest.approx([0.0, 0.0, up], abs=1e-9)
-    assert not _covering_move(None, np.zeros(3), axis, 0.086).any()
+    for z in (0.23, 0.125, 0.02):
+        step = _middle_move(rod, np.array([0.0, 0.0, z]), axis)
+        assert step == pytest.approx([0.0, 0.0, 0.125 - z], abs=1e-9)
+    assert not _middle_move(None, np.zeros(3), axis).any()
 
 
-def test_clear_pregrasp_slides_a_covering_wrap_up_before_it_tilts():
+def test_clear_pregrasp_slides_a_wrap_up_before_it_tilts():
     scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
     rot = palm_frame(np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
     pivot = np.array([SOUP_R, 0.0, 0.05])
