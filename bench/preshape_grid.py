@@ -56,7 +56,9 @@ def top_centre(scene: TrialScene) -> np.ndarray:
 def side_frame(scene: TrialScene, height: float) -> tuple[np.ndarray, np.ndarray]:
     """A side wrap's surface point and palm rotation on the object's first part (an upright
     cylinder): the point of its mantle nearest the camera, `height` above the part's middle;
-    the approach horizontal towards its axis, palm y down."""
+    the approach horizontal towards its axis, palm y down. Measured on the settled scene (an
+    attempt leaves the object lifted)."""
+    scene.reset()
     part = scene.obj.parts[0]
     if part.geom != "cylinder":
         raise SystemExit(f"{scene.obj.name}: --side needs an upright cylinder as its first part")
@@ -141,6 +143,17 @@ def main() -> None:
         print(f"  {pose}: {dict(sorted(total.items()))}")
         print(f"    lifted at (offset, shift, side): {held or 'none'}")
         print(f"    passed the strict test (times) at (offset, shift, side): {strict or 'none'}")
+        n = len(seeds) * args.trials
+        for offset in offsets:
+            print(f"    offset {offset:+.3f}: passed / lifted of {n}, rows shift, columns side")
+            print("      " + "".join(f"{v:>9.3f}" for v in sides))
+            for shift in shifts:
+                cells = (
+                    f"{counts[(offset, shift, v, 'held')]}/"
+                    f"{counts[(offset, shift, v, 'held')] + counts[(offset, shift, v, 'strict')]}"
+                    for v in sides
+                )
+                print(f"      {shift:.3f}" + "".join(f"{c:>9s}" for c in cells))
 
 
 if __name__ == "__main__":
