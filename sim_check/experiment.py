@@ -116,7 +116,8 @@ class TrialSpec:
         max_attempts: attempt budget of both methods.
         snapshot_dir: folder for this trial's PNGs, or None.
         width, height: frame size.
-        n_feasible: both methods search on to this many held grasps and execute the best-ranked.
+        n_feasible: both methods search on to this many held grasps, or to the first that passes
+            the strict test, and execute the best-ranked.
         push_k: strict test force in object weights.
         clutter: K, the number of objects on the table (the target and K - 1 others, `clutter`).
         pool: the object set the other objects come from.
@@ -654,7 +655,8 @@ def table2_markdown(
         where += f"; clutter K = {clutter} (the target and {clutter - 1} other objects)"
     lines = [
         f"Hand: {hand}; prior: {prior}{where}; budget {budget} attempts per method and trial; "
-        f"each method searches on to {n_feasible} held grasp(s) and executes the best-ranked.",
+        f"each method searches on to {n_feasible} held grasp(s), or to the first that passes the "
+        "strict test, and executes the best-ranked.",
         "",
         "| Object | Trials | Success ours | Success baseline | Strict ours | Strict baseline "
         "| Attempts ours | Attempts baseline | s/plan ours | s/plan baseline |",
@@ -978,8 +980,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--n-feasible",
         type=int,
         default=3,
-        help="both methods search on to this many held grasps (attempts counted) and execute "
-        "the best-ranked",
+        help="both methods search on to this many held grasps (attempts counted), or to the "
+        "first that passes the strict test, and execute the best-ranked",
     )
     p.add_argument(
         "--push-k", type=float, default=PUSH_K, help="strict test force, times the weight"

@@ -21,9 +21,10 @@ approaches, closes each finger until its contact force passes the hand's thresho
 by h and checks that the object is still held. A held grasp then gets the strict test (`push_test`,
 as DexGraspBench and DexGraspNet): an external force of k times the object's weight along +x, -x,
 +y, -y, +z, -z in turn. The search goes on to `n_feasible` held grasps (each attempt counted),
-pushes each, and ranks them (`rank_held`): those that withstood the push first, then by the
-force-closure LP margin and the Ferrari-Canny epsilon of their contacts
-(`sim_check.grasp.quality`); the best-ranked one is the grasp executed.
+pushing each as it is found and stopping at the first that withstands the push, and ranks them
+(`rank_held`): those that withstood the push first, then by the force-closure LP margin and the
+Ferrari-Canny epsilon of their contacts (`sim_check.grasp.quality`); the best-ranked one is the
+grasp executed.
 """
 
 from __future__ import annotations
@@ -814,14 +815,16 @@ def search(
         method: label of the result ("prior" or "baseline").
         max_attempts: attempt budget.
         n_feasible: go on until this many feasible grasps (1: stop at the first, as the paper
-            counts); every attempt after the first feasible one counts too (`len(tried)`).
+            counts), or with `strict` until one passes the strict test; every attempt after the
+            first feasible one counts too (`len(tried)`).
         config: attempt settings.
         started: `time.perf_counter()` when planning began (default: now), for `seconds`.
         prefilter: the kinematic check (`TableFilter`); None: every candidate is attempted.
         max_rejected: stop after this many rejected candidates in a row (an endless generator
             whose every pose is rejected).
-        strict: run the strict test on every held grasp, from its kept held state, and rank
-            those that passed first (`rank_held`).
+        strict: run the strict test on every held grasp as it is found, from its kept held
+            state, stop at the first that passes, and rank those that passed first
+            (`rank_held`).
 
     Returns:
         The plan result; `attempts` counts attempts up to the first feasible grasp.
@@ -840,20 +843,19 @@ def search(
             continue
         streak = 0
         res = execute(scene, grasp, config=config, strict=False)
-        tried.append(res)
         if res.success:
-            feasible.append(res)
             if first is None:
-                first = len(tried)
+                first = len(tried) + 1
                 seconds_first = time.perf_counter() - t0
-            if len(feasible) >= n_feasible:
-                break
-    if strict and feasible:
-        # every held grasp gets the strict test from its kept held state, so that the grasp
-        # executed is one that withstands it when any does
-        tested = {id(r): strict_test(scene, r, config=config) for r in feasible}
-        feasible = [tested[id(r)] for r in feasible]
-        tried = [tested.get(id(r), r) for r in tried]
+            if strict:
+                # every held grasp gets the strict test from its kept held state, so that the
+                # grasp executed is one that withstands it when any does; the first that does
+                # ends the search, as the ranking would put it before every grasp that fails
+                res = strict_test(scene, res, config=config)
+            feasible.append(res)
+        tried.append(res)
+        if len(feasible) >= n_feasible or (feasible and feasible[-1].strict):
+            break
     ranked = rank_held(feasible)
     return PlanResult(
         method,

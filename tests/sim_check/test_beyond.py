@@ -99,6 +99,18 @@ def test_search_pushes_every_held_grasp_and_executes_one_that_passed():
     assert passed == sorted(passed, reverse=True)  # those that passed come first
 
 
+def test_search_stops_at_the_first_held_grasp_that_passes_the_strict_test():
+    """With a light push the first grasp passes and ends the search; without the strict test
+    the search goes on to K held grasps."""
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    cfg = AttemptConfig(push_s=0.2, push_k=0.5)
+    grasps = [side_grasp(z) for z in (0.03, 0.05, 0.07)]
+    res = search(scene, iter(grasps), method="prior", n_feasible=3, config=cfg)
+    assert len(res.tried) == 1 and res.best is res.tried[0] and res.best.strict
+    res = search(scene, iter(grasps), method="prior", n_feasible=3, config=cfg, strict=False)
+    assert len(res.tried) == len(res.feasible) == 3 and not any(r.tested for r in res.tried)
+
+
 def test_ranking_puts_a_grasp_that_passed_the_strict_test_before_a_larger_margin():
     g = side_grasp()
     weak = AttemptResult(g, True, 0.1, 0.05, 0.01, 3, 10, strict=True, tested=True)
