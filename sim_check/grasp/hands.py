@@ -307,7 +307,8 @@ def _shadow_preshapes() -> dict[str, PreShape]:
     # takes its part at the middle, the palm 1 cm lower, the part's axis 4.5 cm above the
     # palm contact point, the palm 5 mm off (development seeds 1-3, side-wrap grids,
     # `bench/preshape_grid.py --side`: the chips can passed with the palm 0-6 cm below its
-    # middle and none of the cells above it, the soup can 0-2 cm below; axis 4-5.5 cm up).
+    # middle and in 1 of the 18 cells above it, the soup can 0-2 cm below with the axis
+    # 4-5.5 cm up; `docs/results/sim_check/dev_round6/`).
     # From above (precision, small wrap) the part's top lies 4.5-5 cm up the palm and 4-4.5 cm
     # towards the thumb, between thumb and fingers, the palm 5.6 cm above it for precision
     # (the middle of the cells where the tuna can passed the strict test at its true top centre;
