@@ -53,11 +53,13 @@ def top_centre(scene: TrialScene) -> np.ndarray:
     return start - np.array([0.0, 0.0, dist])
 
 
-def side_frame(scene: TrialScene, height: float) -> tuple[np.ndarray, np.ndarray]:
-    """A side wrap's surface point and palm rotation on the object's first part (an upright
-    cylinder): the point of its mantle nearest the camera, `height` above the part's middle;
-    the approach horizontal towards its axis, palm y down. Measured on the settled scene (an
-    attempt leaves the object lifted)."""
+def side_frame(
+    scene: TrialScene, heights: tuple[float, ...]
+) -> tuple[dict[float, np.ndarray], np.ndarray]:
+    """Side wraps' surface points and palm rotation on the object's first part (an upright
+    cylinder): the points of its mantle nearest the camera, each of `heights` above the part's
+    middle; the approach horizontal towards its axis, palm y down. Measured on the settled
+    scene (an attempt leaves the object lifted)."""
     scene.reset()
     part = scene.obj.parts[0]
     if part.geom != "cylinder":
@@ -67,8 +69,10 @@ def side_frame(scene: TrialScene, height: float) -> tuple[np.ndarray, np.ndarray
     approach = base - cam
     approach[2] = 0.0
     approach /= np.linalg.norm(approach)
-    point = base + np.array([0.0, 0.0, part.pos[2] + height]) - part.size[0] * approach
-    return point, P.palm_frame(approach, np.array([0.0, 0.0, 1.0]))
+    points = {
+        h: base + np.array([0.0, 0.0, part.pos[2] + h]) - part.size[0] * approach for h in heights
+    }
+    return points, P.palm_frame(approach, np.array([0.0, 0.0, 1.0]))
 
 
 def outcomes(job: Job) -> tuple[str, Counter[tuple[float, float, float, str]]]:
@@ -87,14 +91,15 @@ def outcomes(job: Job) -> tuple[str, Counter[tuple[float, float, float, str]]]:
         hand = dataclasses.replace(hand, preshapes={**hand.preshapes, gtype: pre})
     xy, yaw = placement(seed, obj, trial)
     scene = TrialScene(hand, OBJECTS[obj], xy=xy, yaw=yaw, camera=trial_camera())
-    if not side_wrap:
+    if side_wrap:
+        points, rot = side_frame(scene, sides)
+    else:
         top = top_centre(scene)
         rot = P.palm_frame(np.array([0.0, 0.0, -1.0]), np.array([np.cos(yaw), np.sin(yaw), 0.0]))
     counts: Counter[tuple[float, float, float, str]] = Counter()
     for offset, shift, side in itertools.product(offsets, shifts, sides):
-        if side_wrap:
-            point, rot = side_frame(scene, side)
-            grasp = P.grasp_at(gtype, point, rot, offset, shift)
+        if side_wrap:  # `side`: the height above the part's middle
+            grasp = P.grasp_at(gtype, points[side], rot, offset, shift)
         else:
             grasp = P.grasp_at(gtype, top, rot, offset, shift, side)
         counts[(offset, shift, side, P.execute(scene, grasp, strict=True).cause)] += 1
