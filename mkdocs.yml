@@ -41,9 +41,9 @@ nav:
       - sim_check: api/sim_check.md
       - annotate: api/annotate.md
 
-# stored outputs are files to link to, not pages to render
-exclude_docs: |
-  results/**/*.md
+# stored outputs: their Markdown files render as pages outside the navigation
+not_in_nav: |
+  results/**
 
 validation:
   omitted_files: warn
