@@ -338,6 +338,10 @@ def test_number_matching() -> None:
 # stored outputs, API reference, vocabulary
 
 
+# how a command.txt or README.md names the code that ran: "code: git tag NAME" (or a commit)
+CODE_VERSION = re.compile(r"\bgit tag\b|\bcode\b", re.I)
+
+
 def test_stored_outputs_are_cited_and_described() -> None:
     """Every stored file is linked from a page (itself or a folder above it) and has provenance."""
     cited = "\n".join(p.read_text(encoding="utf-8") for p in doc_pages())
@@ -362,7 +366,7 @@ def test_stored_outputs_are_cited_and_described() -> None:
             for d in [f.parent, *f.parent.parents]
             if d == RESULTS or RESULTS in d.parents
             for name in ("command.txt", "README.md")
-            if (d / name).is_file() and "tag" in (d / name).read_text(encoding="utf-8")
+            if (d / name).is_file() and CODE_VERSION.search((d / name).read_text(encoding="utf-8"))
         ]
         if not described:
             problems.append(
