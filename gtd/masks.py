@@ -7,17 +7,20 @@ with pixel centres at integer coordinates, as in labelme JSON.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Sequence
 
 import cv2
 import numpy as np
+import PIL.Image
+import PIL.ImageDraw
 from scipy.spatial import cKDTree
 
 from gtd.taxonomy import COLOURS, GRASP_TYPES, IGNORE_BIT, NUM_CLASSES, class_index
 
-_SHIFT = 4  # sub-pixel bits for cv2 polygon filling
 _LINE_WIDTH = 10  # labelme's width for line-like shapes
 _POINT_RADIUS = 5  # labelme's point size
+_MAX_ELLIPSE_RADIUS = 4096.0  # Pillow draws this one in under a millisecond, 2^20 in a minute
 
 
 def pack_masks(masks: np.ndarray, *, ignore: np.ndarray | None = None) -> np.ndarray:
@@ -54,38 +57,55 @@ def unpack_masks(packed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def rasterize_shape(
     points: np.ndarray, *, shape_type: str = "polygon", height: int, width: int
 ) -> np.ndarray:
-    """Rasterise one labelme shape to an (H, W) bool mask.
+    """Rasterise one labelme shape to an (H, W) bool mask, as labelme's `shape_to_mask` does.
+
+    labelme draws with Pillow's ImageDraw, outline and fill, pixel centres at integer (x, y):
+    polygons and rectangles include their boundary pixels, circles are the ellipse of the box
+    centre +- radius, lines and line strips are 10 pixels wide (strips with round joints), a
+    point is a disc of radius 5. `points` (which labelme does not rasterise) draws each point as
+    a `point`. Drawn here with the same Pillow calls, so the pixels are labelme's.
 
     Args:
         points: (N, 2) float (x, y) vertices.
-        shape_type: labelme shape type: polygon, rectangle, circle (centre, point on the rim),
-            line, linestrip, point or points (line-like shapes drawn as labelme draws them).
+        shape_type: labelme shape type: polygon, rectangle (two opposite corners), circle
+            (centre, a point on the rim), line, linestrip, point or points.
 
     Raises:
         ValueError: unknown shape type.
     """
-    canvas = np.zeros((height, width), np.uint8)
-    pts = np.round(np.asarray(points, np.float64) * (1 << _SHIFT)).astype(np.int32)
-    scale = 1 << _SHIFT
+    canvas = PIL.Image.new("1", (width, height), 0)
+    draw = PIL.ImageDraw.Draw(canvas)
+    xy = [(float(x), float(y)) for x, y in np.asarray(points, np.float64)]
     if shape_type == "polygon":
-        cv2.fillPoly(canvas, [pts], 1, lineType=cv2.LINE_8, shift=_SHIFT)
+        draw.polygon(xy, fill=1, outline=1)
     elif shape_type == "rectangle":
-        (x0, y0), (x1, y1) = pts[0], pts[1]
-        rect = np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], np.int32)
-        cv2.fillPoly(canvas, [rect], 1, lineType=cv2.LINE_8, shift=_SHIFT)
+        (x0, y0), (x1, y1) = xy[0], xy[1]
+        draw.rectangle((min(x0, x1), min(y0, y1), max(x0, x1), max(y0, y1)), fill=1, outline=1)
     elif shape_type == "circle":
-        radius = round(float(np.hypot(*(pts[1] - pts[0]))))
-        cv2.circle(canvas, tuple(int(v) for v in pts[0]), radius, 1, -1, cv2.LINE_8, _SHIFT)
-    elif shape_type in ("line", "linestrip"):
-        cv2.polylines(canvas, [pts], False, 1, _LINE_WIDTH, cv2.LINE_8, _SHIFT)
+        (cx, cy), (px, py) = xy[0], xy[1]
+        _disc(draw, cx, cy, math.hypot(cx - px, cy - py))
+    elif shape_type == "line":
+        draw.line(xy, fill=1, width=_LINE_WIDTH)
+    elif shape_type == "linestrip":
+        draw.line(xy, fill=1, width=_LINE_WIDTH, joint="curve")
     elif shape_type in ("point", "points"):
-        for p in pts:
-            cv2.circle(
-                canvas, tuple(int(v) for v in p), _POINT_RADIUS * scale, 1, -1, cv2.LINE_8, _SHIFT
-            )
+        for cx, cy in xy:
+            _disc(draw, cx, cy, _POINT_RADIUS)
     else:
         raise ValueError(f"cannot rasterise shape type {shape_type!r}")
-    return canvas.astype(bool)
+    return np.array(canvas, dtype=bool)
+
+
+def _disc(draw: PIL.ImageDraw.ImageDraw, cx: float, cy: float, radius: float) -> None:
+    """Pillow's ellipse of the box centre +- radius; beyond `_MAX_ELLIPSE_RADIUS` (where
+    Pillow's time grows with the square of the radius) a polygon within 0.25 px of it."""
+    if radius <= _MAX_ELLIPSE_RADIUS:
+        draw.ellipse((cx - radius, cy - radius, cx + radius, cy + radius), fill=1, outline=1)
+        return
+    n = math.ceil(math.pi / math.acos(1 - 0.25 / radius))  # sagitta of each side <= 0.25 px
+    t = np.linspace(0, 2 * math.pi, n, endpoint=False)
+    ring = np.stack([cx + radius * np.cos(t), cy + radius * np.sin(t)], axis=1)
+    draw.polygon([(float(x), float(y)) for x, y in ring], fill=1, outline=1)
 
 
 def masks_from_shapes(

@@ -387,8 +387,9 @@ def test_doc_masks_keep_overlaps_of_every_shape_type():
     masks = doc_masks(doc)
     assert masks.shape == (6, 48, 64) and masks.dtype == bool
     lw, sw, pi = (class_index(n) for n in ("large_wrap", "small_wrap", "pinch"))
-    # polygon (10, 5)-(30.5, 20.25): vertices round to cols 10..31 (30.5 -> 31) and rows 5..20
-    assert masks[lw].sum() == 22 * 16
+    # polygon (10, 5)-(30.5, 20.25): as labelme (Pillow), the pixels whose centres lie inside or
+    # on the outline, cols 10..30 and rows 5..20
+    assert masks[lw].sum() == 21 * 16
     # rectangle (35, 8)-(44, 18): cols 35..44, rows 8..18; circle radius 4 around (40, 30)
     assert masks[sw].sum() == 10 * 11
     assert masks[pi, 30, 36] and masks[pi, 30, 44] and not masks[pi, 30, 45]

@@ -141,12 +141,15 @@ def test_rectangle_any_corner_order():
 
 
 def test_circle_centre_and_rim_point():
-    # radius 2: the lattice points with x^2 + y^2 <= 4 are 1 + 3 + 5 + 3 + 1 = 13
+    # radius 2, as labelme (Pillow's ellipse of the box 3..7, outline and fill): the 5 x 5 box
+    # without its corners, 25 - 4 = 21 pixels
     mask = rasterize_shape(
         np.array([[5, 5], [7, 5]], float), shape_type="circle", height=11, width=11
     )
-    assert mask.sum() == 13
-    np.testing.assert_array_equal(mask, _disc(5, 5, 2, 11, 11))
+    expected = np.zeros((11, 11), bool)
+    expected[3:8, 3:8] = True
+    expected[[3, 3, 7, 7], [3, 7, 3, 7]] = False
+    np.testing.assert_array_equal(mask, expected)
     # a larger circle (radius 8): close to pi r^2 and inside its bounding box (+1 for rounding)
     big = rasterize_shape(
         np.array([[15, 12], [15, 20]], float), shape_type="circle", height=25, width=31
@@ -155,6 +158,18 @@ def test_circle_centre_and_rim_point():
     assert abs(big.sum() - np.pi * 64) < 0.1 * np.pi * 64
     assert not big[:3].any() and not big[22:].any() and not big[:, :6].any()
     assert not big[:, 25:].any()
+
+
+def test_huge_circle_is_quick_and_a_disc():
+    # Pillow's ellipse takes a minute at this radius; the polygon stand-in stays within a pixel
+    r = float(1 << 19)
+    mask = rasterize_shape(
+        np.array([[20.0, r + 10], [20.0, 10.0]]), shape_type="circle", height=30, width=40
+    )
+    yy, xx = np.mgrid[:30, :40]
+    inside = np.hypot(xx - 20.0, yy - (r + 10)) <= r
+    assert mask[12:].all() and not mask[:9].any()
+    assert (mask ^ inside).sum() <= 40  # at most the rim row differs
 
 
 def test_line_and_linestrip_are_ten_pixels_wide():
@@ -176,7 +191,8 @@ def test_point_and_points_are_small_discs():
     mask = rasterize_shape(np.array([[10, 10]], float), shape_type="point", height=21, width=21)
     assert mask[10, 10] and mask[10, 15] and mask[5, 10]
     assert not mask[10, 17] and not mask[3, 10] and not mask[10, 3]
-    assert abs(mask.sum() - np.pi * 25) < 0.2 * np.pi * 25
+    # Pillow's ellipse of the box 5..15, both ends included: about pi * 5.5^2 pixels
+    assert abs(mask.sum() - np.pi * 5.5**2) < 0.05 * np.pi * 5.5**2
     many = rasterize_shape(
         np.array([[3, 3], [17, 17]], float), shape_type="points", height=21, width=21
     )
