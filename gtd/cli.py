@@ -8,8 +8,8 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from gtd.coco import export_coco, import_coco
-from gtd.convert import import_labelme, rebuild_masks
+from gtd.coco import coco_labels, export_coco, import_coco
+from gtd.convert import import_labelme, labelme_labels, rebuild_masks
 from gtd.dataset import (
     Problem,
     list_ids,
@@ -21,6 +21,7 @@ from gtd.dataset import (
 )
 from gtd.errors import DatasetError, report_error
 from gtd.io import BYTES_PER_PIXEL, DEFAULT_MAX_PIXELS, set_max_pixels
+from gtd.label_map import LabelMap, label_table, read_label_map, write_starting_map
 from gtd.review import REVIEW_STATES, filter_by_status
 from gtd.stats import dataset_stats, pos_weight
 
@@ -42,25 +43,58 @@ def _validate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _label_map(args: argparse.Namespace) -> LabelMap | None:
+    return read_label_map(args.map) if args.map is not None else None
+
+
 def _import_labelme(args: argparse.Namespace) -> int:
-    n, problems = import_labelme(args.src, args.root)
-    _print_problems(problems)
+    label_map = _label_map(args)
+    result = import_labelme(args.src, args.root, label_map=label_map)
+    _print_problems(result.problems)
+    if result.labels:
+        print("shapes per source label in the imported files:")
+        print("\n".join(label_table(result.labels, result.label_map)))
     print(
-        f"imported {n} labelme file(s) into {args.root}"
-        + (f", skipped {len(problems)}" if problems else "")
+        f"imported {result.imported} labelme file(s) into {args.root}"
+        + (f", skipped {len(result.problems)}" if result.problems else "")
     )
-    return 1 if problems else 0
+    return 1 if result.problems else 0
 
 
 def _import_coco(args: argparse.Namespace) -> int:
-    counts = import_coco(args.json, args.root, images_dir=args.images)
+    label_map = _label_map(args)
+    counts = import_coco(args.json, args.root, images_dir=args.images, label_map=label_map)
     for file_name, sample_id in counts["renamed"].items():
         print(f"{file_name}: its stem is shared with another image; imported as ID {sample_id!r}")
+    if counts["labels"]:
+        print("annotations per category:")
+        print("\n".join(label_table(counts["labels"], label_map or LabelMap())))
     crowd = f" ({counts['crowd']} iscrowd, as ignored pixels)" if counts["crowd"] else ""
+    ignored = f", ignored {counts['ignored']} (mapped to [])" if counts["ignored"] else ""
     print(
-        f"imported {counts['images']} images, {counts['annotations']} annotations{crowd} into {args.root}"
+        f"imported {counts['images']} images, {counts['annotations']} annotations{crowd}"
+        f"{ignored} into {args.root}"
     )
     return 0
+
+
+def _labels(args: argparse.Namespace) -> int:
+    label_map = _label_map(args)
+    problems: list[Problem] = []
+    if Path(args.src).is_dir():
+        shapes, files, n, problems = labelme_labels(args.src)
+        what = f"{n} labelme file(s)"
+    else:
+        shapes, files = coco_labels(args.src)
+        what = "COCO categories (annotations)"
+    _print_problems(problems)
+    print(f"{args.src}: {len(shapes)} label(s) in {what}")
+    if shapes:
+        print("\n".join(label_table(shapes, label_map)))
+    if args.write_map is not None:
+        write_starting_map(args.write_map, shapes, files, source=str(args.src))
+        print(f"wrote {args.write_map}: edit it, then pass it to the import with --map")
+    return 1 if problems else 0
 
 
 def _export_coco(args: argparse.Namespace) -> int:
@@ -140,6 +174,15 @@ def build_parser() -> argparse.ArgumentParser:
         f"{DEFAULT_MAX_PIXELS}, or GTD_MAX_PIXELS); files read whole may hold "
         f"{BYTES_PER_PIXEL} bytes per pixel",
     )
+    mapping = argparse.ArgumentParser(add_help=False)
+    mapping.add_argument(
+        "--map",
+        type=Path,
+        default=None,
+        metavar="MAP.yaml",
+        help='label map: object label -> [grasp types], [] ignores, "*" the default '
+        "(`gtd-data labels SRC --write-map` writes one); grasp-type labels map to themselves",
+    )
     sub = parser.add_subparsers(dest="command", required=True)
     p = sub.add_parser(
         "validate", parents=[limits], help="list every problem with file and reason; exit 1 if any"
@@ -148,7 +191,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_validate)
     p = sub.add_parser(
         "import-labelme",
-        parents=[limits],
+        parents=[limits, mapping],
         help="import a folder of labelme JSON files (+ images); bad files are named and skipped",
     )
     p.add_argument("src", type=Path)
@@ -156,8 +199,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_import_labelme)
     p = sub.add_parser(
         "import-coco",
-        parents=[limits],
-        help="import COCO JSON whose categories are grasp types (all or nothing)",
+        parents=[limits, mapping],
+        help="import COCO JSON (CVAT, Label Studio, labelme exports); categories through --map "
+        "(all or nothing)",
     )
     p.add_argument("json", type=Path)
     p.add_argument("root", type=Path)
@@ -168,6 +212,20 @@ def build_parser() -> argparse.ArgumentParser:
         help="folder that file_name is relative to (default: the JSON's)",
     )
     p.set_defaults(func=_import_coco)
+    p = sub.add_parser(
+        "labels",
+        parents=[limits, mapping],
+        help="list the labels of a labelme folder or COCO file with their counts",
+    )
+    p.add_argument("src", type=Path, help="a folder of labelme JSON files, or a COCO JSON file")
+    p.add_argument(
+        "--write-map",
+        type=Path,
+        default=None,
+        metavar="FILE",
+        help="write a starting label map (every label listed; edit it, then import with --map)",
+    )
+    p.set_defaults(func=_labels)
     p = sub.add_parser(
         "export-coco",
         parents=[limits],

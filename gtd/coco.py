@@ -38,6 +38,7 @@ from gtd.dataset import (
     list_ids,
     read_info,
     read_masks,
+    sample_id_problem,
     write_sample,
 )
 from gtd.errors import DatasetError, LimitError, shown
@@ -48,6 +49,7 @@ from gtd.io import (
     decode_image,
     read_bytes,
 )
+from gtd.label_map import LabelMap, record_label_map
 from gtd.labelme import MAX_COORDINATE, LabelmeDoc, Shape, load_json
 from gtd.masks import _bridge, masks_to_polygons
 from gtd.staging import staged_dataset
@@ -337,10 +339,12 @@ def _read_coco(coco_json: Path) -> dict[str, Any]:
         where = f"images[{i}]"
         if "id" not in img or not isinstance(img.get("file_name"), str) or not img["file_name"]:
             raise DatasetError(coco_json, f"{where}: image entry needs 'id' and 'file_name'")
-        stem = Path(img["file_name"]).stem
-        if "\x00" in img["file_name"] or not stem or stem.startswith("."):
+        problem = sample_id_problem(Path(img["file_name"]).stem)
+        if "\x00" in img["file_name"] or problem:
             raise DatasetError(
-                coco_json, f"{where}: file_name {shown(img['file_name'])} gives no usable sample ID"
+                coco_json,
+                f"{where}: file_name {shown(img['file_name'])} gives no usable sample ID: "
+                f"{problem or 'it holds a NUL character'}",
             )
         if not _is_int(img["id"]):
             raise DatasetError(
@@ -368,12 +372,16 @@ def _read_coco(coco_json: Path) -> dict[str, Any]:
             raise DatasetError(
                 coco_json, f"categories[{i}]: 'id' must be an integer, got {shown(cat['id'])}"
             )
-        name = cat.get("name")
-        if not isinstance(name, str) or name not in GRASP_TYPES:
+        if not isinstance(cat.get("name"), str):
             raise DatasetError(
-                coco_json,
-                f"category {shown(name)} is not a grasp type ({', '.join(GRASP_TYPES)})",
+                coco_json, f"categories[{i}]: 'name' must be a string, got {shown(cat.get('name'))}"
             )
+    cat_ids = Counter(cat["id"] for cat in coco["categories"])
+    dup_cats = [i for i, n in cat_ids.items() if n > 1]
+    if dup_cats:
+        raise DatasetError(
+            coco_json, f"category id {dup_cats[0]} is used by {cat_ids[dup_cats[0]]} categories"
+        )
     image_ids = set(ids)
     for i, ann in enumerate(coco["annotations"]):
         label = f"annotation {shown(ann['id'])}" if "id" in ann else f"annotations[{i}]"
@@ -391,6 +399,26 @@ def _read_coco(coco_json: Path) -> dict[str, Any]:
                 coco_json, f"{label}: 'iscrowd' must be 0 or 1, got {shown(ann.get('iscrowd'))}"
             )
     return coco
+
+
+def coco_labels(coco_json: str | os.PathLike[str]) -> tuple[Counter[str], Counter[str]]:
+    """Category names of a COCO file with their counts: (annotations, images) per name.
+
+    Every category is listed, those without annotations with 0.
+
+    Raises:
+        DatasetError: as `import_coco` for the JSON itself (nothing is decoded).
+    """
+    coco = _read_coco(Path(coco_json))
+    names = {cat["id"]: cat["name"] for cat in coco["categories"]}
+    shapes: Counter[str] = Counter({name: 0 for name in names.values()})
+    images: dict[str, set[Any]] = {name: set() for name in names.values()}
+    for ann in coco["annotations"]:
+        name = names.get(ann["category_id"])
+        if name is not None:
+            shapes[name] += 1
+            images[name].add(ann["image_id"])
+    return shapes, Counter({name: len(ids) for name, ids in images.items()})
 
 
 def _sample_ids(images: list[dict[str, Any]]) -> dict[int, str]:
@@ -450,8 +478,14 @@ def import_coco(
     root: str | os.PathLike[str],
     *,
     images_dir: str | os.PathLike[str] | None = None,
+    label_map: LabelMap | None = None,
 ) -> dict[str, Any]:
-    """Make (or extend) a `gtd-v1` dataset from COCO JSON whose categories are grasp types.
+    """Make (or extend) a `gtd-v1` dataset from COCO JSON.
+
+    Category names go through `label_map` (see `gtd.label_map`): a category that maps to several
+    grasp types gives each of them the annotation's pixels, one that maps to `[]` is ignored;
+    without a map, every category name must be a grasp type. The map and its sha256 are added to
+    `dataset.yaml`'s `label_maps`.
 
     All or nothing: everything is checked and written into a temporary dataset first, and moved
     into `root` only when every image succeeded. Polygons and RLEs are decoded with pycocotools
@@ -461,18 +495,29 @@ def import_coco(
     file names share a stem get distinct IDs (see `_sample_ids`).
 
     Returns:
-        {"images", "annotations", "crowd": iscrowd annotations, "renamed": {file_name: ID}}
+        {"images", "annotations": imported, "ignored": annotations whose category maps to [],
+        "crowd": iscrowd annotations, "renamed": {file_name: ID},
+        "labels": Counter of category name -> annotations}
 
     Raises:
-        DatasetError: unreadable JSON, wrong types, unknown categories, missing or unreadable
-            images, bad segmentations, naming the file and the annotation.
+        DatasetError: unreadable JSON, wrong types, category names the map does not resolve,
+            unknown category ids, missing or unreadable images, bad segmentations, unusable
+            sample IDs, naming the file and the annotation.
         LimitError: a declared or decoded size above the pixel limit.
     """
     coco_json = Path(coco_json)
     coco = _read_coco(coco_json)
-    cat_to_class = {cat["id"]: class_index(cat["name"]) for cat in coco["categories"]}
+    label_map = label_map or LabelMap()
+    cat_name = {cat["id"]: cat["name"] for cat in coco["categories"]}
+    cat_to_classes = {
+        cat["id"]: [
+            class_index(t)
+            for t in label_map.targets(cat["name"], source=coco_json, where=f"category {cat['id']}")
+        ]
+        for cat in coco["categories"]
+    }
     for ann in coco["annotations"]:
-        if ann["category_id"] not in cat_to_class:
+        if ann["category_id"] not in cat_to_classes:
             raise DatasetError(
                 coco_json,
                 f"annotation {shown(ann.get('id'))} has unknown category_id {ann['category_id']}",
@@ -480,11 +525,19 @@ def import_coco(
     base = Path(images_dir) if images_dir is not None else coco_json.parent
     root = Path(root)
     sample_ids = _sample_ids(coco["images"])
+    for i, img in enumerate(coco["images"]):
+        problem = sample_id_problem(sample_ids[img["id"]])
+        if problem:
+            raise DatasetError(
+                coco_json, f"images[{i}]: file_name {shown(img['file_name'])}: {problem}"
+            )
     by_image: dict[int, list[dict[str, Any]]] = {}
     for ann in coco["annotations"]:
         by_image.setdefault(ann["image_id"], []).append(ann)
-    n_ann = n_crowd = 0
-    info = DatasetInfo(name=root.name, source=f"COCO import of {coco_json.name}")
+    n_ann = n_crowd = n_ignored = 0
+    labels: Counter[str] = Counter()
+    source = f"COCO import of {coco_json.name}"
+    info = DatasetInfo(name=root.name, source=source)
     with staged_dataset(root, info=info) as stage:
         for img in coco["images"]:
             src = base / img["file_name"]
@@ -502,7 +555,12 @@ def import_coco(
             ignore = np.zeros((h, w), bool)
             shapes: list[Shape] = []
             for ann in by_image.get(img["id"], []):
-                k = cat_to_class[ann["category_id"]]
+                classes = cat_to_classes[ann["category_id"]]
+                name = cat_name[ann["category_id"]]
+                labels[name] += 1
+                if not classes:  # the map ignores this category (checked, not decoded)
+                    n_ignored += 1
+                    continue
                 label = f"annotation {shown(ann.get('id'))}"
                 crowd = ann.get("iscrowd", 0) == 1
                 flags = {"iscrowd": True} if crowd else {}
@@ -539,12 +597,13 @@ def import_coco(
                 # labelme's rasteriser includes a polygon's boundary pixels, COCO's takes pixels
                 # whose centres are inside: trace the decoded pixels, so that labels and mask agree
                 one = np.zeros((NUM_CLASSES, h, w), bool)
-                one[k] = m
+                one[classes] = m
+                extra = {} if name in GRASP_TYPES else {"source_label": name}
                 shapes.extend(
-                    Shape(label=n, points=p, flags=dict(flags))
+                    Shape(label=n, points=p, flags=dict(flags), extra=dict(extra))
                     for n, p in masks_to_polygons(one, epsilon=0, min_area=0)
                 )
-                masks[k] |= m
+                masks[classes] |= m
                 if crowd:
                     ignore |= m
                     n_crowd += 1
@@ -566,15 +625,20 @@ def import_coco(
         for img in coco["images"]
         if sample_ids[img["id"]] != Path(img["file_name"]).stem
     }
+    if label_map.path is not None:
+        record_label_map(root, label_map, source=source)
     return {
         "images": len(coco["images"]),
         "annotations": n_ann,
+        "ignored": n_ignored,
         "crowd": n_crowd,
         "renamed": renamed,
+        "labels": labels,
     }
 
 
 __all__ = [
+    "coco_labels",
     "export_coco",
     "import_coco",
     "mask_to_coco_polygons",

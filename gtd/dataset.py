@@ -17,6 +17,7 @@ import dataclasses
 import glob
 import math
 import os
+import unicodedata
 from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -132,7 +133,7 @@ def parse_info(text: str, *, source: str | os.PathLike[str] = "dataset.yaml") ->
     Raises:
         DatasetError: naming `source` and the key.
     """
-    raw = _safe_yaml(text, source=source)
+    raw = safe_yaml(text, source=source)
     if not isinstance(raw, dict):
         raise DatasetError(source, "must be a YAML mapping")
     bad_keys = [k for k in raw if not isinstance(k, str)]
@@ -175,7 +176,7 @@ class _AliasFound(Exception):
     pass
 
 
-def _safe_yaml(text: str, *, source: str | os.PathLike[str]) -> Any:
+def safe_yaml(text: str, *, source: str | os.PathLike[str]) -> Any:
     """`yaml.safe_load` that also refuses aliases and deep nesting, naming `source`."""
     try:
         return yaml.load(text, Loader=_NoAliasLoader)  # a SafeLoader: no tags run
@@ -277,6 +278,43 @@ def image_file(root: str | os.PathLike[str], sample_id: str) -> Path:
         if p.suffix.lower() in IMAGE_EXTENSIONS and p.stem == sample_id and p.is_file():
             return p
     raise DatasetError(images / f"{sample_id}.png", "image not found")
+
+
+MAX_ID_BYTES = 200  # file names hold 255 bytes: the ID, an extension and a temporary prefix
+
+
+def sample_id_problem(sample_id: str) -> str | None:
+    """Why `sample_id` cannot be a sample ID, or None when it can.
+
+    IDs are file stems and lines of the split files (one ID a line, each line stripped), so an
+    ID must be non-empty, not hidden (a leading "."), without leading or trailing whitespace,
+    line breaks, control characters or path separators, and at most `MAX_ID_BYTES` bytes of
+    UTF-8. Imports refuse such IDs and `validate_dataset` reports them: one rule for both.
+    """
+    if not sample_id:
+        return "the ID is empty"
+    shown_id = repr(sample_id)
+    if sample_id.startswith("."):
+        return f"ID {shown_id} starts with '.' (a hidden file, never listed)"
+    if sample_id != sample_id.strip():
+        return (
+            f"ID {shown_id} has leading or trailing whitespace, which the split files "
+            "(one ID a line, stripped) cannot hold"
+        )
+    if len(f"x{sample_id}x".splitlines()) > 1:
+        return f"ID {shown_id} holds a line break, which the split files cannot hold"
+    bad = next((c for c in sample_id if unicodedata.category(c) in ("Cc", "Cs")), None)
+    if bad is not None:
+        return f"ID {shown_id} holds the control character U+{ord(bad):04X}"
+    if "/" in sample_id or "\\" in sample_id:
+        return f"ID {shown_id} holds a path separator"
+    try:
+        size = len(sample_id.encode("utf-8"))
+    except UnicodeEncodeError:  # lone surrogates from undecodable file names
+        return f"ID {shown_id} is not valid Unicode"
+    if size > MAX_ID_BYTES:
+        return f"ID {shown_id[:40]}... is {size} bytes long; at most {MAX_ID_BYTES} are allowed"
+    return None
 
 
 def list_ids(root: str | os.PathLike[str]) -> list[str]:
@@ -522,6 +560,10 @@ def validate_dataset(root: str | os.PathLike[str]) -> list[Problem]:
         add(root / "images", f"more than one image with ID {sample_id!r} (e.g. .png and .jpg)")
     ids = sorted(set(ids))
     id_set = set(ids)
+    for sample_id in ids:
+        problem = sample_id_problem(sample_id)
+        if problem:
+            add(image_file(root, sample_id), problem)
     for sub, ext in (("labels", ".json"), ("masks", ".png"), ("depth", ".png")):
         folder = root / sub
         if folder.is_dir():
@@ -666,6 +708,8 @@ __all__ = [
     "read_masks",
     "read_sample",
     "read_split",
+    "safe_yaml",
+    "sample_id_problem",
     "split_seed",
     "validate_dataset",
     "write_info",

@@ -92,11 +92,17 @@ class LabelmeDoc:
         return Path(json_path).parent.joinpath(*parts)
 
 
-def parse_labelme(obj: Any, *, source: str | os.PathLike[str] = "<labelme>") -> LabelmeDoc:
+def parse_labelme(
+    obj: Any, *, source: str | os.PathLike[str] = "<labelme>", grasp_labels: bool = True
+) -> LabelmeDoc:
     """Validate a decoded labelme JSON object and build a `LabelmeDoc`.
 
     As strict as labelme 7 (known shape types, point counts, finite coordinates) plus: polygons
     need 3 points and labels must be grasp types.
+
+    Args:
+        grasp_labels: False accepts any string label (an import's object labels, which a
+            `gtd.label_map.LabelMap` then turns into grasp types).
 
     Raises:
         LabelmeError: naming `source`, the shape index and the problem.
@@ -128,7 +134,9 @@ def parse_labelme(obj: Any, *, source: str | os.PathLike[str] = "<labelme>") -> 
     if not isinstance(version, str):
         raise LabelmeError(source, f"'version' must be a string, got {shown(version)}")
     shapes = [
-        _parse_shape(s, source=source, index=i, height=height, width=width)
+        _parse_shape(
+            s, source=source, index=i, height=height, width=width, grasp_labels=grasp_labels
+        )
         for i, s in enumerate(obj["shapes"])
     ]
     flags = obj.get("flags") or {}
@@ -151,13 +159,21 @@ def _is_int(v: Any) -> bool:
 
 
 def _parse_shape(
-    s: Any, *, source: str | os.PathLike[str], index: int, height: int, width: int
+    s: Any,
+    *,
+    source: str | os.PathLike[str],
+    index: int,
+    height: int,
+    width: int,
+    grasp_labels: bool,
 ) -> Shape:
     where = f"shape {index}"
     if not isinstance(s, dict):
         raise LabelmeError(source, f"{where}: must be an object")
     label = s.get("label")
-    if not isinstance(label, str) or label not in GRASP_TYPES:
+    if not grasp_labels and not isinstance(label, str):
+        raise LabelmeError(source, f"{where}: label must be a string, got {shown(label)}")
+    if grasp_labels and (not isinstance(label, str) or label not in GRASP_TYPES):
         raise LabelmeError(
             source, f"{where}: label {shown(label)} is not a grasp type ({', '.join(GRASP_TYPES)})"
         )
@@ -249,8 +265,8 @@ def _decode_shape_mask(
     return image[..., 0] > 0
 
 
-def read_labelme(path: str | os.PathLike[str]) -> LabelmeDoc:
-    """Read and validate a labelme JSON file.
+def read_labelme(path: str | os.PathLike[str], *, grasp_labels: bool = True) -> LabelmeDoc:
+    """Read and validate a labelme JSON file (`grasp_labels` as in `parse_labelme`).
 
     Raises:
         LabelmeError: missing file, invalid JSON or schema problems, naming the file.
@@ -261,7 +277,9 @@ def read_labelme(path: str | os.PathLike[str]) -> LabelmeDoc:
         raise
     except DatasetError as e:
         raise LabelmeError(e.path, e.reason) from None
-    return parse_labelme(load_json(data, source=path, error=LabelmeError), source=path)
+    return parse_labelme(
+        load_json(data, source=path, error=LabelmeError), source=path, grasp_labels=grasp_labels
+    )
 
 
 def load_json(
@@ -338,8 +356,11 @@ def doc_masks(doc: LabelmeDoc) -> np.ndarray:
     for s in doc.shapes:
         k = class_index(s.label)
         if s.shape_type == "mask" and s.mask is not None:
-            (x0, y0), _ = np.floor(s.points).astype(int)
+            (x0, y0), (x1, y1) = np.round(s.points).astype(int)
             mh, mw = s.mask.shape
+            if np.array_equal(s.points, np.trunc(s.points)):
+                # labelme: integer corners span the patch (both included), cropping the bitmap
+                mh, mw = min(mh, y1 - y0 + 1), min(mw, x1 - x0 + 1)
             # the part of the mask's box inside the image (empty when the box lies outside)
             y_lo, x_lo = max(y0, 0), max(x0, 0)
             y_hi, x_hi = max(min(y0 + mh, h), y_lo), max(min(x0 + mw, w), x_lo)

@@ -135,7 +135,8 @@ def test_export_and_import_coco(tiny, tmp_path, capsys):
     assert code == 0 and out == f"wrote {out_json}: 6 images, 12 annotations\n"
     dst = tmp_path / "back"
     code, out, _ = _run(capsys, "import-coco", out_json, dst, "--images", tiny)
-    assert code == 0 and out == f"imported 6 images, 12 annotations into {dst}\n"
+    assert code == 0 and out.endswith(f"imported 6 images, 12 annotations into {dst}\n")
+    assert out.startswith("annotations per category:\n")
     for i in list_ids(tiny):
         np.testing.assert_array_equal(read_masks(dst, i)[0], read_masks(tiny, i)[0])
     code, out, err = _run(capsys, "import-coco", out_json, tmp_path / "again")
@@ -157,11 +158,13 @@ def test_import_labelme(tmp_path, capsys):
     root = tmp_path / "ds"
     code, out, err = _run(capsys, "import-labelme", src, root)
     assert code == 1
-    assert out == f"imported 1 labelme file(s) into {root}, skipped 1\n"
+    assert out.endswith(f"imported 1 labelme file(s) into {root}, skipped 1\n")
+    assert '"power"       1  power\n' in out  # shapes per source label, and where they went
     assert f"{src / 'b.json'}: shape 0: label 'grab' is not a grasp type" in err
+    assert "--map MAP.yaml" in err
     (src / "b.json").unlink()
     code, out, err = _run(capsys, "import-labelme", src, root)
-    assert code == 0 and out == f"imported 1 labelme file(s) into {root}\n" and err == ""
+    assert code == 0 and out.endswith(f"imported 1 labelme file(s) into {root}\n") and err == ""
     assert list_ids(root) == ["a"]
     code, _, err = _run(capsys, "import-labelme", tmp_path / "nope", root)
     assert code == 2 and "nope: source folder not found" in err

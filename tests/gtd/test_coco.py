@@ -175,7 +175,9 @@ def test_export_import_round_trip_keeps_overlaps_pixel_exact(tmp_path):
     src = _overlap_dataset(tmp_path / "src")
     export_coco(src, tmp_path / "coco.json")
     counts = import_coco(tmp_path / "coco.json", tmp_path / "dst", images_dir=src)
-    assert counts == {"images": 4, "annotations": 7, "crowd": 0, "renamed": {}}
+    labels = counts.pop("labels")
+    assert counts == {"images": 4, "annotations": 7, "ignored": 0, "crowd": 0, "renamed": {}}
+    assert sum(labels.values()) == 7 and set(labels) <= set(GRASP_TYPES)
     dst = tmp_path / "dst"
     assert list_ids(dst) == list_ids(src)
     for sample_id in ("a", "b", "c"):
@@ -240,7 +242,7 @@ def test_import_keeps_the_jpeg_and_maps_category_ids_by_name(tmp_path):
     [
         (
             {"categories": [{"id": 1, "name": "person"}]},
-            "in.json: category 'person' is not a grasp type",
+            "in.json: category 1: label 'person' is not a grasp type.*--map",
         ),
         ({"categories": [{"name": "pinch"}]}, r"in.json: categories\[0\]: category .* has no 'id'"),
         (

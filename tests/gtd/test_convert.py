@@ -97,7 +97,8 @@ def labelme_folder(tmp_path):
 def test_import_reports_bad_files_and_imports_the_rest(labelme_folder, tmp_path):
     src = labelme_folder
     before = {p: p.read_bytes() for p in src.rglob("*") if p.is_file()}
-    n, problems = import_labelme(src, tmp_path / "ds")
+    result = import_labelme(src, tmp_path / "ds")
+    n, problems = result.imported, result.problems
     root = tmp_path / "ds"
     assert n == 4
     assert list_ids(root) == ["a", "b", "c", "d"]
