@@ -68,7 +68,7 @@ def _import_coco(args: argparse.Namespace) -> int:
         print(f"{file_name}: its stem is shared with another image; imported as ID {sample_id!r}")
     if counts["labels"]:
         print("annotations per category:")
-        print("\n".join(label_table(counts["labels"], label_map or LabelMap())))
+        print("\n".join(label_table(counts["labels"], label_map or LabelMap(), unit="annotations")))
     crowd = f" ({counts['crowd']} iscrowd, as ignored pixels)" if counts["crowd"] else ""
     ignored = f", ignored {counts['ignored']} (mapped to [])" if counts["ignored"] else ""
     print(
@@ -86,11 +86,12 @@ def _labels(args: argparse.Namespace) -> int:
         what = f"{n} labelme file(s)"
     else:
         shapes, files = coco_labels(args.src)
-        what = "COCO categories (annotations)"
+        what = "COCO categories"
     _print_problems(problems)
     print(f"{args.src}: {len(shapes)} label(s) in {what}")
     if shapes:
-        print("\n".join(label_table(shapes, label_map)))
+        unit = "shapes" if Path(args.src).is_dir() else "annotations"
+        print("\n".join(label_table(shapes, label_map, unit=unit)))
     if args.write_map is not None:
         write_starting_map(args.write_map, shapes, files, source=str(args.src))
         print(f"wrote {args.write_map}: edit it, then pass it to the import with --map")

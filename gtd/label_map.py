@@ -212,9 +212,11 @@ def write_starting_map(
     atomic_write_text(path, starting_map(counts, files, source=source))
 
 
-def label_table(counts: Mapping[str, int], label_map: LabelMap | None) -> list[str]:
-    """Lines of a table: each source label, its shape count and where its shapes go."""
-    rows = [("label", "shapes", "grasp types")]
+def label_table(
+    counts: Mapping[str, int], label_map: LabelMap | None, *, unit: str = "shapes"
+) -> list[str]:
+    """Lines of a table: each source label, its count of `unit` and where they go."""
+    rows = [("label", unit, "grasp types")]
     for label in sorted(counts):
         if label_map is None:
             dest = "(itself)" if label in GRASP_TYPES else "(needs --map)"

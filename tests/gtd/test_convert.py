@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 
 from gtd.convert import import_labelme, rebuild_masks
-from gtd.dataset import list_ids, read_masks, read_sample, validate_dataset
+from gtd.dataset import list_ids, read_info, read_masks, read_sample, validate_dataset
 from gtd.io import DatasetError
+from gtd.label_map import read_label_map
 from gtd.taxonomy import class_index
 
 
@@ -166,3 +167,89 @@ def test_rebuild_masks(labelme_folder, tmp_path):
     for i in ("a", "b", "c"):
         np.testing.assert_array_equal(read_masks(root, i)[0], original[i])
     assert not (root / "masks" / "d.png").exists()
+
+
+def _map_file(tmp_path, text):
+    path = tmp_path / "map.yaml"
+    path.write_text(text, encoding="utf-8")
+    return read_label_map(path)
+
+
+def test_import_with_a_label_map(tmp_path):
+    src = tmp_path / "lm"
+    (src).mkdir()
+    (src / "a.png").write_bytes(_png_bytes(_image(seed=1)))
+    doc = _labelme("a.png", label="mug_handle")
+    doc["shapes"][1]["label"] = "table"
+    doc["shapes"].append(dict(doc["shapes"][0], label="power"))
+    _write_json(src / "a.json", doc)
+    (src / "b.png").write_bytes(_png_bytes(_image(seed=2)))
+    _write_json(src / "b.json", _labelme("b.png", label="bowl"))
+    m = _map_file(tmp_path, "mug_handle: [small_wrap, pinch]\ntable: []\n")
+    result = import_labelme(src, tmp_path / "ds", label_map=m)
+    root = tmp_path / "ds"
+    assert result.imported == 1 and list_ids(root) == ["a"]
+    # the file with a label the map does not hold (and no "*") is skipped, naming it and the map
+    (problem,) = result.problems
+    assert problem.path.endswith("b.json")
+    assert "shape 0: label 'bowl' is not in the label map" in problem.reason
+    # the report: shapes per source label of the imported files
+    assert result.labels == {"mug_handle": 1, "table": 1, "power": 1}
+    s = read_sample(root, "a")
+    sw, pi, pw, lw = (class_index(n) for n in ("small_wrap", "pinch", "power", "large_wrap"))
+    np.testing.assert_array_equal(s.masks[sw], s.masks[pi])  # one shape, both types
+    np.testing.assert_array_equal(s.masks[sw], s.masks[pw])  # the power shape has the same points
+    assert s.masks[sw].sum() == 8 * 6 and not s.masks[lw].any()  # the table is ignored
+    labels = json.loads((root / "labels" / "a.json").read_text())
+    assert [(x["label"], x.get("source_label")) for x in labels["shapes"]] == [
+        ("small_wrap", "mug_handle"),
+        ("pinch", "mug_handle"),
+        ("power", None),
+    ]
+    (entry,) = read_info(root).extra["label_maps"]
+    assert entry["sha256"] == m.sha256 and entry["map"] == {
+        "mug_handle": ["small_wrap", "pinch"],
+        "table": [],
+    }
+    assert validate_dataset(root) == []
+
+
+def test_image_data_is_read_before_image_path(tmp_path):
+    src = tmp_path / "lm"
+    src.mkdir()
+    (src / "other.png").write_bytes(_png_bytes(_image(seed=7)))
+    embedded = base64.b64encode(_png_bytes(_image(seed=8))).decode()
+    # as labelme's tutorial: imagePath names something else (here another image)
+    _write_json(src / "a.json", _labelme("other.png", image_data=embedded))
+    _write_json(src / "b.json", _labelme("b.json", image_data=embedded))
+    result = import_labelme(src, tmp_path / "ds")
+    assert result.imported == 2 and result.problems == []
+    for i in ("a", "b"):
+        np.testing.assert_array_equal(read_sample(tmp_path / "ds", i).image, _image(seed=8))
+
+
+@pytest.mark.parametrize(
+    ("stem", "reason"),
+    [
+        (" lead", "leading or trailing whitespace"),
+        ("trail ", "leading or trailing whitespace"),
+        ("two\nlines", "line break"),
+        ("bell\x07", "control character U+0007"),
+        ("back\\slash", "path separator"),
+    ],
+)
+def test_stems_the_split_files_cannot_hold_are_refused_at_import(tmp_path, stem, reason):
+    src = tmp_path / "lm"
+    src.mkdir()
+    (src / "ok.png").write_bytes(_png_bytes(_image()))
+    _write_json(src / "ok.json", _labelme("ok.png"))
+    _write_json(src / f"{stem}.json", _labelme("ok.png"))
+    result = import_labelme(src, tmp_path / "ds")
+    assert result.imported == 1 and list_ids(tmp_path / "ds") == ["ok"]
+    (problem,) = result.problems
+    assert problem.path == str(src / f"{stem}.json")
+    assert f"ID {stem!r}" in problem.reason and reason in problem.reason
+    # and the validator applies the same rule to a dataset that holds such an image
+    (tmp_path / "ds" / "images" / f"{stem}.png").write_bytes(_png_bytes(_image()))
+    found = [p for p in validate_dataset(tmp_path / "ds") if reason in p.reason]
+    assert [p.path for p in found] == [str(tmp_path / "ds" / "images" / f"{stem}.png")]
