@@ -1,6 +1,7 @@
 """Tests for `gtd-data` (gtd.cli.main): return codes and messages of every subcommand."""
 
 import json
+import re
 
 import cv2
 import numpy as np
@@ -9,6 +10,7 @@ import pytest
 from gtd.cli import main
 from gtd.dataset import list_ids, read_masks, read_split
 from gtd.io import write_png
+from gtd.taxonomy import GRASP_TYPES
 from tests.tiny_data import make_tiny_dataset
 
 
@@ -168,6 +170,46 @@ def test_import_labelme(tmp_path, capsys):
     assert list_ids(root) == ["a"]
     code, _, err = _run(capsys, "import-labelme", tmp_path / "nope", root)
     assert code == 2 and "nope: source folder not found" in err
+
+
+def test_labels_write_map_and_import_with_it(tmp_path, capsys):
+    src = tmp_path / "lm"
+    src.mkdir()
+    cv2.imwrite(str(src / "a.png"), np.zeros((6, 8, 3), np.uint8))
+    shape = {"label": "mug", "points": [[1, 1], [5, 1], [5, 4]], "shape_type": "polygon"}
+    shapes = [shape, dict(shape, label="shelf"), dict(shape, label="pinch")]
+    doc = {"shapes": shapes, "imagePath": "a.png", "imageHeight": 6, "imageWidth": 8}
+    (src / "a.json").write_text(json.dumps(doc))
+    start = tmp_path / "map.yaml"
+    code, out, err = _run(capsys, "labels", src, "--write-map", start)
+    assert code == 0 and err == ""
+    assert out.startswith(f"{src}: 3 label(s) in 1 labelme file(s)\n")
+    assert re.search(r'"mug" +1  \(needs --map\)', out) and re.search(
+        r'"pinch" +1  \(itself\)', out
+    )
+    assert start.read_text().count(": []") == 2  # mug and shelf, ignored until edited
+    start.write_text(start.read_text().replace('"mug": []', '"mug": [large_wrap, tripod]'))
+    root = tmp_path / "ds"
+    code, out, err = _run(capsys, "import-labelme", src, root, "--map", start)
+    assert code == 0 and err == ""
+    assert re.search(r'"mug" +1  large_wrap, tripod', out) and re.search(
+        r'"shelf" +1  ignored', out
+    )
+    assert "label_maps:" in (root / "dataset.yaml").read_text()
+    # a bad map is bad input, named with its key, before anything is imported
+    start.write_text("mug: [grab]\n")
+    code, out, err = _run(capsys, "import-labelme", src, tmp_path / "ds2", "--map", start)
+    assert (
+        code == 2
+        and err == f"error: {start}: mug: 'grab' is not a grasp type ({', '.join(GRASP_TYPES)})\n"
+    )
+    assert not (tmp_path / "ds2").exists()
+    # COCO files: categories with their annotation counts
+    coco = tmp_path / "c.json"
+    _run(capsys, "export-coco", root, coco)
+    code, out, _ = _run(capsys, "labels", coco)
+    assert code == 0 and out.splitlines()[1].split() == ["label", "annotations", "grasp", "types"]
+    assert '"tripod"' in out and "(itself)" in out
 
 
 def test_usage_errors_exit_2(capsys):

@@ -8,9 +8,10 @@ import numpy as np
 import pytest
 from pycocotools import mask as mask_util
 
-from gtd.coco import export_coco, import_coco, rle_decode, rle_encode
-from gtd.dataset import create_dataset, list_ids, read_sample, write_sample
+from gtd.coco import export_coco, import_coco, polygons_to_mask, rle_decode, rle_encode
+from gtd.dataset import create_dataset, list_ids, read_info, read_sample, write_sample
 from gtd.io import DatasetError
+from gtd.label_map import read_label_map
 from gtd.labelme import LabelmeDoc, Shape, doc_from_polygons
 from gtd.masks import rasterize_shape
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES, class_index
@@ -388,3 +389,48 @@ def test_coco_polygons_trace_any_mask_exactly():
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)  # pycocotools' Cython on numpy 2
         exact()
+
+
+def test_import_through_a_label_map(tmp_path):
+    categories = [
+        {"id": 0, "name": "_background_"},
+        {"id": 3, "name": "mug"},
+        {"id": 4, "name": "table"},
+        {"id": 9, "name": "tripod"},
+    ]
+    annotations = [
+        {"id": 1, "image_id": 7, "category_id": 3, "segmentation": [[1, 1, 8, 1, 8, 6]]},
+        {"id": 2, "image_id": 7, "category_id": 4, "segmentation": [[0, 0, 11, 0, 11, 9]]},
+        {"id": 3, "image_id": 7, "category_id": 9, "segmentation": [[0, 5, 4, 5, 4, 9]]},
+    ]
+    path = _coco_file(tmp_path, categories=categories, annotations=annotations)
+    with pytest.raises(DatasetError, match=r"in\.json: category 0: label '_background_'.*--map"):
+        import_coco(path, tmp_path / "ds")
+    (tmp_path / "m.yaml").write_text("mug: [large_wrap, pinch]\ntable: []\n")
+    partial = read_label_map(tmp_path / "m.yaml")  # no _background_ and no "*"
+    with pytest.raises(DatasetError, match=r"'_background_' is not in the label map"):
+        import_coco(path, tmp_path / "ds", label_map=partial)
+    assert not (tmp_path / "ds").exists()
+    (tmp_path / "m.yaml").write_text("_background_: []\nmug: [large_wrap, pinch]\ntable: []\n")
+    m = read_label_map(tmp_path / "m.yaml")
+    counts = import_coco(path, tmp_path / "ds", label_map=m)
+    assert counts["annotations"] == 2 and counts["ignored"] == 1
+    assert counts["labels"] == {"mug": 1, "table": 1, "tripod": 1}
+    s = read_sample(tmp_path / "ds", "img")
+    lw, pi, tr = (class_index(n) for n in ("large_wrap", "pinch", "tripod"))
+    mug = polygons_to_mask([[1, 1, 8, 1, 8, 6]], height=10, width=12)
+    np.testing.assert_array_equal(s.masks[lw], mug)
+    np.testing.assert_array_equal(s.masks[pi], mug)
+    assert s.masks[tr].any() and not s.masks[[1, 2, 4]].any()  # the table is ignored
+    sources = {(x.label, x.extra.get("source_label")) for x in s.labels.shapes}
+    assert sources == {("large_wrap", "mug"), ("pinch", "mug"), ("tripod", None)}
+    (entry,) = read_info(tmp_path / "ds").extra["label_maps"]
+    assert entry["sha256"] == m.sha256 and entry["source"] == "COCO import of in.json"
+
+
+def test_file_names_whose_stems_the_split_files_cannot_hold_are_refused(tmp_path):
+    path = _coco_file(tmp_path, images=[{"id": 7, "file_name": "img .jpg"}])
+    with pytest.raises(
+        DatasetError, match=r"images\[0\]: file_name 'img \.jpg'.*trailing whitespace"
+    ):
+        import_coco(path, tmp_path / "ds")

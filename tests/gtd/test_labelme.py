@@ -418,6 +418,26 @@ def test_mask_shape_is_placed_at_its_first_point():
     np.testing.assert_array_equal(back.shapes[0].mask, shape.mask)
 
 
+def test_mask_shape_placement_follows_labelme():
+    small = np.array([[1, 0, 1], [1, 1, 0]], np.uint8) * 255
+    ok, buf = cv2.imencode(".png", small)
+    assert ok
+    data = base64.b64encode(buf.tobytes()).decode("ascii")
+
+    def placed(points):
+        doc = parse_labelme(_valid(shape_type="mask", points=points, mask=data))
+        return doc_masks(doc)[class_index("pinch")]
+
+    # fractional corners: the first one rounded (numpy rounds half to even), the bitmap whole
+    expected = np.zeros((10, 10), bool)
+    expected[2:4, 4:7] = small > 0
+    np.testing.assert_array_equal(placed([[3.6, 2.4], [5.6, 3.4]]), expected)
+    # integer corners span the patch, both included: a box narrower than the bitmap crops it
+    cropped = np.zeros((10, 10), bool)
+    cropped[2:4, 4:6] = small[:, :2] > 0
+    np.testing.assert_array_equal(placed([[4, 2], [5, 3]]), cropped)
+
+
 def test_doc_from_polygons_and_write_read(tmp_path):
     doc = doc_from_polygons(
         [("power", np.array([[0, 0], [3, 0], [3, 3]])), ("tripod", [[1, 1], [2, 1], [2, 2]])],
