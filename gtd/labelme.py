@@ -171,9 +171,9 @@ def _parse_shape(
     if not isinstance(s, dict):
         raise LabelmeError(source, f"{where}: must be an object")
     label = s.get("label")
-    if not grasp_labels and not isinstance(label, str):
+    if not isinstance(label, str) and not grasp_labels:
         raise LabelmeError(source, f"{where}: label must be a string, got {shown(label)}")
-    if grasp_labels and (not isinstance(label, str) or label not in GRASP_TYPES):
+    if not isinstance(label, str) or (grasp_labels and label not in GRASP_TYPES):
         raise LabelmeError(
             source, f"{where}: label {shown(label)} is not a grasp type ({', '.join(GRASP_TYPES)})"
         )
