@@ -230,8 +230,8 @@ def label_table(
                     f"  (via {DEFAULT_KEY!r})" if how == DEFAULT_KEY else ""
                 )
         rows.append((json.dumps(label, ensure_ascii=False), str(counts[label]), dest))
-    width = max(len(r[0]) for r in rows)
-    return [f"{a:<{width}}  {b:>6}  {c}" for a, b, c in rows]
+    w0, w1 = (max(len(r[i]) for r in rows) for i in (0, 1))
+    return [f"{a:<{w0}}  {b:>{w1}}  {c}" for a, b, c in rows]
 
 
 __all__ = [
