@@ -3,7 +3,7 @@
 ```
 gtd-eval --checkpoint CKPT [--checkpoint CKPT2 ...] --data ROOT [--split test] [--out DIR]
          [--thresholds checkpoint|auto|0.5|0.4,0.5,...|FILE] [--val-split val] [--write-thresholds]
-         [--batch-size N] [--device auto|cpu|cuda[:i]] [--size WxH]
+         [--batch-size N] [--device auto|cpu|cuda[:i]] [--size trained|native|WxH]
 gtd-eval --predictions DIR [--predictions DIR2 ...] --data ROOT [...]
 ```
 Writes metrics.json, per_class_iou.csv, table.md, confusion_matrix.png and iou_bars.png in DIR.
@@ -34,9 +34,17 @@ from eval.inference import (
 )
 from eval.metrics import MultiLabelMeter, ThresholdSweep
 from eval.report import write_reports
-from gtd.errors import GtdError, report_error
+from gtd.command import (
+    NetworkSize,
+    add_device_option,
+    add_max_pixels_option,
+    add_network_size_option,
+    apply_limits,
+    command,
+    resolve_device,
+)
+from gtd.errors import GtdError
 from gtd.io import DatasetError, atomic_write_bytes
-from gtd.sizes import size_type
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 from models import Predictor, Size, load_predictor, read_checkpoint, resolve_thresholds
 
@@ -55,27 +63,19 @@ class Candidate:
     predictor: Predictor | None = None
 
 
-_size_arg = size_type(keywords=("checkpoint", "native"))
-
-
-def _input_size(c: Candidate, spec: str | tuple[int, int]) -> Size:
-    """The `Predictor` size rule of a --size value ((h, w) from WIDTHxHEIGHT, or a keyword)."""
-    if spec == "checkpoint":
-        return "trained"
-    if spec == "native":
-        return "native"
-    assert isinstance(spec, tuple)  # size_type gives (h, w) or a keyword
+def _input_size(c: Candidate, spec: NetworkSize) -> Size:
+    """The `Predictor` size rule of a --size value (see `gtd.command.parse_network_size`)."""
     return spec
 
 
-def _reported_size(c: Candidate, spec: str | tuple[int, int]) -> list[int] | None:
+def _reported_size(c: Candidate, spec: NetworkSize) -> list[int] | None:
     """The network input size written into metrics.json (None: each image's own)."""
     if c.predictor is None or spec == "native":
         return None
-    if spec == "checkpoint":
+    if spec == "trained":
         size = c.predictor.fixed_size or c.predictor.input_size
         return list(size) if size else None
-    return list(spec) if isinstance(spec, tuple) else None
+    return list(spec)
 
 
 def read_thresholds_file(path: str | Path, *, model_name: str | None = None) -> np.ndarray:
@@ -148,18 +148,6 @@ def write_checkpoint_thresholds(path: str | Path, thresholds: np.ndarray) -> Non
     atomic_write_bytes(path, buf.getvalue())
 
 
-def _device(spec: str) -> torch.device:
-    if spec == "auto":
-        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
-    try:
-        device = torch.device(spec)
-    except RuntimeError as e:
-        raise EvalError(f"--device {spec!r}: {e}") from None
-    if device.type == "cuda" and not torch.cuda.is_available():
-        raise EvalError(f"--device {spec}: CUDA is not available on this machine")
-    return device
-
-
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="gtd-eval",
@@ -226,17 +214,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--workers", type=int, default=2, help="DataLoader worker processes (default: 2)"
     )
-    p.add_argument(
-        "--device", default="auto", help="auto (CUDA if available), cpu, cuda, cuda:1 ..."
-    )
-    p.add_argument(
-        "--size",
-        type=_size_arg,
-        default="checkpoint",
-        metavar="WxH",
-        help="network input size: WIDTHxHEIGHT (e.g. 320x240), 'native' (each image's own size) or 'checkpoint' (the size "
-        "it was trained at, else native; default). Metrics are computed at the labels' resolution",
-    )
+    add_device_option(p)
+    add_network_size_option(p)
+    add_max_pixels_option(p)
     p.add_argument(
         "--no-paper", action="store_true", help="leave the paper's published numbers out"
     )
@@ -354,7 +334,7 @@ def evaluate(args: argparse.Namespace) -> dict[str, Path]:
         raise EvalError(f"--val-images must be at least 1, got {args.val_images}")
     if args.write_thresholds and not args.checkpoint:
         raise EvalError("--write-thresholds needs a --checkpoint")
-    device = _device(args.device)
+    device = resolve_device(args.device)
     cands = _load_candidates(args, device)
     results: dict[str, dict[str, Any]] = {}
     meta: dict[str, dict[str, Any]] = {}
@@ -400,17 +380,12 @@ def evaluate(args: argparse.Namespace) -> dict[str, Path]:
     )
 
 
+@command
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of `gtd-eval`; returns the exit status."""
-    parser = build_parser()
-    try:
-        args = parser.parse_args(argv)
-    except SystemExit as e:  # argparse has printed usage and the problem
-        return int(e.code or 0)
-    try:
-        paths = evaluate(args)
-    except (ValueError, OSError) as e:  # GtdError is a ValueError
-        return report_error(e)
+    args = build_parser().parse_args(argv)
+    apply_limits(args)
+    paths = evaluate(args)
     print(Path(paths["table"]).read_text(encoding="utf-8"))
     print("wrote " + ", ".join(str(p) for p in paths.values()))
     return 0

@@ -19,12 +19,13 @@ from typing import Any, Protocol
 
 import numpy as np
 import torch
-from torch.utils.data import DataLoader, Dataset
+from torch.utils.data import Dataset
 from tqdm import tqdm
 
-from gtd.data import GTDSegmentation
+from gtd.data import DataLoader, GTDSegmentation
 from gtd.dataset import read_split
-from gtd.io import DatasetError, read_raw
+from gtd.errors import ConfigError
+from gtd.io import DatasetError, read_npy, read_npy_header, read_raw
 from gtd.masks import unpack_masks
 from gtd.taxonomy import NUM_CLASSES
 from gtd.transforms import eval_transforms
@@ -76,7 +77,7 @@ def _batches(
 ) -> Iterable[list[dict[str, Any]]]:
     """Batches of `dataset` in order (lists of items, not collated), behind a tqdm bar."""
     if batch_size < 1:
-        raise ValueError(f"batch size must be at least 1; got {batch_size}")
+        raise ConfigError(f"batch size must be at least 1; got {batch_size}")
     loader = DataLoader(
         dataset,
         batch_size=batch_size,
@@ -173,16 +174,14 @@ def read_prediction(path: str | os.PathLike[str], *, shape: tuple[int, int]) -> 
     """
     path = Path(path)
     if path.suffix == ".npy":
-        try:
-            arr = np.load(path, allow_pickle=False)
-        except (OSError, ValueError) as e:
-            raise DatasetError(path, f"not a readable .npy file: {e}") from None
-        if not np.issubdtype(arr.dtype, np.floating):
-            raise DatasetError(path, f"probabilities must be float32, got {arr.dtype}")
-        if arr.shape != (NUM_CLASSES, *shape):
+        declared, dtype, _, _ = read_npy_header(path)  # nothing is allocated before the checks
+        if not np.issubdtype(dtype, np.floating):
+            raise DatasetError(path, f"probabilities must be float32, got {dtype}")
+        if declared != (NUM_CLASSES, *shape):
             raise DatasetError(
-                path, f"shape {arr.shape} does not match the ground truth's {(NUM_CLASSES, *shape)}"
+                path, f"shape {declared} does not match the ground truth's {(NUM_CLASSES, *shape)}"
             )
+        arr = read_npy(path, shape=declared, what="prediction")
         probs = arr.astype(np.float32, copy=False)
         if np.isnan(probs).any():
             raise DatasetError(path, f"{int(np.isnan(probs).sum())} NaN probabilities")

@@ -9,6 +9,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from gtd.coco import export_coco, import_coco
+from gtd.command import add_max_pixels_option, apply_limits, command
 from gtd.convert import import_labelme, rebuild_masks
 from gtd.dataset import (
     Problem,
@@ -19,8 +20,7 @@ from gtd.dataset import (
     validate_dataset,
     write_splits,
 )
-from gtd.errors import DatasetError, report_error
-from gtd.io import BYTES_PER_PIXEL, DEFAULT_MAX_PIXELS, set_max_pixels
+from gtd.errors import DatasetError
 from gtd.review import REVIEW_STATES, filter_by_status
 from gtd.stats import dataset_stats, pos_weight
 
@@ -131,15 +131,7 @@ def build_parser() -> argparse.ArgumentParser:
         epilog="Exit status: 0 done, 1 problems found, 2 bad input or usage.",
     )
     limits = argparse.ArgumentParser(add_help=False)
-    limits.add_argument(
-        "--max-pixels",
-        type=int,
-        default=None,
-        metavar="N",
-        help=f"refuse images, masks and RLEs larger than N pixels, before decoding them (default "
-        f"{DEFAULT_MAX_PIXELS}, or GTD_MAX_PIXELS); files read whole may hold "
-        f"{BYTES_PER_PIXEL} bytes per pixel",
-    )
+    add_max_pixels_option(limits)
     sub = parser.add_subparsers(dest="command", required=True)
     p = sub.add_parser(
         "validate", parents=[limits], help="list every problem with file and reason; exit 1 if any"
@@ -218,17 +210,12 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+@command
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of `gtd-data`."""
     args = build_parser().parse_args(argv)
-    try:
-        if getattr(args, "max_pixels", None) is not None:
-            set_max_pixels(args.max_pixels)
-        return int(args.func(args))
-    except (ValueError, OSError) as e:  # GtdError is a ValueError
-        return report_error(e)
-    finally:
-        set_max_pixels(None)  # main() may be called again in the same process
+    apply_limits(args)
+    return int(args.func(args))
 
 
 if __name__ == "__main__":

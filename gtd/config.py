@@ -81,7 +81,12 @@ def _build(cls: Any, data: Any, *, source: str, prefix: str) -> Any:
         name: _coerce(hints[name], value, source=source, key=f"{prefix}{name}")
         for name, value in data.items()
     }
-    return cls(**kwargs)
+    try:
+        return cls(**kwargs)
+    except ConfigError as e:  # a field check of the dataclass: name the file (and the section)
+        raise ConfigError(f"{source}: {prefix}{e.reason}" if e.path is None else str(e)) from None
+    except (TypeError, ValueError) as e:
+        raise ConfigError(f"{source}: {prefix}{e}") from None
 
 
 def _coerce(tp: Any, value: Any, *, source: str, key: str) -> Any:

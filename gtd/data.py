@@ -1,16 +1,18 @@
-"""The torch `Dataset` over a `gtd-v1` folder."""
+"""The torch `Dataset` over a `gtd-v1` folder, and a `DataLoader` that keeps its errors named."""
 
 from __future__ import annotations
 
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-from torch.utils.data import Dataset
+from torch.utils.data import DataLoader as _TorchDataLoader
+from torch.utils.data import Dataset, default_collate
 
 from gtd.dataset import list_ids, read_info, read_sample, read_split
+from gtd.errors import GtdError
 from gtd.io import DatasetError
 from gtd.taxonomy import NUM_CLASSES
 
@@ -71,3 +73,65 @@ class GTDSegmentation(Dataset[dict[str, Any]]):
             "ignore": s.ignore,
         }
         return self.transforms(item) if self.transforms is not None else item
+
+
+class _Carried:
+    """A `GtdError` raised in a DataLoader worker, carried to the main process as a value."""
+
+    def __init__(self, error: GtdError) -> None:
+        self.error = error
+
+
+class _CarryErrors(Dataset[Any]):
+    def __init__(self, dataset: Dataset[Any]) -> None:
+        self.dataset = dataset
+
+    def __len__(self) -> int:
+        return len(self.dataset)  # type: ignore[arg-type]
+
+    def __getitem__(self, index: int) -> Any:
+        try:
+            return self.dataset[index]
+        except GtdError as e:  # pickled by GtdError.__reduce__, class and path intact
+            return _Carried(e)
+
+
+class _CarryCollate:
+    def __init__(self, collate: Callable[[list[Any]], Any]) -> None:
+        self.collate = collate
+
+    def __call__(self, items: list[Any]) -> Any:
+        for item in items:
+            if isinstance(item, _Carried):
+                return item
+        return self.collate(items)
+
+
+class DataLoader(_TorchDataLoader[Any]):
+    """torch's `DataLoader`, but a `GtdError` raised by the dataset in a worker process reaches
+    the caller as itself (same class, file and reason, so `@command` prints `error: FILE: reason`
+    and exits 2), not as torch's "Caught DatasetError in DataLoader worker process 0".
+
+    Options are keywords, as torch's; `source_dataset` is the dataset given (`dataset` is the
+    wrapper that carries the errors).
+    """
+
+    def __init__(
+        self,
+        dataset: Dataset[Any],
+        *,
+        collate_fn: Callable[[list[Any]], Any] | None = None,
+        **kwargs: Any,
+    ) -> None:
+        super().__init__(
+            _CarryErrors(dataset),
+            collate_fn=_CarryCollate(collate_fn or default_collate),
+            **kwargs,
+        )
+        self.source_dataset = dataset
+
+    def __iter__(self) -> Iterator[Any]:  # type: ignore[override]
+        for batch in super().__iter__():
+            if isinstance(batch, _Carried):
+                raise batch.error
+            yield batch

@@ -25,10 +25,12 @@ from typing import Any
 import numpy as np
 import yaml
 
-from gtd.errors import DatasetError, shown
+from gtd.errors import ConfigError, DatasetError, shown
 from gtd.io import (
+    DEPTH_SCALE,
     atomic_write_bytes,
     atomic_write_text,
+    read_depth_png,
     read_image,
     read_raw,
     read_text,
@@ -77,7 +79,7 @@ class DatasetInfo:
     classes: list[str] = field(default_factory=lambda: list(GRASP_TYPES))
     mask_encoding: str = MASK_ENCODING
     image_size: list[int] | None = None
-    depth_scale: float = 0.001
+    depth_scale: float = DEPTH_SCALE
     objects: list[str] = field(default_factory=list)
     source: str = ""
     licence: str = ""
@@ -307,7 +309,7 @@ def write_sample(
     masks: np.ndarray | None = None,
     ignore: np.ndarray | None = None,
     labels: LabelmeDoc | None = None,
-    depth_scale: float = 0.001,
+    depth_scale: float = DEPTH_SCALE,
     image_source: str | os.PathLike[str] | None = None,
 ) -> None:
     """Write one sample's files atomically, the image last.
@@ -380,18 +382,13 @@ def read_masks(
 
 
 def read_depth(
-    root: str | os.PathLike[str], sample_id: str, *, depth_scale: float
+    root: str | os.PathLike[str], sample_id: str, *, depth_scale: float = DEPTH_SCALE
 ) -> np.ndarray | None:
-    """Read depth in metres (H, W) float32 (0 = unknown), or None if the sample has none."""
+    """A sample's depth in metres (H, W) float32 (0 = unknown), or None if it has none."""
     path = Path(root) / "depth" / f"{sample_id}.png"
     if not path.is_file():
         return None
-    raw = read_raw(path)
-    if raw.ndim != 2 or raw.dtype != np.uint16:
-        raise DatasetError(
-            path, f"depth PNG must be single-channel 16-bit, got {raw.shape} {raw.dtype}"
-        )
-    return raw.astype(np.float32) * np.float32(depth_scale)
+    return read_depth_png(path, depth_scale=depth_scale)
 
 
 def read_sample(
@@ -441,9 +438,9 @@ def random_split(
     """
     for name, value in (("test_fraction", test_fraction), ("val_fraction", val_fraction)):
         if not 0.0 <= value < 1.0:
-            raise ValueError(f"{name} must be in [0, 1), got {value}")
+            raise ConfigError(f"{name} must be in [0, 1), got {value}")
     if test_fraction + val_fraction >= 1.0:
-        raise ValueError(
+        raise ConfigError(
             f"test_fraction + val_fraction must leave images for train, got {test_fraction} + {val_fraction}"
         )
     order = np.random.default_rng(seed).permutation(len(ids))
@@ -651,6 +648,7 @@ def _validate_splits(root: Path, id_set: set[str]) -> list[Problem]:
 
 
 __all__ = [
+    "DEPTH_SCALE",
     "SPLITS",
     "DatasetInfo",
     "Problem",
@@ -662,6 +660,7 @@ __all__ = [
     "parse_info",
     "random_split",
     "read_depth",
+    "read_depth_png",
     "read_info",
     "read_masks",
     "read_sample",

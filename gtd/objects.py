@@ -18,6 +18,7 @@ from typing import Literal
 
 import numpy as np
 
+from gtd.errors import ConfigError
 from gtd.taxonomy import class_index
 
 Geom = Literal["box", "sphere", "capsule", "cylinder", "ellipsoid"]
@@ -49,19 +50,19 @@ class Part:
 
     def __post_init__(self) -> None:
         if self.geom not in _SIZE_LEN:
-            raise ValueError(f"part {self.name!r}: unknown geom {self.geom!r}")
+            raise ConfigError(f"part {self.name!r}: unknown geom {self.geom!r}")
         if len(self.size) != _SIZE_LEN[self.geom] or min(self.size) <= 0:
-            raise ValueError(
+            raise ConfigError(
                 f"part {self.name!r}: {self.geom} needs {_SIZE_LEN[self.geom]} positive sizes, got {self.size}"
             )
         if len(self.pos) != 3 or len(self.quat) != 4:
-            raise ValueError(f"part {self.name!r}: pos needs 3 values and quat 4")
+            raise ConfigError(f"part {self.name!r}: pos needs 3 values and quat 4")
         if not self.grasp_types:
-            raise ValueError(f"part {self.name!r}: needs at least one grasp type")
+            raise ConfigError(f"part {self.name!r}: needs at least one grasp type")
         for t in self.grasp_types:
             class_index(t)  # raises with the list of valid names
         if "/" in self.name:
-            raise ValueError(f"part {self.name!r}: '/' separates object and part in geom names")
+            raise ConfigError(f"part {self.name!r}: '/' separates object and part in geom names")
 
 
 @dataclass(frozen=True)
@@ -87,11 +88,11 @@ class ObjectSpec:
     def __post_init__(self) -> None:
         names = [p.name for p in self.parts]
         if not names or len(set(names)) != len(names):
-            raise ValueError(f"object {self.name!r}: needs parts with unique names, got {names}")
+            raise ConfigError(f"object {self.name!r}: needs parts with unique names, got {names}")
         if self.mass <= 0 or self.friction <= 0:
-            raise ValueError(f"object {self.name!r}: mass and friction must be positive")
+            raise ConfigError(f"object {self.name!r}: mass and friction must be positive")
         if self.category not in ("household", "ycb"):
-            raise ValueError(f"object {self.name!r}: unknown category {self.category!r}")
+            raise ConfigError(f"object {self.name!r}: unknown category {self.category!r}")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -239,7 +240,7 @@ def object_body_xml(
         The XML text of the body element.
     """
     if "/" in name or not name:
-        raise ValueError(f"body name {name!r} must be non-empty and free of '/'")
+        raise ConfigError(f"body name {name!r} must be non-empty and free of '/'")
     colour = spec.rgba if rgba is None else rgba
     masses = part_masses(spec)
     friction = f"{spec.friction:.6g} 0.005 0.0001"

@@ -14,6 +14,7 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
+from gtd.errors import ConfigError
 from gtd.io import DatasetError
 
 REVIEW_KEY = "review"
@@ -65,7 +66,7 @@ def check_statuses(statuses: Iterable[str]) -> tuple[str, ...]:
     out = tuple(statuses)
     for s in out:
         if s not in REVIEW_STATES:
-            raise ValueError(f"unknown review status {s!r} (one of {', '.join(REVIEW_STATES)})")
+            raise ConfigError(f"unknown review status {s!r} (one of {', '.join(REVIEW_STATES)})")
     return out
 
 

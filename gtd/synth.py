@@ -18,7 +18,6 @@ from __future__ import annotations
 import argparse
 import multiprocessing
 import os
-import sys
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -28,7 +27,10 @@ from typing import Any
 import cv2
 import numpy as np
 
+from gtd.command import add_shard_option, command, non_negative_int, positive_int
+from gtd.config import from_dict
 from gtd.dataset import (
+    DEPTH_SCALE,
     SPLITS,
     DatasetInfo,
     create_dataset,
@@ -39,13 +41,13 @@ from gtd.dataset import (
     write_sample,
     write_splits,
 )
-from gtd.errors import report_error
-from gtd.io import DatasetError, write_png
+from gtd.errors import ConfigError
+from gtd.io import DatasetError, LimitError, check_pixels, lock_fd, write_png, writer_lock
 from gtd.labelme import labelme_from_masks
 from gtd.masks import overlay_masks
 from gtd.objects import HOUSEHOLD, OBJECTS, YCB6
-from gtd.offscreen import RenderError, gl_backend
-from gtd.shard import Shard, parse_shard
+from gtd.offscreen import gl_backend
+from gtd.shard import Shard
 from gtd.sizes import size_type
 from gtd.synthetic_render import SyntheticRenderer
 from gtd.synthetic_scene import LAYOUTS, SceneConfig, intrinsics, scene_record
@@ -54,7 +56,8 @@ from gtd.taxonomy import COLOURS, GRASP_TYPES
 SYNTH_VERSION = 1
 """Bumped whenever a change alters the pixels a (seed, index, config) gives; part of dataset.yaml."""
 
-DEPTH_SCALE = 0.001  # metres per depth PNG unit (millimetres)
+MAX_RENDER_SIDE = 16384
+"""The largest image side offscreen OpenGL renders (llvmpipe's and most GPUs' framebuffer limit)."""
 OBJECT_GROUPS = {"all": tuple(OBJECTS), "household": HOUSEHOLD, "ycb": YCB6}
 
 
@@ -214,15 +217,49 @@ def synthesize(
     Raises:
         DatasetError: `root` holds a dataset made with other settings.
         RenderError: offscreen rendering is unavailable.
+        ConfigError: an option out of range (see `check_options`), before anything is written.
+        LockedError: another process is writing the same shard of `root`.
     """
-    from tqdm import tqdm
-
     config = config or SceneConfig()
     shard = shard or Shard()
-    if n < 0 or workers < 1:
-        raise ValueError(f"need n >= 0 and workers >= 1, got n={n}, workers={workers}")
-    # fail before rendering on fractions the split would refuse
-    random_split([], test_fraction=test_fraction, val_fraction=val_fraction)
+    check_options(
+        n=n,
+        seed=seed,
+        config=config,
+        workers=workers,
+        test_fraction=test_fraction,
+        val_fraction=val_fraction,
+    )
+    with writer_lock(lock_path(root, shard), what=f"shard {shard} of {root}"):
+        return _synthesize(
+            Path(root),
+            n=n,
+            seed=seed,
+            config=config,
+            workers=workers,
+            progress=progress,
+            preview=preview,
+            test_fraction=test_fraction,
+            val_fraction=val_fraction,
+            shard=shard,
+        )
+
+
+def _synthesize(
+    root: Path,
+    *,
+    n: int,
+    seed: int,
+    config: SceneConfig,
+    workers: int,
+    progress: bool,
+    preview: bool,
+    test_fraction: float,
+    val_fraction: float,
+    shard: Shard,
+) -> SynthStats:
+    from tqdm import tqdm
+
     root = prepare_dataset(root, seed=seed, config=config)
     _remove_stale_temporaries(root, shard)
     mine = shard.select(range(n))
@@ -270,13 +307,62 @@ def synthesize(
 
 def _remove_stale_temporaries(root: Path, shard: Shard) -> None:
     """Delete temporary files an interrupted run of this shard left behind (`gtd.io`'s atomic
-    writes name them `.ID.EXT.*.tmp`); complete files, and other shards' files in flight, are
-    never touched."""
+    writes name them `.ID.EXT.*.tmp`); complete files, other shards' files, and any temporary
+    file a live writer still holds locked (`gtd.io.atomic_open`) are never touched."""
     for sub in ("images", "depth", "labels", "masks"):
         for p in (root / sub).glob(".*.tmp"):
             stem = p.name[1:].split(".", 1)[0]
-            if not stem.isdigit() or shard.owns(int(stem)):
-                p.unlink(missing_ok=True)
+            if stem.isdigit() and not shard.owns(int(stem)):
+                continue
+            try:
+                fd = os.open(p, os.O_RDONLY)
+            except OSError:
+                continue
+            try:
+                if lock_fd(fd, blocking=False):
+                    p.unlink(missing_ok=True)
+            finally:
+                os.close(fd)
+
+
+def lock_path(root: str | os.PathLike[str], shard: Shard) -> Path:
+    """The writer lock file of one shard of a dataset folder (`ROOT/.gtd-synth.I-of-N.lock`)."""
+    return Path(root) / f".gtd-synth.{shard.index}-of-{shard.count}.lock"
+
+
+def check_options(
+    *,
+    n: int,
+    seed: int,
+    config: SceneConfig,
+    workers: int,
+    test_fraction: float,
+    val_fraction: float,
+) -> None:
+    """Refuse options `synthesize` cannot honour, before anything is written.
+
+    Raises:
+        ConfigError: naming the option (`--seed`, `--n`, `--workers`, `--size`, fractions).
+    """
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**63:
+        raise ConfigError(f"--seed must be an integer in [0, 2**63), got {seed!r}")
+    if n < 0:
+        raise ConfigError(f"--n must be >= 0, got {n}")
+    if workers < 1:
+        raise ConfigError(f"--workers must be >= 1, got {workers}")
+    size = f"{config.width}x{config.height}"
+    if max(config.width, config.height) > MAX_RENDER_SIDE:
+        raise ConfigError(
+            f"--size {size}: offscreen rendering allows at most {MAX_RENDER_SIDE} pixels a side"
+        )
+    try:
+        check_pixels(config.height, config.width, source="--size", what="image")
+    except LimitError as e:
+        raise ConfigError(e.reason) from None
+    try:
+        random_split([], test_fraction=test_fraction, val_fraction=val_fraction)
+    except ValueError as e:
+        raise ConfigError(f"--test-fraction/--val-fraction: {e}") from None
 
 
 def contact_sheet(
@@ -354,30 +440,41 @@ def ensure_synthetic(
     return root
 
 
-def scene_config(size: tuple[int, int], scene: Mapping[str, Any] | None = None) -> SceneConfig:
-    """`SceneConfig` of (height, width) `size` and the fields in `scene` (object groups expanded).
+def scene_config(
+    size: tuple[int, int], scene: Mapping[str, Any] | None = None, *, source: str = "scene"
+) -> SceneConfig:
+    """`SceneConfig` of (height, width) `size` and the fields in `scene` (object groups expanded),
+    through the one config loader (`gtd.config.from_dict`: unknown keys and wrong types are errors).
 
     Raises:
-        ValueError: an unknown field or value, naming it.
+        ConfigError: an unknown field or value, naming `source` and the field.
     """
     fields = dict(scene or {})
     known = set(SceneConfig.__dataclass_fields__) - {"width", "height"}
     unknown = sorted(set(fields) - known)
     if unknown:
-        raise ValueError(f"unknown scene option(s) {unknown}; known: {', '.join(sorted(known))}")
+        raise ConfigError(
+            f"{source}: unknown scene option(s) {unknown}; known: {', '.join(sorted(known))}"
+        )
     if "objects" in fields:
         objects = fields["objects"]
         fields["objects"] = parse_objects([objects] if isinstance(objects, str) else objects)
-    return SceneConfig(height=size[0], width=size[1], **fields)
+    return from_dict(SceneConfig, {"height": size[0], "width": size[1], **fields}, source=source)
 
 
 def parse_objects(names: Sequence[str]) -> tuple[str, ...]:
-    """Expand object names and groups (all, household, ycb) into unique object names, in order."""
+    """Expand object names and groups (all, household, ycb) into unique object names, in order.
+
+    Raises:
+        ConfigError: an unknown name.
+    """
     out: list[str] = []
+    if isinstance(names, str) or not all(isinstance(n, str) for n in names):
+        raise ConfigError(f"objects must be a list of names, got {names!r}")
     for name in names:
         for n in OBJECT_GROUPS.get(name, (name,)):
             if n not in OBJECTS:
-                raise ValueError(
+                raise ConfigError(
                     f"unknown object {n!r}; choose from {', '.join(OBJECT_GROUPS)}, {', '.join(OBJECTS)}"
                 )
             if n not in out:
@@ -392,9 +489,13 @@ def build_parser() -> argparse.ArgumentParser:
         "Resumable: re-running with the same options renders only missing samples.",
     )
     p.add_argument("--out", required=True, type=Path, help="dataset folder (created if missing)")
-    p.add_argument("--n", type=int, default=2000, help="number of samples (default 2000)")
-    p.add_argument("--seed", type=int, default=0, help="dataset seed (default 0)")
-    p.add_argument("--workers", type=int, default=1, help="rendering processes (default 1)")
+    p.add_argument(
+        "--n", type=non_negative_int, default=2000, help="number of samples (default 2000)"
+    )
+    p.add_argument("--seed", type=non_negative_int, default=0, help="dataset seed (default 0)")
+    p.add_argument(
+        "--workers", type=positive_int, default=1, help="rendering processes (default 1)"
+    )
     p.add_argument(
         "--size",
         type=size_type(minimum=8),
@@ -437,49 +538,41 @@ def build_parser() -> argparse.ArgumentParser:
         default=0.1,
         help="share of the images in splits/val.txt (default 0.1; model selection)",
     )
-    p.add_argument(
-        "--shard",
-        type=parse_shard,
-        default=Shard(),
-        metavar="I/N",
-        help="render only the indices that are I modulo N (N processes or machines, one --out); "
-        "no splits are written: run `gtd-data split ROOT` once all shards are done",
+    add_shard_option(
+        p,
+        what="sample indices",
+        note="no splits are written: run `gtd-data split ROOT` once all shards are done",
     )
     p.add_argument("--preview", action="store_true", help="write ROOT/preview.png, a contact sheet")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     return p
 
 
+@command(interrupted="interrupted; re-run the same command to continue")
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of `gtd-synth`; returns the exit status."""
     args = build_parser().parse_args(argv)
-    try:
-        config = SceneConfig(
-            height=args.size[0],
-            width=args.size[1],
-            objects=parse_objects(args.objects),
-            max_objects=args.max_objects,
-            max_distractors=args.max_distractors,
-            shadow_probability=args.shadows,
-            layout=args.layout,
-        )
-        stats = synthesize(
-            args.out,
-            n=args.n,
-            seed=args.seed,
-            config=config,
-            workers=args.workers,
-            progress=not args.quiet,
-            preview=args.preview,
-            test_fraction=args.test_fraction,
-            val_fraction=args.val_fraction,
-            shard=args.shard,
-        )
-    except (ValueError, OSError, RenderError) as e:  # GtdError is a ValueError
-        return report_error(e)
-    except KeyboardInterrupt:
-        print("interrupted; re-run the same command to continue", file=sys.stderr)
-        return 130
+    config = SceneConfig(
+        height=args.size[0],
+        width=args.size[1],
+        objects=parse_objects(args.objects),
+        max_objects=args.max_objects,
+        max_distractors=args.max_distractors,
+        shadow_probability=args.shadows,
+        layout=args.layout,
+    )
+    stats = synthesize(
+        args.out,
+        n=args.n,
+        seed=args.seed,
+        config=config,
+        workers=args.workers,
+        progress=not args.quiet,
+        preview=args.preview,
+        test_fraction=args.test_fraction,
+        val_fraction=args.val_fraction,
+        shard=args.shard,
+    )
     busy = stats.render_seconds + stats.label_seconds + stats.write_seconds
     rate = stats.rendered / stats.seconds if stats.seconds > 0 else 0.0
     print(f"{stats.root}: {stats.rendered} rendered, {stats.skipped} already there", end="")

@@ -18,6 +18,7 @@ import mujoco
 import numpy as np
 
 from gtd.camera import Camera, pinhole_intrinsics
+from gtd.errors import ConfigError
 from gtd.objects import OBJECTS, ObjectSpec, Part, part_bounds
 
 N_TEXTURES = 40
@@ -74,27 +75,27 @@ class SceneConfig:
     def __post_init__(self) -> None:
         unknown = [n for n in self.objects if n not in OBJECTS]
         if unknown or not self.objects:
-            raise ValueError(
+            raise ConfigError(
                 f"unknown objects {unknown}; choose from {', '.join(OBJECTS)}"
                 if unknown
                 else "objects must not be empty"
             )
         if len(set(self.objects)) != len(self.objects):
-            raise ValueError(f"objects listed twice: {list(self.objects)}")
+            raise ConfigError(f"objects listed twice: {list(self.objects)}")
         if self.width < 8 or self.height < 8:
-            raise ValueError(f"image size {self.width}x{self.height} is too small (>= 8x8)")
+            raise ConfigError(f"image size {self.width}x{self.height} is too small (>= 8x8)")
         if not 1 <= self.min_objects <= self.max_objects:
-            raise ValueError("need 1 <= min_objects <= max_objects")
+            raise ConfigError("need 1 <= min_objects <= max_objects")
         if self.instances_per_object < 1 or self.max_distractors < 0:
-            raise ValueError("instances_per_object must be >= 1 and max_distractors >= 0")
+            raise ConfigError("instances_per_object must be >= 1 and max_distractors >= 0")
         if not 10.0 <= self.fovy <= 120.0:
-            raise ValueError(f"fovy {self.fovy} must be in [10, 120] degrees")
+            raise ConfigError(f"fovy {self.fovy} must be in [10, 120] degrees")
         if self.max_noise < 0:
-            raise ValueError("max_noise must be >= 0")
+            raise ConfigError("max_noise must be >= 0")
         if not 0.0 <= self.shadow_probability <= 1.0:
-            raise ValueError("shadow_probability must be in [0, 1]")
+            raise ConfigError("shadow_probability must be in [0, 1]")
         if self.layout not in LAYOUTS:
-            raise ValueError(f"layout {self.layout!r} is not one of {', '.join(LAYOUTS)}")
+            raise ConfigError(f"layout {self.layout!r} is not one of {', '.join(LAYOUTS)}")
 
     def to_dict(self) -> dict[str, Any]:
         """Plain-YAML form (lists, not tuples)."""

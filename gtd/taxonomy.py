@@ -7,6 +7,8 @@ from enum import Enum
 
 import numpy as np
 
+from gtd.errors import ConfigError
+
 
 class Family(Enum):
     """Power grasps use fingers and palm; precision grasps use the fingertips."""
@@ -107,6 +109,6 @@ def class_index(name: str) -> int:
     try:
         return GRASP_TYPES.index(name)
     except ValueError:
-        raise ValueError(
+        raise ConfigError(
             f"unknown grasp type {name!r}; expected one of {', '.join(GRASP_TYPES)}"
         ) from None

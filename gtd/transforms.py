@@ -16,22 +16,19 @@ import numpy as np
 import torch
 from torchvision.transforms.v2 import ColorJitter as _ColorJitter
 
-IMAGENET_MEAN = (0.485, 0.456, 0.406)
-IMAGENET_STD = (0.229, 0.224, 0.225)
-DEPTH_MEAN = 1.0
-"""Depth normalisation, metres: tabletop scenes sit around 0.5-1.5 m from the camera."""
-DEPTH_STD = 0.5
+from gtd.errors import ConfigError
+
+# re-exported: the input normalisation lives beside its check, in a module without torch
+from gtd.normalization import (  # noqa: F401
+    DEPTH_MEAN,
+    DEPTH_STD,
+    IMAGENET_MEAN,
+    IMAGENET_STD,
+    check_normalization,
+    default_normalization,
+)
 
 Sample = dict[str, Any]
-
-
-def default_normalization(in_channels: int = 3) -> dict[str, list[float]]:
-    """ImageNet mean/std for RGB, plus `DEPTH_MEAN`/`DEPTH_STD` for a 4th (depth) channel."""
-    mean, std = list(IMAGENET_MEAN), list(IMAGENET_STD)
-    if in_channels == 4:
-        mean.append(DEPTH_MEAN)
-        std.append(DEPTH_STD)
-    return {"mean": mean, "std": std}
 
 
 def _resize_sample(sample: Sample, size: tuple[int, int]) -> Sample:
@@ -193,7 +190,7 @@ class ToTensor:
         if self.use_depth:
             depth = sample.get("depth")
             if depth is None:
-                raise ValueError(f"sample {sample.get('id')!r} has no depth but use_depth is set")
+                raise ConfigError(f"sample {sample.get('id')!r} has no depth but use_depth is set")
             image = torch.cat(
                 [image, torch.from_numpy(np.ascontiguousarray(depth, np.float32))[None]]
             )

@@ -19,14 +19,12 @@ _EXPORTS = {
     "read_checkpoint": "models.checkpoint",
     "save_checkpoint": "models.checkpoint",
     "WeightsError": "models.networks",
-    "build_model": "models.networks",
+    "build_model": "models.factory",
     "count_parameters": "models.networks",
-    "list_models": "models.networks",
+    "list_models": "models.factory",
     "load_backbone_weights": "models.networks",
-    "model_options": "models.networks",
-    "default_normalization": "models.predict",
-    "predict_probs": "models.predict",
-    "to_input": "models.predict",
+    "model_options": "models.factory",
+    "default_normalization": "gtd.normalization",
     "bundled_mobilenet_v2_weights": "models.pretrained",
     "Predictor": "models.predictor",
     "PredictorError": "models.predictor",
@@ -55,15 +53,14 @@ __all__ = [
     "load_predictor",
     "model_from_checkpoint",
     "model_options",
-    "predict_probs",
     "predictor_from_model",
     "read_checkpoint",
     "resolve_thresholds",
     "save_checkpoint",
-    "to_input",
 ]
 
 if TYPE_CHECKING:
+    from gtd.normalization import default_normalization
     from models.checkpoint import (
         FORMAT_VERSION,
         CheckpointError,
@@ -72,15 +69,8 @@ if TYPE_CHECKING:
         read_checkpoint,
         save_checkpoint,
     )
-    from models.networks import (
-        WeightsError,
-        build_model,
-        count_parameters,
-        list_models,
-        load_backbone_weights,
-        model_options,
-    )
-    from models.predict import default_normalization, predict_probs, to_input
+    from models.factory import build_model, list_models, model_options
+    from models.networks import WeightsError, count_parameters, load_backbone_weights
     from models.predictor import (
         Predictor,
         PredictorError,

@@ -37,10 +37,9 @@ from torch import nn
 
 from gtd.errors import GtdError
 from gtd.io import atomic_open
+from gtd.normalization import check_normalization, default_normalization
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
-from gtd.transforms import default_normalization
-from models.networks import build_model, list_models
-from models.predictor import check_normalization
+from models.factory import build_model, list_models
 from models.thresholds import resolve_thresholds
 
 FORMAT_VERSION = 1

@@ -33,7 +33,8 @@ import numpy as np
 import torch
 from torch import Tensor, nn
 
-from gtd.errors import CheckFailed, report_error
+from gtd.command import command
+from gtd.errors import CheckFailed, ConfigError
 from gtd.io import atomic_write_text
 from gtd.sizes import size_type
 from models.checkpoint import load_checkpoint
@@ -364,9 +365,9 @@ def export_checkpoint(
     """
     unknown = [f for f in formats if f not in FORMATS]
     if unknown or not formats:
-        raise ValueError(f"formats must be some of {', '.join(FORMATS)}, got {list(formats)}")
+        raise ConfigError(f"formats must be some of {', '.join(FORMATS)}, got {list(formats)}")
     if dynamic_size and min(size) < DYNAMIC_MIN:
-        raise ValueError(
+        raise ConfigError(
             f"dynamic sizes start at {DYNAMIC_MIN} pixels; use --size {DYNAMIC_MIN}x{DYNAMIC_MIN} or more"
         )
     model, ckpt = load_checkpoint(checkpoint)
@@ -476,21 +477,19 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+@command
 def main(argv: Sequence[str] | None = None) -> int:
     """Run `gtd-export`; returns the exit status (0 ok, 1 failed export or parity check, 2 bad input)."""
     args = build_parser().parse_args(argv)
-    try:
-        card = export_checkpoint(
-            args.checkpoint,
-            args.out,
-            formats=args.formats,
-            size=args.size,
-            dynamic_size=args.dynamic,
-            tolerance=args.tolerance,
-            opset=args.opset,
-        )
-    except (ValueError, OSError) as exc:  # GtdError is a ValueError
-        return report_error(exc)
+    card = export_checkpoint(
+        args.checkpoint,
+        args.out,
+        formats=args.formats,
+        size=args.size,
+        dynamic_size=args.dynamic,
+        tolerance=args.tolerance,
+        opset=args.opset,
+    )
     out = Path(args.out)
     for fmt, name in card["files"].items():
         diff = card["export"]["parity_max_abs_diff"][fmt]

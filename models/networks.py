@@ -10,12 +10,10 @@ types are independent labels that may overlap, not a softmax over classes.
 from __future__ import annotations
 
 import functools
-import inspect
 import itertools
 import os
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
 
 import torch
 import torch.nn.functional as F
@@ -29,96 +27,16 @@ from torchvision.models.vgg import cfgs, make_layers
 
 from gtd.errors import GtdError
 from gtd.taxonomy import NUM_CLASSES
-
-ModelBuilder = Callable[..., nn.Module]
-_REGISTRY: dict[str, ModelBuilder] = {}
+from models._registry import register
 
 
 class WeightsError(GtdError):
     """A backbone weights file is missing, unreadable or does not fit the backbone."""
 
 
-def register(name: str) -> Callable[[ModelBuilder], ModelBuilder]:
-    """Register a model builder under `name` (a decorator)."""
-
-    def decorate(builder: ModelBuilder) -> ModelBuilder:
-        if name in _REGISTRY:
-            raise ValueError(f"model {name!r} is registered twice")
-        _REGISTRY[name] = builder
-        return builder
-
-    return decorate
-
-
-def list_models() -> list[str]:
-    """Return the names accepted by `build_model`, sorted."""
-    return sorted(_REGISTRY)
-
-
-def model_options(name: str) -> dict[str, Any]:
-    """Return the keyword options of a model and their defaults.
-
-    Raises:
-        ValueError: if `name` is not a registered model.
-    """
-    builder = _builder(name)
-    return {
-        p.name: p.default
-        for p in inspect.signature(builder).parameters.values()
-        if p.kind is inspect.Parameter.KEYWORD_ONLY
-    }
-
-
-def build_model(
-    name: str, *, num_classes: int = NUM_CLASSES, in_channels: int = 3, **kwargs: Any
-) -> nn.Module:
-    """Build a registered segmentation network with random weights (or a local backbone file).
-
-    Options left at None are dropped, so a CLI default of None never overrides a model default.
-
-    Args:
-        name: one of `list_models()`.
-        num_classes: output channels (6 grasp types).
-        in_channels: input channels: 3 for RGB, 4 for RGB-D (depth as the 4th channel).
-        **kwargs: model options, e.g. `output_stride=16` for the ResNet DeepLabs, or
-            `weights=PATH` to initialise the backbone from a local torchvision weights file
-            (a classification state dict such as `resnet101-63fe2227.pth`; never downloaded).
-
-    Returns:
-        A module mapping (B, in_channels, H, W) float32 to logits (B, num_classes, H, W).
-
-    Raises:
-        ValueError: unknown model name or option, or a bad option value.
-        WeightsError: the weights file is missing or does not fit the backbone.
-    """
-    builder = _builder(name)
-    if num_classes < 1:
-        raise ValueError(f"num_classes must be >= 1, got {num_classes}")
-    if in_channels < 1:
-        raise ValueError(f"in_channels must be >= 1, got {in_channels}")
-    options = {k: v for k, v in kwargs.items() if v is not None}
-    known = model_options(name)
-    unknown = sorted(set(options) - set(known) - {"num_classes", "in_channels"})
-    if unknown:
-        raise ValueError(
-            f"model {name!r} has no option {', '.join(map(repr, unknown))}; "
-            f"its options are {', '.join(sorted(set(known) - {'num_classes', 'in_channels'}))}"
-        )
-    return builder(num_classes=num_classes, in_channels=in_channels, **options)
-
-
 def count_parameters(model: nn.Module) -> int:
     """Return the number of parameters (trainable or not) of `model`."""
     return sum(p.numel() for p in model.parameters())
-
-
-def _builder(name: str) -> ModelBuilder:
-    try:
-        return _REGISTRY[name]
-    except KeyError:
-        raise ValueError(
-            f"unknown model {name!r}; expected one of {', '.join(list_models())}"
-        ) from None
 
 
 # --- backbone weights and input channels -------------------------------------------------------
@@ -473,8 +391,3 @@ def segnet_vgg16(
         load_backbone_weights(holder, weights)
     _adapt_first_conv(encoder[0], "0", in_channels, pretrained=weights is not None)
     return SegNet(encoder, num_classes)
-
-
-# The offline-ImageNet variants register themselves; importing them here keeps `list_models()`
-# complete whichever module is imported first.
-import models.pretrained  # noqa: E402, F401  (circular on purpose: it needs `register` above)

@@ -19,7 +19,6 @@ nor onnxruntime until a model of that kind is loaded, so light commands stay lig
 from __future__ import annotations
 
 import json
-import math
 import os
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -28,6 +27,8 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 
 from gtd.errors import GtdError
+from gtd.io import check_pixels
+from gtd.normalization import check_normalization
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 from models.thresholds import resolve_thresholds
 
@@ -63,30 +64,6 @@ class PredictorError(GtdError):
 
     def __init__(self, path: str | os.PathLike[str] | None, reason: str) -> None:
         super().__init__(path, reason)
-
-
-def check_normalization(
-    normalization: Mapping[str, Sequence[float]], *, in_channels: int
-) -> dict[str, list[float]]:
-    """Validate a {"mean": [...], "std": [...]} dict and return it as plain float lists.
-
-    Raises:
-        ValueError: missing keys, wrong lengths, non-finite values or std <= 0.
-    """
-    try:
-        mean = [float(v) for v in normalization["mean"]]
-        std = [float(v) for v in normalization["std"]]
-    except (KeyError, TypeError, ValueError) as exc:
-        raise ValueError(
-            f"normalization must be {{'mean': [...], 'std': [...]}} of numbers: {exc}"
-        ) from None
-    if len(mean) != in_channels or len(std) != in_channels:
-        raise ValueError(
-            f"normalization has {len(mean)} means and {len(std)} stds for {in_channels} input channels"
-        )
-    if not all(math.isfinite(m) for m in mean) or not all(math.isfinite(s) and s > 0 for s in std):
-        raise ValueError(f"normalization needs finite means and positive stds, got {mean}, {std}")
-    return {"mean": mean, "std": std}
 
 
 def input_size_of(record: Mapping[str, Any]) -> tuple[int, int] | None:
@@ -166,6 +143,11 @@ class Predictor:
             raise PredictorError(source, str(exc)) from None
         if input_size is not None and (len(input_size) != 2 or min(input_size) < 1):
             raise PredictorError(source, f"input size {input_size} is not (height, width)")
+        for declared in (input_size, fixed_size):  # refused before anything of that size exists
+            if declared is not None:
+                check_pixels(
+                    int(declared[0]), int(declared[1]), source=source, what="declared input size"
+                )
         self.name = str(name)
         self.in_channels = int(in_channels)
         self.class_names = tuple(class_names)
@@ -271,6 +253,7 @@ class Predictor:
                 f"this ONNX graph has a fixed input size of {self.fixed_size[1]}x{self.fixed_size[0]} "
                 f"and cannot run at {run[1]}x{run[0]}; export with --dynamic or at that --size",
             )
+        check_pixels(run[0], run[1], source=self.source, what="network input")
         return run
 
     # ------------------------------------------------------------------ inference

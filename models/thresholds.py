@@ -10,6 +10,7 @@ from typing import Any
 
 import numpy as np
 
+from gtd.errors import ConfigError
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 
 __all__ = ["resolve_thresholds"]
@@ -51,22 +52,22 @@ def resolve_thresholds(
                 )
                 if part
             )
-            raise ValueError(f"thresholds by class name: {detail}")
+            raise ConfigError(f"thresholds by class name: {detail}")
         value = [value[n] for n in names]
     if isinstance(value, bool | str):
-        raise ValueError(f"thresholds must be numbers, got {value!r}")
+        raise ConfigError(f"thresholds must be numbers, got {value!r}")
     try:
         arr = np.asarray(value, dtype=np.float64)
     except (TypeError, ValueError):
-        raise ValueError(f"thresholds must be numbers, got {value!r}") from None
+        raise ConfigError(f"thresholds must be numbers, got {value!r}") from None
     if arr.ndim == 0:
         arr = np.full(num_classes, float(arr))
     if arr.shape != (num_classes,):
-        raise ValueError(
+        raise ConfigError(
             f"thresholds must be one number or {num_classes} numbers (one per class); got shape {arr.shape}"
         )
     if not all(math.isfinite(v) and 0.0 <= v <= 1.0 for v in arr.tolist()):
-        raise ValueError(f"thresholds must be finite numbers in [0, 1]; got {arr.tolist()}")
+        raise ConfigError(f"thresholds must be finite numbers in [0, 1]; got {arr.tolist()}")
     return arr
 
 

@@ -33,12 +33,13 @@ from tqdm import tqdm
 
 from eval.metrics import MultiLabelMeter
 from eval.report import metrics_document
+from gtd.command import command
+from gtd.command import resolve_device as _resolve_device
 from gtd.config import ConfigError, load_config, save_config, to_dict
 from gtd.data import GTDSegmentation
-from gtd.errors import CheckFailed, GtdError, report_error
+from gtd.errors import CheckFailed
 from gtd.io import DatasetError, atomic_open, atomic_write_text
 from gtd.masks import overlay_masks
-from gtd.offscreen import RenderError
 from gtd.stats import dataset_stats, pos_weight
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 from gtd.transforms import default_normalization, eval_transforms, train_transforms
@@ -66,15 +67,8 @@ def init_distributed(*, use_cuda: bool) -> tuple[int, int, int]:
 
 
 def resolve_device(name: str, local_rank: int) -> torch.device:
-    """'auto' is the local rank's GPU when CUDA is available, else the CPU."""
-    if name == "auto":
-        return (
-            torch.device("cuda", local_rank) if torch.cuda.is_available() else torch.device("cpu")
-        )
-    device = torch.device(name)
-    if device.type == "cuda" and not torch.cuda.is_available():
-        raise ConfigError(f"device {name!r} asked for, but CUDA is not available")
-    return device
+    """'auto' is the local rank's GPU when CUDA is available, else the CPU (`gtd.command`'s rule)."""
+    return _resolve_device(name, local_rank=local_rank)
 
 
 def _all_mean(value: float, device: torch.device) -> float:
@@ -956,21 +950,19 @@ def resolve_config(args: argparse.Namespace) -> tuple[TrainConfig, str]:
     return load_config(TrainConfig, name, overrides=overrides, named=NAMED_CONFIGS), Path(name).stem
 
 
+@command
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of `gtd-train`."""
     args = build_parser().parse_args(argv)
-    try:
-        cfg, name = resolve_config(args)
-        if args.weights is not None and args.resume is not None:
-            raise ConfigError("--weights starts a new run; --resume continues one: use one of them")
-        run(
-            cfg,
-            resume=args.resume,
-            initial_weights=Path(args.weights) if args.weights else None,
-            config_name=name,
-        )
-    except (GtdError, OSError, RenderError) as e:
-        return report_error(e)
+    cfg, name = resolve_config(args)
+    if args.weights is not None and args.resume is not None:
+        raise ConfigError("--weights starts a new run; --resume continues one: use one of them")
+    run(
+        cfg,
+        resume=args.resume,
+        initial_weights=Path(args.weights) if args.weights else None,
+        config_name=name,
+    )
     return 0
 
 

@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING, Any, Literal
 import cv2
 import numpy as np
 
+from gtd.roi import Roi, clip_roi, positive
 from gtd.taxonomy import COLOURS, GRASP_TYPES, NUM_CLASSES
 from models.thresholds import resolve_thresholds
 from sim_check.vision.saliency import (
@@ -40,8 +41,6 @@ if TYPE_CHECKING:  # scipy.spatial costs 0.5 s to import: loaded by the function
 
     from models.predictor import Predictor, Size
 
-Roi = tuple[int, int, int, int]
-"""(x, y, w, h) in pixels: columns x..x+w-1, rows y..y+h-1."""
 MeanShiftMethod = Literal["sklearn", "weighted"]
 
 
@@ -77,24 +76,6 @@ def check_probs(probs: np.ndarray) -> np.ndarray:
     if probs.min() < 0.0 or probs.max() > 1.0:
         raise ValueError(f"probs must lie in [0, 1], got [{probs.min():.3g}, {probs.max():.3g}]")
     return probs
-
-
-def clip_roi(roi: Sequence[int], shape: tuple[int, ...]) -> Roi:
-    """Clip an ROI (x, y, w, h) to an image of `shape` (H, W, ...).
-
-    Raises:
-        ValueError: not 4 integers, w or h < 1, or no overlap with the image.
-    """
-    if len(roi) != 4:
-        raise ValueError(f"roi must be (x, y, w, h), got {roi!r}")
-    x, y, w, h = (int(v) for v in roi)
-    if w < 1 or h < 1:
-        raise ValueError(f"roi width and height must be >= 1, got {roi!r}")
-    x0, y0 = max(x, 0), max(y, 0)
-    x1, y1 = min(x + w, shape[1]), min(y + h, shape[0])
-    if x1 <= x0 or y1 <= y0:
-        raise ValueError(f"roi {roi!r} lies outside the {shape[1]}x{shape[0]} image")
-    return x0, y0, x1 - x0, y1 - y0
 
 
 # ---------------------------------------------------------------------------------------------
@@ -329,8 +310,8 @@ def grasp_point_clusters(
 ) -> list[Cluster]:
     """Cluster the ROI pixels where one grasp type's probability is high, weighted by it.
 
-    Pixels with prob >= `threshold` are used; if there are none, those >= half the ROI's
-    maximum (so a weak but present prediction still gives a point). At most about `max_points`
+    Pixels with prob > `threshold` (`gtd.roi.positive`) are used; if there are none, those above
+    half the ROI's maximum (so a weak but present prediction still gives a point). At most about `max_points`
     pixels enter Mean Shift (a regular subgrid; each sample stands for stride^2 pixels).
 
     Args:
@@ -358,8 +339,8 @@ def grasp_point_clusters(
     top = float(crop.max())
     if not top > 0:
         return []
-    level = threshold if top >= threshold else 0.5 * top
-    high = crop >= level
+    level = threshold if top > threshold else 0.5 * top
+    high = positive(crop, level)
     n_high = int(high.sum())
     stride = max(1, math.ceil(math.sqrt(n_high / max_points)))
     sub = np.zeros_like(high)

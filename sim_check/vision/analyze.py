@@ -27,13 +27,22 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from gtd.errors import GtdError, report_error
+from gtd.command import (
+    add_device_option,
+    add_max_pixels_option,
+    add_network_size_option,
+    apply_limits,
+    command,
+    resolve_device,
+)
+from gtd.config import read_yaml
+from gtd.errors import GtdError
 from gtd.io import (
-    DatasetError,
+    DEPTH_SCALE,
     atomic_write_bytes,
     atomic_write_text,
+    read_depth_png,
     read_image,
-    read_raw,
     write_png,
 )
 from sim_check.vision.analysis import (
@@ -46,7 +55,7 @@ from sim_check.vision.analysis import (
 from sim_check.vision.saliency import MODES, PRESETS, SaliencyConfig
 
 if TYPE_CHECKING:
-    from models.predictor import Predictor, Size
+    from models.predictor import Predictor
 
 
 class AnalyzeError(GtdError):
@@ -54,24 +63,6 @@ class AnalyzeError(GtdError):
 
 
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".webp")
-
-
-def read_depth(path: str | Path, *, scale: float, shape: tuple[int, int]) -> np.ndarray:
-    """Read a uint16 depth PNG (`scale` metres per unit, 0 = unknown) as (H, W) float32 metres.
-
-    Raises:
-        DatasetError: unreadable file, not single-channel 16-bit, or a size other than `shape`.
-    """
-    raw = read_raw(path)
-    if raw.ndim != 2 or raw.dtype != np.uint16:
-        raise DatasetError(
-            path, f"depth must be a single-channel 16-bit PNG, got {raw.dtype} {raw.shape}"
-        )
-    if raw.shape != shape:
-        raise DatasetError(
-            path, f"depth is {raw.shape[1]}x{raw.shape[0]}, the image is {shape[1]}x{shape[0]}"
-        )
-    return raw.astype(np.float32) * np.float32(scale)
 
 
 def image_report(result: ImageAnalysis, predictor: Predictor | None) -> dict[str, Any]:
@@ -115,7 +106,10 @@ def build_parser() -> argparse.ArgumentParser:
         "STEM.png depth files",
     )
     p.add_argument(
-        "--depth-scale", type=float, default=0.001, help="metres per depth unit (default 0.001)"
+        "--depth-scale",
+        type=float,
+        default=DEPTH_SCALE,
+        help=f"metres per depth unit (default {DEPTH_SCALE})",
     )
     p.add_argument(
         "--saliency",
@@ -143,14 +137,8 @@ def build_parser() -> argparse.ArgumentParser:
         help="the object's box (pixels) from the user or a detector, in place of saliency; "
         "repeat for several objects; applies to every image",
     )
-    p.add_argument(
-        "--size",
-        type=_size_arg,
-        default="trained",
-        metavar="WxH",
-        help="network input size: 'trained' (the size the model was trained at; default), "
-        "'native' (each frame's own size) or WxH",
-    )
+    add_network_size_option(p)
+    add_max_pixels_option(p)
     p.add_argument(
         "--mean-shift",
         choices=("weighted", "sklearn"),
@@ -165,7 +153,7 @@ def build_parser() -> argparse.ArgumentParser:
         action="store_true",
         help="skip analysis.png (and the other types' candidate points it shows)",
     )
-    p.add_argument("--device", default="cpu", help="where the network runs (default cpu)")
+    add_device_option(p)
     p.add_argument(
         "--threads", type=int, help="CPU threads of the network (default: its runtime's)"
     )
@@ -194,35 +182,9 @@ def parse_roi(text: str) -> Roi:
     return x, y, w, h
 
 
-def parse_network_size(text: str) -> Size:
-    """'trained', 'native' or 'WxH' (CLI order) -> a `models.Size` ((h, w) for WxH).
-
-    Raises:
-        ValueError: anything else.
-    """
-    if text in ("trained", "native"):
-        return text  # type: ignore[return-value]
-    try:
-        w, h = (int(v) for v in text.lower().split("x"))
-    except ValueError:
-        raise ValueError(
-            f"--size must be 'trained', 'native' or WxH such as 160x120, got {text!r}"
-        ) from None
-    if w < 1 or h < 1:
-        raise ValueError(f"--size {text}: width and height must be >= 1")
-    return h, w
-
-
 def _roi_arg(text: str) -> Roi:
     try:
         return parse_roi(text)
-    except ValueError as e:
-        raise argparse.ArgumentTypeError(str(e)) from None
-
-
-def _size_arg(text: str) -> Size:
-    try:
-        return parse_network_size(text)
     except ValueError as e:
         raise argparse.ArgumentTypeError(str(e)) from None
 
@@ -267,17 +229,8 @@ def list_images(paths: Sequence[str]) -> tuple[list[Path], bool]:
 def _saliency_config(args: argparse.Namespace) -> SaliencyConfig:
     if args.saliency_config is None:
         return PRESETS[args.preset]
-    import yaml
-
     path = Path(args.saliency_config)
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
-    except FileNotFoundError:
-        raise AnalyzeError(f"{path}: saliency config not found") from None
-    except yaml.YAMLError as e:
-        raise AnalyzeError(f"{path}: invalid YAML ({e})") from None
-    if not isinstance(data, dict):
-        raise AnalyzeError(f"{path}: a saliency config must be a YAML mapping")
+    data = read_yaml(path)
     data.setdefault("preset", args.preset)
     return SaliencyConfig.from_dict(data, source=str(path))
 
@@ -293,7 +246,7 @@ def _load_model(args: argparse.Namespace) -> tuple[Predictor | None, float]:
         import torch  # a PyTorch checkpoint: its threads are torch's
 
         torch.set_num_threads(args.threads)
-    predictor = load_predictor(path, device=args.device, threads=args.threads)
+    predictor = load_predictor(path, device=str(resolve_device(args.device)), threads=args.threads)
     return predictor, time.perf_counter() - t
 
 
@@ -323,7 +276,7 @@ def analyze_file(
     image = read_image(image_path)
     depth = None
     if depth_path is not None:
-        depth = read_depth(depth_path, scale=args.depth_scale, shape=image.shape[:2])
+        depth = read_depth_png(depth_path, depth_scale=args.depth_scale, shape=image.shape[:2])
     timings = {"read": time.perf_counter() - t}
     if predictor is not None and predictor.in_channels == 4 and depth is None:
         raise AnalyzeError(
@@ -388,7 +341,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         "load_s", "total_s"}; one image given as a file is analysed into OUT itself.
 
     Raises:
-        AnalyzeError, DatasetError, models.PredictorError, ValueError: bad options or model
+        AnalyzeError, DatasetError, models.PredictorError, ConfigError: bad options or model
             (before any image), or the one image's problem when not a batch.
     """
     t_start = time.perf_counter()
@@ -422,7 +375,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
                 config=config,
                 depth_path=depth_path,
             )
-        except (AnalyzeError, DatasetError, ValueError, OSError) as e:
+        except (GtdError, OSError) as e:  # the frame's bad input; anything else is a bug
             if not batch:
                 raise
             failed.append((str(path), str(e)))
@@ -509,13 +462,12 @@ def _batch_summary(result: dict[str, Any], out: str) -> str:
     return "\n".join(lines)
 
 
+@command
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of `gtd-analyze`; returns the exit status (0 ok, 1 some frames of a batch failed, 2 bad input or usage)."""
     args = build_parser().parse_args(argv)
-    try:
-        result = run(args)
-    except (ValueError, OSError) as e:  # GtdError is a ValueError
-        return report_error(e)
+    apply_limits(args)
+    result = run(args)
     if result["batch"]:
         print(_batch_summary(result, args.out))
         return 1 if result["failed"] else 0

@@ -27,6 +27,9 @@ from typing import Any, Literal
 import cv2
 import numpy as np
 
+from gtd.config import from_dict
+from gtd.errors import ConfigError
+
 ColourSpace = Literal["codi", "lab", "opponent"]
 Fusion = Literal["mean", "max", "uniqueness"]
 Mode = Literal["exact", "fast"]
@@ -100,21 +103,18 @@ class SaliencyConfig:
     ) -> SaliencyConfig:
         """Build a config from a mapping (e.g. YAML), with a "preset" key as the starting point.
 
+        Through the one config loader (`gtd.config.from_dict`): unknown keys and wrong types are
+        errors.
+
         Raises:
-            ValueError: unknown preset or key, or invalid value; the message names `source`.
+            ConfigError: unknown preset or key, or invalid value; the message names `source`.
         """
         data = dict(data)
-        base = preset(str(data.pop("preset", "default")))
-        known = {f.name for f in dataclasses.fields(cls)}
-        unknown = sorted(set(data) - known)
-        if unknown:
-            raise ValueError(
-                f"{source}: unknown key(s) {', '.join(unknown)}; known: {', '.join(sorted(known))}"
-            )
         try:
-            return dataclasses.replace(base, **data)
-        except (TypeError, ValueError) as e:
-            raise ValueError(f"{source}: {e}") from None
+            base = preset(str(data.pop("preset", "default")))
+        except ValueError as e:
+            raise ConfigError(f"{source}: preset: {e}") from None
+        return from_dict(cls, {**base.to_dict(), **data}, source=source)
 
     def to_dict(self) -> dict[str, Any]:
         """Plain, YAML/JSON-safe values of every field."""

@@ -91,5 +91,4 @@ def test_cli_split_and_stats_keep_only_accepted(
     assert [row["images"] for row in stats["per_class"].values()] == [1, 1, 1, 1, 0, 0]
     assert main(["stats", str(reviewed), "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["images"] == 8
-    with pytest.raises(SystemExit):
-        main(["stats", str(reviewed), "--status", "done"])
+    assert main(["stats", str(reviewed), "--status", "done"]) == 2

@@ -138,9 +138,7 @@ def test_shard_parsing():
     for bad in ("4/4", "-1/2", "1", "a/b", "0/0"):
         with pytest.raises(argparse.ArgumentTypeError, match="I/N"):
             parse_shard(bad)
-    with pytest.raises(SystemExit) as stop:  # argparse's usage error
-        main(["--out", "x", "--shard", "2/2"])
-    assert stop.value.code == 2
+    assert main(["--out", "x", "--shard", "2/2"]) == 2  # argparse's usage error
 
 
 def test_other_settings_are_refused(made, capsys):
@@ -206,3 +204,53 @@ def test_argument_parsing():
     with pytest.raises(ValueError, match="unknown object 'teapot'"):
         parse_objects(["teapot"])
     assert main(["--out", "x", "--objects", "teapot"]) == 2
+
+
+@pytest.mark.parametrize(
+    ("option", "value", "named"),
+    [
+        ("--seed", "-1", "argument --seed"),
+        ("--n", "-3", "argument --n"),
+        ("--workers", "0", "argument --workers"),
+        ("--size", "30000x30000", "--size 30000x30000"),
+        ("--size", "20000x8", "--size 20000x8"),
+        ("--test-fraction", "1.5", "--test-fraction"),
+    ],
+)
+def test_options_are_checked_before_anything_is_written(tmp_path, capsys, option, value, named):
+    out = tmp_path / "ds"
+    assert main(["--out", str(out), "--n", "1", "--quiet", option, value]) == 2
+    err = capsys.readouterr().err
+    assert named in err and "OpenGL" not in err and "Traceback" not in err
+    assert not out.exists()  # a corrected rerun is not refused by a half-made dataset.yaml
+
+
+def test_a_second_writer_of_the_same_shard_is_refused(tmp_path, capsys):
+    from gtd.io import writer_lock
+    from gtd.synth import lock_path
+
+    out = tmp_path / "ds"
+    out.mkdir()
+    (out / "masks").mkdir()
+    in_flight = out / "masks" / ".000000.png.abcdefgh.tmp"  # the running writer's temp file
+    in_flight.write_bytes(b"partial")
+    with writer_lock(lock_path(out, Shard())):  # another gtd-synth holds the shard
+        assert main(["--out", str(out), "--n", "1", "--size", "64x48", "--quiet"]) == 2
+        assert main(["--out", str(out), "--n", "1", "--shard", "0/1", "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert f"is writing shard 0/1 of {out}" in err and err.count("error: ") == 2
+    assert in_flight.exists() and not (out / "dataset.yaml").exists()
+
+
+def test_stale_temporaries_held_by_a_live_writer_are_kept(tmp_path):
+    from gtd.io import lock_fd
+    from gtd.synth import _remove_stale_temporaries
+
+    (tmp_path / "images").mkdir()
+    held, stale = (tmp_path / "images" / f".00000{i}.png.abcdefgh.tmp" for i in (0, 1))
+    held.write_bytes(b"x")
+    stale.write_bytes(b"x")
+    with held.open("rb") as f:
+        assert lock_fd(f.fileno(), blocking=True)
+        _remove_stale_temporaries(tmp_path, Shard())
+    assert held.exists() and not stale.exists()

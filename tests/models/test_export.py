@@ -9,7 +9,7 @@ import pytest
 import torch
 from torch import nn
 
-from models import build_model, predict_probs, save_checkpoint
+from models import build_model, predictor_from_model, save_checkpoint
 from models import export as ex
 
 onnx = pytest.importorskip("onnx")
@@ -107,7 +107,7 @@ def test_model_card(exported):
     assert card["export"]["dynamic_size"] is True
 
 
-def test_usage_snippet_runs_and_matches_predict_probs(exported, monkeypatch):
+def test_usage_snippet_runs_and_matches_the_predictor(exported, monkeypatch):
     model, out = exported
     card = json.loads((out / "model.json").read_text())
     snippet = card["usage"]["onnxruntime"]
@@ -118,9 +118,10 @@ def test_usage_snippet_runs_and_matches_predict_probs(exported, monkeypatch):
     monkeypatch.chdir(out)
     scope = {"image": image, "depth": depth}
     exec(snippet, scope)
-    expected = predict_probs(
-        model, image, normalization=card["input"]["normalization"], depth=depth
+    predictor = predictor_from_model(
+        model.eval(), name="m", in_channels=4, normalization=card["input"]["normalization"]
     )
+    expected = predictor.probs(image, depth, size="native")
     np.testing.assert_allclose(scope["probs"], expected, rtol=0, atol=1e-4)
 
 
@@ -189,5 +190,4 @@ def test_bad_input_gives_an_error_not_a_traceback(tmp_path, capsys):
         == 2
     )
     assert "dynamic sizes start at 64" in capsys.readouterr().err
-    with pytest.raises(SystemExit):
-        ex.main([str(tmp_path / "best.pt"), "--out", str(tmp_path / "o"), "--size", "640"])
+    assert ex.main([str(tmp_path / "best.pt"), "--out", str(tmp_path / "o"), "--size", "640"]) == 2

@@ -91,7 +91,9 @@ def test_native_size_is_the_plain_network_output(checkpoint: Path) -> None:
     p = load_predictor(checkpoint)
     image = _image(40, 56)
     norm = default_normalization(3)
-    expected = models.predict_probs(p.module, image, normalization=norm)
+    x = ToTensor(mean=norm["mean"], std=norm["std"])({"image": image})["image"][None]
+    with torch.inference_mode():
+        expected = torch.sigmoid(p.module.eval()(x))[0].numpy()  # (6, H, W)
     np.testing.assert_array_equal(p.probs(image, size="native"), expected)
 
 

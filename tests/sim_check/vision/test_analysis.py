@@ -50,7 +50,7 @@ def test_roi_is_clipped_and_checked() -> None:
     assert clip_roi((70, 50, 30, 30), (H, W)) == (70, 50, 10, 10)
     with pytest.raises(ValueError, match="outside"):
         clip_roi((100, 0, 5, 5), (H, W))
-    with pytest.raises(ValueError, match=">= 1"):
+    with pytest.raises(ValueError, match="> 0"):
         clip_roi((0, 0, 0, 5), (H, W))
     with pytest.raises(ValueError, match=r"\(x, y, w, h\)"):
         clip_roi((0, 0, 5), (H, W))

@@ -154,9 +154,7 @@ def test_errors_are_one_line(
     torch.save({"x": 1}, tmp_path / "ck.pt")
     argv = [a.format(img=image_path, tmp=tmp_path) for a in args] + ["--out", str(tmp_path / "o")]
     if message is None:  # argparse's usage error
-        with pytest.raises(SystemExit) as info:
-            main(argv)
-        assert info.value.code == 2
+        assert main(argv) == 2
         assert "error: argument" in capsys.readouterr().err
         return
     assert main(argv) == 2
