@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import argparse
 import io
-import json
 import sys
 from collections import Counter
 from collections.abc import Callable, Sequence
@@ -44,7 +43,7 @@ from gtd.command import (
     resolve_device,
 )
 from gtd.errors import GtdError
-from gtd.io import DatasetError, atomic_write_bytes
+from gtd.io import DatasetError, atomic_write_bytes, read_json, read_text
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 from models import Predictor, Size, load_predictor, read_checkpoint, resolve_thresholds
 
@@ -89,10 +88,14 @@ def read_thresholds_file(path: str | Path, *, model_name: str | None = None) -> 
     """
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
-        data = json.loads(text) if path.suffix == ".json" else yaml.safe_load(text)
-    except (OSError, ValueError, yaml.YAMLError) as e:
-        raise EvalError(f"{path}: cannot read thresholds: {e}") from None
+        if path.suffix == ".json":
+            data = read_json(path, what="thresholds file")
+        else:
+            data = yaml.safe_load(read_text(path, what="thresholds file"))
+    except DatasetError as e:
+        raise EvalError(f"{path}: cannot read thresholds: {e.reason}") from None
+    except (yaml.YAMLError, RecursionError) as e:
+        raise EvalError(f"{path}: cannot read thresholds: {' '.join(str(e).split())}") from None
     if isinstance(data, dict) and "per_class" not in data and not set(data) <= set(GRASP_TYPES):
         # A metrics.json of several models.
         entry = data.get(model_name) if model_name else None

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import errno
 import io
+import json
 import math
 import os
 import re
@@ -21,7 +22,7 @@ import warnings
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import BinaryIO
+from typing import Any, BinaryIO
 
 import cv2
 import numpy as np
@@ -606,6 +607,91 @@ def read_bytes(
             path, f"{what} of {size} bytes is above the limit of {allowed} bytes ({how})"
         )
     return _read_bytes(path)
+
+
+JSON_MAX_DEPTH = 100
+"""The deepest nesting of arrays and objects any JSON the toolkit reads may have (labelme files,
+COCO files, model cards and configs nest fewer than 10 levels)."""
+JSON_MAX_INT_DIGITS = 64
+"""The longest integer literal (digits) any JSON the toolkit reads may hold."""
+_JSON_STRING = re.compile(rb'"(?:[^"\\]|\\.)*"', re.DOTALL)
+_JSON_CHUNK = 1 << 20
+
+
+def json_depth(data: bytes) -> int:
+    """The deepest nesting of [ and { in JSON bytes (string contents are skipped)."""
+    stripped = _JSON_STRING.sub(b'""', data)
+    depth = deepest = 0
+    for start in range(0, len(stripped), _JSON_CHUNK):  # bounded memory for any file size
+        chunk = np.frombuffer(stripped[start : start + _JSON_CHUNK], np.uint8)
+        step = (chunk == ord("[")).astype(np.int64) + (chunk == ord("{"))
+        step -= (chunk == ord("]")).astype(np.int64) + (chunk == ord("}"))
+        if not step.any():
+            continue
+        running = depth + np.cumsum(step)
+        deepest = max(deepest, int(running.max()))
+        depth = int(running[-1])
+    return deepest
+
+
+def load_json(
+    data: bytes | str,
+    *,
+    source: str | os.PathLike[str],
+    error: type[DatasetError] = DatasetError,
+    max_depth: int = JSON_MAX_DEPTH,
+    max_int_digits: int = JSON_MAX_INT_DIGITS,
+) -> Any:
+    """Decode JSON bytes (UTF-8) or text with bounded nesting and integers; the one JSON reader.
+
+    Nesting deeper than `max_depth` and integer literals longer than `max_int_digits` are refused
+    before anything is built from them (no RecursionError, no 5,000-digit int).
+
+    Raises:
+        DatasetError (or `error`): not UTF-8, invalid JSON, too deep, or too long an integer,
+            naming `source`.
+    """
+    raw = data.encode("utf-8", "surrogatepass") if isinstance(data, str) else data
+    try:
+        text = raw.decode("utf-8") if isinstance(data, bytes) else data
+    except UnicodeDecodeError as e:
+        raise error(source, f"not UTF-8 text (byte {e.start})") from None
+    depth = json_depth(raw)
+    if depth > max_depth:
+        raise error(
+            source, f"invalid JSON: nested {depth} levels deep, more than the {max_depth} allowed"
+        )
+
+    def bounded_int(literal: str) -> int:
+        if len(literal.lstrip("-")) > max_int_digits:
+            raise error(
+                source,
+                f"invalid JSON: an integer of {len(literal.lstrip('-'))} digits, more than the "
+                f"{max_int_digits} allowed",
+            )
+        return int(literal)
+
+    try:
+        return json.loads(text, parse_int=bounded_int)
+    except json.JSONDecodeError as e:
+        raise error(source, f"invalid JSON at line {e.lineno} column {e.colno}: {e.msg}") from None
+    except DatasetError:
+        raise
+    except RecursionError:
+        raise error(source, "invalid JSON: nested too deeply") from None
+    except ValueError as e:
+        raise error(source, f"invalid JSON: {e}") from None
+
+
+def read_json(
+    path: str | os.PathLike[str],
+    *,
+    what: str = "JSON file",
+    error: type[DatasetError] = DatasetError,
+    limit: int | None = None,
+) -> Any:
+    """Read a JSON file whole (size-limited as `read_bytes`) and decode it with `load_json`."""
+    return load_json(read_bytes(path, what=what, limit=limit), source=path, error=error)
 
 
 def read_text(path: str | os.PathLike[str], *, what: str = "file", limit: int | None = None) -> str:

@@ -23,6 +23,7 @@ from gtd.io import (
     check_pixels,
     decode_image,
     encode_png,
+    load_json,
     read_bytes,
 )
 from gtd.masks import masks_to_polygons, rasterize_shape
@@ -262,31 +263,6 @@ def read_labelme(path: str | os.PathLike[str]) -> LabelmeDoc:
     except DatasetError as e:
         raise LabelmeError(e.path, e.reason) from None
     return parse_labelme(load_json(data, source=path, error=LabelmeError), source=path)
-
-
-def load_json(
-    data: bytes | str,
-    *,
-    source: str | os.PathLike[str],
-    error: type[DatasetError] = DatasetError,
-) -> Any:
-    """Decode JSON bytes (UTF-8) or text; every failure is an `error` naming `source`.
-
-    Raises:
-        DatasetError (or `error`): not UTF-8, invalid JSON, or nested too deeply.
-    """
-    try:
-        text = data.decode("utf-8") if isinstance(data, bytes) else data
-    except UnicodeDecodeError as e:
-        raise error(source, f"not UTF-8 text (byte {e.start})") from None
-    try:
-        return json.loads(text)
-    except json.JSONDecodeError as e:
-        raise error(source, f"invalid JSON at line {e.lineno} column {e.colno}: {e.msg}") from None
-    except RecursionError:
-        raise error(source, "invalid JSON: nested too deeply") from None
-    except ValueError as e:  # e.g. an integer too long to convert
-        raise error(source, f"invalid JSON: {e}") from None
 
 
 def to_dict(doc: LabelmeDoc) -> dict[str, Any]:

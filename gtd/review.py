@@ -8,14 +8,13 @@ put a labelled image back in the queue). `gtd-annotate` sets the flag; `gtd-data
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
 from gtd.errors import ConfigError
-from gtd.io import DatasetError
+from gtd.io import DatasetError, read_json
 
 REVIEW_KEY = "review"
 REVIEW_STATES = ("todo", "labelled", "needs_review", "accepted")
@@ -42,16 +41,9 @@ def read_status(path: str | os.PathLike[str]) -> str:
         DatasetError: the file exists but is not a readable JSON object, naming it.
     """
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
+    if not path.exists():
         return "todo"
-    except (OSError, UnicodeDecodeError) as e:
-        raise DatasetError(path, f"cannot read: {e}") from None
-    try:
-        obj = json.loads(text)
-    except json.JSONDecodeError as e:
-        raise DatasetError(path, f"invalid JSON at line {e.lineno}: {e.msg}") from None
+    obj = read_json(path, what="labelme JSON")
     if not isinstance(obj, dict):
         raise DatasetError(path, "top level must be a JSON object")
     return status_from_flags(obj.get("flags"))

@@ -18,7 +18,6 @@ nor onnxruntime until a model of that kind is loaded, so light commands stay lig
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -27,7 +26,7 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 
 from gtd.errors import GtdError
-from gtd.io import check_pixels
+from gtd.io import DatasetError, check_pixels, read_json
 from gtd.normalization import check_normalization
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 from models.thresholds import resolve_thresholds
@@ -506,9 +505,9 @@ def _load_onnx(path: Path, *, device: str, threads: int | None) -> Predictor:
             folder, "no model.json (a gtd-export folder holds model.onnx + model.json)"
         )
     try:
-        card = json.loads(card_path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, ValueError) as exc:
-        raise PredictorError(card_path, f"not a readable model card: {exc}") from None
+        card = read_json(card_path, what="model card")
+    except DatasetError as exc:
+        raise PredictorError(card_path, f"not a readable model card: {exc.reason}") from None
     if not isinstance(card, dict) or card.get("format") != CARD_FORMAT:
         raise PredictorError(card_path, f"not a gtd-export model card (format {CARD_FORMAT})")
     try:

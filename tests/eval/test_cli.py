@@ -269,6 +269,57 @@ def test_bad_prediction_files_name_the_file(tiny_dataset, tmp_path, capsys, bad,
     assert re.search(match, err), err
 
 
+def _npy_header_only(path: Path, shape: tuple[int, ...]) -> None:
+    """A tiny .npy whose header claims `shape` float64 (what a size bomb looks like)."""
+    header = np.lib.format.header_data_from_array_1_0(np.zeros(1))
+    header["shape"] = shape
+    with path.open("wb") as f:
+        np.lib.format.write_array_header_1_0(f, header)
+        f.write(bytes(64))
+
+
+@pytest.mark.parametrize(
+    ("write", "match"),
+    [
+        (lambda p: _npy_header_only(p, (6, 100000, 100000)), "does not match"),
+        (lambda p: _npy_header_only(p, (6, 12, 16)), "truncated"),
+        (
+            lambda p: (
+                np.savez(p.with_suffix(".npz"), a=np.zeros(3)) or p.with_suffix(".npz").rename(p)
+            ),
+            "an .npz archive",
+        ),
+        (lambda p: p.write_bytes(b"\x93NUMPY\x01\x00\xff\xff{'descr'"), "not a readable .npy"),
+    ],
+)
+@pytest.mark.parametrize("workers", [0, 1])
+def test_hostile_prediction_files_are_named_errors_in_workers_too(
+    tiny_dataset, tmp_path, capsys, write, match, workers
+):
+    """Headers are checked before anything is allocated, and a worker process's error reaches
+    the user as the same one-line error (exit 2), not torch's "Caught ... in DataLoader worker"."""
+    preds = tmp_path / "preds"
+    _write_npy(preds, tiny_dataset, TEST_IDS)
+    write(preds / "te1.npy")
+    args = ["--predictions", str(preds), "--data", str(tiny_dataset), "--out", str(tmp_path / "o")]
+    assert main([*args, "--no-progress", "--workers", str(workers)]) == 2
+    err = _error(capsys)
+    assert "te1.npy" in err and re.search(match, err), err
+    assert "DataLoader" not in err and "Traceback" not in err and err.count("error:") == 1
+
+
+def test_a_junk_mask_in_a_worker_is_the_same_named_error(tiny_dataset, tmp_path, capsys):
+    preds = tmp_path / "preds"
+    _write_npy(preds, tiny_dataset, TEST_IDS)
+    (tiny_dataset / "masks" / "te0.png").write_bytes(b"junk")
+    args = ["--predictions", str(preds), "--data", str(tiny_dataset), "--out", str(tmp_path / "o")]
+    errors = []
+    for workers in ("0", "1"):
+        assert main([*args, "--no-progress", "--workers", workers]) == 2
+        errors.append(_error(capsys))
+    assert errors[0] == errors[1] and "te0.png" in errors[0] and "DataLoader" not in errors[0]
+
+
 def test_empty_split_is_a_clear_error(tiny_dataset, tmp_path, capsys):
     write_splits(tiny_dataset, {"test": []})
     preds = tmp_path / "preds"

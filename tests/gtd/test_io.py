@@ -125,3 +125,116 @@ def test_truncated_image_is_an_error(tmp_path, ext):
     path.write_bytes(data[: len(data) * 2 // 3])
     with pytest.raises(DatasetError, match=f"cut{ext}: not a readable image"):
         read_image(path)
+
+
+# --- EXIF orientation, header sizes, .npy headers, bounded JSON --------------------------------
+
+
+def _with_orientation(array: np.ndarray, orientation: int, fmt: str) -> bytes:
+    import io
+
+    from PIL import Image
+
+    exif = Image.Exif()
+    exif[0x0112] = orientation
+    buf = io.BytesIO()
+    Image.fromarray(array).save(buf, fmt, exif=exif)
+    return buf.getvalue()
+
+
+@pytest.mark.parametrize("orientation", range(1, 9))
+def test_exif_orientation_is_applied_as_pillow_and_labelme_do(orientation):
+    import io
+
+    from PIL import Image, ImageOps
+
+    from gtd.io import image_header_size
+
+    array = _image(4, 6)
+    data = _with_orientation(array, orientation, "PNG")  # lossless: compare exactly
+    with Image.open(io.BytesIO(data)) as im:
+        expected = np.asarray(ImageOps.exif_transpose(im).convert("RGB"))
+    got = decode_image(data)
+    np.testing.assert_array_equal(got, expected)
+    assert image_header_size(data) == expected.shape[:2]
+    jpeg = _with_orientation(array, orientation, "JPEG")
+    assert image_header_size(jpeg) == decode_image(jpeg).shape[:2] == expected.shape[:2]
+
+
+def test_a_jpeg_claiming_65000x65000_is_a_size_limit_error():
+    import io
+
+    from PIL import Image
+
+    from gtd.io import LimitError, image_header_size
+
+    buf = io.BytesIO()
+    Image.fromarray(_image(10, 10)).save(buf, "JPEG")
+    data = bytearray(buf.getvalue())
+    sof = data.find(b"\xff\xc0")
+    data[sof + 5 : sof + 9] = (65000).to_bytes(2, "big") * 2
+    for head in (bytes(data), bytes(data[: sof + 12])):  # whole, or cut after the frame header
+        with pytest.raises(LimitError, match="65000x65000 = 4225000000 pixels is above the limit"):
+            image_header_size(head, source="big.jpg")
+        with pytest.raises(LimitError, match=r"big\.jpg"):
+            decode_image(head, source="big.jpg")
+
+
+def _npy_claiming(path, shape, dtype="<f8", payload=b""):
+    header = {"descr": dtype, "fortran_order": False, "shape": shape}
+    with open(path, "wb") as f:
+        np.lib.format.write_array_header_1_0(f, header)
+        f.write(payload)
+
+
+def test_npy_headers_are_checked_before_anything_is_allocated(tmp_path):
+    from gtd.io import LimitError, read_npy, read_npy_header
+
+    good = tmp_path / "good.npy"
+    arr = np.asfortranarray(np.arange(24, dtype=np.float32).reshape(2, 3, 4))
+    np.save(good, arr)
+    assert read_npy_header(good)[:3] == ((2, 3, 4), np.dtype("float32"), True)
+    np.testing.assert_array_equal(read_npy(good, shape=(2, 3, 4)), arr)
+    bomb = tmp_path / "bomb.npy"
+    _npy_claiming(bomb, (6, 100000, 100000))
+    assert bomb.stat().st_size < 256
+    with pytest.raises(LimitError, match=r"bomb\.npy: array of 100000x100000"):
+        read_npy(bomb)
+    with pytest.raises(DatasetError, match=r"shape \(6, 100000, 100000\), expected \(6, 4, 5\)"):
+        read_npy(bomb, shape=(6, 4, 5))
+    short = tmp_path / "short.npy"
+    _npy_claiming(short, (6, 4, 5), payload=bytes(10))
+    with pytest.raises(DatasetError, match="truncated"):
+        read_npy(short)
+    npz = tmp_path / "pred.npz"
+    np.savez(npz, probs=arr)
+    named_npy = npz.rename(tmp_path / "pred.npy")
+    with pytest.raises(DatasetError, match=r"pred\.npy: is an \.npz archive"):
+        read_npy(named_npy)
+    obj = tmp_path / "obj.npy"
+    np.save(obj, np.array([1, None], dtype=object), allow_pickle=True)
+    with pytest.raises(DatasetError, match="needs pickle"):
+        read_npy(obj)
+    for junk in (b"", b"\x93NUMPY", b"\x93NUMPY\x01\x00\x10\x00{'descr': 1}", b"PK"):
+        (tmp_path / "j.npy").write_bytes(junk)
+        with pytest.raises(DatasetError, match=r"j\.npy"):
+            read_npy(tmp_path / "j.npy")
+
+
+def test_json_has_one_bounded_reader(tmp_path):
+    from gtd.io import load_json, read_json
+
+    assert load_json('{"a": [1, -2, 2.5, "[[{"], "b": null}', source="x") == {
+        "a": [1, -2, 2.5, "[[{"],
+        "b": None,
+    }
+    with pytest.raises(DatasetError, match=r"x\.json: invalid JSON: nested 100000 levels deep"):
+        load_json("[" * 100_000 + "]" * 100_000, source="x.json")
+    with pytest.raises(DatasetError, match="an integer of 5000 digits"):
+        load_json("[" + "7" * 5000 + "]", source="x.json")
+    with pytest.raises(DatasetError, match="line 1 column 6"):
+        load_json('{"a" 1}', source="x.json")
+    path = tmp_path / "l.json"
+    path.write_bytes(b"\xff{}")
+    with pytest.raises(DatasetError, match=r"l\.json: not UTF-8"):
+        read_json(path)

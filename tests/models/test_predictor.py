@@ -321,3 +321,30 @@ def test_bad_export_folders_are_named_errors(tmp_path: Path, changes: dict, mess
     with pytest.raises(PredictorError, match=message) as info:
         load_predictor(folder)
     assert info.value.path is not None and "bad" in info.value.path
+
+
+def test_a_declared_input_size_above_the_pixel_limit_is_refused_before_allocating(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A checkpoint claiming [65536, 65536] (51 GB at analysis) is refused when loaded."""
+    from gtd.io import LimitError
+    from sim_check.vision.analyze import main as analyze
+
+    path = tmp_path / "huge.pt"
+    _save(path, input_size=(65536, 65536))
+    with pytest.raises(LimitError, match=r"huge\.pt: declared input size of 65536x65536"):
+        load_predictor(path)
+    image = tmp_path / "x.png"
+    from gtd.io import write_png
+
+    write_png(image, _image(24, 32))
+    argv = [str(image), "--checkpoint", str(path), "--out", str(tmp_path / "o")]
+    assert analyze(argv) == 2
+    assert "huge.pt: declared input size" in capsys.readouterr().err
+    ok = tmp_path / "ok.pt"
+    _save(ok, input_size=(48, 64))
+    p = load_predictor(ok)
+    with pytest.raises(LimitError, match="network input of 65536x65536"):
+        p.probs(_image(24, 32), size=(65536, 65536))
+    assert analyze([*argv[:2], str(ok), *argv[3:], "--max-pixels", "1000"]) == 2
+    assert "above the limit of 1000 pixels" in capsys.readouterr().err
