@@ -68,6 +68,9 @@ markdown_extensions:
   - pymdownx.superfences
   - pymdownx.details
 
+hooks:
+  - mkdocs_hooks.py
+
 plugins:
   - search
   - mkdocstrings:

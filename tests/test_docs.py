@@ -376,17 +376,19 @@ def test_stored_outputs_are_cited_and_described() -> None:
 
 
 def test_api_reference_covers_every_module() -> None:
+    """Each package has an API page whose module list the build makes from the files on disk."""
+    sys.path.insert(0, str(ROOT))
+    try:
+        from mkdocs_hooks import MARKER, public_modules
+    finally:
+        sys.path.remove(str(ROOT))
     reference = "\n".join(p.read_text() for p in (DOCS / "api").glob("*.md"))
-    documented = set(re.findall(r"^::: ([\w.]+)", reference, flags=re.M))
+    listed = set(MARKER.findall(reference))
     packages = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["mypy"]["packages"]
-    missing = []
-    for package in packages:
-        for f in (ROOT / package).rglob("*.py"):
-            parts = f.relative_to(ROOT).with_suffix("").parts
-            name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
-            if name not in documented:
-                missing.append(name)
-    assert not missing, "modules missing from docs/api/*.md: " + ", ".join(sorted(missing))
+    assert listed == set(packages)
+    assert "gtd.taxonomy" in public_modules("gtd")
+    assert "sim_check.grasp.planner" in public_modules("sim_check")
+    assert not [m for m in public_modules("models") if "._" in m]
 
 
 TRACKER = [
