@@ -1,10 +1,11 @@
-"""`gtd-data`: validate, import, export, split, re-derive masks and summarise gtd-v1 datasets."""
+"""`gtd-data`: validate, import, export, split, re-derive masks and summarise gtd-v1 datasets; check object files."""
 
 from __future__ import annotations
 
 import argparse
 import json
 import sys
+import time
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -215,7 +216,46 @@ def build_parser() -> argparse.ArgumentParser:
     _add_status_option(p)
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
     p.set_defaults(func=_stats)
+    p = sub.add_parser(
+        "objects",
+        help="check an object file: drop each object onto a table in MuJoCo (stands? size in cm) "
+        "and write OUT/objects.png, a contact sheet",
+    )
+    p.add_argument("file", help="object file (.yaml) or a built-in set name (ycb6, household, ...)")
+    p.add_argument("--out", required=True, type=Path, help="folder for objects.png")
+    p.add_argument(
+        "--settle", type=float, default=1.5, help="simulated seconds after letting go (default 1.5)"
+    )
+    p.set_defaults(func=_objects)
     return parser
+
+
+def _objects(args: argparse.Namespace) -> int:
+    from gtd.io import write_png
+    from gtd.object_check import check_objects, format_table
+    from gtd.object_files import BUILTIN_SETS, load_object_file, load_set
+
+    start = time.perf_counter()
+    if args.file in BUILTIN_SETS and not Path(args.file).is_file():
+        specs = load_set(args.file)
+    else:
+        specs = load_object_file(args.file)
+    loaded = time.perf_counter()
+    results, sheet = check_objects(specs, settle_s=args.settle)
+    args.out.mkdir(parents=True, exist_ok=True)
+    assert sheet is not None
+    write_png(args.out / "objects.png", sheet)
+    print(format_table(results))
+    fallen = [r.name for r in results if not r.stands]
+    print(
+        f"{len(results)} objects, {len(results) - len(fallen)} stand; loaded in "
+        f"{loaded - start:.1f} s, settled and drawn in {time.perf_counter() - loaded:.1f} s; "
+        f"wrote {args.out / 'objects.png'}"
+    )
+    if fallen:
+        print(f"{args.file}: does not stand: {', '.join(fallen)}", file=sys.stderr)
+        return 1
+    return 0
 
 
 def main(argv: Sequence[str] | None = None) -> int:

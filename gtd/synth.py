@@ -43,7 +43,8 @@ from gtd.errors import report_error
 from gtd.io import DatasetError, write_png
 from gtd.labelme import labelme_from_masks
 from gtd.masks import overlay_masks
-from gtd.objects import HOUSEHOLD, OBJECTS, YCB6
+from gtd.object_files import register_objects, registered_objects, resolve_objects
+from gtd.objects import HOUSEHOLD, OBJECTS, YCB6, ObjectSpec
 from gtd.offscreen import RenderError, gl_backend
 from gtd.shard import Shard, parse_shard
 from gtd.sizes import size_type
@@ -113,7 +114,7 @@ def prepare_dataset(root: str | os.PathLike[str], *, seed: int, config: SceneCon
         image_size=[config.width, config.height],
         depth_scale=DEPTH_SCALE,
         objects=list(config.objects),
-        source=f"gtd-synth: MuJoCo renders of primitive-built objects (gtd.objects), seed {seed}",
+        source=f"gtd-synth: MuJoCo renders of object-file objects (gtd.object_files), seed {seed}",
         licence="CC0-1.0",
         intrinsics=intrinsics(config),
         extra={"synth": record},
@@ -167,7 +168,10 @@ def render_and_write(
 _WORKER: dict[str, Any] = {}
 
 
-def _worker_init(config: SceneConfig, root: str, seed: int) -> None:
+def _worker_init(
+    config: SceneConfig, root: str, seed: int, objects: tuple[ObjectSpec, ...] = ()
+) -> None:
+    register_objects(objects)  # objects from files: a spawned process has only the built-ins
     _WORKER["renderer"] = SyntheticRenderer(config)
     _WORKER["root"] = Path(root)
     _WORKER["seed"] = seed
@@ -247,7 +251,7 @@ def synthesize(
             with ctx.Pool(
                 min(workers, len(todo)),
                 initializer=_worker_init,
-                initargs=(config, str(root), seed),
+                initargs=(config, str(root), seed, registered_objects()),
             ) as pool:
                 for _, *times in pool.imap_unordered(_worker_task, todo, chunksize=2):
                     totals += times
@@ -372,17 +376,9 @@ def scene_config(size: tuple[int, int], scene: Mapping[str, Any] | None = None) 
 
 
 def parse_objects(names: Sequence[str]) -> tuple[str, ...]:
-    """Expand object names and groups (all, household, ycb) into unique object names, in order."""
-    out: list[str] = []
-    for name in names:
-        for n in OBJECT_GROUPS.get(name, (name,)):
-            if n not in OBJECTS:
-                raise ValueError(
-                    f"unknown object {n!r}; choose from {', '.join(OBJECT_GROUPS)}, {', '.join(OBJECTS)}"
-                )
-            if n not in out:
-                out.append(n)
-    return tuple(out)
+    """Expand object names, groups (all, household, ycb), built-in sets and object files (.yaml,
+    whose objects are registered) into unique object names, in order."""
+    return resolve_objects(names, groups=OBJECT_GROUPS)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -405,7 +401,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--objects",
         nargs="+",
         default=["all"],
-        help="object names or groups: all (default), household, ycb, or names such as mug banana",
+        help="object names, groups or object files: all (default), household, ycb, ycb6, train, "
+        "tune, test, names such as mug banana, or FILE.yaml (docs/synthetic.md, Object files)",
     )
     p.add_argument("--max-objects", type=int, default=6, help="labelled objects per image, at most")
     p.add_argument(

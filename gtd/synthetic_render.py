@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from gtd.objects import OBJECTS, object_body_xml, part_grasp_bits
+from gtd.objects import OBJECTS, object_assets_xml, object_body_xml, part_grasp_bits
 from gtd.offscreen import OffscreenRenderer, masks_from_geom_ids
 from gtd.synthetic_scene import (
     N_TEXTURES,
@@ -90,6 +90,9 @@ def template_xml(config: SceneConfig) -> str:
         (f"{n}_{k}", n) for n in config.objects for k in range(config.instances_per_object)
     ]
     assets = [_texture_bank_xml()]
+    meshes = object_assets_xml(OBJECTS[n] for n in config.objects)
+    if meshes:
+        assets.append(meshes)
     mats = ["table", "floor", *(i for i, _ in instances)]
     mats += [f"distractor_{j}" for j in range(config.max_distractors)]
     for m in mats:
@@ -167,8 +170,10 @@ class SceneModel:
         self.geom_bits = np.zeros(m.ngeom, np.uint8)
         self._instance_geoms: dict[str, list[tuple[int, str]]] = {}
         self._instance_qpos: dict[str, int] = {}
+        self._textured: set[int] = set()  # geoms that keep their own texture and colour
         for name in config.objects:
             bits = part_grasp_bits(OBJECTS[name])
+            textured = {p.name for p in OBJECTS[name].parts if p.mesh and p.mesh.texture}
             for k in range(config.instances_per_object):
                 inst = f"{name}_{k}"
                 geoms = []
@@ -176,6 +181,8 @@ class SceneModel:
                     gid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"{inst}/{part}")
                     self.geom_bits[gid] = b
                     geoms.append((gid, part))
+                    if part in textured:
+                        self._textured.add(gid)
                 self._instance_geoms[inst] = geoms
                 jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"{inst}/joint")
                 self._instance_qpos[inst] = int(m.jnt_qposadr[jid])
@@ -241,7 +248,8 @@ class SceneModel:
             d.qpos[adr : adr + 3] = p.pos
             d.qpos[adr + 3 : adr + 7] = p.quat
             for gid, part in self._instance_geoms[p.instance]:
-                m.geom_rgba[gid] = p.rgba[part]
+                if gid not in self._textured:
+                    m.geom_rgba[gid] = p.rgba[part]
             self._set_look(self._mat[p.instance], p.look, self._tex)
         for inst in hidden:
             for gid, _ in self._instance_geoms[inst]:

@@ -9,6 +9,7 @@ description depends only on (seed, index, config), whichever process draws it;
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 from dataclasses import dataclass, field
@@ -18,7 +19,7 @@ import mujoco
 import numpy as np
 
 from gtd.camera import Camera, pinhole_intrinsics
-from gtd.objects import OBJECTS, ObjectSpec, Part, part_bounds
+from gtd.objects import OBJECTS, ObjectSpec, part_bounds
 
 N_TEXTURES = 40
 """Size of the scene template's texture bank; a `Look` picks one of them."""
@@ -257,13 +258,10 @@ def _rotated_bounds(spec: ObjectSpec, quat: tuple[float, ...]) -> tuple[np.ndarr
     r = rot.reshape(3, 3)
     los, his = [], []
     for p in spec.parts:
-        moved = Part(
-            p.name,
-            p.geom,
-            p.size,
-            tuple(float(v) for v in r @ np.asarray(p.pos)),  # type: ignore[arg-type]
-            _quat_mul(quat, p.quat),
-            p.grasp_types,
+        moved = dataclasses.replace(
+            p,
+            pos=tuple(float(v) for v in r @ np.asarray(p.pos)),
+            quat=_quat_mul(quat, p.quat),
         )
         lo, hi = part_bounds(moved)
         los.append(lo)

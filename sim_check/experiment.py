@@ -44,7 +44,8 @@ import numpy as np
 
 from gtd.errors import GtdError, report_error
 from gtd.io import atomic_write_text, write_png
-from gtd.objects import HOUSEHOLD, OBJECTS, YCB6, footprint_radius
+from gtd.object_files import register_objects, registered_objects, resolve_objects
+from gtd.objects import HOUSEHOLD, OBJECTS, YCB6, ObjectSpec, footprint_radius
 
 FIELDS = (
     "method",
@@ -942,8 +943,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--objects",
         default="ycb6",
-        help="ycb6, household (the 12 household objects, unseen by the YCB tuning) or a "
-        "comma-separated list of object names",
+        help="ycb6, household (the 12 household objects, unseen by the YCB tuning), train, tune, "
+        "test (the object-level split), an object file FILE.yaml, or a comma-separated list of these "
+        "and object names",
     )
     p.add_argument(
         "--clutter",
@@ -1029,18 +1031,11 @@ def run_vision(args: argparse.Namespace) -> Row:
 
 
 def _objects(arg: str) -> tuple[str, ...]:
-    if arg in OBJECT_SETS:
-        return OBJECT_SETS[arg]
-    names = tuple(n.strip() for n in arg.split(",") if n.strip())
-    unknown = [n for n in names if n not in OBJECTS]
-    if not names or unknown:
-        raise ExperimentError(
-            f"unknown objects {unknown}; use ycb6, household or names from {', '.join(OBJECTS)}"
-        )
-    return names
+    return resolve_objects(arg, groups=OBJECT_SETS)
 
 
-def _worker_init() -> None:
+def _worker_init(objects: tuple[ObjectSpec, ...] = ()) -> None:
+    register_objects(objects)  # objects from files: a spawned process has only the built-ins
     os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     try:
@@ -1147,7 +1142,11 @@ def run_experiment(args: argparse.Namespace) -> Row:
             bar.update()
     else:
         ctx = multiprocessing.get_context("spawn")
-        with ctx.Pool(min(args.workers, len(specs)), initializer=_worker_init) as pool:
+        with ctx.Pool(
+            min(args.workers, len(specs)),
+            initializer=_worker_init,
+            initargs=(registered_objects(),),
+        ) as pool:
             for new in pool.imap_unordered(run_trial, specs):
                 finish(new)
                 bar.update()

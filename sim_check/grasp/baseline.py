@@ -64,7 +64,7 @@ def sample_surface(
     """
     m, d = scene.model, scene.data
     centre = d.xipos[scene.object_body].copy()
-    obj = set(scene.object_geoms.tolist())
+    obj = set(np.flatnonzero(m.geom_bodyid == scene.object_body).tolist())  # mesh pieces too
     geomid = np.zeros(1, dtype=np.int32)
     normal = np.zeros(3)
     for _ in range(tries):

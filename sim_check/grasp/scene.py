@@ -23,7 +23,7 @@ import mujoco
 import numpy as np
 
 from gtd.camera import Camera
-from gtd.objects import ObjectSpec, object_body_xml, part_grasp_bits
+from gtd.objects import ObjectSpec, object_assets_xml, object_body_xml, part_grasp_bits
 from gtd.offscreen import OffscreenRenderer, masks_from_geom_ids
 from sim_check.grasp.hands import Hand, hand_spec
 
@@ -63,6 +63,7 @@ def _scene_xml(
     camera: Camera,
     others: Clutter = (),
 ) -> str:
+    assets = object_assets_xml([obj, *(o[0] for o in others)])
     body = object_body_xml(obj, name="object", pos=(xy[0], xy[1], 0.0), quat=_yaw_quat(yaw))
     for i, (spec, oxy, oyaw) in enumerate(others):
         body += "\n" + object_body_xml(
@@ -79,6 +80,7 @@ def _scene_xml(
   </visual>
   <asset>
     <material name="table" rgba="0.62 0.6 0.56 1"/>
+    {assets}
   </asset>
   <worldbody>
     <light pos="0.3 0.3 1.2" dir="-0.3 -0.3 -1" diffuse="0.6 0.6 0.6" castshadow="false"/>
@@ -127,10 +129,9 @@ class TrialScene:
         spec = mujoco.MjSpec.from_string(
             _scene_xml(obj, xy=xy, yaw=yaw, camera=self.camera, others=self.others)
         )
-        named = [("object", obj), *((f"other{i}", o[0]) for i, o in enumerate(self.others))]
-        for body, o in named:
-            for p in o.parts:
-                g = spec.geom(f"{body}/{p.name}")
+        bodies = ["object", *(f"other{i}" for i in range(len(self.others)))]
+        for body in bodies:
+            for g in spec.body(body).geoms:  # the parts, and the collision pieces of mesh parts
                 g.priority = 1  # the object's friction governs its contacts
                 g.condim = 4  # torsional friction: soft fingertips can hold against twisting
         frame = spec.worldbody.add_frame(pos=list(PARK))
@@ -149,7 +150,7 @@ class TrialScene:
         ]
         self.table_geom = m.geom("table").id
         self._is_object = np.zeros(m.ngeom, dtype=bool)
-        self._is_object[self.object_geoms] = True
+        self._is_object[m.geom_bodyid == self.object_body] = True  # mesh parts: their pieces
         self.mocap = int(m.body_mocapid[m.body("hand/mocap").id])
         root = m.body(f"hand/{hand.root_body}").id
         self.root_qpos = int(m.jnt_qposadr[m.body_jntadr[root]])

@@ -28,7 +28,7 @@ def test_sets_have_the_documented_members():
     assert YCB6 == ("tomato_soup_can", "tuna_fish_can", "banana", "apple", "orange", "chips_can")
     assert set(HOUSEHOLD) | set(YCB6) == set(OBJECTS)
     assert all(OBJECTS[n].category == "household" for n in HOUSEHOLD)
-    assert all(OBJECTS[n].category == "ycb" for n in YCB6)
+    assert all(OBJECTS[n].category == "ycb6" for n in YCB6)
 
 
 @pytest.mark.parametrize("name", list(OBJECTS))
