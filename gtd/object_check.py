@@ -138,9 +138,13 @@ def contact_sheet(
     from gtd.offscreen import OffscreenRenderer
 
     tiles = []
+    groups = model.geom_group.copy()
+    bodies = [model.body(f"obj{i}").id for i in range(len(specs))]
     with OffscreenRenderer(model, width=tile, height=tile) as renderer:
         for i, (s, r) in enumerate(zip(specs, results, strict=True)):
-            body = model.body(f"obj{i}").id
+            body = bodies[i]
+            others = np.isin(model.geom_bodyid, bodies) & (model.geom_bodyid != body)
+            model.geom_group[:] = np.where(others, 5, groups)  # group 5 is not drawn
             lo, hi = object_bounds(s)
             centre = data.xpos[body] + np.array([0.0, 0.0, (hi[2] - lo[2]) / 2])
             reach = float(np.linalg.norm(hi - lo))
@@ -164,6 +168,7 @@ def contact_sheet(
             verdict = f"{size} cm, {'stands' if r.stands else 'falls'}"
             cv2.putText(caption, verdict, (4, 37), cv2.FONT_HERSHEY_SIMPLEX, 0.42, colour, 1)
             tiles.append(np.vstack([image, caption]))
+    model.geom_group[:] = groups
     cols = min(6, len(tiles))
     blank = np.full_like(tiles[0], 255)
     tiles += [blank] * (-len(tiles) % cols)

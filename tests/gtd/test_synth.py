@@ -18,6 +18,7 @@ from gtd.synth import (
     main,
     parse_objects,
     sample_id,
+    scene_config,
     synthesize,
 )
 from gtd.synthetic_render import SyntheticRenderer
@@ -206,3 +207,30 @@ def test_argument_parsing():
     with pytest.raises(ValueError, match="unknown object 'teapot'"):
         parse_objects(["teapot"])
     assert main(["--out", "x", "--objects", "teapot"]) == 2
+
+
+def test_object_files_render_in_worker_processes(tmp_path):
+    """`--objects FILE.yaml` (or a recipe's synth_scene objects): the file's objects render, in
+    spawned workers too (they register the parent's file objects), with exact masks."""
+    import trimesh
+
+    from gtd.objects import OBJECTS
+
+    trimesh.creation.box(extents=(0.05, 0.05, 0.08)).export(tmp_path / "block.obj")
+    path = tmp_path / "mine.yaml"
+    path.write_text(
+        "version: 1\nobjects:\n  - name: block_t\n    mass: 0.1\n    parts:\n"
+        "      - {name: body, mesh: block.obj, grasp_types: [power]}\n"
+    )
+    try:
+        config = scene_config((48, 64), {"objects": str(path), "layout": "experiment"})
+        assert config.objects == ("block_t",)
+        out = tmp_path / "data"
+        synthesize(out, n=2, seed=0, config=config, workers=2, progress=False)
+        for sid in list_ids(out):
+            s = read_sample(out, sid)
+            assert [o["object"] for o in s.labels.extra["gtd_synth"]["objects"]] == ["block_t"]
+            assert s.masks is not None and s.masks[2].any()
+            assert not np.delete(s.masks, 2, axis=0).any()  # power only
+    finally:
+        OBJECTS.pop("block_t", None)

@@ -135,3 +135,35 @@ def test_state_key_names_the_placement():
         a.state_key()
         != TrialScene(hand, OBJECTS["tomato_soup_can"], xy=(0.0, 0.01), yaw=0.5).state_key()
     )
+
+
+def test_mesh_objects_collide_through_their_pieces_and_render_as_their_parts():
+    """A CoACD-decomposed cup (the tune set's tea cup) on the table: it settles, its collision
+    pieces carry the contact settings and touch the table, and the frame shows only its rendered
+    parts, so oracle masks stay exact."""
+    from gtd.object_files import load_set
+
+    cup = next(o for o in load_set("tune") if o.name == "tea_cup")
+    scene = TrialScene(
+        get_hand("gripper"), cup, xy=(0.02, 0.0), yaw=0.3, camera=trial_camera(width=96, height=72)
+    )
+    m, d = scene.model, scene.data
+    pieces = [g for g in range(m.ngeom) if m.geom(g).name.startswith("object/body/collision_")]
+    assert len(pieces) == len(cup.parts[0].mesh.pieces) > 1
+    assert all(m.geom_priority[g] == 1 and m.geom_condim[g] == 4 for g in pieces)
+    scene.reset()
+    for _ in range(200):
+        mujoco.mj_step(m, d)
+    assert np.all(d.warning.number == 0), d.warning.number
+    assert np.linalg.norm(scene.object_pos() - scene.object_pos0) < 1e-3
+    assert scene.contacts()["table"] > 0  # through the pieces: the rendered mesh has no contacts
+    renderer = TrialRenderer(scene)
+    try:
+        frame = renderer.render()
+    finally:
+        renderer.close()
+    body_geoms = np.flatnonzero(m.geom_bodyid == scene.object_body)
+    shown = set(np.unique(frame["geom"][np.isin(frame["geom"], body_geoms)]).tolist())
+    assert shown and shown <= set(scene.object_geoms.tolist())
+    masks = oracle_masks(frame["geom"], scene)
+    assert masks[0].any()  # the body's large wrap
