@@ -119,7 +119,7 @@ def test_cli_writes_results_resumes_and_refuses_another_experiment(tmp_path, cap
     assert main([*args[:1], "barrett", *args[2:]]) == 2
     assert "another experiment" in capsys.readouterr().err
     assert main(["--objects", "teapot", "--oracle-prior", "--out", str(tmp_path / "x")]) == 2
-    assert "unknown objects" in capsys.readouterr().err
+    assert "unknown object 'teapot'" in capsys.readouterr().err
     assert main(["--out", str(tmp_path / "y")]) == 2
     assert "--oracle-prior" in capsys.readouterr().err
 
@@ -289,3 +289,29 @@ def test_two_shards_merge_to_the_bytes_of_one_process(tmp_path, monkeypatch, cap
         assert {r["object"] for r in csv.DictReader(f)} == {"apple"}
     assert main([*common, "--out", str(split), "--shard", "2/2"]) == 2
     assert "0 <= I < N" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_cli_runs_objects_from_a_file_in_worker_processes(tmp_path):
+    """`--objects FILE.yaml`: a mesh object from a file is planned on in spawned workers."""
+    import trimesh
+
+    from gtd.objects import OBJECTS
+
+    trimesh.creation.box(extents=(0.05, 0.05, 0.09)).export(tmp_path / "block.obj")
+    path = tmp_path / "mine.yaml"
+    path.write_text(
+        "version: 1\nobjects:\n  - name: block_e\n    mass: 0.15\n    parts:\n"
+        "      - {name: body, mesh: block.obj, grasp_types: auto}\n"
+    )
+    out = tmp_path / "run"
+    args = ["--hand", "gripper", "--objects", str(path), "--trials", "2", "--max-attempts", "2"]
+    args += ["--oracle-prior", "--workers", "2", "--out", str(out), "--width", "160"]
+    args += ["--height", "120"]
+    try:
+        assert main(args) == 0
+    finally:
+        OBJECTS.pop("block_e", None)
+    with (out / "results.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    assert {r["object"] for r in rows} == {"block_e"} and len(rows) == 4
