@@ -149,7 +149,7 @@ def contact_sheet(
             centre = data.xpos[body] + np.array([0.0, 0.0, (hi[2] - lo[2]) / 2])
             reach = float(np.linalg.norm(hi - lo))
             cam = Camera.orbit(
-                tuple(centre),  # type: ignore[arg-type]
+                (float(centre[0]), float(centre[1]), float(centre[2])),
                 distance=max(0.12, 1.6 * reach),
                 azimuth=120.0,
                 elevation=-30.0,

@@ -126,7 +126,9 @@ class _Bad(Exception):
 # the auto rule
 
 
-def auto_grasp_types(extents: Sequence[float], *, span: float = HAND_SPAN) -> frozenset[str]:
+def auto_grasp_types(
+    extents: Sequence[float] | np.ndarray, *, span: float = HAND_SPAN
+) -> frozenset[str]:
     """Grasp types of a part from its principal extents (the module docstring's rule).
 
     Args:
@@ -297,12 +299,8 @@ def _decompose(path: Path, solid: Any) -> list[np.ndarray] | None:
     )
     pieces = [np.asarray(v, dtype=np.float64) for v, _ in parts]
     buf = io.BytesIO()
-    np.savez_compressed(
-        buf,
-        key=np.array(key),
-        n=np.array(len(pieces)),
-        **{f"piece_{i}": p for i, p in enumerate(pieces)},
-    )
+    arrays: dict[str, Any] = {f"piece_{i}": p for i, p in enumerate(pieces)}
+    np.savez_compressed(buf, key=np.array(key), n=np.array(len(pieces)), **arrays)
     with contextlib.suppress(OSError):  # a read-only folder: the decomposition is redone next time
         atomic_write_bytes(cache, buf.getvalue())
     return pieces

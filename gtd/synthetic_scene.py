@@ -260,7 +260,7 @@ def _rotated_bounds(spec: ObjectSpec, quat: tuple[float, ...]) -> tuple[np.ndarr
     for p in spec.parts:
         moved = dataclasses.replace(
             p,
-            pos=tuple(float(v) for v in r @ np.asarray(p.pos)),
+            pos=tuple(float(v) for v in r @ np.asarray(p.pos)),  # type: ignore[arg-type]
             quat=_quat_mul(quat, p.quat),
         )
         lo, hi = part_bounds(moved)

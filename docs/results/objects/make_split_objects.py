@@ -43,10 +43,19 @@ def solid(profile: list[tuple[float, float]]) -> trimesh.Trimesh:
     return m
 
 
-def cup(radius: float, height: float, wall: float, *, flare: float = 0.0) -> list[tuple[float, float]]:
+def cup(
+    radius: float, height: float, wall: float, *, flare: float = 0.0
+) -> list[tuple[float, float]]:
     """An open cup's profile: floor, outer wall (wider at the rim by `flare`), rim, inner wall."""
     r1 = radius + flare
-    return [(0, 0), (radius, 0), (r1, height), (r1 - wall, height), (radius - wall, wall), (0, wall)]
+    return [
+        (0, 0),
+        (radius, 0),
+        (r1, height),
+        (r1 - wall, height),
+        (radius - wall, wall),
+        (0, wall),
+    ]
 
 
 def textured_box(extents: tuple[float, float, float]) -> tuple[trimesh.Trimesh, np.ndarray]:
@@ -101,7 +110,20 @@ def lying(mesh: trimesh.Trimesh) -> trimesh.Trimesh:
 def make_meshes() -> None:
     MESHES.mkdir(parents=True, exist_ok=True)
     # train
-    write_obj(MESHES / "water_bottle.obj", solid([(0, 0), (0.033, 0), (0.034, 0.15), (0.03, 0.175), (0.014, 0.2), (0.013, 0.215), (0, 0.215)]))
+    write_obj(
+        MESHES / "water_bottle.obj",
+        solid(
+            [
+                (0, 0),
+                (0.033, 0),
+                (0.034, 0.15),
+                (0.03, 0.175),
+                (0.014, 0.2),
+                (0.013, 0.215),
+                (0, 0.215),
+            ]
+        ),
+    )
     write_obj(MESHES / "coffee_mug.obj", solid(cup(0.04, 0.095, 0.005)))
     box, uv = textured_box((0.05, 0.14, 0.2))
     write_obj(MESHES / "cereal_box.obj", box, uv)
@@ -115,19 +137,69 @@ def make_meshes() -> None:
     tape = annulus(r_min=0.025, r_max=0.045, height=0.05, sections=SECTIONS)
     tape.apply_translation([0, 0, 0.025])
     write_obj(MESHES / "tape_roll.obj", tape)
-    write_obj(MESHES / "spray_can.obj", solid([(0, 0), (0.026, 0), (0.026, 0.16), (0.02, 0.175), (0, 0.175)]))
-    write_obj(MESHES / "jar.obj", solid([(0, 0), (0.045, 0), (0.046, 0.09), (0.04, 0.1), (0.038, 0.11), (0, 0.11)]))
+    write_obj(
+        MESHES / "spray_can.obj",
+        solid([(0, 0), (0.026, 0), (0.026, 0.16), (0.02, 0.175), (0, 0.175)]),
+    )
+    write_obj(
+        MESHES / "jar.obj",
+        solid([(0, 0), (0.045, 0), (0.046, 0.09), (0.04, 0.1), (0.038, 0.11), (0, 0.11)]),
+    )
     # tune
-    write_obj(MESHES / "soda_bottle.obj", solid([(0, 0), (0.028, 0), (0.03, 0.02), (0.028, 0.12), (0.012, 0.165), (0.011, 0.18), (0, 0.18)]))
+    write_obj(
+        MESHES / "soda_bottle.obj",
+        solid(
+            [
+                (0, 0),
+                (0.028, 0),
+                (0.03, 0.02),
+                (0.028, 0.12),
+                (0.012, 0.165),
+                (0.011, 0.18),
+                (0, 0.18),
+            ]
+        ),
+    )
     write_obj(MESHES / "tea_cup.obj", solid(cup(0.03, 0.065, 0.004, flare=0.012)))
     box, uv = textured_box((0.06, 0.04, 0.1))
     write_obj(MESHES / "juice_box.obj", box, uv)
     label(MESHES / "juice_box.png", ((250, 140, 0), (60, 160, 60)), "JUICE")
-    write_obj(MESHES / "pear.obj", solid([(0, 0), (0.02, 0.002), (0.034, 0.02), (0.036, 0.04), (0.026, 0.07), (0.018, 0.09), (0.01, 0.1), (0, 0.102)]))
+    write_obj(
+        MESHES / "pear.obj",
+        solid(
+            [
+                (0, 0),
+                (0.02, 0.002),
+                (0.034, 0.02),
+                (0.036, 0.04),
+                (0.026, 0.07),
+                (0.018, 0.09),
+                (0.01, 0.1),
+                (0, 0.102),
+            ]
+        ),
+    )
     # test
-    write_obj(MESHES / "vase.obj", solid([(0, 0), (0.035, 0), (0.045, 0.05), (0.04, 0.1), (0.02, 0.15), (0.022, 0.18), (0.028, 0.19), (0, 0.19)]))
+    write_obj(
+        MESHES / "vase.obj",
+        solid(
+            [
+                (0, 0),
+                (0.035, 0),
+                (0.045, 0.05),
+                (0.04, 0.1),
+                (0.02, 0.15),
+                (0.022, 0.18),
+                (0.028, 0.19),
+                (0, 0.19),
+            ]
+        ),
+    )
     write_obj(MESHES / "pitcher.obj", solid(cup(0.045, 0.14, 0.005, flare=-0.008)))
-    write_obj(MESHES / "flashlight.obj", solid([(0, 0), (0.016, 0), (0.016, 0.12), (0.024, 0.14), (0.024, 0.165), (0, 0.165)]))
+    write_obj(
+        MESHES / "flashlight.obj",
+        solid([(0, 0), (0.016, 0), (0.016, 0.12), (0.024, 0.14), (0.024, 0.165), (0, 0.165)]),
+    )
     soap = icosphere(subdivisions=2)
     soap.apply_scale([0.045, 0.03, 0.016])
     soap.apply_translation([0, 0, 0.016])
@@ -140,8 +212,18 @@ def make_meshes() -> None:
     label(MESHES / "tea_tin.png", ((30, 90, 60), (200, 170, 60), (30, 90, 60)), "TEA")
 
 
-def part(name: str, mesh: str | None = None, *, geom: str | None = None, size=None, pos=None,
-         quat=None, rgba=None, texture: str | None = None, types="auto") -> str:
+def part(
+    name: str,
+    mesh: str | None = None,
+    *,
+    geom: str | None = None,
+    size=None,
+    pos=None,
+    quat=None,
+    rgba=None,
+    texture: str | None = None,
+    types="auto",
+) -> str:
     out = [f"      - name: {name}"]
     if mesh:
         out.append(f"        mesh: meshes/{mesh}.obj")
@@ -161,7 +243,15 @@ def part(name: str, mesh: str | None = None, *, geom: str | None = None, size=No
 
 
 def obj(name: str, mass: float, friction: float, *parts: str) -> str:
-    return "\n".join([f"  - name: {name}", f"    mass: {mass:g}", f"    friction: {friction:g}", "    parts:", *parts])
+    return "\n".join(
+        [
+            f"  - name: {name}",
+            f"    mass: {mass:g}",
+            f"    friction: {friction:g}",
+            "    parts:",
+            *parts,
+        ]
+    )
 
 
 def handle(r: float, z: float, h: float, rgba) -> list[str]:
@@ -171,8 +261,24 @@ def handle(r: float, z: float, h: float, rgba) -> list[str]:
     t = ["small_wrap", "pinch"]
     return [
         part("handle", geom="capsule", size=(bar, h / 2), pos=(x, 0, z), rgba=rgba, types=t),
-        part("handle_top", geom="capsule", size=(bar, (x - r) / 2), pos=((x + r) / 2, 0, z + h / 2), quat=along_x, rgba=rgba, types=t),
-        part("handle_bottom", geom="capsule", size=(bar, (x - r) / 2), pos=((x + r) / 2, 0, z - h / 2), quat=along_x, rgba=rgba, types=t),
+        part(
+            "handle_top",
+            geom="capsule",
+            size=(bar, (x - r) / 2),
+            pos=((x + r) / 2, 0, z + h / 2),
+            quat=along_x,
+            rgba=rgba,
+            types=t,
+        ),
+        part(
+            "handle_bottom",
+            geom="capsule",
+            size=(bar, (x - r) / 2),
+            pos=((x + r) / 2, 0, z - h / 2),
+            quat=along_x,
+            rgba=rgba,
+            types=t,
+        ),
     ]
 
 
@@ -187,41 +293,134 @@ SETS = {
     "train": (
         "The object-level split's train set: what vision models render.",
         [
-            obj("water_bottle", 0.45, 0.6, part("body", "water_bottle", rgba=(0.5, 0.75, 0.95, 1)),
-                part("cap", geom="cylinder", size=(0.015, 0.01), pos=(0, 0, 0.225), rgba=(0.1, 0.3, 0.8, 1))),
-            obj("coffee_mug", 0.33, 0.6, part("body", "coffee_mug", rgba=(0.85, 0.3, 0.25, 1), types=["large_wrap"]),
-                *handle(0.04, 0.05, 0.05, (0.85, 0.3, 0.25, 1))),
+            obj(
+                "water_bottle",
+                0.45,
+                0.6,
+                part("body", "water_bottle", rgba=(0.5, 0.75, 0.95, 1)),
+                part(
+                    "cap",
+                    geom="cylinder",
+                    size=(0.015, 0.01),
+                    pos=(0, 0, 0.225),
+                    rgba=(0.1, 0.3, 0.8, 1),
+                ),
+            ),
+            obj(
+                "coffee_mug",
+                0.33,
+                0.6,
+                part("body", "coffee_mug", rgba=(0.85, 0.3, 0.25, 1), types=["large_wrap"]),
+                *handle(0.04, 0.05, 0.05, (0.85, 0.3, 0.25, 1)),
+            ),
             obj("cereal_box", 0.35, 0.5, part("body", "cereal_box", texture="cereal_box")),
             obj("deep_bowl", 0.3, 0.6, part("body", "deep_bowl", rgba=(0.3, 0.55, 0.7, 1))),
             obj("marker", 0.015, 0.5, part("body", "marker", rgba=(0.1, 0.5, 0.2, 1))),
             obj("lemon", 0.1, 0.8, part("body", "lemon", rgba=(0.95, 0.9, 0.2, 1))),
             obj("tape_roll", 0.15, 0.7, part("body", "tape_roll", rgba=(0.8, 0.75, 0.6, 1))),
-            obj("spray_can", 0.3, 0.5, part("body", "spray_can", rgba=(0.7, 0.7, 0.75, 1)),
-                part("nozzle", geom="cylinder", size=(0.012, 0.01), pos=(0, 0, 0.185), rgba=(0.9, 0.9, 0.9, 1))),
-            obj("jar", 0.4, 0.6, part("body", "jar", rgba=(0.8, 0.5, 0.3, 1)),
-                part("lid", geom="cylinder", size=(0.04, 0.008), pos=(0, 0, 0.118), rgba=(0.9, 0.8, 0.2, 1))),
+            obj(
+                "spray_can",
+                0.3,
+                0.5,
+                part("body", "spray_can", rgba=(0.7, 0.7, 0.75, 1)),
+                part(
+                    "nozzle",
+                    geom="cylinder",
+                    size=(0.012, 0.01),
+                    pos=(0, 0, 0.185),
+                    rgba=(0.9, 0.9, 0.9, 1),
+                ),
+            ),
+            obj(
+                "jar",
+                0.4,
+                0.6,
+                part("body", "jar", rgba=(0.8, 0.5, 0.3, 1)),
+                part(
+                    "lid",
+                    geom="cylinder",
+                    size=(0.04, 0.008),
+                    pos=(0, 0, 0.118),
+                    rgba=(0.9, 0.8, 0.2, 1),
+                ),
+            ),
         ],
     ),
     "tune": (
         "The object-level split's tune set: what planner development may look at.",
         [
-            obj("soda_bottle", 0.4, 0.6, part("body", "soda_bottle", rgba=(0.3, 0.7, 0.35, 1)),
-                part("cap", geom="cylinder", size=(0.013, 0.009), pos=(0, 0, 0.189), rgba=(0.9, 0.1, 0.1, 1))),
-            obj("tea_cup", 0.2, 0.6, part("body", "tea_cup", rgba=(0.95, 0.95, 0.9, 1), types=["large_wrap"]),
-                *handle(0.033, 0.035, 0.035, (0.95, 0.95, 0.9, 1))),
+            obj(
+                "soda_bottle",
+                0.4,
+                0.6,
+                part("body", "soda_bottle", rgba=(0.3, 0.7, 0.35, 1)),
+                part(
+                    "cap",
+                    geom="cylinder",
+                    size=(0.013, 0.009),
+                    pos=(0, 0, 0.189),
+                    rgba=(0.9, 0.1, 0.1, 1),
+                ),
+            ),
+            obj(
+                "tea_cup",
+                0.2,
+                0.6,
+                part("body", "tea_cup", rgba=(0.95, 0.95, 0.9, 1), types=["large_wrap"]),
+                *handle(0.033, 0.035, 0.035, (0.95, 0.95, 0.9, 1)),
+            ),
             obj("juice_box", 0.25, 0.5, part("body", "juice_box", texture="juice_box")),
-            obj("pear", 0.18, 0.8, part("body", "pear", rgba=(0.7, 0.8, 0.25, 1)),
-                part("stem", geom="capsule", size=(0.003, 0.008), pos=(0, 0, 0.108), rgba=(0.4, 0.3, 0.1, 1), types=["pinch"])),
-            obj("domino", 0.02, 0.5, part("body", geom="box", size=(0.025, 0.0125, 0.005), pos=(0, 0, 0.005), rgba=(0.95, 0.95, 0.95, 1))),
-            obj("glue_stick", 0.04, 0.5, part("body", geom="cylinder", size=(0.013, 0.05), pos=(0, 0, 0.05), rgba=(0.9, 0.6, 0.1, 1))),
+            obj(
+                "pear",
+                0.18,
+                0.8,
+                part("body", "pear", rgba=(0.7, 0.8, 0.25, 1)),
+                part(
+                    "stem",
+                    geom="capsule",
+                    size=(0.003, 0.008),
+                    pos=(0, 0, 0.108),
+                    rgba=(0.4, 0.3, 0.1, 1),
+                    types=["pinch"],
+                ),
+            ),
+            obj(
+                "domino",
+                0.02,
+                0.5,
+                part(
+                    "body",
+                    geom="box",
+                    size=(0.025, 0.0125, 0.005),
+                    pos=(0, 0, 0.005),
+                    rgba=(0.95, 0.95, 0.95, 1),
+                ),
+            ),
+            obj(
+                "glue_stick",
+                0.04,
+                0.5,
+                part(
+                    "body",
+                    geom="cylinder",
+                    size=(0.013, 0.05),
+                    pos=(0, 0, 0.05),
+                    rgba=(0.9, 0.6, 0.1, 1),
+                ),
+            ),
         ],
     ),
     "test": (
         "The object-level split's test set: reported, run once per frozen code version; no change is chosen from it.",
         [
             obj("vase", 0.5, 0.6, part("body", "vase", rgba=(0.5, 0.3, 0.6, 1))),
-            obj("pitcher", 0.45, 0.6, part("body", "pitcher", rgba=(0.9, 0.9, 0.95, 1), types=["large_wrap"]),
-                *handle(0.045, 0.08, 0.07, (0.9, 0.9, 0.95, 1))),
+            obj(
+                "pitcher",
+                0.45,
+                0.6,
+                part("body", "pitcher", rgba=(0.9, 0.9, 0.95, 1), types=["large_wrap"]),
+                *handle(0.045, 0.08, 0.07, (0.9, 0.9, 0.95, 1)),
+            ),
             obj("flashlight", 0.2, 0.6, part("body", "flashlight", rgba=(0.15, 0.15, 0.15, 1))),
             obj("soap_bar", 0.1, 0.4, part("body", "soap_bar", rgba=(0.9, 0.8, 0.85, 1))),
             obj("toy_ball", 0.06, 0.9, part("body", "toy_ball", rgba=(0.9, 0.2, 0.5, 1))),
