@@ -344,17 +344,15 @@ def _mesh_geometry(base: Path, raw: Mapping[str, Any], key: str) -> MeshGeometry
         texcoords = np.column_stack([uv[:, 0], 1.0 - uv[:, 1]]).astype(np.float64)
     vertices = np.asarray(mesh.vertices, dtype=np.float64) * scale
     faces = np.asarray(mesh.faces, dtype=np.int64)
-    if np.linalg.det(np.diag(scale)) < 0:  # never: scales are positive; kept for clarity
-        faces = faces[:, ::-1]
+    with np.errstate(all="ignore"):
+        if mesh.volume < 0:  # wound inside out: render the outside
+            faces = faces[:, ::-1]
     if "collision" in raw:
         col_path = _resolve(base, raw["collision"], f"{key}.collision")
         col = _read_mesh(col_path, f"{key}.collision")
-        comps = col.split(only_watertight=False)
-        pieces = []
-        for comp in comps:
-            _solid(comp, col_path, f"{key}.collision")
-            pieces.append(np.asarray(comp.vertices, dtype=np.float64))
-        volume = float(sum(_solid(c, col_path, f"{key}.collision").volume for c in comps))
+        comps = [_solid(c, col_path, f"{key}.collision") for c in col.split(only_watertight=False)]
+        pieces = [np.asarray(c.vertices, dtype=np.float64) for c in comps]
+        volume = float(sum(c.volume for c in comps))
         contact = "collision mesh"
     else:
         volume = float(solid.volume)
@@ -418,8 +416,8 @@ def _part(base: Path, raw: Any, key: str) -> Part:
         raise _Bad(f"{key}.grasp_types", "missing (a list of grasp types or 'auto')")
     types = _grasp_types(raw["grasp_types"], f"{key}.grasp_types")
     if "geom" in raw:
-        for k in (*_MESH_ONLY, "size"):
-            if k in raw and k != "size":
+        for k in _MESH_ONLY:
+            if k in raw:
                 raise _Bad(f"{key}.{k}", "only a mesh part takes it")
         geom = raw["geom"]
         if geom not in _PRIMITIVES:

@@ -386,3 +386,12 @@ def test_register_objects_is_idempotent_for_equal_specs():
     (apple,) = [o for o in load_set("ycb6") if o.name == "apple"]
     register_objects([apple])
     assert OBJECTS["apple"] == apple
+
+
+def test_an_inside_out_mesh_renders_its_outside(tmp_path):
+    box = trimesh.creation.box(extents=(0.05, 0.05, 0.05))
+    trimesh.Trimesh(box.vertices, box.faces[:, ::-1], process=False).export(tmp_path / "inv.obj")
+    (spec,) = load_object_file(_write(tmp_path, _one("mesh: inv.obj")))
+    mesh = spec.parts[0].mesh
+    assert mesh.volume == pytest.approx(0.05**3)
+    assert trimesh.Trimesh(mesh.vertices, mesh.faces, process=False).volume > 0
