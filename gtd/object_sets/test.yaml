@@ -1,5 +1,6 @@
 # The object-level split's test set: reported, run once per frozen code version; no change is chosen from it.
-# Procedural meshes (docs/results/objects/make_split_objects.py); grasp types mostly `auto`.
+# Procedural meshes and pybullet_data's (pb_*.obj, zlib licence), made by
+# docs/results/objects/make_split_objects.py; grasp types mostly `auto`.
 # Metres, kilograms, quaternions (w, x, y, z); object z up, z = 0 its lowest point.
 version: 1
 objects:
@@ -70,4 +71,22 @@ objects:
       - name: body
         mesh: meshes/tea_tin.obj
         texture: meshes/tea_tin.png
+        grasp_types: auto
+  - name: blob_002
+    mass: 0.1
+    friction: 0.8
+    parts:
+      - name: body
+        mesh: meshes/pb_blob_002.obj
+        scale: 0.015
+        rgba: [0.9, 0.6, 0.1, 1]
+        grasp_types: auto
+  - name: blob_016
+    mass: 0.1
+    friction: 0.8
+    parts:
+      - name: body
+        mesh: meshes/pb_blob_016.obj
+        scale: 0.015
+        rgba: [0.4, 0.7, 0.7, 1]
         grasp_types: auto

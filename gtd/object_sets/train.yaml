@@ -1,5 +1,6 @@
 # The object-level split's train set: what vision models render.
-# Procedural meshes (docs/results/objects/make_split_objects.py); grasp types mostly `auto`.
+# Procedural meshes and pybullet_data's (pb_*.obj, zlib licence), made by
+# docs/results/objects/make_split_objects.py; grasp types mostly `auto`.
 # Metres, kilograms, quaternions (w, x, y, z); object z up, z = 0 its lowest point.
 version: 1
 objects:
@@ -112,4 +113,22 @@ objects:
         size: [0.04, 0.008]
         pos: [0, 0, 0.118]
         rgba: [0.9, 0.8, 0.2, 1]
+        grasp_types: auto
+  - name: blob_001
+    mass: 0.1
+    friction: 0.8
+    parts:
+      - name: body
+        mesh: meshes/pb_blob_001.obj
+        scale: 0.015
+        rgba: [0.2, 0.6, 0.8, 1]
+        grasp_types: auto
+  - name: blob_023
+    mass: 0.1
+    friction: 0.8
+    parts:
+      - name: body
+        mesh: meshes/pb_blob_023.obj
+        scale: 0.015
+        rgba: [0.8, 0.4, 0.2, 1]
         grasp_types: auto

@@ -1,5 +1,6 @@
 # The object-level split's tune set: what planner development may look at.
-# Procedural meshes (docs/results/objects/make_split_objects.py); grasp types mostly `auto`.
+# Procedural meshes and pybullet_data's (pb_*.obj, zlib licence), made by
+# docs/results/objects/make_split_objects.py; grasp types mostly `auto`.
 # Metres, kilograms, quaternions (w, x, y, z); object z up, z = 0 its lowest point.
 version: 1
 objects:
@@ -86,4 +87,32 @@ objects:
         size: [0.013, 0.05]
         pos: [0, 0, 0.05]
         rgba: [0.9, 0.6, 0.1, 1]
+        grasp_types: auto
+  - name: bunny
+    mass: 0.2
+    friction: 0.7
+    parts:
+      - name: body
+        mesh: meshes/pb_bunny.obj
+        scale: 0.06
+        quat: [0.707107, 0.707107, 0, 0]
+        rgba: [0.8, 0.75, 0.7, 1]
+        grasp_types: auto
+  - name: blob_009
+    mass: 0.1
+    friction: 0.8
+    parts:
+      - name: body
+        mesh: meshes/pb_blob_009.obj
+        scale: 0.015
+        rgba: [0.8, 0.2, 0.6, 1]
+        grasp_types: auto
+  - name: blob_014
+    mass: 0.1
+    friction: 0.8
+    parts:
+      - name: body
+        mesh: meshes/pb_blob_014.obj
+        scale: 0.015
+        rgba: [0.3, 0.3, 0.9, 1]
         grasp_types: auto

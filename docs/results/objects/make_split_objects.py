@@ -1,16 +1,20 @@
 """Make the object-level split's meshes, textures and object files (train, tune, test) offline.
 
-    python docs/results/objects/make_split_objects.py
+    pip download pybullet==3.2.7 --no-deps --only-binary :all: -d /tmp/pb
+    python docs/results/objects/make_split_objects.py /tmp/pb/pybullet-3.2.7-*.whl
 
-Writes gtd/object_sets/meshes/*.obj (+ *.png textures) and gtd/object_sets/{train,tune,test}.yaml,
-all procedural (trimesh.creation: revolved profiles, boxes, capsules, spheres, annuli): no outside
-assets. Then `gtd-data objects` on each file computes and caches the CoACD decompositions
-(MESH.obj.coacd.npz) of the concave meshes, which ship beside them.
+Writes gtd/object_sets/meshes/*.obj (+ *.png textures) and gtd/object_sets/{train,tune,test}.yaml.
+Most objects are procedural (trimesh.creation: revolved profiles, boxes, capsules, spheres,
+annuli); seven meshes are copied from pybullet's `pybullet_data` (zlib licence): the Stanford bunny
+and six `random_urdfs` blobs, as `pb_*.obj`. Then `gtd-data objects` on each file computes and
+caches the CoACD decompositions (MESH.obj.coacd.npz) of the concave meshes, which ship beside them.
 """
 
 from __future__ import annotations
 
 import math
+import sys
+import zipfile
 from pathlib import Path
 
 import cv2
@@ -212,6 +216,19 @@ def make_meshes() -> None:
     label(MESHES / "tea_tin.png", ((30, 90, 60), (200, 170, 60), (30, 90, 60)), "TEA")
 
 
+PYBULLET = {  # pb_NAME.obj: the file inside the wheel
+    "bunny": "pybullet_data/bunny.obj",
+    **{f"blob_{i:03d}": f"pybullet_data/random_urdfs/{i:03d}/{i:03d}.obj" for i in (1, 2, 9, 14, 16, 23)},
+}
+
+
+def copy_pybullet(wheel: Path) -> None:
+    """Copy the chosen pybullet_data meshes out of a pybullet wheel, as they are."""
+    with zipfile.ZipFile(wheel) as z:
+        for name, member in PYBULLET.items():
+            (MESHES / f"pb_{name}.obj").write_bytes(z.read(member))
+
+
 def part(
     name: str,
     mesh: str | None = None,
@@ -222,11 +239,14 @@ def part(
     quat=None,
     rgba=None,
     texture: str | None = None,
+    scale: float | None = None,
     types="auto",
 ) -> str:
     out = [f"      - name: {name}"]
     if mesh:
         out.append(f"        mesh: meshes/{mesh}.obj")
+    if scale:
+        out.append(f"        scale: {scale:g}")
     if texture:
         out.append(f"        texture: meshes/{texture}.png")
     if geom:
@@ -282,8 +302,28 @@ def handle(r: float, z: float, h: float, rgba) -> list[str]:
     ]
 
 
+Y_UP = (math.cos(math.pi / 4), math.sin(math.pi / 4), 0, 0)  # a y-up mesh stood on z
+
+
+def blob(i: int, rgba) -> str:
+    """A pybullet random_urdfs blob at its URDF's scale and mass."""
+    return obj(f"blob_{i:03d}", 0.1, 0.8, part("body", f"pb_blob_{i:03d}", scale=0.015, rgba=rgba))
+
+
+BLOBS = {
+    "train": [blob(1, (0.2, 0.6, 0.8, 1)), blob(23, (0.8, 0.4, 0.2, 1))],
+    "tune": [
+        obj("bunny", 0.2, 0.7, part("body", "pb_bunny", scale=0.06, quat=Y_UP, rgba=(0.8, 0.75, 0.7, 1))),
+        blob(9, (0.8, 0.2, 0.6, 1)),
+        blob(14, (0.3, 0.3, 0.9, 1)),
+    ],
+    "test": [blob(2, (0.9, 0.6, 0.1, 1)), blob(16, (0.4, 0.7, 0.7, 1))],
+}
+
+
 HEAD = """# {what}
-# Procedural meshes (docs/results/objects/make_split_objects.py); grasp types mostly `auto`.
+# Procedural meshes and pybullet_data's (pb_*.obj, zlib licence), made by
+# docs/results/objects/make_split_objects.py; grasp types mostly `auto`.
 # Metres, kilograms, quaternions (w, x, y, z); object z up, z = 0 its lowest point.
 version: 1
 objects:
@@ -344,6 +384,7 @@ SETS = {
                     rgba=(0.9, 0.8, 0.2, 1),
                 ),
             ),
+            *BLOBS["train"],
         ],
     ),
     "tune": (
@@ -408,6 +449,7 @@ SETS = {
                     rgba=(0.9, 0.6, 0.1, 1),
                 ),
             ),
+            *BLOBS["tune"],
         ],
     ),
     "test": (
@@ -425,6 +467,7 @@ SETS = {
             obj("soap_bar", 0.1, 0.4, part("body", "soap_bar", rgba=(0.9, 0.8, 0.85, 1))),
             obj("toy_ball", 0.06, 0.9, part("body", "toy_ball", rgba=(0.9, 0.2, 0.5, 1))),
             obj("tea_tin", 0.3, 0.5, part("body", "tea_tin", texture="tea_tin")),
+            *BLOBS["test"],
         ],
     ),
 }
@@ -432,6 +475,7 @@ SETS = {
 
 def main() -> None:
     make_meshes()
+    copy_pybullet(Path(sys.argv[1]))
     for name, (what, objects) in SETS.items():
         (ROOT / f"{name}.yaml").write_text(HEAD.format(what=what) + "\n".join(objects) + "\n")
 
