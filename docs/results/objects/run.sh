@@ -9,7 +9,7 @@ for set in ycb6 household train tune test; do
     echo "exit $?"; } > "docs/results/objects/$set.txt" 2>&1
 done
 # size of the shipped object sets
-du -sk gtd/object_sets gtd/object_sets/meshes > docs/results/objects/sizes.txt
+du -sk --apparent-size gtd/object_sets > docs/results/objects/sizes.txt
 # CoACD on one concave mesh without its cache (a copy in a temporary folder)
 tmp=$(mktemp -d)
 cp gtd/object_sets/meshes/coffee_mug.obj "$tmp/"
