@@ -68,7 +68,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import yaml
 
-from gtd.errors import GtdError
+from gtd.errors import ConfigError, GtdError
 from gtd.io import atomic_write_bytes, read_text
 from gtd.taxonomy import GRASP_TYPES
 
@@ -535,7 +535,7 @@ def load_object_file(path: str | os.PathLike[str]) -> tuple[ObjectSpec, ...]:
 def load_set(name: str) -> tuple[ObjectSpec, ...]:
     """A built-in object set by name (`BUILTIN_SETS`), loaded once per process."""
     if name not in BUILTIN_SETS:
-        raise GtdError(f"unknown object set {name!r}; choose from {', '.join(BUILTIN_SETS)}")
+        raise ConfigError(f"unknown object set {name!r}; choose from {', '.join(BUILTIN_SETS)}")
     return load_object_file(SETS_DIR / f"{name}.yaml")
 
 
@@ -614,10 +614,10 @@ def resolve_objects(
             found = (item,)
         else:
             choices = ", ".join([*groups, *BUILTIN_SETS])
-            raise GtdError(
+            raise ConfigError(
                 f"unknown object {item!r}; use an object file (.yaml), a set ({choices}) or object names from {', '.join(catalogue.OBJECTS)}"
             )
         names += [n for n in found if n not in names]
     if not names:
-        raise GtdError("no objects given")
+        raise ConfigError("no objects given")
     return tuple(names)

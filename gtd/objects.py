@@ -28,6 +28,7 @@ from typing import Literal
 
 import numpy as np
 
+from gtd.errors import ConfigError
 from gtd.taxonomy import class_index
 
 Geom = Literal["box", "sphere", "capsule", "cylinder", "ellipsoid", "mesh"]
@@ -99,23 +100,23 @@ class Part:
 
     def __post_init__(self) -> None:
         if self.geom not in _SIZE_LEN:
-            raise ValueError(f"part {self.name!r}: unknown geom {self.geom!r}")
+            raise ConfigError(f"part {self.name!r}: unknown geom {self.geom!r}")
         if len(self.size) != _SIZE_LEN[self.geom] or (self.size and min(self.size) <= 0):
-            raise ValueError(
+            raise ConfigError(
                 f"part {self.name!r}: {self.geom} needs {_SIZE_LEN[self.geom]} positive sizes, got {self.size}"
             )
         if (self.geom == "mesh") != (self.mesh is not None):
-            raise ValueError(f"part {self.name!r}: a mesh part needs its mesh, a primitive none")
+            raise ConfigError(f"part {self.name!r}: a mesh part needs its mesh, a primitive none")
         if len(self.pos) != 3 or len(self.quat) != 4:
-            raise ValueError(f"part {self.name!r}: pos needs 3 values and quat 4")
+            raise ConfigError(f"part {self.name!r}: pos needs 3 values and quat 4")
         if self.rgba is not None and len(self.rgba) != 4:
-            raise ValueError(f"part {self.name!r}: rgba needs 4 values")
+            raise ConfigError(f"part {self.name!r}: rgba needs 4 values")
         if not self.grasp_types:
-            raise ValueError(f"part {self.name!r}: needs at least one grasp type")
+            raise ConfigError(f"part {self.name!r}: needs at least one grasp type")
         for t in self.grasp_types:
             class_index(t)  # raises with the list of valid names
         if "/" in self.name:
-            raise ValueError(f"part {self.name!r}: '/' separates object and part in geom names")
+            raise ConfigError(f"part {self.name!r}: '/' separates object and part in geom names")
 
 
 @dataclass(frozen=True)
@@ -141,11 +142,11 @@ class ObjectSpec:
     def __post_init__(self) -> None:
         names = [p.name for p in self.parts]
         if not names or len(set(names)) != len(names):
-            raise ValueError(f"object {self.name!r}: needs parts with unique names, got {names}")
+            raise ConfigError(f"object {self.name!r}: needs parts with unique names, got {names}")
         if self.mass <= 0 or self.friction <= 0:
-            raise ValueError(f"object {self.name!r}: mass and friction must be positive")
+            raise ConfigError(f"object {self.name!r}: mass and friction must be positive")
         if not self.category:
-            raise ValueError(f"object {self.name!r}: needs a category")
+            raise ConfigError(f"object {self.name!r}: needs a category")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -279,7 +280,7 @@ def object_body_xml(
         The XML text of the body element.
     """
     if "/" in name or not name:
-        raise ValueError(f"body name {name!r} must be non-empty and free of '/'")
+        raise ConfigError(f"body name {name!r} must be non-empty and free of '/'")
     masses = part_masses(spec)
     friction = f"{spec.friction:.6g} 0.005 0.0001"
     lines = [f'<body name="{name}" pos="{_fmt(pos)}" quat="{_fmt(quat)}">']
