@@ -13,7 +13,7 @@ again (those points cannot be reached by a hand), which does not count as an att
 candidate is sampled on the freshly reset scene (the object at rest where the trial put it, the hand
 parked out of the way), never on the state a previous attempt left.
 
-It shares `sim_check.grasp.planner.search`, `execute` and the kinematic pre-filter (`TableFilter`: a pose
+It shares `sim_check.grasp.search.search`, `execute` and the kinematic pre-filter (`TableFilter`: a pose
 whose palm would touch the table is skipped without an attempt) with ours: the same scene, attempt,
 budget and counting rule. What it does not get is ours' palm `shift` (the Shadow pre-shapes' 5 cm
 towards the fingers): that is part of our method, the baseline's palm contact point faces the
@@ -29,17 +29,10 @@ from collections.abc import Iterator
 import mujoco
 import numpy as np
 
-from sim_check.grasp.planner import (
-    AttemptConfig,
-    Grasp,
-    PlanResult,
-    TableFilter,
-    grasp_at,
-    palm_frame,
-    perturb,
-    search,
-)
+from sim_check.grasp.attempt import AttemptConfig
+from sim_check.grasp.geometry import Grasp, grasp_at, palm_frame, perturb
 from sim_check.grasp.scene import TrialScene
+from sim_check.grasp.search import PAPER_BUDGET, Budget, PlanResult, TableFilter, search
 
 OFFSET = 0.07
 JITTER = 0.03
@@ -104,8 +97,7 @@ def plan_baseline(
     scene: TrialScene,
     *,
     rng: np.random.Generator,
-    max_attempts: int = 40,
-    n_feasible: int = 1,
+    budget: Budget = PAPER_BUDGET,
     config: AttemptConfig | None = None,
     clearance: float = 0.005,
 ) -> PlanResult:
@@ -114,8 +106,7 @@ def plan_baseline(
     Args:
         scene: the trial scene (the same one ours plans in).
         rng: random generator of the samples.
-        max_attempts: attempt budget (40, as ours).
-        n_feasible: feasible grasps to collect before stopping (ranked as ours).
+        budget: attempts and held grasps (`Budget`, the same as ours).
         config: attempt settings (the same as ours).
         clearance: palm-table distance (m) of the shared pre-filter (the same as ours).
     """
@@ -124,8 +115,7 @@ def plan_baseline(
         scene,
         baseline_candidates(scene, rng),
         method="baseline",
-        max_attempts=max_attempts,
-        n_feasible=n_feasible,
+        budget=budget,
         config=config,
         started=t0,
         prefilter=TableFilter(scene, clearance=clearance),

@@ -17,6 +17,7 @@ them with depth to world points.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any
 
 import mujoco
@@ -321,6 +322,21 @@ class TrialScene:
         return tuple(np.round(self._qpos0[adr : adr + 7], 9).tolist())
 
 
+@dataclass(frozen=True)
+class Frame:
+    """A trial's rendered frame, what perception sees and the planner's depth comes from.
+
+    Attributes:
+        image: (H, W, 3) uint8 RGB.
+        depth: (H, W) float32 metres along the optical axis (0 where nothing was hit).
+        geom: (H, W) int32 geom id per pixel (-1: none): the ground truth of the oracle.
+    """
+
+    image: np.ndarray
+    depth: np.ndarray
+    geom: np.ndarray
+
+
 class TrialRenderer:
     """Offscreen RGB, depth and segmentation of a scene from its camera.
 
@@ -348,6 +364,18 @@ class TrialRenderer:
         """
         image, depth, geom = self._renderer.render(self.scene.data)
         return {"image": image, "depth": depth, "geom": geom}
+
+    def frame(self) -> Frame:
+        """The scene's current state as a `Frame`."""
+        return Frame(**self.render())
+
+    def render_state(self, state: np.ndarray) -> np.ndarray:
+        """The RGB image (H, W, 3) uint8 of a kept physics state (`mujoco.mj_getState` with
+        `mjSTATE_INTEGRATION`, e.g. `AttemptResult.phase_states`); the scene is left in it."""
+        m, d = self.scene.model, self.scene.data
+        mujoco.mj_setState(m, d, state, mujoco.mjtState.mjSTATE_INTEGRATION)
+        mujoco.mj_forward(m, d)
+        return self.render()["image"]
 
 
 def start_frame(scene: TrialScene) -> dict[str, np.ndarray]:

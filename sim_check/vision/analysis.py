@@ -318,6 +318,63 @@ class Cluster:
         }
 
 
+def high_level(crop: np.ndarray, threshold: float) -> float | None:
+    """The one rule for "high" inside a ROI: prob >= `threshold`, or where the ROI has none,
+    prob >= half its maximum (a weak but present prediction still counts); None when the ROI's
+    probabilities are all 0.
+
+    Args:
+        crop: (h, w) float64 probabilities of one grasp type inside the ROI.
+        threshold: a checkpoint's per-class threshold, or 0.5.
+    """
+    top = float(crop.max())
+    if not top > 0:
+        return None
+    return threshold if top >= threshold else 0.5 * top
+
+
+def part_mask(mask: np.ndarray, region: np.ndarray) -> np.ndarray:
+    """The connected components (8-neighbourhood) of `mask` that `region` overlaps: the whole
+    part that a ROI-clipped grasp-type region belongs to.
+
+    Args:
+        mask: (H, W) bool, a grasp type's mask over the whole frame.
+        region: (H, W) bool, e.g. that mask inside the ROI.
+    """
+    from scipy import ndimage
+
+    labels, _ = ndimage.label(mask, structure=np.ones((3, 3), dtype=bool))
+    keep = np.unique(labels[region & mask])
+    return np.isin(labels, keep[keep > 0])
+
+
+def high_region(
+    prob: np.ndarray, roi: Sequence[int], *, threshold: float = 0.5
+) -> tuple[np.ndarray, np.ndarray]:
+    """Where one grasp type is high (`high_level`, the rule its grasp point is clustered by):
+    inside the ROI, and the whole parts that reach into it.
+
+    Args:
+        prob: (H, W) probabilities of one grasp type.
+        roi: (x, y, w, h).
+        threshold: as `high_level`.
+
+    Returns:
+        (region, part): (H, W) bool each; the region is the ROI's high pixels, the part every
+        connected component of the frame's high pixels (at the ROI's level) that the region
+        overlaps (`part_mask`). Both empty when the ROI's probabilities are all 0.
+    """
+    prob = np.asarray(prob, dtype=np.float64)
+    x, y, w, h = clip_roi(roi, prob.shape)
+    region = np.zeros(prob.shape, dtype=bool)
+    level = high_level(prob[y : y + h, x : x + w], threshold)
+    if level is None:
+        return region, region.copy()
+    mask = prob >= level
+    region[y : y + h, x : x + w] = mask[y : y + h, x : x + w]
+    return region, part_mask(mask, region)
+
+
 def grasp_point_clusters(
     prob: np.ndarray,
     roi: Sequence[int],
@@ -355,10 +412,9 @@ def grasp_point_clusters(
         raise ValueError(f"method must be weighted or sklearn, got {method!r}")
     x, y, w, h = clip_roi(roi, prob.shape)
     crop = prob[y : y + h, x : x + w].astype(np.float64)
-    top = float(crop.max())
-    if not top > 0:
+    level = high_level(crop, threshold)
+    if level is None:
         return []
-    level = threshold if top >= threshold else 0.5 * top
     high = crop >= level
     n_high = int(high.sum())
     stride = max(1, math.ceil(math.sqrt(n_high / max_points)))
@@ -413,6 +469,9 @@ class Omega:
         scores: mean probability of each grasp type inside O (taxonomy order).
         clusters: grasp type name -> its clusters (highest total probability first); always
             holds s*, and every type when computed with `all_types=True`.
+        region: (H, W) bool, s*'s high pixels inside O (`high_region`, the rule p was
+            clustered by, so p lies in it unless it is the ROI centre), or None.
+        part: (H, W) bool, the whole parts of s* that the region lies on, or None.
     """
 
     roi: Roi
@@ -422,6 +481,8 @@ class Omega:
     point_source: str
     scores: tuple[float, ...]
     clusters: Mapping[str, tuple[Cluster, ...]] = field(default_factory=dict)
+    region: np.ndarray | None = field(default=None, compare=False, repr=False)
+    part: np.ndarray | None = field(default=None, compare=False, repr=False)
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-safe values."""
@@ -481,6 +542,7 @@ def analyse_roi(
     else:
         x, y, w, h = roi
         point, source = (x + w // 2, y + h // 2), "roi_centre"
+    region, part = high_region(probs[best], roi, threshold=thr[best])
     return Omega(
         roi=roi,
         grasp_type=GRASP_TYPES[best],
@@ -489,6 +551,8 @@ def analyse_roi(
         point_source=source,
         scores=tuple(float(s) for s in scores),
         clusters=clusters,
+        region=region,
+        part=part,
     )
 
 

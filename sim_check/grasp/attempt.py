@@ -1,0 +1,504 @@
+"""One simulated grasp attempt in MuJoCo, and the strict push test.
+
+An attempt (`execute`) resets the scene, approaches along the palm's z, closes each finger until
+its contact force passes the hand's threshold, squeezes, lifts by h and checks that the object is
+still held; a held grasp then gets the strict test (`push_test`, as DexGraspBench and DexGraspNet):
+an external force of k times the object's weight along +x, -x, +y, -y, +z, -z in turn. Every
+attempt keeps the physics state at the end of its phases (`AttemptResult.phase_states`), so that
+pictures of it are drawn from what happened, never from a second run. `table_clearance` is the
+kinematic check (no simulated time) that both planners' pre-filter uses.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from sim_check.grasp.geometry import Grasp
+from sim_check.grasp.quality import grasp_quality
+from sim_check.grasp.scene import TrialScene
+
+STATE = mujoco.mjtState.mjSTATE_INTEGRATION
+"""What a kept physics state holds (`mujoco.mj_getState`): positions, velocities, controls, mocap,
+warm start; restoring it and replaying a step reproduces the simulation exactly."""
+
+
+def get_state(scene: TrialScene) -> np.ndarray:
+    """The scene's physics state now (`STATE`), a copy."""
+    out = np.empty(mujoco.mj_stateSize(scene.model, STATE))
+    mujoco.mj_getState(scene.model, scene.data, out, STATE)
+    return out
+
+
+@dataclass(frozen=True)
+class AttemptConfig:
+    """Timing and thresholds of one simulated attempt (seconds of simulated time, metres).
+
+    Attributes:
+        approach: start distance behind the pre-grasp along the approach direction.
+        approach_s: time to reach the pre-grasp.
+        stop_force: total hand-object normal force (N) that ends the approach early.
+        close_s: time for a finger to close fully.
+        squeeze_s: time of the squeeze after every finger stopped.
+        lift: lift height h.
+        lift_s: time of the lift.
+        hold_s: time held at the top before the check.
+        held_fraction: the object must have risen by this fraction of h.
+        push_k: strict test: the external force is `push_k` times the object's weight.
+        push_s: strict test: seconds per direction (+x, -x, +y, -y, +z, -z in turn).
+        push_move: strict test: the object must stay within this distance (m) of where it was held
+            (in the palm's frame).
+        push_turn: strict test: and turn less than this (radians).
+        early_exit: end a lift as soon as its outcome is decided: the object has lost every hand
+            contact, or lags the hand by more than the held fraction allows plus `slip_margin`
+            (it cannot then rise `held_fraction` x h any more); checked every `check_every`
+            steps. Both methods share the attempt, so both would get it. Off by default: on
+            report seed 100 it ended lifts of the lying banana that would have held (the
+            banana, lifted at one end, lags the hand and loses contact for a moment, then hangs
+            in the fingers), so it does not keep outcomes.
+        slip_margin: extra lag (m) tolerated before the early exit calls a slip.
+        check_every: steps between the early-exit checks.
+        other_rise: in clutter, an attempt fails when any other object ends this much (m) above
+            its start: only the intended object may be lifted.
+    """
+
+    approach: float = 0.08
+    approach_s: float = 0.25
+    stop_force: float = 4.0
+    close_s: float = 0.6
+    squeeze_s: float = 0.25
+    lift: float = 0.1
+    lift_s: float = 0.5
+    hold_s: float = 0.3
+    held_fraction: float = 0.7
+    push_k: float = 2.0
+    push_s: float = 1.0
+    push_move: float = 0.02
+    push_turn: float = math.radians(15)
+    early_exit: bool = False
+    slip_margin: float = 0.01
+    check_every: int = 10
+    other_rise: float = 0.02
+
+
+CAUSES = ("held", "strict", "no_contact", "slipped", "other_lifted")
+"""Outcome of an attempt (`AttemptResult.cause`): held and passed the strict test; held but failed
+the strict test; the fingers closed without touching the object; touched it but the object did not
+come up with the hand (slipped, dropped or still on the table after the lift); in clutter, another
+object rose with the hand (`AttemptConfig.other_rise`)."""
+
+
+@dataclass(frozen=True)
+class AttemptResult:
+    """Outcome of one attempt.
+
+    Attributes:
+        grasp: what was tried.
+        success: the object rose with the hand and is held without touching the table (and, in
+            clutter, no other object rose with it).
+        rise: how far the object rose (m).
+        fc_margin: force-closure LP margin of the contacts after the squeeze.
+        epsilon: Ferrari-Canny epsilon of those contacts.
+        contacts: number of hand-object contacts after the squeeze.
+        steps: simulation steps used.
+        strict: the held object also withstood the strict test (`push_test`); False when not held
+            or not tested.
+        moved: strict test: largest displacement (m) of the object in the palm's frame (NaN: not
+            tested).
+        turned: strict test: largest rotation (radians) of the object in the palm's frame.
+        cause: one of `CAUSES`; "strict" also when the strict test was not run (`tested` False).
+        tested: the strict test ran on this attempt.
+        phase_steps: simulation steps per phase (approach, close, squeeze, lift, hold, push).
+        state: the physics state one step before a held lift's end (`mujoco.mj_getState`,
+            `mjSTATE_INTEGRATION`: positions, velocities, controls, mocap, warm start); replaying
+            that step restores the end exactly,
+            so that the strict test can run later on the grasps that need it (`search`).
+        phase_states: the physics state (`STATE`) at the end of each phase reached
+            ("approached", "squeezed", "lifted", "pushed"): what snapshots draw.
+    """
+
+    grasp: Grasp
+    success: bool
+    rise: float
+    fc_margin: float
+    epsilon: float
+    contacts: int
+    steps: int
+    strict: bool = False
+    moved: float = math.nan
+    turned: float = math.nan
+    cause: str = "no_contact"
+    tested: bool = False
+    phase_steps: dict[str, int] = field(default_factory=dict, compare=False)
+    state: np.ndarray | None = field(default=None, compare=False, repr=False)
+    phase_states: dict[str, np.ndarray] = field(default_factory=dict, compare=False, repr=False)
+
+
+def _set_finger_ctrl(
+    scene: TrialScene,
+    closing: list[int],
+    s: np.ndarray,
+    open_ctrl: np.ndarray,
+    *,
+    beyond: float = 0.0,
+) -> None:
+    """Closing fingers at fraction `s` of the way from the open pose to closed, and `beyond`
+    further on in each actuator's own unit (radians for joints), towards closed (MuJoCo clips
+    the target at the actuator's ctrlrange)."""
+    for k, fi in enumerate(closing):
+        finger = scene.hand.fingers[fi]
+        ids = scene.finger_actuators[fi]
+        span = np.asarray(finger.closed) - open_ctrl[ids]
+        scene.data.ctrl[ids] = open_ctrl[ids] + s[k] * span + beyond * np.sign(span)
+
+
+def _set_joints_to_ctrl(scene: TrialScene) -> None:
+    """Start the fingers at their pre-shape (position actuators on joints: qpos = ctrl)."""
+    m, d = scene.model, scene.data
+    for a in range(m.nu):
+        if m.actuator_trntype[a] == mujoco.mjtTrn.mjTRN_JOINT:
+            j = m.actuator_trnid[a, 0]
+            lo, hi = m.jnt_range[j]
+            d.qpos[m.jnt_qposadr[j]] = np.clip(d.ctrl[a], lo, hi) if m.jnt_limited[j] else d.ctrl[a]
+
+
+def _merged_contacts(c: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """One contact per finger link region: average points and normals of close contacts (keeps
+    the wrench hull small; MuJoCo reports several contacts per box face)."""
+    pts, nrm = c["points"], c["normals"]
+    if len(pts) == 0:
+        return pts, nrm
+    keep_p, keep_n = [], []
+    used = np.zeros(len(pts), dtype=bool)
+    for i in range(len(pts)):
+        if used[i]:
+            continue
+        near = (
+            (~used)
+            & (np.linalg.norm(pts - pts[i], axis=1) < 0.008)
+            & (c["finger"] == c["finger"][i])
+        )
+        used |= near
+        keep_p.append(pts[near].mean(axis=0))
+        n = nrm[near].sum(axis=0)
+        keep_n.append(n / max(np.linalg.norm(n), 1e-12))
+    return np.array(keep_p), np.array(keep_n)
+
+
+def execute(
+    scene: TrialScene,
+    grasp: Grasp,
+    *,
+    config: AttemptConfig | None = None,
+    on_phase: Callable[[str], None] | None = None,
+    strict: bool = True,
+) -> AttemptResult:
+    """Run one attempt: approach, close until contact, squeeze, lift, check, and if held the
+    strict test (`push_test`).
+
+    The approach runs from `config.approach` behind the pre-grasp to it and stops early on a firm
+    touch (`stop_force`); a grasp with a `target` (the baseline's stand-off pre-grasp) goes on
+    towards the target, guarded: it ends at the first touch.
+
+    Args:
+        scene: the scene; it is reset first, so attempts are independent.
+        grasp: palm pose and grasp type.
+        config: timing and thresholds.
+        on_phase: called with "approached", "squeezed", "lifted" (also when the early exit ends
+            the lift) and "pushed" (after the strict test) at the end of each phase (e.g. to
+            render snapshots from `scene`).
+        strict: run the strict test on a held grasp.
+
+    Returns:
+        The attempt's outcome and the quality of its contacts after the squeeze.
+    """
+    cfg = config or AttemptConfig()
+    m, d = scene.model, scene.data
+    dt = m.opt.timestep
+    hand = scene.hand
+    scene.reset()
+    scene.set_ctrl_open(grasp.grasp_type)
+    pre = hand.preshape(grasp.grasp_type)
+    closing = [i for i, f in enumerate(hand.fingers) if f.name in pre.fingers]
+    open_ctrl = d.ctrl.copy()
+    approach_dir = grasp.rotation[:, 2]
+    start = grasp.position - cfg.approach * approach_dir
+    travel = cfg.approach
+    if grasp.target is not None:  # guarded move on towards the surface point, to the first touch
+        travel += max(0.0, float((grasp.target - grasp.position) @ approach_dir))
+    _set_joints_to_ctrl(scene)
+    scene.place_hand(start, grasp.rotation)
+    phases = dict.fromkeys(("approach", "close", "squeeze", "lift", "hold", "push"), 0)
+    phase = "approach"
+    states: dict[str, np.ndarray] = {}
+
+    def reached(name: str) -> None:
+        states[name] = get_state(scene)
+        if on_phase:
+            on_phase(name)
+
+    def step(n: int = 1) -> None:
+        for _ in range(n):
+            mujoco.mj_step(m, d)
+        phases[phase] += n
+
+    # approach along the approach direction; stop early on a firm touch
+    n_app = max(1, int(cfg.approach_s / dt * travel / cfg.approach))
+    for i in range(1, n_app + 1):
+        pos = start + (i / n_app) * travel * approach_dir
+        scene.move_mocap(pos, grasp.rotation)
+        step()
+        if (i / n_app) * travel <= cfg.approach:
+            if i % 5 == 0 and scene.contacts()["forces"].sum() > cfg.stop_force:
+                break
+        elif len(scene.contacts()["forces"]):
+            # past the pre-grasp the move is guarded: it ends at the first touch, held there
+            scene.move_mocap(*scene.palm_pose())
+            break
+    reached("approached")
+    # close: every closing finger advances until its own contact force passes the threshold
+    phase = "close"
+    s = np.zeros(len(closing))
+    moving = np.ones(len(closing), dtype=bool)
+    rate = dt / cfg.close_s
+    while moving.any():
+        s = np.where(moving, np.minimum(s + rate, 1.0), s)
+        _set_finger_ctrl(scene, closing, s, open_ctrl)
+        step()
+        force = scene.finger_forces()
+        moving &= (s < 1.0) & (force[closing] < hand.force_threshold)
+    # squeeze: a little more closure than where contact was made
+    phase = "squeeze"
+    if pre.squeeze is None:
+        _set_finger_ctrl(scene, closing, s + hand.squeeze, open_ctrl)
+    else:
+        _set_finger_ctrl(scene, closing, s, open_ctrl, beyond=pre.squeeze)
+    step(int(cfg.squeeze_s / dt))
+    reached("squeezed")
+    contacts = scene.contacts()
+    pts, nrm = _merged_contacts(contacts)
+    fc, eps = (0.0, 0.0)
+    if len(pts) >= 2:
+        fc, eps = grasp_quality(
+            pts,
+            nrm,
+            friction=float(m.geom_friction[scene.object_geoms[0], 0]),
+            centre=d.xipos[scene.object_body],
+            torsion=0.005,
+        )
+    # lift straight up by h from where the base is held, then hold
+    z0 = scene.object_pos()[2]
+    lifted = len(contacts["forces"]) > 0
+    need = cfg.held_fraction * cfg.lift
+    decided = False  # the early exit found the lift lost
+
+    def lost(raised: float) -> bool:
+        """The lift can no longer succeed: no hand contact, or the object lags the hand by more
+        than a held lift allows (the hand has risen `raised` so far)."""
+        if not cfg.early_exit:
+            return False
+        if len(scene.contacts()["forces"]) == 0:
+            return True
+        lag = raised - float(scene.object_pos()[2] - z0)
+        return lag > cfg.lift - need + cfg.slip_margin
+
+    state_size = mujoco.mj_stateSize(m, STATE)
+    before_last = np.empty(state_size)
+
+    def keep_state() -> None:
+        # the state before the last step: `strict_test` replays that step, so the push test
+        # starts from exactly the data (positions and the derived poses) the hold ended with
+        mujoco.mj_getState(m, d, before_last, STATE)
+
+    if lifted:
+        phase = "lift"
+        hold_pos = d.mocap_pos[scene.mocap].copy()
+        n_lift = max(1, int(cfg.lift_s / dt))
+        n_hold = int(cfg.hold_s / dt)
+        for i in range(1, n_lift + 1):
+            d.mocap_pos[scene.mocap] = hold_pos + np.array([0.0, 0.0, cfg.lift * i / n_lift])
+            if i == n_lift and n_hold == 0:
+                keep_state()
+            step()
+            if i % cfg.check_every == 0 and lost(cfg.lift * i / n_lift):
+                decided = True
+                break
+        if not decided:
+            phase = "hold"
+            for i in range(1, n_hold + 1):
+                if i == n_hold:
+                    keep_state()
+                step()
+                if i % cfg.check_every == 0 and lost(cfg.lift):
+                    decided = True
+                    break
+        reached("lifted")
+    rise = float(scene.object_pos()[2] - z0)
+    final = scene.contacts()
+    held = bool(
+        lifted
+        and not decided
+        and rise > need
+        and len(final["forces"]) > 0
+        and final["table"] == 0.0
+    )
+    # in clutter the intended object must come up alone
+    other = lifted and scene.others_rise() > cfg.other_rise
+    success = held and not other
+    cause = (
+        "other_lifted"
+        if other
+        else "strict"
+        if success
+        else ("slipped" if lifted else "no_contact")
+    )
+    state = None
+    if success:
+        state = before_last
+    res = AttemptResult(
+        grasp,
+        success,
+        rise,
+        fc,
+        eps,
+        len(pts),
+        sum(phases.values()),
+        cause=cause,
+        phase_steps=phases,
+        state=state,
+        phase_states=states,
+    )
+    if not (success and strict):
+        return res
+    res = strict_test(scene, res, config=cfg)
+    if on_phase:
+        on_phase("pushed")
+    return res
+
+
+def strict_test(
+    scene: TrialScene, result: AttemptResult, *, config: AttemptConfig | None = None
+) -> AttemptResult:
+    """The attempt with the strict test (`push_test`) run from its held state.
+
+    Restores the physics state `execute` kept right after the held lift, so the test can run
+    after the search, on every held grasp of it (`search`).
+
+    Args:
+        scene: the scene the attempt ran in.
+        result: a held attempt (`success` True, `state` kept).
+        config: thresholds and timing.
+
+    Returns:
+        A copy with `strict`, `moved`, `turned`, `cause`, `tested` and the push steps filled in.
+    """
+    if not result.success or result.state is None:
+        return result
+    if result.tested:
+        return result
+    m, d = scene.model, scene.data
+    mujoco.mj_setState(m, d, result.state, STATE)
+    mujoco.mj_step(m, d)  # the hold's last step again: the data is where the hold ended
+    held, moved, turned, n = push_test(scene, config=config)
+    return dataclasses.replace(
+        result,
+        strict=held,
+        moved=moved,
+        turned=turned,
+        cause="held" if held else "strict",
+        tested=True,
+        steps=result.steps + n,
+        phase_steps={**result.phase_steps, "push": n},
+        phase_states={**result.phase_states, "pushed": get_state(scene)},
+    )
+
+
+PUSH_DIRECTIONS = ((1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1))
+"""The strict test's force directions (world), in the order applied."""
+
+
+def push_test(
+    scene: TrialScene, *, config: AttemptConfig | None = None
+) -> tuple[bool, float, float, int]:
+    """The strict success test of DexGraspBench / DexGraspNet, on a lifted, held object.
+
+    With the hand held where it is, an external force of `push_k` times the object's weight
+    (gravity stays on) pushes the object's centre of mass along +x, -x, +y, -y, +z, -z in turn,
+    `push_s` seconds each, one direction after the other without re-grasping. The grasp holds if,
+    throughout, the object stays within `push_move` of its pose in the palm's frame at the start
+    and turns less than `push_turn`. Stops at the first violation.
+
+    Args:
+        scene: the scene right after a held lift (`execute`).
+        config: thresholds and timing.
+
+    Returns:
+        (held, largest displacement (m), largest rotation (radians), simulation steps used).
+    """
+    cfg = config or AttemptConfig()
+    m, d = scene.model, scene.data
+    body = scene.object_body
+    weight = float(m.body_subtreemass[body]) * float(np.linalg.norm(m.opt.gravity))
+
+    def relative() -> tuple[np.ndarray, np.ndarray]:
+        p, r = scene.palm_pose()
+        return r.T @ (d.xpos[body] - p), r.T @ d.xmat[body].reshape(3, 3)
+
+    pos0, rot0 = relative()
+    n = max(1, int(cfg.push_s / m.opt.timestep))
+    moved = turned = 0.0
+    steps = 0
+    held = True
+    try:
+        for direction in PUSH_DIRECTIONS:
+            d.xfrc_applied[body, :3] = cfg.push_k * weight * np.asarray(direction, dtype=np.float64)
+            for i in range(n):
+                mujoco.mj_step(m, d)
+                steps += 1
+                if i % 10 and i != n - 1:
+                    continue
+                pos, rot = relative()
+                moved = max(moved, float(np.linalg.norm(pos - pos0)))
+                cos = (np.trace(rot0.T @ rot) - 1) / 2
+                turned = max(turned, math.acos(float(np.clip(cos, -1.0, 1.0))))
+                if moved >= cfg.push_move or turned >= cfg.push_turn:
+                    held = False
+                    break
+            if not held:
+                break
+    finally:
+        d.xfrc_applied[body] = 0.0
+    return held, moved, turned, steps
+
+
+def table_clearance(scene: TrialScene, grasp: Grasp, *, distmax: float = 0.05) -> float:
+    """Smallest distance (m) between the hand's palm and the table at the grasp's pre-grasp pose.
+
+    A kinematic check (the hand is put there in its open pre-shape and `mj_forward` runs; no time
+    is simulated, so it is no attempt). The scene is reset afterwards. Only the palm's geoms
+    count: fingers move while closing (and the Barrett-like fingers point along the approach),
+    the palm is what a side approach to a low part drives into the table.
+
+    Args:
+        scene: the scene.
+        grasp: the grasp.
+        distmax: distances beyond this are reported as `distmax`.
+
+    Returns:
+        The distance; negative when the hand would be inside the table.
+    """
+    m, d = scene.model, scene.data
+    scene.reset()
+    scene.set_ctrl_open(grasp.grasp_type)
+    _set_joints_to_ctrl(scene)
+    scene.place_hand(grasp.position, grasp.rotation)
+    gap = distmax
+    for g in np.flatnonzero(scene.geom_finger == -2):
+        gap = min(gap, mujoco.mj_geomDistance(m, d, int(g), scene.table_geom, distmax, None))
+    scene.reset()
+    return float(gap)

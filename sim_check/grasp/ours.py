@@ -1,0 +1,258 @@
+"""Our planner: the pre-grasp of Ω from depth, then the local search (DESIGN.md section 9).
+
+The grasp point p of Ω is back-projected with the depth image to the surface point p', the
+surface normal n is fitted to the depth around it, and the palm is put at p' + d n, facing the
+surface, with the grasp type's pre-shape (`sim_check.grasp.hands.PreShape`) and fingers. Offsets are
+measured from each hand's palm contact point (the site `palm_centre`); a pre-shape's `shift` says
+which spot of the palm (e.g. the Shadow hand's upper palm, where its fingers close) faces p'. For
+wraps the palm's y axis (along which a wrapped cylinder lies) follows the principal axis of Ω's
+region (its x instead for the pre-shapes with `along_x`). Pre-shapes with `top_down` face straight
+down onto the top of Ω's whole part instead (`region_top`); those with `middle` move p' along the
+part's axis to the part's middle. When the palm would reach into the table (a low side face), a
+pre-shape with `slide` first slides up, then the approach is tilted towards top-down and aimed at
+the top of the region (`clear_pregrasp`). The local search (`sim_check.grasp.search`) then tries
+the pre-grasp's neighbours nearest first under the baseline's budget and pre-filter.
+
+`plan` takes Ω as it comes from the analysis (`Prior`: s*, p, and the region and part masks made
+with the analysis's one threshold rule, so p lies in the region the planner reads).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from typing import Protocol
+
+import numpy as np
+
+from gtd.camera import Camera
+from sim_check.grasp.attempt import AttemptConfig, table_clearance
+from sim_check.grasp.geometry import (
+    Grasp,
+    grasp_at,
+    middle_move,
+    palm_frame,
+    palm_offsets,
+    perturb,
+    region_axis,
+    region_points,
+    region_top,
+    surface_normal,
+    tilted_towards_table,
+)
+from sim_check.grasp.hands import PreShape
+from sim_check.grasp.scene import Frame, TrialScene
+from sim_check.grasp.search import (
+    PAPER_BUDGET,
+    Budget,
+    PlanResult,
+    TableFilter,
+    local_search_candidates,
+    search,
+)
+
+
+class Prior(Protocol):
+    """What the planner reads of Ω (`sim_check.vision.analysis.Omega` is one).
+
+    Attributes:
+        grasp_type: s*.
+        point: p as (x, y) pixels.
+        region: (H, W) bool, s*'s high pixels inside the ROI, or None.
+        part: (H, W) bool, the whole part (connected components) the region lies on, or None.
+    """
+
+    @property
+    def grasp_type(self) -> str: ...
+
+    @property
+    def point(self) -> tuple[int, int]: ...
+
+    @property
+    def region(self) -> np.ndarray | None: ...
+
+    @property
+    def part(self) -> np.ndarray | None: ...
+
+
+def pregrasp(
+    depth: np.ndarray,
+    point_xy: tuple[float, float],
+    grasp_type: str,
+    camera: Camera,
+    preshape: PreShape,
+    *,
+    region: np.ndarray | None = None,
+    part: np.ndarray | None = None,
+) -> tuple[Grasp, np.ndarray]:
+    """The pre-grasp of Ω: palm at p' + d n facing the surface.
+
+    Args:
+        depth: (H, W) float32 metres.
+        point_xy: Ω's grasp point p as (x, y) pixels.
+        grasp_type: Ω's s*.
+        camera: camera of `depth`.
+        preshape: the hand's pre-shape of s*: its `offset` (palm distance d along the normal),
+            `shift` and `side` (the spot of the palm that faces p'), `along_x` (the palm's x,
+            not its y, follows the region's principal axis), `top_down` (the palm faces straight
+            down onto the top of `part`, `region_top`, instead of along the normal at p': near a
+            rim the depth normal at p' mixes the lid's and the side's) and `middle` (p' moves
+            along the part's axis, the palm's y, to the middle of `part`).
+        region: (H, W) bool, pixels of the s* region (sets the palm's axes); optional.
+        part: (H, W) bool, the whole part the region lies on (the ROI may cut the region to a
+            strip of it); default `region`.
+
+    Returns:
+        (grasp, the surface point it faces (3,): p', or the part's top).
+    """
+    point, normal = surface_normal(depth, point_xy, camera)
+    part = region if part is None else part
+    top = region_top(depth, part, camera) if preshape.top_down and part is not None else None
+    if top is not None:
+        point, normal = top, np.array([0.0, 0.0, 1.0])
+    axis = region_axis(depth, region, camera) if region is not None else None
+    if axis is not None and preshape.along_x:
+        axis = np.cross(normal, axis)  # the palm's y across the part: its x along it
+    rot = palm_frame(-normal, axis)
+    if preshape.middle and axis is not None and part is not None and top is None:
+        point = point + middle_move(region_points(depth, part, camera), point, rot[:, 1])
+    return grasp_at(grasp_type, point, rot, preshape.offset, preshape.shift, preshape.side), point
+
+
+def clear_pregrasp(
+    scene: TrialScene,
+    grasp: Grasp,
+    pivot: np.ndarray,
+    *,
+    top: np.ndarray | None = None,
+    clearance: float = 0.005,
+    step: float = math.radians(15),
+    gap: Callable[[Grasp], float] | None = None,
+    slide: float = 0.0,
+    slide_step: float = 0.005,
+) -> tuple[Grasp, np.ndarray]:
+    """The pre-grasp tilted (in `step`s, up to straight down) until the hand clears the table.
+
+    With `slide` > 0 (`PreShape.slide`, a wrap along an upright part) the pre-grasp first moves
+    straight up in `slide_step`s, up to `slide`, keeping its approach: raised a little along
+    the part, the part still lies in the hand. The approach along the surface normal is kept
+    when it is clear; otherwise the first tilt towards a top-down approach whose pre-grasp
+    keeps `clearance` from the table, trying the palm
+    turned by 180 degrees about its normal as well (the thumb side then faces up). A tilted
+    approach aims at `top` (the top of the grasp region, `region_top`) when given: coming more
+    from above, the hand closes across the part rather than on its low side edge. When no tilt
+    is clear, the clearest one. `gap` measures a candidate's clearance (default `table_clearance`;
+    `TableFilter.gap` counts the checks).
+
+    Returns:
+        (pre-grasp, the surface point it pivots about).
+    """
+    best, best_gap = (grasp, pivot), -math.inf
+    measure = gap if gap is not None else (lambda g: table_clearance(scene, g))
+    for i in range(round(slide / slide_step) + 1 if slide > 0 else 0):
+        up = np.array([0.0, 0.0, i * slide_step])
+        target = None if grasp.target is None else grasp.target + up
+        slid = Grasp(grasp.grasp_type, grasp.position + up, grasp.rotation, target)
+        if measure(slid) >= clearance:
+            return slid, pivot + up
+    for k in range(int(math.pi / 2 / step) + 1):
+        tilted = tilted_towards_table(grasp, pivot, k * step)
+        aim = pivot
+        if k > 0 and top is not None:
+            tilted = grasp_at(
+                grasp.grasp_type,
+                top,
+                tilted.rotation,
+                *palm_offsets(grasp, pivot),
+                guarded=grasp.target is not None,
+            )
+            aim = np.asarray(top, dtype=np.float64)
+        for flip in (0.0, math.pi):
+            cand = perturb(tilted, aim, d=0.0, alpha=0.0, beta=0.0, gamma=flip)
+            g = measure(cand)
+            if g >= clearance:
+                return cand, aim
+            if g > best_gap:
+                best, best_gap = (cand, aim), g
+    return best
+
+
+def prior_pregrasp(
+    scene: TrialScene,
+    depth: np.ndarray,
+    omega: Prior,
+    *,
+    clearance: float = 0.005,
+    gap: Callable[[Grasp], float] | None = None,
+) -> tuple[Grasp, np.ndarray]:
+    """The pre-grasp our local search starts from: `pregrasp` with the hand's pre-shape for s*,
+    cleared of the table (`clear_pregrasp`: the pre-grasp slides up by at most the pre-shape's
+    `slide`, then the approach tilts towards the top of Ω's region).
+
+    Args:
+        scene: the trial scene (its camera took `depth`).
+        depth: (H, W) float32 metres.
+        omega: Ω (`Prior`).
+        clearance: hand-table distance (m) a candidate must keep at its pre-grasp.
+        gap: measures a candidate's table clearance (`TableFilter.gap` counts the checks).
+
+    Returns:
+        (pre-grasp, the surface point the search pivots about).
+    """
+    pre = scene.hand.preshape(omega.grasp_type)
+    region = omega.region
+    base, pivot = pregrasp(
+        depth,
+        omega.point,
+        omega.grasp_type,
+        scene.camera,
+        pre,
+        region=region,
+        part=omega.part,
+    )
+    top = region_top(depth, region, scene.camera) if region is not None else None
+    return clear_pregrasp(
+        scene, base, pivot, top=top, clearance=clearance, gap=gap, slide=pre.slide
+    )
+
+
+def plan(
+    scene: TrialScene,
+    frame: Frame,
+    omega: Prior,
+    *,
+    rng: np.random.Generator,
+    budget: Budget = PAPER_BUDGET,
+    config: AttemptConfig | None = None,
+    clearance: float = 0.005,
+) -> PlanResult:
+    """Ours: the pre-grasp of Ω, then the local search over (d, alpha, beta, gamma).
+
+    The pre-grasp faces the surface along its normal unless the hand would then reach into the
+    table; it is then tilted towards a top-down approach (`clear_pregrasp`). The local search
+    tries the neighbours of the pre-grasp nearest first and skips poses whose hand would touch
+    the table (`TableFilter`, the baseline's filter too: a kinematic check, not an attempt; the
+    tilt's checks are counted in `checks` as well).
+
+    Args:
+        scene: the trial scene (its camera took `frame`).
+        frame: the trial's frame (its depth).
+        omega: Ω (`Prior`).
+        rng: random generator of the local search (order of equally near neighbours).
+        budget: attempts and held grasps (`Budget`, the baseline's too).
+        config: attempt settings.
+        clearance: hand-table distance (m) a candidate must keep at its pre-grasp.
+    """
+    t0 = time.perf_counter()
+    prefilter = TableFilter(scene, clearance=clearance)
+    base, pivot = prior_pregrasp(scene, frame.depth, omega, clearance=clearance, gap=prefilter.gap)
+    return search(
+        scene,
+        local_search_candidates(base, pivot, rng=rng),
+        method="prior",
+        budget=budget,
+        config=config,
+        started=t0,
+        prefilter=prefilter,
+    )

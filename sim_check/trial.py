@@ -1,0 +1,228 @@
+"""One trial of the grasping experiment, as typed stages: `Frame -> Omega -> plan -> TrialResult`.
+
+A trial places its object (and in clutter the others) on the table, renders the scene's `Frame`,
+turns it into Ω (`frame_omega`: VOCUS2's ROI, the grasp-type maps of a model or of the oracle, and
+Ω with its region and part masks made by the analysis's one threshold rule), plans ours from Ω
+(`sim_check.grasp.ours.plan`) and the baseline on the same reset scene, with the same budget,
+attempt settings and pre-filter. `TrialResult` holds what happened, the rows of `results.csv`
+(`TrialResult.rows`) and the recorded physics states the snapshots are drawn from.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import time
+from collections import Counter
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from gtd.objects import OBJECTS
+from sim_check.results import Row, format_pairs, trial_cause
+from sim_check.spec import TrialSpec, clutter, placement
+
+if TYPE_CHECKING:
+    from models.predictor import Predictor
+    from sim_check.grasp.scene import Frame, TrialScene
+    from sim_check.grasp.search import PlanResult
+    from sim_check.vision.analysis import Omega
+
+
+@functools.lru_cache(maxsize=2)
+def load_model(path: str) -> Predictor:
+    """The model, loaded once per process (`models.load_predictor`)."""
+    from models.predictor import load_predictor
+
+    return load_predictor(path)
+
+
+def frame_probs(
+    frame: Frame, scene: TrialScene, predictor: Predictor | None
+) -> tuple[np.ndarray, list[float] | None]:
+    """Grasp-type maps (6, H, W) float32 of a frame and their thresholds: the model's (at its
+    training size), or the ground truth's (thresholds None: 0.5) if `predictor` is None."""
+    from sim_check.grasp.scene import oracle_masks
+
+    if predictor is None:
+        return oracle_masks(frame.geom, scene).astype(np.float32), None
+    probs = predictor.probs(frame.image, frame.depth)
+    return probs, [float(t) for t in predictor.thresholds]
+
+
+@dataclass(frozen=True)
+class Perception:
+    """The stage `Frame -> Omega`.
+
+    Attributes:
+        omega: Ω of the most salient region, with its region and part masks.
+        oracle: the oracle's Ω in the same ROI (`omega` itself when the prior is the oracle).
+        seconds: wall time of the maps and the analysis.
+        saliency: (H, W) the VOCUS2 map both Ω share.
+    """
+
+    omega: Omega
+    oracle: Omega
+    seconds: float
+    saliency: np.ndarray
+
+
+def frame_omega(frame: Frame, scene: TrialScene, predictor: Predictor | None) -> Perception:
+    """Ω of a trial's frame: VOCUS2's ROI (fast mode), the maps (`frame_probs`) and the visual
+    analysis, whose threshold rule also makes Ω's region and part masks."""
+    from sim_check.vision.analysis import visual_analysis
+    from sim_check.vision_check import oracle_omega
+
+    t0 = time.perf_counter()
+    probs, thresholds = frame_probs(frame, scene, predictor)
+    omegas, _, sal = visual_analysis(
+        frame.image, probs, count=1, mode="fast", thresholds=thresholds
+    )
+    seconds = time.perf_counter() - t0
+    omega = omegas[0]
+    frame_dict = {"image": frame.image, "depth": frame.depth, "geom": frame.geom}
+    oracle = omega if predictor is None else oracle_omega(frame_dict, scene, saliency=sal)
+    return Perception(omega, oracle, seconds, sal)
+
+
+@dataclass(frozen=True)
+class TrialResult:
+    """What one trial did (`run_trial`).
+
+    Attributes:
+        spec: the trial.
+        frame: its frame.
+        perception: Ω and the oracle's Ω.
+        on_target: Ω's grasp point lies on the intended object.
+        ours: our plan (method "prior").
+        baseline: the baseline's plan.
+    """
+
+    spec: TrialSpec
+    frame: Frame
+    perception: Perception
+    on_target: bool
+    ours: PlanResult
+    baseline: PlanResult
+
+    def rows(self) -> list[Row]:
+        """The two `results.csv` rows (prior, baseline) with the `FIELDS` and `EXTRA_FIELDS`."""
+        omega, oracle = self.perception.omega, self.perception.oracle
+        rows = []
+        for res, vis in ((self.ours, self.perception.seconds), (self.baseline, 0.0)):
+            best, first = res.best, res.first
+            ours = res.method == "prior"
+            rows.append(
+                {
+                    "method": res.method,
+                    "object": self.spec.object,
+                    "trial": self.spec.trial,
+                    "success": int(res.success),
+                    "success_strict": int(best.strict) if best else 0,
+                    "attempts": res.attempts,
+                    "attempts_total": len(res.tried),
+                    "feasible": len(res.feasible),
+                    "checks": res.checks,
+                    "seconds": round(res.seconds + vis, 4),
+                    "seconds_per_attempt": round(res.seconds / max(1, len(res.tried)), 4),
+                    "vision_seconds": round(vis, 4),
+                    "grasp_type": omega.grasp_type if ours else "power",
+                    "oracle_grasp_type": oracle.grasp_type if ours else "",
+                    "point_x": omega.point[0] if ours else "",
+                    "point_y": omega.point[1] if ours else "",
+                    "fc_margin": round(best.fc_margin, 5) if best else "",
+                    "epsilon": round(best.epsilon, 5) if best else "",
+                    "moved_mm": round(1000 * best.moved, 2) if best else "",
+                    "turned_deg": round(math.degrees(best.turned), 2) if best else "",
+                    "first_strict": int(first.strict) if first else "",
+                    "ranked_changed": int(best is not first) if best else "",
+                    "cause": trial_cause(res),
+                    "causes": format_pairs(Counter(r.cause for r in res.tried)),
+                    "roi_on_target": int(self.on_target) if ours else "",
+                    "phase_steps": format_pairs(
+                        sum((Counter(r.phase_steps) for r in res.tried), Counter())
+                    ),
+                    "seconds_first": ""
+                    if math.isnan(res.seconds_first)
+                    else round(res.seconds_first, 4),
+                }
+            )
+        return rows
+
+
+def point_on_target(frame: Frame, scene: TrialScene, point: tuple[int, int]) -> bool:
+    """Whether pixel `point` (x, y), clipped to the frame, shows the intended object."""
+    h, w = frame.geom.shape
+    px, py = (round(float(v)) for v in point)
+    gid = frame.geom[min(max(py, 0), h - 1), min(max(px, 0), w - 1)]
+    return bool(np.isin(gid, scene.object_geoms))
+
+
+def trial_scene(spec: TrialSpec) -> TrialScene:
+    """The trial's scene: its object where `placement` puts it, the clutter around it."""
+    from sim_check.grasp.hands import get_hand
+    from sim_check.grasp.scene import TrialScene, trial_camera
+
+    xy, yaw = placement(spec.seed, spec.object, spec.trial)
+    others = tuple(
+        (OBJECTS[n], oxy, oyaw)
+        for n, oxy, oyaw in clutter(spec.seed, spec.object, spec.trial, spec.clutter, spec.pool)
+    )
+    camera = trial_camera(width=spec.width, height=spec.height)
+    return TrialScene(
+        get_hand(spec.hand), OBJECTS[spec.object], xy=xy, yaw=yaw, camera=camera, others=others
+    )
+
+
+def run_trial(spec: TrialSpec) -> TrialResult:
+    """One trial: frame, Ω, our plan and the baseline on the same scene, then its snapshots.
+
+    With `spec.clutter` K > 1 the K - 1 other objects (`clutter`) stand around the target; the
+    saliency ROI picks one of them (`on_target` says whether Ω's point is on the target) and an
+    attempt succeeds only if the target alone is lifted and held.
+    """
+    from sim_check.grasp.baseline import plan_baseline
+    from sim_check.grasp.ours import plan
+    from sim_check.grasp.scene import TrialRenderer
+    from sim_check.snapshots import failure_snapshot, snapshot
+
+    # torch (with its own LLVM, via triton) must load before Mesa's EGL/llvmpipe or it crashes
+    network = None if spec.oracle else load_model(str(spec.checkpoint))
+    scene = trial_scene(spec)
+    renderer = TrialRenderer(scene)
+    try:
+        scene.reset()
+        frame = renderer.frame()
+        seen = frame_omega(frame, scene, network)
+        base = [spec.seed, sorted(OBJECTS).index(spec.object), spec.trial]
+        ours = plan(
+            scene,
+            frame,
+            seen.omega,
+            rng=np.random.default_rng([*base, 1]),
+            budget=spec.budget,
+            config=spec.attempt,
+        )
+        theirs = plan_baseline(
+            scene, rng=np.random.default_rng([*base, 2]), budget=spec.budget, config=spec.attempt
+        )
+        result = TrialResult(
+            spec, frame, seen, point_on_target(frame, scene, seen.omega.point), ours, theirs
+        )
+        if spec.snapshot_dir is not None:
+            snapshot(result, renderer)
+        if spec.failure_dir is not None:
+            for res in (ours, theirs):
+                if res.method in spec.failure_methods and not (
+                    res.success and res.best is not None and res.best.strict
+                ):
+                    failure_snapshot(result, res, renderer)
+    finally:
+        renderer.close()
+    return result
+
+
+def trial_rows(spec: TrialSpec) -> list[Row]:
+    """`run_trial(spec).rows()`: what a worker process sends back."""
+    return run_trial(spec).rows()
