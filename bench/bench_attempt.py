@@ -22,28 +22,28 @@ from collections.abc import Iterator
 import numpy as np
 
 from gtd.objects import OBJECTS, YCB6
-from sim_check.experiment import _probs, placement, seed_kind
-from sim_check.grasp import planner as P
+from sim_check.grasp.attempt import AttemptConfig, execute, push_test, strict_test
 from sim_check.grasp.baseline import baseline_candidates
+from sim_check.grasp.geometry import Grasp
 from sim_check.grasp.hands import get_hand
-from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
-from sim_check.vision.analysis import visual_analysis
+from sim_check.grasp.ours import prior_pregrasp
+from sim_check.grasp.scene import TrialRenderer, TrialScene, trial_camera
+from sim_check.grasp.search import TableFilter, local_search_candidates
+from sim_check.spec import placement, seed_kind
+from sim_check.trial import frame_omega
 
 
-def ours_candidates(scene: TrialScene, f: P.TableFilter) -> Iterator[P.Grasp]:
-    """Our local-search candidates of the trial's Ω (oracle prior), as `plan_from_prior`."""
-    frame = start_frame(scene)
-    probs, thresholds = _probs(frame, scene, None)
-    om = visual_analysis(frame["image"], probs, count=1, mode="fast", thresholds=thresholds)[0][0]
-    x, y, w, h = om.roi
-    region = np.zeros(probs.shape[1:], dtype=bool)
-    mask = probs[om.grasp_index] >= 0.5
-    region[y : y + h, x : x + w] = mask[y : y + h, x : x + w]
-    base, pivot = P.prior_pregrasp(
-        scene, frame["depth"], om.point, om.grasp_type,
-        region=region, part=P.part_mask(mask, region), gap=f.gap,
-    )  # fmt: skip
-    return P.local_search_candidates(base, pivot, rng=np.random.default_rng(0))
+def ours_candidates(scene: TrialScene, f: TableFilter) -> Iterator[Grasp]:
+    """Our local-search candidates of the trial's Ω (oracle prior), as `sim_check.grasp.ours.plan`."""
+    renderer = TrialRenderer(scene)
+    try:
+        scene.reset()
+        frame = renderer.frame()
+    finally:
+        renderer.close()
+    omega = frame_omega(frame, scene, None).omega
+    base, pivot = prior_pregrasp(scene, frame.depth, omega, gap=f.gap)
+    return local_search_candidates(base, pivot, rng=np.random.default_rng(0))
 
 
 def main() -> None:
@@ -60,7 +60,7 @@ def main() -> None:
     for obj in args.objects.split(","):
         xy, yaw = placement(args.seed, obj, 0)
         scene = TrialScene(get_hand(args.hand), OBJECTS[obj], xy=xy, yaw=yaw, camera=trial_camera())
-        f = P.TableFilter(scene)
+        f = TableFilter(scene)
         theirs = (
             g for g in baseline_candidates(scene, np.random.default_rng([args.seed, 7])) if f(g)
         )
@@ -69,7 +69,7 @@ def main() -> None:
             out = {}
             for early in (False, True):
                 t0 = time.perf_counter()
-                r = P.execute(scene, g, config=P.AttemptConfig(early_exit=early), strict=False)
+                r = execute(scene, g, config=AttemptConfig(early_exit=early), strict=False)
                 seconds[early] += time.perf_counter() - t0
                 steps[early].update(r.phase_steps)
                 out[early] = r
@@ -77,9 +77,9 @@ def main() -> None:
             causes[out[True].cause] += 1
             differ += out[True].success != out[False].success
             if out[True].success:
-                P.execute(scene, g, strict=False)
-                now = P.push_test(scene)  # right after the hold, as before the kept state
-                later = P.strict_test(scene, out[True])
+                execute(scene, g, strict=False)
+                now = push_test(scene)  # right after the hold, as before the kept state
+                later = strict_test(scene, out[True])
                 strict_checked += 1
                 strict_differ += now[:3] != (later.strict, later.moved, later.turned)
     print(f"{args.hand}, seed {args.seed} ({seed_kind(args.seed)}), {attempts} attempts "

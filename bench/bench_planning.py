@@ -16,7 +16,10 @@ import argparse
 import time
 
 from gtd.objects import YCB6
-from sim_check.experiment import PUSH_K, TrialSpec, run_trial, seed_kind, summarise
+from sim_check.grasp.search import Budget
+from sim_check.report import summarise
+from sim_check.spec import TrialSpec, seed_kind
+from sim_check.trial import trial_rows
 
 
 def main() -> None:
@@ -33,9 +36,9 @@ def main() -> None:
     t0 = time.perf_counter()
     for obj in objects:
         for t in range(args.trials):
-            spec = TrialSpec(args.hand, obj, t, args.seed, True, None, args.max_attempts, None,
-                             n_feasible=args.n_feasible, push_k=PUSH_K)  # fmt: skip
-            rows += run_trial(spec)
+            budget = Budget(args.max_attempts, args.n_feasible)
+            spec = TrialSpec(args.hand, obj, t, args.seed, True, None, budget, None)
+            rows += trial_rows(spec)
     wall = time.perf_counter() - t0
     stats = {m: per["mean"] for m, per in summarise(rows, objects).items()}
     print(f"{args.hand}, {len(objects)} objects x {args.trials} trials, seed {args.seed} "

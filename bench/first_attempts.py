@@ -3,7 +3,7 @@
 For every (development) seed, trial and object it takes the first N candidates that pass the
 shared pre-filter, ours (the oracle prior's pre-grasp and local search, as `plan_from_prior`) and
 the baseline's (as `plan_baseline`), executes each once with the strict test, and counts the
-causes (`sim_check.grasp.planner.CAUSES`: held = lifted and passed the strict test, strict =
+causes (`sim_check.grasp.attempt.CAUSES`: held = lifted and passed the strict test, strict =
 lifted but failed it, slipped, no_contact). A search that holds on its first attempts needs few
 attempts, so this is the quick measure the Shadow pre-shapes were tuned with (seconds, not the
 half hour of a Table 2 run); tune on development seeds (0-9) only.
@@ -23,11 +23,12 @@ import numpy as np
 from bench_attempt import ours_candidates
 
 from gtd.objects import OBJECTS, YCB6
-from sim_check.experiment import placement, seed_kind
-from sim_check.grasp import planner as P
+from sim_check.grasp.attempt import execute
 from sim_check.grasp.baseline import baseline_candidates
 from sim_check.grasp.hands import get_hand
 from sim_check.grasp.scene import TrialScene, trial_camera
+from sim_check.grasp.search import TableFilter
+from sim_check.spec import placement, seed_kind
 
 Job = tuple[str, str, int, int, int]
 
@@ -37,7 +38,7 @@ def outcomes(job: Job) -> tuple[str, dict[str, Counter[str]]]:
     hand, obj, seed, trial, n = job
     xy, yaw = placement(seed, obj, trial)
     scene = TrialScene(get_hand(hand), OBJECTS[obj], xy=xy, yaw=yaw, camera=trial_camera())
-    f = P.TableFilter(scene)
+    f = TableFilter(scene)
     sources = {
         "ours": ours_candidates(scene, f),
         "baseline": baseline_candidates(scene, np.random.default_rng([seed, 7])),
@@ -45,7 +46,7 @@ def outcomes(job: Job) -> tuple[str, dict[str, Counter[str]]]:
     out = {}
     for method, candidates in sources.items():
         grasps = list(itertools.islice((g for g in candidates if f(g)), n))
-        out[method] = Counter(P.execute(scene, g, strict=True).cause for g in grasps)
+        out[method] = Counter(execute(scene, g, strict=True).cause for g in grasps)
     return obj, out
 
 

@@ -35,9 +35,9 @@ def main() -> int:
     import cv2
 
     from gtd.objects import OBJECTS, YCB6
-    from sim_check.experiment import placement
     from sim_check.grasp.hands import get_hand
     from sim_check.grasp.scene import TrialScene, oracle_masks, start_frame, trial_camera
+    from sim_check.spec import placement
     from sim_check.vision.analysis import analyze_image
     from sim_check.vision.saliency import saliency_map
     from sim_check.vision_check import oracle_omega

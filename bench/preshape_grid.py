@@ -4,7 +4,7 @@ upright cylinder, per open pose.
 For each open pose given (JSON: actuator name -> ctrl, replacing the grasp type's pre-shape ctrl),
 each palm offset above the top, each `shift` and `side` (where the top centre lands on the palm,
 metres along its x and y), it executes the grasp once per trial scene (development seeds) with the strict
-test and counts the causes (`sim_check.grasp.planner.CAUSES`). It answers "can this hand hold
+test and counts the causes (`sim_check.grasp.attempt.CAUSES`). It answers "can this hand hold
 this part from above at all, and with which open pose?" in a minute, before any planner change;
 tune on development seeds (0-9) only. With `--side` the grasps are side wraps of the object's
 first part, an upright cylinder: the palm comes horizontally from the camera's side towards its
@@ -30,10 +30,11 @@ import mujoco
 import numpy as np
 
 from gtd.objects import OBJECTS
-from sim_check.experiment import placement, seed_kind
-from sim_check.grasp import planner as P
+from sim_check.grasp.attempt import execute
+from sim_check.grasp.geometry import grasp_at, palm_frame
 from sim_check.grasp.hands import get_hand
 from sim_check.grasp.scene import TrialScene, trial_camera
+from sim_check.spec import placement, seed_kind
 
 Job = tuple[
     str, str, str, int, int, str, tuple[float, ...], tuple[float, ...], tuple[float, ...], bool
@@ -72,7 +73,7 @@ def side_frame(
     points = {
         h: base + np.array([0.0, 0.0, part.pos[2] + h]) - part.size[0] * approach for h in heights
     }
-    return points, P.palm_frame(approach, np.array([0.0, 0.0, 1.0]))
+    return points, palm_frame(approach, np.array([0.0, 0.0, 1.0]))
 
 
 def outcomes(job: Job) -> tuple[str, Counter[tuple[float, float, float, str]]]:
@@ -95,14 +96,14 @@ def outcomes(job: Job) -> tuple[str, Counter[tuple[float, float, float, str]]]:
         points, rot = side_frame(scene, sides)
     else:
         top = top_centre(scene)
-        rot = P.palm_frame(np.array([0.0, 0.0, -1.0]), np.array([np.cos(yaw), np.sin(yaw), 0.0]))
+        rot = palm_frame(np.array([0.0, 0.0, -1.0]), np.array([np.cos(yaw), np.sin(yaw), 0.0]))
     counts: Counter[tuple[float, float, float, str]] = Counter()
     for offset, shift, side in itertools.product(offsets, shifts, sides):
         if side_wrap:  # `side`: the height above the part's middle
-            grasp = P.grasp_at(gtype, points[side], rot, offset, shift)
+            grasp = grasp_at(gtype, points[side], rot, offset, shift)
         else:
-            grasp = P.grasp_at(gtype, top, rot, offset, shift, side)
-        counts[(offset, shift, side, P.execute(scene, grasp, strict=True).cause)] += 1
+            grasp = grasp_at(gtype, top, rot, offset, shift, side)
+        counts[(offset, shift, side, execute(scene, grasp, strict=True).cause)] += 1
     return pose or "(pre-shape as is)", counts
 
 

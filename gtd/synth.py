@@ -45,7 +45,15 @@ from gtd.labelme import labelme_from_masks
 from gtd.masks import overlay_masks
 from gtd.objects import HOUSEHOLD, OBJECTS, YCB6
 from gtd.offscreen import RenderError, gl_backend
-from gtd.shard import Shard, parse_shard
+from gtd.shard import (
+    Shard,
+    ShardRunner,
+    add_executor_arguments,
+    executor_options,
+    parse_shard,
+    run_shards,
+    shard_argv,
+)
 from gtd.sizes import size_type
 from gtd.synthetic_render import SyntheticRenderer
 from gtd.synthetic_scene import LAYOUTS, SceneConfig, intrinsics, scene_record
@@ -447,13 +455,40 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--preview", action="store_true", help="write ROOT/preview.png, a contact sheet")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    add_executor_arguments(p)
     return p
+
+
+def run_sharded(args: argparse.Namespace, argv: Sequence[str]) -> None:
+    """`--executor E --shards N`: the N shards rendered by engine E (each resumes what it has),
+    then the splits (and preview) of the union written here, as one process would.
+
+    Raises:
+        DatasetError: with --shard, or when a shard failed.
+    """
+    if not args.shard.whole:
+        raise DatasetError(args.out, "--executor/--shards run every shard: drop --shard")
+    count = args.shards or 1
+    runner = ShardRunner(main, tuple(shard_argv(argv)))
+    codes = run_shards(
+        runner,
+        count,
+        executor=args.executor or "local",
+        folder=args.out,
+        options=executor_options(args.executor_option),
+    )
+    failed = [f"{i}/{count}" for i, c in enumerate(codes) if c != 0]
+    if failed:
+        raise DatasetError(args.out, f"shards {failed} failed; rerun the command to resume")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of `gtd-synth`; returns the exit status."""
+    argv = list(sys.argv[1:] if argv is None else argv)
     args = build_parser().parse_args(argv)
     try:
+        if args.executor or args.shards:
+            run_sharded(args, argv)
         config = SceneConfig(
             height=args.size[0],
             width=args.size[1],

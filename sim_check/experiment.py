@@ -160,7 +160,6 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--shard",
-        type=parse_shard,
         metavar="I/N",
         help="run every N-th trial from the I-th (0-based) into --out/shards/",
     )
@@ -395,6 +394,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     from sim_check.grasp.hands import HandError
 
     try:
+        if args.shard is not None:
+            try:
+                args.shard = parse_shard(args.shard)
+            except argparse.ArgumentTypeError as e:
+                raise ExperimentError(f"--shard: {e}") from None
         if args.executor or args.shards:
             result = run_sharded(args, argv)
         elif args.merge:

@@ -64,4 +64,4 @@ def test_imports_follow_the_tree(path: Path) -> None:
 
 def test_the_rules_see_every_package() -> None:
     assert {module_name(p).split(".")[0] for p in SOURCES} == set(ALLOWED)
-    assert "sim_check.grasp.planner" in {module_name(p) for p in SOURCES}
+    assert {"sim_check.grasp.ours", "sim_check.trial"} <= {module_name(p) for p in SOURCES}

@@ -1,4 +1,4 @@
-"""Issue 14: cheaper attempts that keep their outcome, attempt causes, the strict test only where
+"""Cheaper attempts that keep their outcome, attempt causes, the strict test only where
 it decides something, clutter scenes, the household set and failure snapshots."""
 
 import csv
@@ -12,32 +12,22 @@ import pytest
 # test_experiment.py): importing models here keeps it ahead of the rendering tests
 import models  # noqa: F401
 from gtd.objects import HOUSEHOLD, OBJECTS, footprint_radius
-from sim_check.experiment import (
-    CLUTTER_SECTOR,
-    EXTRA_FIELDS,
-    FIELDS,
-    clutter,
-    main,
-    parse_pairs,
-    placement,
-    read_results,
-    summarise,
-    table2_markdown,
-)
-from sim_check.grasp.hands import get_hand
-from sim_check.grasp.planner import (
+from sim_check.experiment import main
+from sim_check.grasp.attempt import (
     CAUSES,
     AttemptConfig,
     AttemptResult,
     execute,
-    grasp_at,
-    palm_frame,
     push_test,
-    rank_held,
-    search,
     strict_test,
 )
+from sim_check.grasp.geometry import grasp_at, palm_frame
+from sim_check.grasp.hands import get_hand
 from sim_check.grasp.scene import TrialScene
+from sim_check.grasp.search import Budget, rank_held, search
+from sim_check.report import summarise, table2_markdown
+from sim_check.results import EXTRA_FIELDS, FIELDS, parse_pairs, read_results
+from sim_check.spec import CLUTTER_SECTOR, clutter, placement
 
 SOUP_R = 0.033
 
@@ -92,7 +82,7 @@ def test_search_pushes_every_held_grasp_and_executes_one_that_passed():
     scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
     cfg = AttemptConfig(push_s=0.2)
     grasps = [side_grasp(z) for z in (0.03, 0.05, 0.07)]
-    res = search(scene, iter(grasps), method="prior", n_feasible=3, config=cfg)
+    res = search(scene, iter(grasps), method="prior", budget=Budget(n_feasible=3), config=cfg)
     assert len(res.feasible) == 3 and res.first is res.tried[0]
     assert all(r.tested for r in res.feasible) and any(r is res.best for r in res.tried)
     passed = [r.strict for r in res.feasible]
@@ -105,9 +95,11 @@ def test_search_stops_at_the_first_held_grasp_that_passes_the_strict_test():
     scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
     cfg = AttemptConfig(push_s=0.2, push_k=0.5)
     grasps = [side_grasp(z) for z in (0.03, 0.05, 0.07)]
-    res = search(scene, iter(grasps), method="prior", n_feasible=3, config=cfg)
+    res = search(scene, iter(grasps), method="prior", budget=Budget(n_feasible=3), config=cfg)
     assert len(res.tried) == 1 and res.best is res.tried[0] and res.best.strict
-    res = search(scene, iter(grasps), method="prior", n_feasible=3, config=cfg, strict=False)
+    res = search(
+        scene, iter(grasps), method="prior", budget=Budget(n_feasible=3), config=cfg, strict=False
+    )
     assert len(res.tried) == len(res.feasible) == 3 and not any(r.tested for r in res.tried)
 
 

@@ -15,15 +15,11 @@ from gtd.taxonomy import GRASP_TYPES
 
 # torchvision (and triton with it) must load before any Mesa EGL context exists
 from models import build_model, save_checkpoint
-from sim_check.experiment import (
-    EXTRA_FIELDS,
-    FIELDS,
-    TrialSpec,
-    main,
-    placement,
-    read_results,
-    run_trial,
-)
+from sim_check.experiment import main
+from sim_check.grasp.search import Budget
+from sim_check.results import EXTRA_FIELDS, FIELDS, read_results
+from sim_check.spec import TrialSpec, placement
+from sim_check.trial import trial_rows
 from sim_check.vision_check import VISION_FIELDS, compare_frame, vision_summary
 
 
@@ -174,11 +170,13 @@ def test_vision_only_cli(
 
 
 def test_results_record_the_oracles_grasp_type(tiny_checkpoint: Path, tmp_path: Path) -> None:
-    spec = TrialSpec("gripper", "apple", 0, 0, False, str(tiny_checkpoint), 1, None, 160, 120)
-    rows = run_trial(spec)
+    spec = TrialSpec(
+        "gripper", "apple", 0, 0, False, str(tiny_checkpoint), Budget(1), None, 160, 120
+    )
+    rows = trial_rows(spec)
     assert set(rows[0]) == set(FIELDS) | set(EXTRA_FIELDS)
     assert rows[0]["oracle_grasp_type"] in GRASP_TYPES and rows[1]["oracle_grasp_type"] == ""
-    oracle = run_trial(TrialSpec("gripper", "apple", 0, 0, True, None, 1, None, 160, 120))
+    oracle = trial_rows(TrialSpec("gripper", "apple", 0, 0, True, None, Budget(1), None, 160, 120))
     assert oracle[0]["oracle_grasp_type"] == oracle[0]["grasp_type"]
     assert rows[0]["oracle_grasp_type"] == oracle[0]["grasp_type"]  # the same frame and ROI
     # a results.csv written before the column existed still resumes

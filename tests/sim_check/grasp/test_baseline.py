@@ -7,10 +7,11 @@ import numpy as np
 import pytest
 
 from gtd.objects import OBJECTS
+from sim_check.grasp.attempt import AttemptConfig, execute, table_clearance
 from sim_check.grasp.baseline import OFFSET, baseline_candidates, plan_baseline, sample_surface
 from sim_check.grasp.hands import get_hand
-from sim_check.grasp.planner import AttemptConfig, execute, table_clearance
 from sim_check.grasp.scene import TrialScene
+from sim_check.grasp.search import Budget
 
 
 def _on_soup_can(point, centre_xy=(0.0, 0.0)):
@@ -79,7 +80,7 @@ def test_the_baseline_skips_palm_into_table_poses_without_counting_them():
     """On the flat tuna can many random normals put the palm into the table: those are checked
     and skipped, not attempted, and the budget counts attempts only."""
     scene = TrialScene(get_hand("gripper"), OBJECTS["tuna_fish_can"])
-    res = plan_baseline(scene, rng=np.random.default_rng(0), max_attempts=3, n_feasible=1)
+    res = plan_baseline(scene, rng=np.random.default_rng(0), budget=Budget(3))
     assert 1 <= len(res.tried) <= 3
     assert res.rejected > 0 and res.checks == len(res.tried) + res.rejected
     assert all(table_clearance(scene, r.grasp) >= 0.005 for r in res.tried)

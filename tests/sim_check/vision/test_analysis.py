@@ -216,3 +216,34 @@ def test_overlay_figure() -> None:
     assert (only[22:, :160] == (255, 255, 0)).all(axis=2).any()
     with pytest.raises(ValueError, match="saliency is"):
         overlay_figure(image, sal[:10])
+
+
+def test_part_mask_grows_a_roi_clipped_region_to_its_whole_components_only():
+    mask = np.zeros((8, 12), dtype=bool)
+    mask[1:4, 1:6] = True  # the part the ROI cuts
+    mask[5:7, 8:11] = True  # another part, untouched by the region
+    region = np.zeros_like(mask)
+    region[3, 4:6] = True
+    before = region.copy()
+    part = analysis.part_mask(mask, region)
+    assert part[1:4, 1:6].all() and not part[5:7, 8:11].any()
+    assert part.sum() == 15 and np.array_equal(region, before)
+    assert not analysis.part_mask(mask, np.zeros_like(mask)).any()
+
+
+def test_omegas_region_follows_the_rule_its_point_was_clustered_by():
+    """A weak map (max 0.3 under a 0.5 threshold) counts where it is >= half its ROI maximum:
+    the region Ω hands the planner holds p, and the part runs on past the ROI's edge."""
+    probs = np.zeros((6, 20, 30), dtype=np.float32)
+    probs[2, 5:15, 4:26] = 0.3  # one bar, cut by the ROI at column 15
+    probs[2, 0, 0] = 0.1  # below half the ROI's maximum: not high
+    omega = analysis.analyse_roi(probs, (0, 0, 15, 20), thresholds=0.5)
+    assert omega.grasp_type == GRASP_TYPES[2] and omega.point_source == "mean_shift"
+    assert omega.region is not None and omega.part is not None
+    x, y = omega.point
+    assert omega.region[y, x]
+    assert omega.region.sum() == 10 * 11 and not omega.region[:, 15:].any()
+    assert omega.part.sum() == 10 * 22 and not omega.part[0, 0]
+    empty = analysis.analyse_roi(np.zeros_like(probs), (0, 0, 15, 20))
+    assert empty.point_source == "roi_centre"
+    assert empty.region is not None and not empty.region.any() and not empty.part.any()

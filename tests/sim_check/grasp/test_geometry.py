@@ -1,0 +1,57 @@
+"""Grasp geometry: palm frames, perturbations about a pivot, the closing spot, the middle move."""
+
+import math
+
+import numpy as np
+import pytest
+
+from sim_check.grasp.baseline import OFFSET
+from sim_check.grasp.geometry import (
+    grasp_at,
+    palm_frame,
+    palm_offsets,
+    perturb,
+    rotation_about,
+)
+from tests.sim_check.grasp.grasps import SOUP_R, side_grasp
+
+
+def test_palm_frame_is_a_rotation_with_z_along_the_approach_and_y_down():
+    rot = palm_frame(np.array([1.0, 1.0, 0.0]), np.array([0.0, 0.2, 1.0]))
+    assert np.allclose(rot.T @ rot, np.eye(3), atol=1e-12) and np.linalg.det(rot) == pytest.approx(
+        1.0
+    )
+    assert np.allclose(rot[:, 2], np.array([1.0, 1.0, 0.0]) / math.sqrt(2))
+    assert rot[2, 1] < 0
+    # an axis parallel to the approach falls back to world z
+    assert np.isfinite(palm_frame(np.array([0.0, 0.0, -1.0]), np.array([0.0, 0.0, 1.0]))).all()
+
+
+def test_perturb_pivots_about_the_surface_point():
+    g = side_grasp("gripper")
+    pivot = np.array([SOUP_R, 0.0, 0.05])
+    same = perturb(g, pivot, d=0.0, alpha=0.0, beta=0.0, gamma=0.0)
+    assert np.allclose(same.position, g.position) and np.allclose(same.rotation, g.rotation)
+    turned = perturb(g, pivot, d=0.01, alpha=0.2, beta=-0.1, gamma=1.0)
+    # still facing the pivot, 1 cm further away
+    to_pivot = pivot - turned.position
+    assert np.allclose(to_pivot / np.linalg.norm(to_pivot), turned.rotation[:, 2])
+    assert np.linalg.norm(to_pivot) == pytest.approx(np.linalg.norm(pivot - g.position) + 0.01)
+    assert np.allclose(rotation_about(2, 0.3) @ rotation_about(2, -0.3), np.eye(3))
+
+
+def test_a_preshape_side_moves_the_palm_along_its_y_and_the_search_keeps_it():
+    rot = palm_frame(np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
+    pivot = np.array([SOUP_R, 0.0, 0.05])
+    plain = grasp_at("large_wrap", pivot, rot, 0.01, 0.05)
+    beside = grasp_at("large_wrap", pivot, rot, 0.01, 0.05, -0.02)
+    # the closing spot (shift along x, side along y from the palm centre) faces the pivot
+    np.testing.assert_allclose(beside.position - plain.position, 0.02 * rot[:, 1])
+    spot = beside.position + 0.05 * rot[:, 0] - 0.02 * rot[:, 1] + 0.01 * rot[:, 2]
+    np.testing.assert_allclose(spot, pivot, atol=1e-12)
+    turned = perturb(beside, pivot, d=0.0, alpha=0.0, beta=0.0, gamma=math.pi)
+    r = turned.rotation
+    spot = turned.position + 0.05 * r[:, 0] - 0.02 * r[:, 1] + 0.01 * r[:, 2]
+    np.testing.assert_allclose(spot, pivot, atol=1e-12)
+    # the baseline's grasps have none
+    assert palm_offsets(grasp_at("power", pivot, rot, OFFSET), pivot)[2] == 0.0

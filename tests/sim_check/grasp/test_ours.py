@@ -1,0 +1,152 @@
+"""Our pre-grasp: the pre-shape flags (along_x, top_down, middle, slide), p' from rendered depth,
+the tilt that clears the table, plan from Ω."""
+
+import math
+
+import numpy as np
+import pytest
+
+from gtd.objects import OBJECTS
+from sim_check.grasp.attempt import table_clearance
+from sim_check.grasp.geometry import grasp_at, middle_move, palm_frame, region_axis
+from sim_check.grasp.hands import PreShape, get_hand
+from sim_check.grasp.ours import clear_pregrasp, pregrasp
+from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
+from sim_check.vision.analysis import part_mask
+from tests.sim_check.grasp.grasps import HAS_SHADOW, SOUP_R
+
+
+def shape(offset: float, **flags: bool) -> PreShape:
+    """A pre-shape with only the geometry `pregrasp` reads."""
+    return PreShape(fingers=(), ctrl=(), offset=offset, **flags)
+
+
+def test_along_x_lays_the_lying_banana_along_the_palms_x_otherwise_along_its_y():
+    camera = trial_camera(width=320, height=240)
+    scene = TrialScene(get_hand("gripper"), OBJECTS["banana"], yaw=0.6, camera=camera)
+    frame = start_frame(scene)
+    body = np.isin(frame["geom"], scene.object_geoms)
+    ys, xs = np.nonzero(body)
+    centre = (int(np.median(xs)), int(np.median(ys)))
+    axis = region_axis(frame["depth"], body, camera)
+    assert axis is not None and abs(axis[2]) < 0.3  # the banana lies on the table
+    for along_x, column in ((True, 0), (False, 1)):
+        grasp, _ = pregrasp(
+            frame["depth"], centre, "small_wrap", camera, shape(0.01, along_x=along_x), region=body
+        )
+        assert abs(grasp.rotation[:, column] @ axis) > 0.9
+
+
+@pytest.mark.parametrize(
+    ("hand", "along"), [("shadow", False), ("barrett", True), ("gripper", False)]
+)
+def test_small_wraps_lie_along_the_fingers_only_where_a_thumb_presses_them_on(hand, along):
+    """The gripper's jaws close along the palm's x: a thin part must lie across them (y); the
+    Shadow hand takes it from above between thumb and fingers, across x as well."""
+    if hand == "shadow" and not HAS_SHADOW:
+        pytest.skip("needs gymnasium-robotics")
+    assert get_hand(hand).preshape("small_wrap").along_x is along
+    assert not any(get_hand(hand).preshape(t).along_x for t in ("large_wrap", "power"))
+
+
+@pytest.mark.parametrize("hand", ["shadow", "barrett", "gripper"])
+def test_every_hand_takes_a_precision_grasp_from_above_and_wraps_along_the_normal(hand):
+    if hand == "shadow" and not HAS_SHADOW:
+        pytest.skip("needs gymnasium-robotics")
+    assert get_hand(hand).preshape("precision").top_down
+    assert not any(get_hand(hand).preshape(t).top_down for t in ("large_wrap", "power"))
+
+
+def test_a_top_down_pregrasp_faces_down_onto_the_parts_top_not_the_rim_normal():
+    """Ω's point on the tuna can's front rim has a depth normal halfway between lid and side;
+    `top_down` faces the palm straight down at the centre of the part's top instead."""
+    camera = trial_camera(width=320, height=240)
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tuna_fish_can"], camera=camera)
+    frame = start_frame(scene)
+    can = np.isin(frame["geom"], scene.object_geoms)
+    ys, xs = np.nonzero(can)
+    rim = (int(np.median(xs)), int(ys.max()) - 3)  # on the side, just below the front rim
+    band = can & (np.arange(can.shape[0])[:, None] > ys.max() - 8)  # what a small ROI keeps
+    tilted, _ = pregrasp(frame["depth"], rim, "precision", camera, shape(0.05), region=band)
+    assert tilted.rotation[2, 2] > -0.95  # the normal at the rim is far from vertical
+    grasp, top = pregrasp(
+        frame["depth"], rim, "precision", camera, shape(0.05, top_down=True),
+        region=band, part=part_mask(can, band),
+    )  # fmt: skip
+    assert grasp.rotation[:, 2] == pytest.approx([0.0, 0.0, -1.0])
+    assert np.hypot(top[0], top[1]) < 0.01 and top[2] == pytest.approx(0.033, abs=0.003)
+    assert grasp.position[2] == pytest.approx(top[2] + 0.05)
+
+
+def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
+    camera = trial_camera(width=320, height=240)
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
+    frame = start_frame(scene)
+    body = frame["geom"] == scene.object_geoms[0]
+    ys, xs = np.nonzero(body)
+    centre = (int(np.median(xs)), int(np.median(ys)))
+    grasp, point = pregrasp(frame["depth"], centre, "large_wrap", camera, shape(0.01), region=body)
+    # p' lies on the mantle, the normal is horizontal and the palm axis vertical (the can's axis)
+    assert math.hypot(point[0], point[1]) == pytest.approx(SOUP_R, abs=0.003)
+    assert abs(grasp.rotation[2, 2]) < 0.1
+    assert abs(grasp.rotation[2, 1]) > 0.95
+    assert np.linalg.norm(grasp.position - point) == pytest.approx(0.01)
+
+
+def test_a_middle_wrap_moves_p_to_the_parts_middle():
+    """Ω's point near the soup can's top: `middle` puts the palm at the middle of the can, and
+    the move goes along the part's axis to the middle of its extent from wherever the point is."""
+    camera = trial_camera(width=320, height=240)
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
+    frame = start_frame(scene)
+    body = frame["geom"] == scene.object_geoms[0]
+    # on the mantle facing the camera (at +x), 8.5 cm up the 10.1 cm can
+    high = tuple(float(v) for v in camera.project(np.array([[SOUP_R, 0.0, 0.085]]))[0])
+    _, near_top = pregrasp(frame["depth"], high, "large_wrap", camera, shape(0.0), region=body)
+    grasp, middle = pregrasp(
+        frame["depth"], high, "large_wrap", camera, shape(0.0, middle=True), region=body, part=body
+    )
+    assert near_top[2] > 0.07 and middle[2] == pytest.approx(0.101 / 2, abs=0.006)
+    assert grasp.position == pytest.approx(middle)
+    axis = np.array([0.0, 0.0, -1.0])
+    rod = np.stack([np.zeros(50), np.zeros(50), np.linspace(0.0, 0.25, 50)], axis=1)
+    for z in (0.23, 0.125, 0.02):
+        step = middle_move(rod, np.array([0.0, 0.0, z]), axis)
+        assert step == pytest.approx([0.0, 0.0, 0.125 - z], abs=1e-9)
+    assert not middle_move(None, np.zeros(3), axis).any()
+
+
+def test_clear_pregrasp_slides_a_wrap_up_before_it_tilts():
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    rot = palm_frame(np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
+    pivot = np.array([SOUP_R, 0.0, 0.05])
+    low = grasp_at("large_wrap", pivot, rot, 0.03)
+
+    def gap(g):
+        return g.position[2] - 0.062  # clear from 6.7 cm up (clearance 5 mm)
+
+    slid, aim = clear_pregrasp(scene, low, pivot, gap=gap, slide=0.043)
+    assert slid.rotation == pytest.approx(rot) and slid.position[2] == pytest.approx(0.07)
+    assert aim == pytest.approx(pivot + np.array([0.0, 0.0, 0.02]))
+    tilted, _ = clear_pregrasp(scene, low, pivot, gap=gap, slide=0.01)  # too little to slide
+    assert tilted.rotation[2, 2] < -0.2  # tilted towards top-down instead
+
+
+def test_a_side_pregrasp_on_a_low_can_is_tilted_until_the_palm_clears_the_table():
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tuna_fish_can"])
+    point = np.array([0.0425, 0.0, 0.0165])  # the mantle of the 33 mm high can, from +x
+    side = grasp_at("precision", point, palm_frame(np.array([-1.0, 0.0, 0.0])), 0.03)
+    assert table_clearance(scene, side) < 0.0  # the palm would be in the table
+    top = np.array([0.0, 0.0, 0.033])
+    grasp, pivot = clear_pregrasp(scene, side, point, top=top)
+    assert table_clearance(scene, grasp) >= 0.005
+    assert grasp.rotation[2, 2] < -0.2  # approaching from higher up now
+    assert np.allclose(pivot, top)  # aimed at the lid
+    to_pivot = pivot - grasp.position
+    assert np.allclose(to_pivot / np.linalg.norm(to_pivot), grasp.rotation[:, 2])
+    # a clear pre-grasp is kept as it is
+    high = grasp_at(
+        "precision", np.array([0.0, 0.0, 0.033]), palm_frame(np.array([0, 0, -1.0])), 0.03
+    )
+    same, _ = clear_pregrasp(scene, high, np.array([0.0, 0.0, 0.033]))
+    assert np.allclose(same.position, high.position) and np.allclose(same.rotation, high.rotation)

@@ -1,0 +1,81 @@
+"""One trial: both methods share scene, budget and pre-filter; a checkpoint gives the prior through
+the network; Ω's region is the analysis's."""
+
+import numpy as np
+
+import sim_check.grasp.baseline as baseline
+import sim_check.grasp.ours as ours
+import sim_check.vision.analysis as analysis
+
+# torchvision (and triton with it) must load before any Mesa EGL context exists, or it crashes:
+# importing it here, at collection, keeps it ahead of the rendering tests
+from models import build_model, save_checkpoint
+from sim_check.grasp.search import Budget, TableFilter
+from sim_check.results import EXTRA_FIELDS, FIELDS
+from sim_check.spec import TrialSpec
+from sim_check.trial import run_trial
+
+
+def test_baseline_and_ours_share_the_scene_budget_prefilter_and_ranking(monkeypatch):
+    calls = []
+    real = ours.search
+
+    def spy(scene, candidates, **kw):
+        f = kw["prefilter"]
+        calls.append(
+            (
+                kw["method"],
+                id(scene),
+                scene.state_key(),
+                kw["budget"],
+                kw["config"],
+                type(f),
+                f.clearance,
+            )
+        )
+        return real(scene, candidates, **kw)
+
+    monkeypatch.setattr(ours, "search", spy)
+    monkeypatch.setattr(baseline, "search", spy)
+    spec = TrialSpec("gripper", "tomato_soup_can", 0, 3, True, None, Budget(2, 2), None, 320, 240)
+    result = run_trial(spec)
+    rows = result.rows()
+    assert [c[0] for c in calls] == ["prior", "baseline"]
+    assert calls[0][1:] == calls[1][1:]
+    assert calls[0][3] == Budget(2, 2) and calls[0][5] is TableFilter
+    # p lies in the region the planner read, which lies in the part
+    omega = result.perception.omega
+    assert omega.region[omega.point[1], omega.point[0]] and not (omega.region & ~omega.part).any()
+    assert [r["method"] for r in rows] == ["prior", "baseline"]
+    for r in rows:
+        assert set(r) == set(FIELDS) | set(EXTRA_FIELDS)
+        assert 1 <= int(r["attempts"]) <= 2 and r["success"] in (0, 1)
+        assert r["attempts_total"] <= 2 and r["feasible"] <= 2
+        assert r["success_strict"] <= r["success"]
+    assert rows[0]["grasp_type"] == "large_wrap"  # the can's mantle dominates the oracle ROI
+
+
+def test_a_checkpoint_gives_the_prior_through_the_network(tmp_path, monkeypatch):
+    model = build_model("lraspp_mobilenet_v3", num_classes=6)
+    path = tmp_path / "tiny.pt"
+    save_checkpoint(
+        path, model=model, model_name="lraspp_mobilenet_v3", model_kwargs={"num_classes": 6}
+    )
+    seen = []
+    real = analysis.visual_analysis
+
+    def spy(image, probs, **kw):
+        result = real(image, probs, **kw)
+        seen.append((probs, kw.get("thresholds"), result[0][0]))
+        return result
+
+    monkeypatch.setattr(analysis, "visual_analysis", spy)
+    spec = TrialSpec("gripper", "apple", 0, 0, False, str(path), Budget(1), None, 160, 120)
+    rows = run_trial(spec).rows()
+    ((probs, thresholds, omega),) = seen
+    # the network's soft maps, not the oracle's 0/1 masks, with the checkpoint's thresholds
+    assert probs.shape == (6, 120, 160) and thresholds is not None
+    assert not np.isin(probs, (0.0, 1.0)).all()
+    assert rows[0]["grasp_type"] == omega.grasp_type
+    assert (rows[0]["point_x"], rows[0]["point_y"]) == tuple(omega.point)
+    assert rows[0]["vision_seconds"] > 0
