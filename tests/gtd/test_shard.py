@@ -90,3 +90,13 @@ def test_ray_shards_merge_to_one_process(tmp_path):
 def test_a_missing_engine_is_named(tmp_path, capsys):
     assert main(["--out", str(tmp_path / "ds"), *ARGS, "--executor", "ray"]) == 2
     assert "pip install ray" in capsys.readouterr().err
+
+
+@pytest.mark.skipif(not HAS_SUBMITIT, reason="needs submitit (pip install submitit)")
+def test_a_preempted_submitit_shard_is_requeued_as_the_same_shard():
+    import pickle
+
+    runner = ShardRunner(main, ("--n", "3"))
+    again = runner.checkpoint("1/2")  # what submitit calls on preemption or timeout
+    assert again.function is runner and again.args == ("1/2",)
+    assert pickle.loads(pickle.dumps(runner)) == runner  # shipped by name
