@@ -15,9 +15,9 @@ parked out of the way), never on the state a previous attempt left.
 
 It shares `sim_check.grasp.search.search`, `execute` and the kinematic pre-filter (`TableFilter`: a pose
 whose palm would touch the table is skipped without an attempt) with ours: the same scene, attempt,
-budget and counting rule. What it does not get is ours' palm `shift` (the Shadow pre-shapes' 5 cm
-towards the fingers): that is part of our method, the baseline's palm contact point faces the
-surface point as Veres et al. place it.
+budget and counting rule. It also gets the same hand calibration: the palm spot its power pre-shape
+closes on (`PreShape.shift` and `side`, the Shadow hand's upper palm 5 cm towards the fingers from
+the palm contact point) faces the sampled surface point, as ours faces p' with it.
 """
 
 from __future__ import annotations
@@ -71,18 +71,20 @@ def sample_surface(
 
 
 def baseline_candidates(scene: TrialScene, rng: np.random.Generator) -> Iterator[Grasp]:
-    """Random-normal grasps, forever: power pre-shape, palm along the normal at 0.07 m +- jitter.
+    """Random-normal grasps, forever: power pre-shape, palm along the normal at 0.07 m +- jitter,
+    the pre-shape's closing spot facing the point (the hand's calibration, as ours).
 
     Args:
         scene: the scene; it is reset before every sample, so each candidate comes from the settled
             start whatever the attempts in between did to the scene.
         rng: random generator.
     """
+    pre = scene.hand.preshape("power")
     while True:
         scene.reset()
         point, normal = sample_surface(scene, rng)
         rot = palm_frame(-normal)
-        base = grasp_at("power", point, rot, OFFSET, guarded=True)
+        base = grasp_at("power", point, rot, OFFSET, pre.shift, pre.side, guarded=True)
         yield perturb(
             base,
             point,

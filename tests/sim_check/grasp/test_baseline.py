@@ -1,6 +1,8 @@
 """Baseline: surface samples on the object, every candidate from the freshly reset scene, the shared
 pre-filter and counting rule."""
 
+import dataclasses
+import itertools
 import math
 
 import numpy as np
@@ -84,3 +86,21 @@ def test_the_baseline_skips_palm_into_table_poses_without_counting_them():
     assert 1 <= len(res.tried) <= 3
     assert res.rejected > 0 and res.checks == len(res.tried) + res.rejected
     assert all(table_clearance(scene, r.grasp) >= 0.005 for r in res.tried)
+
+
+def test_the_baseline_faces_the_point_with_the_spot_its_power_preshape_closes_on():
+    """The hand's calibration, as ours: the closing spot `shift` along the palm's x (and `side`
+    along its y) from the palm contact point faces the sampled surface point, where the palm
+    contact point of a hand without a shift goes."""
+    gripper = get_hand("gripper")
+    power = dataclasses.replace(gripper.preshape("power"), shift=0.05, side=-0.01)
+    hand = dataclasses.replace(gripper, preshapes={**gripper.preshapes, "power": power})
+    can = OBJECTS["tomato_soup_can"]
+    shifted = baseline_candidates(TrialScene(hand, can), np.random.default_rng(1))
+    plain = baseline_candidates(TrialScene(gripper, can), np.random.default_rng(1))
+    for g, ref in itertools.islice(zip(shifted, plain, strict=True), 6):
+        spot = g.target + 0.05 * g.rotation[:, 0] - 0.01 * g.rotation[:, 1]
+        assert _on_soup_can(ref.target)  # the sampled point
+        np.testing.assert_allclose(spot, ref.target, atol=1e-12)
+        np.testing.assert_allclose(g.rotation, ref.rotation, atol=1e-12)
+        assert np.linalg.norm(g.target - ref.target) == pytest.approx(math.hypot(0.05, 0.01))
