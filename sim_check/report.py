@@ -64,6 +64,8 @@ def summarise(rows: Sequence[Row], objects: Sequence[str]) -> dict[str, dict[str
         attempt_causes: attempts per cause (`sim_check.grasp.attempt.CAUSES`), over all the trials.
         roi_on_target: fraction of the trials whose Ω grasp point lies on the intended object
             (ours; NaN for the baseline, which knows the object).
+        success_dgb, success_dgb_ci95: the executed grasp passed DexGraspBench's published test
+            (`sim_check.grasp.attempt.dgb_test`); only where every row has the column.
 
     Returns:
         {method: {object or "mean": {key: value}}}.
@@ -100,6 +102,10 @@ def summarise(rows: Sequence[Row], objects: Sequence[str]) -> dict[str, dict[str
                 "roi_on_target": _mean([float(v) for v in _ints(sel, "roi_on_target")]),
             }
             per[obj]["causes"].pop("", None)
+            dgb = _ints(sel, "success_dgb")
+            if len(dgb) == n:  # rows written before the column have none
+                per[obj]["success_dgb"] = sum(dgb) / n
+                per[obj]["success_dgb_ci95"] = list(wilson(sum(dgb), n))
         out[method] = per
     return out
 
@@ -163,6 +169,14 @@ def table2_markdown(
             f"{attempts('baseline', obj)} | {_num(get('prior', obj).get('seconds'))} | "
             f"{_num(get('baseline', obj).get('seconds'))} |"
         )
+    if "success_dgb" in get("prior", "mean") and "success_dgb" in get("baseline", "mean"):
+        lines += [
+            "",
+            "DexGraspBench's test (the comparison with the literature: from the held state, each "
+            "of 6 directions pushed with 10 m/s^2 x the mass for 2 s; passed if every direction "
+            f"moves < 5 cm and turns < 15 deg): ours {rate('prior', 'mean', 'success_dgb')}, "
+            f"baseline {rate('baseline', 'mean', 'success_dgb')}.",
+        ]
     lines += [
         "",
         "| Method | Trials with a held grasp | Executed grasp is not the first held one | "

@@ -49,7 +49,14 @@ FIELDS = (
 OPTIONAL_FIELDS = ("oracle_grasp_type",)
 """Columns that older results.csv files lack (read back as empty)."""
 
-EXTRA_FIELDS = ("cause", "causes", "roi_on_target", "phase_steps", "seconds_first")
+EXTRA_FIELDS = (
+    "cause",
+    "causes",
+    "roi_on_target",
+    "phase_steps",
+    "seconds_first",
+    "success_dgb",
+)
 """Columns added later, optional when reading (older folders resume without them):
 `cause` of the trial (`sim_check.grasp.attempt.CAUSES`: the executed grasp's, or for a trial
 without a held grasp the best attempt's), `causes` (every attempt's cause, `name=count;...`),
@@ -57,7 +64,8 @@ without a held grasp the best attempt's), `causes` (every attempt's cause, `name
 `phase_steps` (simulation steps per attempt phase summed over the trial, `name=steps;...`) and
 `seconds_first` (planning seconds until the first feasible grasp, vision apart, see
 `vision_seconds`: what a search that stops there, `--n-feasible 1`, would take; blank when none
-was found)."""
+was found) and `success_dgb` (the executed grasp passed DexGraspBench's published test,
+`sim_check.grasp.attempt.dgb_test`, beside `success_strict`)."""
 
 
 Row = dict[str, Any]

@@ -14,7 +14,8 @@ import functools
 import math
 import time
 from collections import Counter
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -97,6 +98,8 @@ class TrialResult:
         on_target: Ω's grasp point lies on the intended object.
         ours: our plan (method "prior").
         baseline: the baseline's plan.
+        dgb: method -> its executed grasp passed DexGraspBench's test
+            (`sim_check.grasp.attempt.dgb_test`; False without a held grasp).
     """
 
     spec: TrialSpec
@@ -105,6 +108,7 @@ class TrialResult:
     on_target: bool
     ours: PlanResult
     baseline: PlanResult
+    dgb: Mapping[str, bool] = field(default_factory=dict)
 
     def rows(self) -> list[Row]:
         """The two `results.csv` rows (prior, baseline) with the `FIELDS` and `EXTRA_FIELDS`."""
@@ -146,6 +150,7 @@ class TrialResult:
                     "seconds_first": ""
                     if math.isnan(res.seconds_first)
                     else round(res.seconds_first, 4),
+                    "success_dgb": int(self.dgb.get(res.method, False)),
                 }
             )
         return rows
@@ -182,6 +187,7 @@ def run_trial(spec: TrialSpec) -> TrialResult:
     saliency ROI picks one of them (`on_target` says whether Ω's point is on the target) and an
     attempt succeeds only if the target alone is lifted and held.
     """
+    from sim_check.grasp.attempt import dgb_test
     from sim_check.grasp.baseline import plan_baseline
     from sim_check.grasp.ours import plan
     from sim_check.grasp.scene import TrialRenderer
@@ -207,8 +213,10 @@ def run_trial(spec: TrialSpec) -> TrialResult:
         theirs = plan_baseline(
             scene, rng=np.random.default_rng([*base, 2]), budget=spec.budget, config=spec.attempt
         )
+        # after both searches: the test moves the scene, and every attempt starts from a reset
+        dgb = {r.method: r.best is not None and dgb_test(scene, r.best)[0] for r in (ours, theirs)}
         result = TrialResult(
-            spec, frame, seen, point_on_target(frame, scene, seen.omega.point), ours, theirs
+            spec, frame, seen, point_on_target(frame, scene, seen.omega.point), ours, theirs, dgb
         )
         if spec.snapshot_dir is not None:
             snapshot(result, renderer)

@@ -441,22 +441,52 @@ def push_test(
         (held, largest displacement (m), largest rotation (radians), simulation steps used).
     """
     cfg = config or AttemptConfig()
+    m = scene.model
+    weight = float(m.body_subtreemass[scene.object_body]) * float(np.linalg.norm(m.opt.gravity))
+    return _push(
+        scene,
+        cfg.push_k * weight,
+        max(1, int(cfg.push_s / m.opt.timestep)),
+        move=cfg.push_move,
+        turn=cfg.push_turn,
+    )
+
+
+def _push(
+    scene: TrialScene,
+    force: float,
+    n: int,
+    *,
+    move: float,
+    turn: float,
+    restart: Callable[[], None] | None = None,
+) -> tuple[bool, float, float, int]:
+    """Push the held object with `force` (N) along each of `PUSH_DIRECTIONS`, `n` steps each,
+    one after the other, or each from the state `restart` restores; held while it stays within
+    `move` (m) of its pose in the palm's frame at the start (of each direction, with `restart`)
+    and turns less than `turn` (radians), checked every 10 steps and at the end. Stops at the
+    first violation and takes the force off.
+
+    Returns:
+        (held, largest displacement (m), largest rotation (radians), simulation steps used).
+    """
     m, d = scene.model, scene.data
     body = scene.object_body
-    weight = float(m.body_subtreemass[body]) * float(np.linalg.norm(m.opt.gravity))
 
     def relative() -> tuple[np.ndarray, np.ndarray]:
         p, r = scene.palm_pose()
         return r.T @ (d.xpos[body] - p), r.T @ d.xmat[body].reshape(3, 3)
 
     pos0, rot0 = relative()
-    n = max(1, int(cfg.push_s / m.opt.timestep))
     moved = turned = 0.0
     steps = 0
     held = True
     try:
         for direction in PUSH_DIRECTIONS:
-            d.xfrc_applied[body, :3] = cfg.push_k * weight * np.asarray(direction, dtype=np.float64)
+            if restart is not None:
+                restart()
+                pos0, rot0 = relative()
+            d.xfrc_applied[body, :3] = force * np.asarray(direction, dtype=np.float64)
             for i in range(n):
                 mujoco.mj_step(m, d)
                 steps += 1
@@ -466,7 +496,7 @@ def push_test(
                 moved = max(moved, float(np.linalg.norm(pos - pos0)))
                 cos = (np.trace(rot0.T @ rot) - 1) / 2
                 turned = max(turned, math.acos(float(np.clip(cos, -1.0, 1.0))))
-                if moved >= cfg.push_move or turned >= cfg.push_turn:
+                if moved >= move or turned >= turn:
                     held = False
                     break
             if not held:
@@ -474,6 +504,51 @@ def push_test(
     finally:
         d.xfrc_applied[body] = 0.0
     return held, moved, turned, steps
+
+
+DGB_ACCELERATION = 10.0
+"""DexGraspBench's test: the push is this many m/s^2 times the object's mass (1 g)."""
+DGB_SECONDS = 2.0
+"""DexGraspBench's test: seconds each direction's push is held."""
+DGB_MOVE = 0.05
+"""DexGraspBench's test: the object must move less than this (m) in every direction."""
+DGB_TURN = math.radians(15)
+"""DexGraspBench's test: and turn less than this (radians)."""
+
+
+def dgb_test(scene: TrialScene, result: AttemptResult) -> tuple[bool, float, float]:
+    """DexGraspBench's published success test, on a held attempt, beside our stricter one.
+
+    From the held state at the end of the lift (`AttemptResult.state`, restored for every
+    direction: each push starts from that reset), an external force of `DGB_ACCELERATION` times
+    the object's mass pushes its centre of mass along +x, -x, +y, -y, +z, -z, `DGB_SECONDS` each,
+    the hand held where it is and gravity on. It passes if in every direction the object moves
+    less than `DGB_MOVE` and turns less than `DGB_TURN` in the palm's frame. (Ours: 2 x the
+    weight, one direction after the other without a reset, < 2 cm.)
+
+    Args:
+        scene: the scene the attempt ran in.
+        result: an attempt; one that was not held fails.
+
+    Returns:
+        (passed, largest displacement (m), largest rotation (radians)).
+    """
+    if not result.success or result.state is None:
+        return False, math.nan, math.nan
+    m, d = scene.model, scene.data
+    state = result.state
+
+    def restart() -> None:
+        mujoco.mj_setState(m, d, state, STATE)
+        mujoco.mj_step(m, d)  # the hold's last step again, as `strict_test`
+
+    restart()
+    mass = float(m.body_subtreemass[scene.object_body])
+    n = max(1, int(DGB_SECONDS / m.opt.timestep))
+    held, moved, turned, _ = _push(
+        scene, DGB_ACCELERATION * mass, n, move=DGB_MOVE, turn=DGB_TURN, restart=restart
+    )
+    return held, moved, turned
 
 
 def table_clearance(scene: TrialScene, grasp: Grasp, *, distmax: float = 0.05) -> float:

@@ -104,3 +104,19 @@ def test_wilson_interval_and_seed_kinds():
         "report",
         "report",
     ]
+
+
+def test_dexgraspbenchs_rate_is_reported_where_every_row_has_it():
+    rows = [
+        _row("prior", "apple", 0, 1, 1, success_dgb=1),
+        _row("prior", "apple", 1, 1, 1, success_dgb=0),
+        _row("baseline", "apple", 0, 0, 40, success_dgb=0),
+        _row("baseline", "apple", 1, 1, 9, success_dgb=1),
+    ]
+    s = summarise(rows, ["apple"])
+    assert s["prior"]["mean"]["success_dgb"] == 0.5 and s["baseline"]["apple"]["success_dgb"] == 0.5
+    table = table2_markdown(s, hand="shadow", prior="oracle")
+    assert "DexGraspBench's test" in table and "ours 50.0 % [9, 91]" in table
+    old = summarise([{k: v for k, v in r.items() if k != "success_dgb"} for r in rows], ["apple"])
+    assert "success_dgb" not in old["prior"]["mean"]
+    assert "DexGraspBench's test" not in table2_markdown(old, hand="shadow", prior="oracle")

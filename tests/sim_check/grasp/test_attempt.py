@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from gtd.objects import OBJECTS
-from sim_check.grasp.attempt import AttemptConfig, execute, push_test, strict_test
+from sim_check.grasp.attempt import AttemptConfig, dgb_test, execute, push_test, strict_test
 from sim_check.grasp.baseline import OFFSET
 from sim_check.grasp.geometry import grasp_at, palm_frame
 from sim_check.grasp.hands import get_hand
@@ -154,3 +154,22 @@ def test_an_attempt_keeps_the_state_at_the_end_of_each_phase():
     # computed before its integration
     assert float(scene.object_pos()[2]) == pytest.approx(lifted_z, abs=1e-4)
     assert float(scene.object_pos()[2]) > 0.08
+
+
+def test_dexgraspbenchs_test_from_the_held_state_in_every_direction():
+    """About the weight for 2 s from the held state (10 m/s^2 x the mass), 5 cm allowed: the
+    gripper's side grip on the soup can, which holds half the weight for 1 s, slides out along
+    the jaws; a grasp that was not held fails; the Shadow wrap passes."""
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    res = execute(scene, side_grasp("gripper"), strict=False)
+    assert res.success and strict_test(scene, res, config=AttemptConfig(push_k=0.5)).strict
+    passed, moved, _ = dgb_test(scene, res)
+    assert not passed and moved >= 0.05
+    assert not np.any(scene.data.xfrc_applied)
+    air = execute(scene, side_grasp("gripper", shift=(0.0, 0.0, 0.12)), strict=False)
+    assert dgb_test(scene, air)[0] is False
+    if HAS_SHADOW:
+        scene = TrialScene(get_hand("shadow"), OBJECTS["tomato_soup_can"])
+        res = execute(scene, side_grasp("shadow"), strict=False)
+        passed, moved, turned = dgb_test(scene, res)
+        assert passed and moved < 0.05 and turned < math.radians(15)
