@@ -32,6 +32,51 @@ def wilson(successes: int, trials: int) -> tuple[float, float]:
     return float(ci.low), float(ci.high)
 
 
+BOOTSTRAP_RESAMPLES = 2000
+"""Resamples of the cluster bootstrap over objects (`object_interval`)."""
+
+
+def object_interval(
+    rows: Sequence[Row], key: str, *, resamples: int = BOOTSTRAP_RESAMPLES, seed: int = 0
+) -> list[float] | None:
+    """95 % interval [low, high] of a rate over objects: a cluster bootstrap (percentile,
+    `scipy.stats.bootstrap`) that resamples the objects with all their trials, since trials of one
+    object are not independent; None with fewer than 2 objects.
+
+    Args:
+        rows: one method's rows.
+        key: a 0/1 column (`success`, `success_strict`, `success_dgb`).
+        resamples: bootstrap resamples.
+        seed: of the resampling (the same rows give the same interval).
+    """
+    from scipy.stats import bootstrap
+
+    per: dict[str, list[int]] = {}
+    for r in rows:
+        per.setdefault(str(r["object"]), []).append(int(r[key]))
+    if len(per) < 2:
+        return None
+    hits = np.array([sum(v) for v in per.values()], dtype=np.float64)
+    counts = np.array([len(v) for v in per.values()], dtype=np.float64)
+
+    def pooled(h: np.ndarray, n: np.ndarray, axis: int = -1) -> np.ndarray:
+        return np.asarray(h.sum(axis=axis) / n.sum(axis=axis))
+
+    if hits.min() == hits.max() and counts.min() == counts.max():  # every resample the same
+        rate = float(hits[0] / counts[0])
+        return [rate, rate]
+    res = bootstrap(
+        (hits, counts),
+        pooled,
+        paired=True,
+        vectorized=True,
+        n_resamples=resamples,
+        method="percentile",
+        random_state=np.random.default_rng(seed),
+    )
+    return [float(res.confidence_interval.low), float(res.confidence_interval.high)]
+
+
 def _ints(rows: Sequence[Row], key: str) -> list[int]:
     """A column as ints, blanks (no grasp found) left out."""
     return [int(r[key]) for r in rows if str(r.get(key, "")) != ""]
@@ -64,6 +109,8 @@ def summarise(rows: Sequence[Row], objects: Sequence[str]) -> dict[str, dict[str
         attempt_causes: attempts per cause (`sim_check.grasp.attempt.CAUSES`), over all the trials.
         roi_on_target: fraction of the trials whose Ω grasp point lies on the intended object
             (ours; NaN for the baseline, which knows the object).
+        success_ci95_objects, success_strict_ci95_objects, success_dgb_ci95_objects: ("mean"
+            only) the 95 % interval over objects (`object_interval`), None with one object.
         success_dgb, success_dgb_ci95: the executed grasp passed DexGraspBench's published test
             (`sim_check.grasp.attempt.dgb_test`); only where every row has the column.
 
@@ -102,10 +149,15 @@ def summarise(rows: Sequence[Row], objects: Sequence[str]) -> dict[str, dict[str
                 "roi_on_target": _mean([float(v) for v in _ints(sel, "roi_on_target")]),
             }
             per[obj]["causes"].pop("", None)
+            if obj == "mean":
+                for key in ("success", "success_strict"):
+                    per[obj][f"{key}_ci95_objects"] = object_interval(sel, key)
             dgb = _ints(sel, "success_dgb")
             if len(dgb) == n:  # rows written before the column have none
                 per[obj]["success_dgb"] = sum(dgb) / n
                 per[obj]["success_dgb_ci95"] = list(wilson(sum(dgb), n))
+                if obj == "mean":
+                    per[obj]["success_dgb_ci95_objects"] = object_interval(sel, "success_dgb")
         out[method] = per
     return out
 
@@ -176,6 +228,21 @@ def table2_markdown(
             "of 6 directions pushed with 10 m/s^2 x the mass for 2 s; passed if every direction "
             f"moves < 5 cm and turns < 15 deg): ours {rate('prior', 'mean', 'success_dgb')}, "
             f"baseline {rate('baseline', 'mean', 'success_dgb')}.",
+        ]
+
+    def over_objects(method: str, key: str) -> str:
+        ci = get(method, "mean").get(f"{key}_ci95_objects")
+        return "-" if ci is None else f"[{100 * ci[0]:.0f}, {100 * ci[1]:.0f}]"
+
+    if get("prior", "mean").get("success_ci95_objects") is not None:
+        lines += [
+            "",
+            f"Mean intervals over objects (95 %, a cluster bootstrap of {BOOTSTRAP_RESAMPLES} "
+            "resamples of the objects with all their trials; trials of one object are not "
+            f"independent): success ours {over_objects('prior', 'success')}, baseline "
+            f"{over_objects('baseline', 'success')}; strict ours "
+            f"{over_objects('prior', 'success_strict')}, baseline "
+            f"{over_objects('baseline', 'success_strict')}.",
         ]
     lines += [
         "",

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from sim_check.report import summarise, table2_markdown, timing, wilson
+from sim_check.report import object_interval, summarise, table2_markdown, timing, wilson
 from sim_check.spec import seed_kind
 
 
@@ -120,3 +120,20 @@ def test_dexgraspbenchs_rate_is_reported_where_every_row_has_it():
     old = summarise([{k: v for k, v in r.items() if k != "success_dgb"} for r in rows], ["apple"])
     assert "success_dgb" not in old["prior"]["mean"]
     assert "DexGraspBench's test" not in table2_markdown(old, hand="shadow", prior="oracle")
+
+
+def test_intervals_over_objects_resample_whole_objects():
+    # apple always held, banana never: over trials the rate looks sure, over objects it is not
+    rows = [_row("prior", "apple", t, 1, 1) for t in range(10)]
+    rows += [_row("prior", "banana", t, 0, 40) for t in range(10)]
+    lo, hi = object_interval(rows, "success")
+    assert lo == 0.0 and hi == 1.0  # resamples of 2 objects: both apples, both bananas, or one each
+    assert object_interval(rows, "success") == [lo, hi]  # seeded
+    wlo, whi = wilson(10, 20)
+    assert lo < wlo and whi < hi
+    assert object_interval(rows[:10], "success") is None  # one object
+    same = [_row("prior", o, t, t % 2, 1) for o in ("apple", "banana") for t in range(4)]
+    assert object_interval(same, "success") == [0.5, 0.5]
+    s = summarise(rows, ["apple", "banana"])
+    assert s["prior"]["mean"]["success_ci95_objects"] == [lo, hi]
+    assert "cluster bootstrap" in table2_markdown(s, hand="shadow", prior="oracle")
