@@ -30,6 +30,7 @@ both: it runs the N shards with that engine, then merges them.
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import multiprocessing
 import os
@@ -69,6 +70,7 @@ from sim_check.spec import (
     TrialSpec,
     load_sim_config,
     object_names,
+    object_set,
     placement,
 )
 
@@ -202,6 +204,7 @@ def run_vision(args: argparse.Namespace, cfg: SimCheckConfig) -> Row:
         placement=placement,
         width=cfg.width,
         height=cfg.height,
+        object_set=functools.partial(object_set, cfg.objects),
     )
     print(summary_line(summary) + f"; {summary['seconds_per_frame']:.2f} s per frame")
     print(f"wrote {Path(args.out) / 'vision.csv'}")

@@ -129,6 +129,14 @@ def check_sim_config(cfg: SimCheckConfig) -> None:
     object_names(cfg.objects)
 
 
+def object_set(arg: str, name: str) -> str:
+    """The set an object was run as part of: `--objects` itself when it names a set, else the
+    first built-in set (`OBJECT_SETS`) holding the object, else ""."""
+    if arg in OBJECT_SETS:
+        return arg
+    return next((k for k, names in OBJECT_SETS.items() if name in names), "")
+
+
 def object_names(arg: str) -> tuple[str, ...]:
     """The objects of `--objects`: a set name or a comma-separated list of names.
 

@@ -9,12 +9,15 @@ back-projected on the depth frame. `gtd-sim-check --vision-only` writes `vision.
 
 `point_error_mm`: 3D distance between the model's p' and the oracle's (empty where the depth at
 either point is unknown); `roi_on_object`: 1 when the ROI holds at least half of the object's
-visible pixels; `oracle_tied_types`: every type whose oracle score equals the best one ("|"-joined).
+visible pixels; `oracle_tied_types`: every type whose oracle score equals the best one ("|"-joined);
+`accepted`: 1 when the model's s* is among the grasp types of the object part under its p;
+`on_object`: 1 when its p lies on the trial's object; `object_set`: the named set the object was
+run as part of (`--objects`), or the built-in set it belongs to.
 Some parts carry two types on exactly the same pixels (the apple's and the orange's bodies are
 power and precision), so the oracle's scores tie and its s* is only the lower index: s* agreement
 counts the model as agreeing when its s* is any of the oracle's tied types (`agreement`), and
-`agreement_strict` requires the oracle's tie-break too. The summary is s* agreement, the median
-point error and the ROI hit rate.
+`agreement_strict` requires the oracle's tie-break too. The summary gives three rates, s*
+agreement, s* accepted and p on the object, then the median point error and the ROI hit rate.
 """
 
 from __future__ import annotations
@@ -46,6 +49,9 @@ VISION_FIELDS = (
     "oracle_tied_types",
     "point_error_mm",
     "roi_on_object",
+    "accepted",
+    "on_object",
+    "object_set",
 )
 TIE_TOLERANCE = 1e-6
 """Oracle scores (mean ground-truth maps in the ROI) this close to the best one are a tie."""
@@ -104,8 +110,37 @@ def compare_frame(
         "oracle_tied_types": tied_types(truth),
         "point_error_mm": error,
         "roi_on_object": int(total > 0 and inside >= ROI_HIT_FRACTION * total),
+        **point_checks(frame["geom"], scene, ours.point, ours.grasp_type),
         "model": ours,
         "oracle": truth,
+    }
+
+
+def point_checks(
+    geom: np.ndarray, scene: TrialScene, point: tuple[int, int], grasp_type: str
+) -> dict[str, int]:
+    """Whether a grasp point (x, y) lies on the trial's object (`on_object`) and whether
+    `grasp_type` is one that the object part under it affords (`accepted`; 0 off every part).
+
+    Args:
+        geom: (H, W) int32 geom id per pixel of the frame.
+        scene: the scene it was rendered from (its object and clutter parts).
+        point: (x, y) pixel, clipped to the frame.
+        grasp_type: s*.
+    """
+    h, w = geom.shape
+    x, y = (round(float(v)) for v in point)
+    gid = int(geom[min(max(y, 0), h - 1), min(max(x, 0), w - 1)])
+    objects = [(scene.obj, scene.object_geoms)]
+    objects += [(o[0], g) for o, g in zip(scene.others, scene.other_geoms, strict=True)]
+    types: frozenset[str] = frozenset()
+    for spec, geoms in objects:
+        for part, g in zip(spec.parts, geoms, strict=True):
+            if int(g) == gid:
+                types = part.grasp_types
+    return {
+        "accepted": int(grasp_type in types),
+        "on_object": int(bool(np.isin(gid, scene.object_geoms))),
     }
 
 
@@ -119,8 +154,10 @@ def vision_trial(
     yaw: float,
     width: int = 640,
     height: int = 480,
+    object_set: str = "",
 ) -> dict[str, Any]:
-    """Render a trial's frame as the experiment does (same scene, same reset) and compare."""
+    """Render a trial's frame as the experiment does (same scene, same reset) and compare;
+    `object_set` is recorded in the row."""
     from sim_check.grasp.hands import get_hand
     from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
 
@@ -137,11 +174,15 @@ def vision_trial(
         "oracle_tied_types": "|".join(result["oracle_tied_types"]),
         "point_error_mm": round(err, 2) if math.isfinite(err) else "",
         "roi_on_object": result["roi_on_object"],
+        "accepted": result["accepted"],
+        "on_object": result["on_object"],
+        "object_set": object_set,
     }
 
 
 def vision_summary(rows: Sequence[dict[str, Any]]) -> dict[str, Any]:
-    """s* agreement, median point error (mm, over frames where it is known) and ROI hit rate."""
+    """s* agreement, s* accepted, p on the object, median point error (mm, over frames where it is
+    known) and ROI hit rate (rows without `accepted`/`on_object` give NaN for those)."""
     n = len(rows)
     errors = [float(r["point_error_mm"]) for r in rows if r["point_error_mm"] not in ("", None)]
 
@@ -158,14 +199,24 @@ def vision_summary(rows: Sequence[dict[str, Any]]) -> dict[str, Any]:
         "median_point_error_mm": float(np.median(errors)) if errors else math.nan,
         "within_20mm": sum(e <= 20.0 for e in errors) / n if n else math.nan,
         "roi_hit_rate": sum(int(r["roi_on_object"]) for r in rows) / n if n else math.nan,
+        "accepted_rate": _rate(rows, "accepted"),
+        "on_object_rate": _rate(rows, "on_object"),
     }
 
 
+def _rate(rows: Sequence[dict[str, Any]], key: str) -> float:
+    values = [int(r[key]) for r in rows if str(r.get(key, "")) != ""]
+    return sum(values) / len(values) if values and len(values) == len(rows) else math.nan
+
+
 def summary_line(summary: dict[str, Any]) -> str:
-    """One line: s* agreement, median point error, ROI hit rate."""
+    """One line: the three rates (s* agreement, s* accepted, p on the object), then the median
+    point error and the ROI hit rate."""
     return (
         f"vision on {summary['frames']} frames: s* agreement {100 * summary['agreement']:.1f} % "
         f"({100 * summary['agreement_strict']:.1f} % with the oracle's tie-break), "
+        f"s* accepted {100 * summary['accepted_rate']:.1f} %, "
+        f"p on the object {100 * summary['on_object_rate']:.1f} %, "
         f"median point error {summary['median_point_error_mm']:.1f} mm "
         f"({100 * summary['within_20mm']:.1f} % within 20 mm), "
         f"ROI hit rate {100 * summary['roi_hit_rate']:.1f} %"
@@ -194,8 +245,11 @@ def run_vision_only(
     width: int = 640,
     height: int = 480,
     progress: bool | None = None,
+    object_set: str | Callable[[str], str] = "",
 ) -> dict[str, Any]:
     """Every trial frame of an experiment, model against oracle; writes vision.csv and vision.json.
+
+    `object_set`: the set name written in every row, or a function of the object name.
 
     Returns:
         the summary (`vision_summary`) with "seconds_per_frame".
@@ -217,7 +271,15 @@ def run_vision_only(
         xy, yaw = placement(seed, obj, t)
         rows.append(
             vision_trial(
-                predictor, hand=hand, obj=obj, trial=t, xy=xy, yaw=yaw, width=width, height=height
+                predictor,
+                hand=hand,
+                obj=obj,
+                trial=t,
+                xy=xy,
+                yaw=yaw,
+                width=width,
+                height=height,
+                object_set=object_set(obj) if callable(object_set) else object_set,
             )
         )
         write_vision_csv(out / "vision.csv", rows)  # after every frame: an interruption keeps them

@@ -93,6 +93,31 @@ def test_a_model_choosing_either_of_the_oracles_tied_types_agrees() -> None:
     row = {**result, "oracle_tied_types": "|".join(result["oracle_tied_types"])}
     s = vision_summary([row])
     assert s["agreement"] == 1.0 and s["agreement_strict"] == 0.0
+    # p on the apple's body, which affords precision: accepted, on the object
+    assert result["accepted"] == 1 and result["on_object"] == 1
+    assert s["accepted_rate"] == 1.0 and s["on_object_rate"] == 1.0
+
+
+def test_a_point_is_accepted_only_for_the_types_of_the_part_under_it() -> None:
+    from sim_check.grasp.hands import get_hand
+    from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
+    from sim_check.vision_check import point_checks
+
+    scene = TrialScene(
+        get_hand("gripper"), OBJECTS["mug"], camera=trial_camera(width=320, height=240)
+    )
+    frame = start_frame(scene)
+    for part, gid in zip(scene.obj.parts, scene.object_geoms, strict=True):
+        ys, xs = np.nonzero(frame["geom"] == gid)
+        if len(xs) == 0:
+            continue
+        p = (int(xs[len(xs) // 2]), int(ys[len(ys) // 2]))
+        for t in GRASP_TYPES:
+            checks = point_checks(frame["geom"], scene, p, t)
+            assert checks == {"accepted": int(t in part.grasp_types), "on_object": 1}
+    table = np.nonzero(~np.isin(frame["geom"], scene.object_geoms))
+    off = (int(table[1][0]), int(table[0][0]))
+    assert point_checks(frame["geom"], scene, off, "power") == {"accepted": 0, "on_object": 0}
 
 
 def test_summary_counts() -> None:
@@ -151,6 +176,7 @@ def test_vision_only_cli(
     assert (
         "s* agreement" in printed and "median point error" in printed and "ROI hit rate" in printed
     )
+    assert "s* accepted" in printed and "p on the object" in printed
     with (out / "vision.csv").open() as f:
         reader = csv.DictReader(f)
         rows = list(reader)
@@ -161,6 +187,8 @@ def test_vision_only_cli(
     for r in rows:
         assert r["grasp_type"] in GRASP_TYPES and r["oracle_grasp_type"] in GRASP_TYPES
         assert r["roi_on_object"] in ("0", "1")
+        assert r["accepted"] in ("0", "1") and r["on_object"] in ("0", "1")
+        assert r["object_set"] == "ycb6"  # both are YCB objects, run as a list of names
         assert r["point_error_mm"] == "" or float(r["point_error_mm"]) >= 0
     doc = json.loads((out / "vision.json").read_text())
     assert doc["summary"]["frames"] == 4 and doc["model"]["input_size"] == [60, 80]
