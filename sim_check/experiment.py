@@ -80,6 +80,7 @@ CONFIG_FLAGS = {
     "trials": "trials",
     "seed": "seed",
     "clutter": "clutter",
+    "target": "target",
     "max_attempts": "max_attempts",
     "n_feasible": "n_feasible",
     "push_k": "attempt.push_k",
@@ -115,6 +116,13 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="K",
         help="K objects on the table: the target and K-1 others from the object set around it, "
         "not touching; only the target may be lifted (default 1: the target alone)",
+    )
+    p.add_argument(
+        "--target",
+        choices=("saliency", "given"),
+        help="in clutter, what ours is told of the target: saliency (default: nothing, VOCUS2's "
+        "ROI picks an object) or given (the target's box is Ω's ROI, as a detector's box); the "
+        "baseline samples the target either way",
     )
     p.add_argument(
         "--failure-snapshots",
@@ -238,6 +246,8 @@ def experiment_config(cfg: SimCheckConfig, prior: str) -> dict[str, Any]:
     }
     if cfg.clutter > 1:
         config["clutter"] = cfg.clutter
+    if cfg.target != "saliency":
+        config["target"] = cfg.target
     default = asdict(AttemptConfig())
     changed = {k: v for k, v in asdict(cfg.attempt).items() if k != "push_k" and v != default[k]}
     if changed:
@@ -284,7 +294,11 @@ def run_experiment(
         old = read_config(cfg_path)
         diff = {k: (old.get(k), v) for k, v in config.items() if old.get(k) != v}
         diff.update(
-            {k: (old[k], None) for k in ("clutter", "attempt") if k in old and k not in config}
+            {
+                k: (old[k], None)
+                for k in ("clutter", "target", "attempt")
+                if k in old and k not in config
+            }
         )
         if diff:
             raise ExperimentError(
@@ -321,6 +335,7 @@ def run_experiment(
             pool=objects,
             failure_dir=str(snap / "failures") if cfg.failure_snapshots else None,
             failure_methods=("prior", "baseline")[: cfg.failure_snapshots],
+            target=cfg.target,
         )
         for obj, t in shard_trials(objects, cfg.trials, shard)
         if (obj, t) not in done

@@ -180,6 +180,7 @@ def table2_markdown(
     n_feasible: int = 1,
     push_k: float = PUSH_K,
     clutter: int = 1,
+    target: str = "saliency",
 ) -> str:
     """The paper's Table 2 layout, both success tests with 95 % Wilson intervals and both attempt
     definitions, then what ranking the held grasps changed."""
@@ -202,6 +203,8 @@ def table2_markdown(
     where = "" if seed is None else f"; seed {seed} ({seed_kind(seed)} seed)"
     if clutter > 1:
         where += f"; clutter K = {clutter} (the target and {clutter - 1} other objects)"
+    if target == "given":
+        where += "; target given (ours' ROI is the target's box, the baseline samples the target)"
     lines = [
         f"Hand: {hand}; prior: {prior}{where}; budget {budget} attempts per method and trial; "
         f"each method searches on to {n_feasible} held grasp(s), or to the first that passes the "
@@ -401,6 +404,7 @@ def write_reports(out: Path, config: dict[str, Any]) -> dict[str, dict[str, dict
             n_feasible=n_feasible,
             push_k=push_k,
             clutter=int(config.get("clutter", 1)),
+            target=str(config.get("target", "saliency")),
         ),
     )
     doc = {

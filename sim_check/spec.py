@@ -49,6 +49,10 @@ def seed_kind(seed: int) -> str:
     return "report" if seed >= REPORT_SEED_MIN else "other"
 
 
+TARGETS = ("saliency", "given")
+"""`--target`: what ours is told of the target (`SimCheckConfig.target`)."""
+
+
 @dataclass(frozen=True)
 class SimCheckConfig:
     """The settings of a `gtd-sim-check` experiment (every one also a command-line option).
@@ -59,6 +63,9 @@ class SimCheckConfig:
         trials: trials per object (random placements).
         seed: experiment seed: 0-9 development (tuning allowed), 100 and up report seeds.
         clutter: K objects on the table: the target and K - 1 others around it.
+        target: what ours is told of the target: "saliency" (nothing, VOCUS2's ROI picks an
+            object) or "given" (the target's box is the ROI, as `gtd-analyze --roi` takes a
+            detector's box); the baseline samples the target either way.
         max_attempts: attempt budget of both methods.
         n_feasible: both methods search on to this many held grasps, or to the first that
             passes the strict test, and execute the best-ranked.
@@ -75,6 +82,7 @@ class SimCheckConfig:
     trials: int = 10
     seed: int = 0
     clutter: int = 1
+    target: str = "saliency"
     max_attempts: int = 40
     n_feasible: int = 3
     width: int = 640
@@ -120,6 +128,8 @@ def check_sim_config(cfg: SimCheckConfig) -> None:
     for name in ("width", "height"):
         if not 32 <= getattr(cfg, name) <= 4096:
             raise ExperimentError(f"--{name} must be 32 to 4096 pixels, got {getattr(cfg, name)}")
+    if cfg.target not in TARGETS:
+        raise ExperimentError(f"--target {cfg.target!r}: choose from {', '.join(TARGETS)}")
     if cfg.snapshots < 0:
         raise ExperimentError("--snapshots must be >= 0")
     if cfg.failure_snapshots not in (0, 1, 2):
@@ -177,6 +187,7 @@ class TrialSpec:
         failure_dir: folder for the snapshots of failed trials (the best attempt and why it
             failed), or None.
         failure_methods: the methods whose failed trials get one.
+        target: "saliency" (Ω's ROI from VOCUS2) or "given" (the target's box).
     """
 
     hand: str
@@ -194,6 +205,7 @@ class TrialSpec:
     pool: tuple[str, ...] = ()
     failure_dir: str | None = None
     failure_methods: tuple[str, ...] = ("prior", "baseline")
+    target: str = "saliency"
 
 
 def placement(seed: int, obj: str, trial: int) -> tuple[tuple[float, float], float]:

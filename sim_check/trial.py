@@ -60,30 +60,56 @@ class Perception:
         omega: Ω of the most salient region, with its region and part masks.
         oracle: the oracle's Ω in the same ROI (`omega` itself when the prior is the oracle).
         seconds: wall time of the maps and the analysis.
-        saliency: (H, W) the VOCUS2 map both Ω share.
+        saliency: (H, W) the VOCUS2 map both Ω share; None when the ROI was given.
     """
 
     omega: Omega
     oracle: Omega
     seconds: float
-    saliency: np.ndarray
+    saliency: np.ndarray | None
 
 
-def frame_omega(frame: Frame, scene: TrialScene, predictor: Predictor | None) -> Perception:
-    """Ω of a trial's frame: VOCUS2's ROI (fast mode), the maps (`frame_probs`) and the visual
-    analysis, whose threshold rule also makes Ω's region and part masks."""
-    from sim_check.vision.analysis import visual_analysis
+def target_box(frame: Frame, scene: TrialScene) -> tuple[int, int, int, int] | None:
+    """The bounding box (x, y, w, h) of the target object's pixels, or None when none shows."""
+    ys, xs = np.nonzero(np.isin(frame.geom, scene.object_geoms))
+    if len(xs) == 0:
+        return None
+    x0, y0 = int(xs.min()), int(ys.min())
+    return x0, y0, int(xs.max()) - x0 + 1, int(ys.max()) - y0 + 1
+
+
+def frame_omega(
+    frame: Frame,
+    scene: TrialScene,
+    predictor: Predictor | None,
+    *,
+    roi: tuple[int, int, int, int] | None = None,
+) -> Perception:
+    """Ω of a trial's frame: VOCUS2's ROI (fast mode) or the given `roi`, the maps
+    (`frame_probs`) and the visual analysis, whose threshold rule also makes Ω's region and part
+    masks; the oracle's Ω in the same ROI."""
+    from sim_check.vision.analysis import analyze_image, visual_analysis
     from sim_check.vision_check import oracle_omega
 
     t0 = time.perf_counter()
     probs, thresholds = frame_probs(frame, scene, predictor)
-    omegas, _, sal = visual_analysis(
-        frame.image, probs, count=1, mode="fast", thresholds=thresholds
-    )
+    sal: np.ndarray | None = None
+    if roi is None:
+        omegas, _, sal = visual_analysis(
+            frame.image, probs, count=1, mode="fast", thresholds=thresholds
+        )
+    else:
+        omegas = list(
+            analyze_image(frame.image, probs=probs, rois=[roi], thresholds=thresholds).omegas
+        )
     seconds = time.perf_counter() - t0
     omega = omegas[0]
     frame_dict = {"image": frame.image, "depth": frame.depth, "geom": frame.geom}
-    oracle = omega if predictor is None else oracle_omega(frame_dict, scene, saliency=sal)
+    oracle = (
+        omega
+        if predictor is None
+        else oracle_omega(frame_dict, scene, saliency=sal, rois=None if roi is None else [roi])
+    )
     return Perception(omega, oracle, seconds, sal)
 
 
@@ -200,7 +226,8 @@ def run_trial(spec: TrialSpec) -> TrialResult:
     try:
         scene.reset()
         frame = renderer.frame()
-        seen = frame_omega(frame, scene, network)
+        roi = target_box(frame, scene) if spec.target == "given" else None
+        seen = frame_omega(frame, scene, network, roi=roi)
         base = [spec.seed, sorted(OBJECTS).index(spec.object), spec.trial]
         ours = plan(
             scene,

@@ -62,14 +62,25 @@ Placement = Callable[[int, str, int], tuple[tuple[float, float], float]]
 
 
 def oracle_omega(
-    frame: dict[str, np.ndarray], scene: TrialScene, *, saliency: np.ndarray, mode: str = "fast"
+    frame: dict[str, np.ndarray],
+    scene: TrialScene,
+    *,
+    saliency: np.ndarray | None,
+    mode: str = "fast",
+    rois: Sequence[Sequence[int]] | None = None,
 ) -> Omega:
-    """Ω of the ground-truth maps of a rendered frame, in the ROI of `saliency`."""
+    """Ω of the ground-truth maps of a rendered frame, in the ROI of `saliency` (or `rois`)."""
     from sim_check.grasp.scene import oracle_masks
     from sim_check.vision.analysis import analyze_image
 
     probs = oracle_masks(frame["geom"], scene).astype(np.float32)
-    return analyze_image(frame["image"], probs=probs, saliency=saliency, mode=mode).omegas[0]  # type: ignore[arg-type]
+    return analyze_image(
+        frame["image"],
+        probs=probs,
+        saliency=saliency,
+        rois=rois,
+        mode=mode,  # type: ignore[arg-type]
+    ).omegas[0]
 
 
 def tied_types(omega: Omega) -> tuple[str, ...]:

@@ -141,3 +141,15 @@ def test_a_broken_config_json_or_truncated_results_csv_is_a_named_error(tmp_path
         assert err.startswith(f"error: {results}:") and "truncated" in err, err
     results.write_text(whole)
     assert main([*TINY, "--out", str(out)]) == 0
+
+
+def test_target_given_is_recorded_and_named_in_the_table(tmp_path, capsys):
+    out = tmp_path / "given"
+    args = [*TINY[:3], "apple,banana", *TINY[4:], "--clutter", "2", "--target", "given"]
+    assert main([*args, "--out", str(out)]) == 0
+    assert json.loads((out / "config.json").read_text())["target"] == "given"
+    assert "target given" in (out / "table2.md").read_text()
+    assert main([*args[:-1], "saliency", "--out", str(out)]) == 2  # another experiment
+    assert "target" in capsys.readouterr().err
+    assert main([*TINY, "target=none", "--out", str(tmp_path / "x")]) == 2
+    assert "choose from saliency, given" in capsys.readouterr().err

@@ -79,3 +79,26 @@ def test_a_checkpoint_gives_the_prior_through_the_network(tmp_path, monkeypatch)
     assert rows[0]["grasp_type"] == omega.grasp_type
     assert (rows[0]["point_x"], rows[0]["point_y"]) == tuple(omega.point)
     assert rows[0]["vision_seconds"] > 0
+
+
+def test_a_given_target_is_omegas_roi_in_clutter():
+    """`--target given`: ours gets the target's box, as a detector's, so Ω's point is on it."""
+    from gtd.objects import YCB6
+    from sim_check.trial import target_box
+
+    spec = TrialSpec(
+        "gripper", "banana", 0, 2, True, None, Budget(1), None, 160, 120,
+        clutter=3, pool=YCB6, target="given",
+    )  # fmt: skip
+    result = run_trial(spec)
+    scene_box = target_box(result.frame, _scene_of(spec))
+    assert result.perception.omega.roi == scene_box and result.perception.saliency is None
+    assert result.on_target and result.rows()[0]["roi_on_target"] == 1
+
+
+def _scene_of(spec):
+    from sim_check.trial import trial_scene
+
+    scene = trial_scene(spec)
+    scene.reset()
+    return scene
