@@ -25,7 +25,7 @@ from sim_check.results import best_attempt
 if TYPE_CHECKING:
     from sim_check.grasp.scene import Frame, TrialRenderer
     from sim_check.grasp.search import PlanResult
-    from sim_check.trial import TrialResult
+    from sim_check.spec import TrialSpec
     from sim_check.vision.analysis import Omega
 
 
@@ -66,11 +66,12 @@ def _phase_image(
     return None
 
 
-def failure_snapshot(result: TrialResult, res: PlanResult, renderer: TrialRenderer) -> None:
+def failure_snapshot(
+    spec: TrialSpec, frame: Frame, omega: Omega, res: PlanResult, renderer: TrialRenderer
+) -> None:
     """`snapshots/failures/METHOD_HAND_OBJECT_TT.png` of one method's failed trial."""
-    spec, frame = result.spec, result.frame
     best = best_attempt(res)
-    panels = [_omega_panel(frame, result.perception.omega)]
+    panels = [_omega_panel(frame, omega)]
     dark = frame.image // 3
     if best is None:
         panels += [_label(dark.copy(), [f"{res.method}: no attempt passed the pre-filter"])] * 2
@@ -101,12 +102,17 @@ def failure_snapshot(result: TrialResult, res: PlanResult, renderer: TrialRender
     write_png(Path(str(spec.failure_dir)) / name, half)
 
 
-def snapshot(result: TrialResult, renderer: TrialRenderer) -> None:
+def snapshot(
+    spec: TrialSpec,
+    frame: Frame,
+    omega: Omega,
+    plans: Sequence[PlanResult],
+    renderer: TrialRenderer,
+) -> None:
     """`snapshots/HAND_OBJECT_TT.png`: the frame with Ω, then each method's executed grasp at
     the end of its lift (darkened frame: no grasp held)."""
-    spec, frame = result.spec, result.frame
-    panels = [_omega_panel(frame, result.perception.omega)]
-    for res in (result.ours, result.baseline):
+    panels = [_omega_panel(frame, omega)]
+    for res in plans:
         img = None
         if res.best is not None:
             img = _phase_image(renderer, res.best.phase_states, "lifted")

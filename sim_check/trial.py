@@ -246,13 +246,13 @@ def run_trial(spec: TrialSpec) -> TrialResult:
             spec, frame, seen, point_on_target(frame, scene, seen.omega.point), ours, theirs, dgb
         )
         if spec.snapshot_dir is not None:
-            snapshot(result, renderer)
+            snapshot(spec, frame, seen.omega, (ours, theirs), renderer)
         if spec.failure_dir is not None:
             for res in (ours, theirs):
                 if res.method in spec.failure_methods and not (
                     res.success and res.best is not None and res.best.strict
                 ):
-                    failure_snapshot(result, res, renderer)
+                    failure_snapshot(spec, frame, seen.omega, res, renderer)
     finally:
         renderer.close()
     return result
