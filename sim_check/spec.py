@@ -130,6 +130,8 @@ def check_sim_config(cfg: SimCheckConfig) -> None:
             raise ExperimentError(f"--{name} must be 32 to 4096 pixels, got {getattr(cfg, name)}")
     if cfg.target not in TARGETS:
         raise ExperimentError(f"--target {cfg.target!r}: choose from {', '.join(TARGETS)}")
+    if cfg.seed < 0:
+        raise ExperimentError(f"--seed must be >= 0, got {cfg.seed}")
     if cfg.snapshots < 0:
         raise ExperimentError("--snapshots must be >= 0")
     if cfg.failure_snapshots not in (0, 1, 2):

@@ -110,8 +110,13 @@ def test_settings_come_from_a_file_then_the_options_then_key_value_overrides(tmp
     assert "n_feasible" in capsys.readouterr().err
 
 
-def test_bad_sizes_are_refused_by_name_before_anything_is_written(tmp_path, capsys):
-    for flag, value in (("--width", "0"), ("--height", "-5"), ("--width", "100000")):
+def test_bad_sizes_and_seeds_are_refused_by_name_before_anything_is_written(tmp_path, capsys):
+    for flag, value in (
+        ("--width", "0"),
+        ("--height", "-5"),
+        ("--width", "100000"),
+        ("--seed", "-1"),
+    ):
         out = tmp_path / f"run{value}"
         assert main([*TINY, flag, value, "--out", str(out)]) == 2
         err = capsys.readouterr().err
