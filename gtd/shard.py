@@ -25,6 +25,8 @@ from typing import Any
 
 import yaml
 
+from gtd.errors import GtdError
+
 
 @dataclass(frozen=True)
 class Shard:
@@ -113,13 +115,13 @@ def executor_options(items: Sequence[str]) -> dict[str, Any]:
     """`KEY=VALUE` items as a dict, values parsed as YAML (`60` an int, `gpu` a string).
 
     Raises:
-        ValueError: an item without `=`.
+        GtdError: an item without `=`.
     """
     out: dict[str, Any] = {}
     for item in items:
         key, sep, value = item.partition("=")
         if not sep or not key:
-            raise ValueError(f"--executor-option {item!r}: expected KEY=VALUE")
+            raise GtdError(f"--executor-option {item!r}: expected KEY=VALUE")
         try:
             out[key] = yaml.safe_load(value)
         except yaml.YAMLError:
@@ -194,19 +196,19 @@ def run_shards(
         each shard's exit status, in shard order.
 
     Raises:
-        ValueError: an unknown executor, or its package is not installed.
+        GtdError: an unknown executor or options, or its package is not installed.
     """
     shards = [str(Shard(i, count)) for i in range(count)]
     options = dict(options or {})
     if executor == "local":
         if options:
-            raise ValueError(f"--executor local takes no --executor-option, got {sorted(options)}")
+            raise GtdError(f"--executor local takes no --executor-option, got {sorted(options)}")
         return [runner(s) for s in shards]
     if executor == "submitit":
         try:
             import submitit
         except ImportError:
-            raise ValueError("--executor submitit needs submitit: pip install submitit") from None
+            raise GtdError("--executor submitit needs submitit: pip install submitit") from None
         cluster = options.pop("cluster", None)
         engine = submitit.AutoExecutor(folder=Path(folder) / "submitit", cluster=cluster)
         engine.update_parameters(**{"name": "gtd-shard", "timeout_min": 24 * 60, **options})
@@ -216,7 +218,7 @@ def run_shards(
         try:
             import ray
         except ImportError:
-            raise ValueError("--executor ray needs ray: pip install ray") from None
+            raise GtdError("--executor ray needs ray: pip install ray") from None
         started = not ray.is_initialized()
         if started:
             ray.init(address=os.environ.get("RAY_ADDRESS"), log_to_driver=False)
@@ -226,7 +228,7 @@ def run_shards(
         finally:
             if started:
                 ray.shutdown()
-    raise ValueError(f"--executor {executor!r}: choose from {', '.join(EXECUTORS)}")
+    raise GtdError(f"--executor {executor!r}: choose from {', '.join(EXECUTORS)}")
 
 
 def _call(runner: ShardRunner, shard: str) -> int:

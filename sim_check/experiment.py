@@ -40,15 +40,14 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
+from gtd.command import add_shard_option, command, positive_int
 from gtd.config import save_config
-from gtd.errors import report_error
 from gtd.io import atomic_write_text
 from gtd.shard import (
     Shard,
     ShardRunner,
     add_executor_arguments,
     executor_options,
-    parse_shard,
     run_shards,
     shard_argv,
 )
@@ -138,7 +137,9 @@ def build_parser() -> argparse.ArgumentParser:
         "--oracle-prior", action="store_true", help="ground-truth masks instead of a model"
     )
     p.add_argument("--out", help="output folder (resumes what is there)")
-    p.add_argument("--workers", type=int, default=1, help="worker processes (one trial each)")
+    p.add_argument(
+        "--workers", type=positive_int, default=1, help="worker processes (one trial each)"
+    )
     p.add_argument(
         "--seed",
         type=int,
@@ -168,10 +169,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="no physics: the model's s* and p against the oracle's on the same trial frames "
         "(writes vision.csv and vision.json; needs --checkpoint)",
     )
-    p.add_argument(
-        "--shard",
-        metavar="I/N",
-        help="run every N-th trial from the I-th (0-based) into --out/shards/",
+    add_shard_option(
+        p,
+        what="trials",
+        note="into --out/shards/I-of-N; then --merge OUT (every N-th trial from the I-th, 0-based)",
     )
     p.add_argument(
         "--merge", metavar="DIR", help="write the reports of the union of DIR's shards and stop"
@@ -384,7 +385,7 @@ def run_sharded(args: argparse.Namespace, argv: Sequence[str]) -> Row:
     Raises:
         ExperimentError: a shard failed (its own error is printed by it).
     """
-    if args.shard is not None or args.merge:
+    if not args.shard.whole or args.merge:
         raise ExperimentError("--executor/--shards run and merge the shards: drop --shard/--merge")
     cfg = resolve_config(args)  # bad settings fail here, before any shard starts
     _check_run(args)
@@ -404,38 +405,28 @@ def run_sharded(args: argparse.Namespace, argv: Sequence[str]) -> Row:
     return merge_shards(Path(args.out))
 
 
+@command(interrupted="interrupted; re-run the same command to continue")
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of `gtd-sim-check`; returns the exit status."""
     argv = list(sys.argv[1:] if argv is None else argv)
     args = build_parser().parse_args(argv)
-    from gtd.offscreen import RenderError
-    from sim_check.grasp.hands import HandError
-
-    try:
-        if args.shard is not None:
-            try:
-                args.shard = parse_shard(args.shard)
-            except argparse.ArgumentTypeError as e:
-                raise ExperimentError(f"--shard: {e}") from None
-        if args.executor or args.shards:
-            result = run_sharded(args, argv)
-        elif args.merge:
-            result = merge_shards(Path(args.merge))
-        else:
-            cfg = resolve_config(args)
-            if args.vision_only:
-                run_vision(args, cfg)
-                return 0
-            _check_run(args)
-            result = run_experiment(
-                cfg,
-                out=Path(args.out),
-                checkpoint=args.checkpoint,
-                shard=args.shard,
-                workers=args.workers,
-            )
-    except (ValueError, OSError, HandError, RenderError) as e:
-        return report_error(e)
+    if args.executor or args.shards:
+        result = run_sharded(args, argv)
+    elif args.merge:
+        result = merge_shards(Path(args.merge))
+    else:
+        cfg = resolve_config(args)
+        if args.vision_only:
+            run_vision(args, cfg)
+            return 0
+        _check_run(args)
+        result = run_experiment(
+            cfg,
+            out=Path(args.out),
+            checkpoint=args.checkpoint,
+            shard=None if args.shard.whole else args.shard,
+            workers=args.workers,
+        )
     out = Path(args.merge or args.out)
     if result["summary"] is None:
         print(f"{result['trials_run']} trials run, results in {result['results']}")
