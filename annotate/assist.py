@@ -27,6 +27,11 @@ WORK_SIZE = 200
 """GrabCut runs on crops at most this many pixels on their longer side (scaled down if larger)."""
 
 
+NOTHING_FOUND = (
+    "nothing was found in the box: add a positive click on the object (or draw a larger box)"
+)
+
+
 class AssistError(ValueError):
     """No object could be found (empty result, degenerate box); the message says why."""
 
@@ -63,10 +68,11 @@ def mask_to_polygon(
     """
     n, labels, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
     if n <= 1:
-        raise AssistError("nothing was found in the box")
+        raise AssistError(NOTHING_FOUND)
     hit = set()
+    height, width = mask.shape
     for x, y in positive:
-        k = labels[round(y), round(x)]
+        k = labels[min(max(round(y), 0), height - 1), min(max(round(x), 0), width - 1)]
         if k > 0:
             hit.add(int(k))
     if hit:
@@ -122,7 +128,9 @@ def _grabcut(
     _paint_clicks(labels, positive, cv2.GC_FGD, radius=click_radius, origin=(x0, y0))
     fgd = (labels == cv2.GC_FGD) | (labels == cv2.GC_PR_FGD)
     if not fgd.any():
-        raise AssistError("nothing in the box is marked as the object")
+        raise AssistError(
+            "nothing in the box is marked as the object: add a positive click on the object"
+        )
     if fgd.all():
         raise AssistError("nothing around the object is marked as background")
     # GrabCut wants BGR; it models colours only, so the channel order changes nothing else.
@@ -176,6 +184,8 @@ def grabcut_polygon(
     positive: Sequence[Sequence[float]] = (),
     negative: Sequence[Sequence[float]] = (),
     prior: np.ndarray | None = None,
+    prior_threshold: float = 0.5,
+    fixed: np.ndarray | None = None,
     iterations: int = 3,
     click_radius: int = 3,
     work_size: int = WORK_SIZE,
@@ -183,13 +193,22 @@ def grabcut_polygon(
 ) -> np.ndarray:
     """The object inside `box` as a polygon, found by GrabCut.
 
+    GrabCut models colours only, so two touching parts of one colour (a red cup on a red
+    saucer) look alike to it; a prior says where the object is, and it keeps GrabCut there.
+
     Args:
         image: (H, W, 3) uint8 RGB.
         box: (x, y, w, h) from `clip_box`; everything outside it is background.
         positive: (x, y) clicks on the object (definitely foreground).
         negative: (x, y) clicks off the object (definitely background).
-        prior: optional (H, W) bool first guess inside the box (a probability map thresholded);
-            without it the whole box starts as "probably object".
+        prior: optional first guess inside the box: an (H, W) bool mask (probably object where
+            true, probably background elsewhere), or an (H, W) float probability map (a grasp
+            type's map from the model): pixels >= (1 + prior_threshold) / 2 are fixed to the
+            object, pixels < prior_threshold / 2 to the background, and GrabCut decides the
+            pixels between (probably object from `prior_threshold` up). Without a prior the whole
+            box starts as "probably object".
+        fixed: optional (H, W) int8 labels that override everything but the clicks: 1 object,
+            0 background, -1 free (`scribble_labels` makes it from brush strokes).
         iterations: GrabCut iterations.
         click_radius: pixels around each click that are fixed to its side.
         work_size: crops whose longer side is larger run at this size (see `WORK_SIZE`).
@@ -211,9 +230,21 @@ def grabcut_polygon(
         if (init == cv2.GC_BGD).sum() == 0:  # the box is the whole image: its rim is the sample
             init[[0, -1], :] = cv2.GC_PR_BGD
             init[:, [0, -1]] = cv2.GC_PR_BGD
-    else:
+    elif prior.dtype == bool:
         guess = prior[by : by + bh, bx : bx + bw]
         init[inner] = np.where(guess, cv2.GC_PR_FGD, cv2.GC_PR_BGD)
+    else:
+        p = np.nan_to_num(prior[by : by + bh, bx : bx + bw].astype(np.float32), nan=0.0)
+        t = float(prior_threshold)
+        labels = np.full(p.shape, cv2.GC_PR_BGD, np.uint8)
+        labels[p >= t] = cv2.GC_PR_FGD
+        labels[p >= (1.0 + t) / 2] = cv2.GC_FGD
+        labels[p < t / 2] = cv2.GC_BGD
+        init[inner] = labels
+    if fixed is not None:
+        f = fixed[y0 : y0 + ch, x0 : x0 + cw]
+        init[f == 1] = cv2.GC_FGD
+        init[f == 0] = cv2.GC_BGD
     fg = _grabcut(
         image,
         init,
@@ -227,6 +258,38 @@ def grabcut_polygon(
     full = np.zeros((height, width), bool)
     full[by : by + bh, bx : bx + bw] = fg[inner]
     return mask_to_polygon(full, positive=positive, max_points=max_points)
+
+
+def scribble_labels(
+    strokes: Sequence[tuple[float, bool, np.ndarray]], *, height: int, width: int
+) -> np.ndarray | None:
+    """Brush strokes as fixed GrabCut labels: 1 under object strokes, 0 under `erase` strokes.
+
+    Args:
+        strokes: (radius in pixels, erase?, path (M, 2) float (x, y)), as `brush_polygons` takes.
+
+    Returns:
+        (H, W) int8 with -1 where no stroke passed (later strokes win), or None without strokes.
+    """
+    if not strokes:
+        return None
+    out = np.full((height, width), -1, np.int8)
+    for radius, erase, path in strokes:
+        canvas = np.zeros((height, width), np.uint8)
+        _paint_stroke(canvas, radius, path, 1)
+        out[canvas > 0] = 0 if erase else 1
+    return out
+
+
+def _paint_stroke(canvas: np.ndarray, radius: float, path: np.ndarray, value: int) -> None:
+    shift = 4  # sub-pixel stroke positions
+    pts = np.round(np.asarray(path, np.float64) * (1 << shift)).astype(np.int32)
+    r = max(round(radius * (1 << shift)), 1 << (shift - 1))
+    for p in pts:
+        cv2.circle(canvas, (int(p[0]), int(p[1])), r, value, -1, cv2.LINE_8, shift)
+    if len(pts) > 1:
+        thickness = max(1, round(2 * radius))
+        cv2.polylines(canvas, [pts], False, value, thickness, cv2.LINE_8, shift)
 
 
 def probs_polygon(
@@ -262,7 +325,10 @@ def probs_polygon(
             image, box, positive=positive, negative=negative, prior=region, max_points=max_points
         )
     if not region.any():
-        raise AssistError(f"no pixel in the box reaches the threshold {threshold:.2f}")
+        raise AssistError(
+            f"no pixel in the box reaches the threshold {threshold:.2f}: "
+            "add a positive click on the object"
+        )
     return mask_to_polygon(region, positive=positive, max_points=max_points)
 
 
@@ -291,16 +357,8 @@ def brush_polygons(
     """
     canvas = rasterize_shape(points, shape_type=shape_type, height=height, width=width)
     canvas = canvas.astype(np.uint8)
-    shift = 4  # sub-pixel stroke positions
     for radius, erase, path in strokes:
-        pts = np.round(np.asarray(path, np.float64) * (1 << shift)).astype(np.int32)
-        r = max(round(radius * (1 << shift)), 1 << (shift - 1))
-        value = 0 if erase else 1
-        for p in pts:
-            cv2.circle(canvas, (int(p[0]), int(p[1])), r, value, -1, cv2.LINE_8, shift)
-        if len(pts) > 1:
-            thickness = max(1, round(2 * radius))
-            cv2.polylines(canvas, [pts], False, value, thickness, cv2.LINE_8, shift)
+        _paint_stroke(canvas, radius, path, 0 if erase else 1)
     stack = np.zeros((NUM_CLASSES, height, width), bool)
     stack[0] = canvas.astype(bool)
     return [p for _, p in masks_to_polygons(stack, epsilon=epsilon, min_area=min_area)]
@@ -333,6 +391,7 @@ def depth_colormap(depth: np.ndarray) -> np.ndarray:
 
 __all__ = [
     "MAX_POINTS",
+    "NOTHING_FOUND",
     "WORK_SIZE",
     "AssistError",
     "Box",
@@ -342,4 +401,5 @@ __all__ = [
     "grabcut_polygon",
     "mask_to_polygon",
     "probs_polygon",
+    "scribble_labels",
 ]

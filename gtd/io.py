@@ -334,3 +334,60 @@ def _read_bytes(path: str | os.PathLike[str]) -> bytes:
         raise DatasetError(path, "is a folder, expected a file") from None
     except OSError as e:
         raise DatasetError(path, f"cannot read ({e.strerror})") from None
+
+
+# ---------------------------------------------------------------------- EXIF orientation
+# A camera stores a portrait photo as landscape pixels plus an EXIF orientation tag; browsers and
+# labelme show (and label) it turned. Readers of photos that people label apply the tag, so that
+# sizes and coordinates agree with what the labeller saw.
+_ORIENTATION_TAG = 0x0112
+
+
+def exif_orientation(data: bytes) -> int:
+    """The EXIF orientation (1-8) of encoded image bytes; 1 when there is none or it is invalid.
+
+    Only the header is read (Pillow's lazy `Image.open`).
+    """
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            with Image.open(io.BytesIO(data)) as im:
+                value = im.getexif().get(_ORIENTATION_TAG, 1)
+    except Exception:  # any header Pillow cannot parse: no orientation to apply
+        return 1
+    return value if isinstance(value, int) and 1 <= value <= 8 else 1
+
+
+def apply_orientation(image: np.ndarray, orientation: int) -> np.ndarray:
+    """Turn and flip (H, W, ...) pixels as EXIF `orientation` says (Pillow's `exif_transpose`).
+
+    Returns a new contiguous array; orientations 5-8 swap height and width.
+    """
+    ops = {
+        1: lambda a: a,
+        2: lambda a: a[:, ::-1],
+        3: lambda a: a[::-1, ::-1],
+        4: lambda a: a[::-1],
+        5: lambda a: a.swapaxes(0, 1),
+        6: lambda a: np.rot90(a, -1),
+        7: lambda a: a.swapaxes(0, 1)[::-1, ::-1],
+        8: lambda a: np.rot90(a, 1),
+    }
+    return np.ascontiguousarray(ops.get(orientation, ops[1])(image))
+
+
+def oriented_size(data: bytes, *, source: str | os.PathLike[str] = "<bytes>") -> tuple[int, int]:
+    """(h, w) of encoded image bytes as shown, EXIF orientation applied (header only).
+
+    Raises:
+        DatasetError: not an image; LimitError: a header Pillow refuses as a bomb.
+    """
+    h, w = image_header_size(data, source=source)
+    return (w, h) if exif_orientation(data) >= 5 else (h, w)
+
+
+def decode_image_oriented(
+    data: bytes, *, source: str | os.PathLike[str] = "<bytes>", what: str = "image"
+) -> np.ndarray:
+    """`decode_image` with the EXIF orientation applied: (H, W, 3) uint8 RGB as shown."""
+    return apply_orientation(decode_image(data, source=source, what=what), exif_orientation(data))

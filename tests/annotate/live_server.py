@@ -15,7 +15,8 @@ from typing import Any
 import cv2
 import numpy as np
 
-from annotate.server import Preannotation, make_server
+from annotate.server import make_server
+from annotate.store import Preannotation
 from gtd.io import read_raw
 from gtd.masks import rasterize_shape, unpack_masks
 from gtd.taxonomy import class_index

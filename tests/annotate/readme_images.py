@@ -41,7 +41,7 @@ def main() -> int:
         (root / sub).mkdir(parents=True)
         shutil.copy(args.synth / sub / "000000.png", root / sub / "000000.png")
     shutil.copy(args.synth / "dataset.yaml", root / "dataset.yaml")
-    from annotate.server import prepare_root
+    from annotate.store import prepare_root
 
     prepare_root(root)
     shots = []

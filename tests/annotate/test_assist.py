@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from annotate import assist
-from annotate.server import Preannotation
+from annotate.store import Preannotation
 from gtd.dataset import encode_depth
 from gtd.io import read_image, read_raw, write_png
 from gtd.masks import rasterize_shape

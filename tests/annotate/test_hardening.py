@@ -16,14 +16,9 @@ from typing import Any
 import numpy as np
 import pytest
 
-import annotate.server
-from annotate.server import (
-    allowed_netlocs,
-    check_embedded_images,
-    main,
-    origin_netloc,
-    prepare_root,
-)
+import annotate.store
+from annotate.server import allowed_netlocs, main, origin_netloc
+from annotate.store import TooLarge, check_embedded_images, prepare_root
 from gtd import labelme
 from gtd.io import encode_png, image_header_size, write_png
 from gtd.taxonomy import class_index
@@ -53,14 +48,14 @@ def test_disk_full_answers_500_json_and_changes_nothing(
 ) -> None:
     assert live.put_json("/api/labels/img_a", doc(("power", RECT_A)))[0] == 200
     before = saved_files(live.root)
-    real_stage = annotate.server._stage
+    real_stage = annotate.store._stage
 
     def full_disk(path: Path, data: bytes) -> Path:
         if path.suffix == ".json":
             raise OSError(errno.ENOSPC, "No space left on device", str(path))
         return real_stage(path, data)
 
-    monkeypatch.setattr(annotate.server, "_stage", full_disk)
+    monkeypatch.setattr(annotate.store, "_stage", full_disk)
     status, body = live.put_json("/api/labels/img_a", doc(("tripod", RECT_B)))
     assert status == 500
     assert body["error"] == (
@@ -285,7 +280,7 @@ def test_check_embedded_images_uses_the_limit() -> None:
     obj = doc(("power", RECT_A))
     obj["shapes"].append(mask_shape(png, (0, 0, 20, 20)))
     check_embedded_images(obj, height=HEIGHT, width=WIDTH)
-    with pytest.raises(annotate.server.HttpError, match="more than its"):
+    with pytest.raises(TooLarge, match="more than its"):
         check_embedded_images(obj, height=HEIGHT, width=WIDTH, max_pixels=99)
 
 
@@ -338,8 +333,8 @@ def test_the_standard_library_refusals_are_json_too(live: Live) -> None:
         reply = b""
         while chunk := s.recv(4096):
             reply += chunk
-    # No status line: the request line named no HTTP version, so the answer is HTTP/0.9's.
-    assert "Bad request syntax" in json.loads(reply)["error"]
+    head, _, body = reply.partition(b"\r\n\r\n")
+    assert head.startswith(b"HTTP/1.1 400") and "Bad request syntax" in json.loads(body)["error"]
     status, body = live.request(
         "PUT", "/api/assist/img_a", b"{}", {"Content-Type": "application/json"}
     )

@@ -13,7 +13,7 @@ from typing import Any
 
 import pytest
 
-from annotate.server import Preannotation
+from annotate.store import Preannotation
 from gtd.taxonomy import class_index
 from tests.annotate.browser import (
     SCALE,

@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from annotate.server import Preannotation
+from annotate.store import Preannotation
 from gtd.dataset import encode_depth
 from gtd.io import write_png
 from gtd.masks import rasterize_shape

@@ -16,7 +16,8 @@ import cv2
 import numpy as np
 import pytest
 
-from annotate.server import HttpError, Preannotation, check_id, main, prepare_root
+from annotate.server import main
+from annotate.store import Forbidden, Preannotation, check_id, prepare_root
 from gtd.dataset import read_info, validate_dataset
 from gtd.io import encode_png, write_png
 from gtd.labelme import doc_masks, read_labelme
@@ -46,9 +47,8 @@ def test_check_id_accepts_plain_names(good: str) -> None:
     "bad", ["..", ".", "../x", "a/b", "a\\b", "/etc/passwd", ".hidden", "", "a\x00b", "C:\\x"]
 )
 def test_check_id_refuses_paths(bad: str) -> None:
-    with pytest.raises(HttpError) as e:
+    with pytest.raises(Forbidden):
         check_id(bad)
-    assert e.value.status == 403
 
 
 def test_prepare_root_links_loose_images_without_moving_them(tmp_path: Path) -> None:
@@ -326,15 +326,15 @@ def test_missing_content_length_is_refused(live: Live) -> None:
 
 def test_concurrent_saves_leave_valid_files(live: Live, monkeypatch: pytest.MonkeyPatch) -> None:
     """Many tabs saving one image at once: every file read meanwhile, and the last, is whole and valid."""
-    import annotate.server
+    import annotate.store
 
-    real_stage = annotate.server._stage
+    real_stage = annotate.store._stage
 
     def slow_stage(path: Path, data: bytes) -> Path:
         time.sleep(0.003)  # widen the window between the mask and the label write
         return real_stage(path, data)
 
-    monkeypatch.setattr(annotate.server, "_stage", slow_stage)
+    monkeypatch.setattr(annotate.store, "_stage", slow_stage)
     docs = [doc((GRASP_TYPES[i % 6], RECT_A if i % 2 else RECT_B)) for i in range(12)]
     path = live.root / "labels" / "img_a.json"
     statuses: list[int] = []
