@@ -141,7 +141,8 @@ class AnnotationServer:
         )
         self._server = uvicorn.Server(self.config)
         self.socket = sock
-        self.server_address: tuple[str, int] = tuple(sock.getsockname()[:2])  # type: ignore[assignment]
+        host, port = sock.getsockname()[:2]
+        self.server_address: tuple[str, int] = (str(host), int(port))
         self._stopped = threading.Event()
         if not quiet:
             logging.getLogger("uvicorn.access").addHandler(logging.StreamHandler(sys.stderr))

@@ -1039,7 +1039,7 @@ def _strokes(value: Any, name: str, *, required: bool) -> list[tuple[float, bool
     for i, st in enumerate(value):
         if not isinstance(st, dict):
             raise Invalid(f"{one} {i}: must be an object")
-        radius = st.get("radius")
+        radius: Any = st.get("radius")
         if not is_number(radius) or not 0.5 <= float(radius) <= 500:
             raise Invalid(f"{one} {i}: 'radius' must be a number in [0.5, 500]")
         path = _point_list(st.get("path"), f"{one} {i} path", limit=MAX_BRUSH_POINTS)

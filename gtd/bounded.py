@@ -55,8 +55,6 @@ def json_depth(data: bytes) -> int:
     return deepest
 
 
-
-
 def loads_json(
     data: bytes | str,
     *,
