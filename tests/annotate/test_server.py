@@ -144,9 +144,10 @@ def test_config_serves_the_taxonomy_palette(live: Live) -> None:
 
 def test_serves_page_and_image_bytes(live: Live) -> None:
     status, page = live.request("GET", "/")
-    assert status == 200 and b'<script src="/static/app.js">' in page
-    for path in ("/static/app.js", "/static/style.css"):
+    assert status == 200 and b'<script type="module" src="/static/main.js">' in page
+    for path in ("/static/main.js", "/static/tools/assist.js", "/static/style.css"):
         assert live.request("GET", path)[0] == 200
+    assert live.request("GET", "/static/")[0] == 404
     status, data = live.request("GET", "/api/image/img_a")
     assert status == 200 and data == (live.root / "images" / "img_a.png").read_bytes()
 
