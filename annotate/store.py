@@ -41,10 +41,9 @@ from gtd.errors import GtdError
 from gtd.io import (
     DatasetError,
     LimitError,
-    decode_image_oriented,
+    decode_image,
     encode_png,
     image_header_size,
-    oriented_size,
     read_raw,
 )
 from gtd.masks import masks_to_polygons, pack_masks
@@ -297,7 +296,7 @@ def prepare_root(root: str | os.PathLike[str]) -> tuple[Path, list[str]]:
     for p in images.iterdir():
         if p.suffix.lower() in IMAGE_SUFFIXES:
             with contextlib.suppress(ValueError, OSError):
-                sizes.add(oriented_size(p.read_bytes())[::-1])
+                sizes.add(image_header_size(p.read_bytes())[::-1])
     if not sizes:
         raise DatasetError(images, "no readable images")
     info = gtd_dataset.DatasetInfo(
@@ -516,7 +515,7 @@ class AnnotationStore:
         size = self._sizes.get(key)
         if size is None:
             try:
-                size = oriented_size(path.read_bytes())
+                size = image_header_size(path.read_bytes())
             except LimitError as e:
                 raise TooLarge(f"images/{path.name}: {e.reason}") from None
             except ValueError:
@@ -535,7 +534,7 @@ class AnnotationStore:
         height, width = self.image_size(image_id)
         path = self.image_path(image_id)
         try:
-            image = decode_image_oriented(path.read_bytes(), source=path)
+            image = decode_image(path.read_bytes(), source=path)
         except DatasetError as e:
             raise Invalid(f"images/{path.name}: {e.reason}") from None
         if image.shape[:2] != (height, width):  # replaced since the size was read

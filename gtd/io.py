@@ -74,10 +74,57 @@ def check_pixels(
         )
 
 
+#: EXIF orientations that swap width and height (a 90-degree turn); see `orient`.
+_TRANSPOSING = {5, 6, 7, 8}
+
+
+def exif_orientation(data: bytes) -> int:
+    """The EXIF orientation (1-8; 1 = as stored) of encoded image bytes, from the header alone."""
+    if data[:8] == b"\x89PNG\r\n\x1a\n":
+        idat = data.find(b"IDAT")
+        if b"eXIf" not in data[: idat if idat >= 0 else len(data)]:
+            return 1
+    elif (
+        data[:2] != b"\xff\xd8" and data[:4] not in (b"II*\x00", b"MM\x00*") and data[:4] != b"RIFF"
+    ):
+        return 1
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            with Image.open(io.BytesIO(data)) as im:
+                value = im.getexif().get(0x0112, 1)
+    except Exception:  # a broken EXIF block is no orientation; decoding reports real damage
+        return 1
+    return int(value) if isinstance(value, int) and 1 <= value <= 8 else 1
+
+
+def orient(array: np.ndarray, orientation: int) -> np.ndarray:
+    """Turn a decoded (H, W, ...) image as its EXIF `orientation` says (as Pillow's
+    `ImageOps.exif_transpose` and labelme do), so rows and columns are the displayed ones."""
+    if orientation == 2:
+        out = array[:, ::-1]
+    elif orientation == 3:
+        out = array[::-1, ::-1]
+    elif orientation == 4:
+        out = array[::-1]
+    elif orientation == 5:
+        out = array.swapaxes(0, 1)
+    elif orientation == 6:
+        out = array.swapaxes(0, 1)[:, ::-1]
+    elif orientation == 7:
+        out = array.swapaxes(0, 1)[::-1, ::-1]
+    elif orientation == 8:
+        out = array.swapaxes(0, 1)[::-1]
+    else:
+        return array
+    return np.ascontiguousarray(out)
+
+
 def image_header_size(
     data: bytes, *, source: str | os.PathLike[str] = "<bytes>"
 ) -> tuple[int, int]:
-    """(h, w) of encoded image bytes from the header alone (nothing decoded).
+    """(h, w) of encoded image bytes as displayed (EXIF orientation applied), from the header
+    alone (nothing decoded).
 
     PNG headers are read here; other formats through Pillow's lazy `Image.open`.
 
@@ -87,7 +134,15 @@ def image_header_size(
     """
     if data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) >= 24 and data[12:16] == b"IHDR":
         w, h = struct.unpack(">II", data[16:24])
-        return int(h), int(w)
+        size = int(h), int(w)
+    else:
+        size = _pillow_size(data, source=source)
+    if exif_orientation(data) in _TRANSPOSING:
+        return size[1], size[0]
+    return size
+
+
+def _pillow_size(data: bytes, *, source: str | os.PathLike[str]) -> tuple[int, int]:
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", Image.DecompressionBombWarning)
@@ -256,6 +311,11 @@ def decode_image(
 ) -> np.ndarray:
     """Decode encoded image bytes to an RGB uint8 (H, W, 3) array (grey and RGBA converted).
 
+    The one colour-image decoder: the EXIF orientation is applied (as labelme, Pillow's
+    `ImageOps.exif_transpose` and browsers do), so (H, W) is the displayed size that
+    `image_header_size` reports and that labels are drawn on. Masks and depth (`read_raw`) are
+    data, not photos, and are read as stored.
+
     Raises:
         DatasetError: undecodable data, or 16-bit colour.
         LimitError: a header size above `max_pixels()` (nothing is decoded then).
@@ -264,6 +324,7 @@ def decode_image(
     array = _imdecode(data)
     if array is None:
         raise DatasetError(source, "not a readable image")
+    array = orient(array, exif_orientation(data))  # as labelme and browsers show it
     if array.dtype != np.uint8:
         raise DatasetError(source, f"colour images must be 8-bit, got {array.dtype}")
     if array.ndim == 2:
@@ -334,60 +395,3 @@ def _read_bytes(path: str | os.PathLike[str]) -> bytes:
         raise DatasetError(path, "is a folder, expected a file") from None
     except OSError as e:
         raise DatasetError(path, f"cannot read ({e.strerror})") from None
-
-
-# ---------------------------------------------------------------------- EXIF orientation
-# A camera stores a portrait photo as landscape pixels plus an EXIF orientation tag; browsers and
-# labelme show (and label) it turned. Readers of photos that people label apply the tag, so that
-# sizes and coordinates agree with what the labeller saw.
-_ORIENTATION_TAG = 0x0112
-
-
-def exif_orientation(data: bytes) -> int:
-    """The EXIF orientation (1-8) of encoded image bytes; 1 when there is none or it is invalid.
-
-    Only the header is read (Pillow's lazy `Image.open`).
-    """
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            with Image.open(io.BytesIO(data)) as im:
-                value = im.getexif().get(_ORIENTATION_TAG, 1)
-    except Exception:  # any header Pillow cannot parse: no orientation to apply
-        return 1
-    return value if isinstance(value, int) and 1 <= value <= 8 else 1
-
-
-def apply_orientation(image: np.ndarray, orientation: int) -> np.ndarray:
-    """Turn and flip (H, W, ...) pixels as EXIF `orientation` says (Pillow's `exif_transpose`).
-
-    Returns a new contiguous array; orientations 5-8 swap height and width.
-    """
-    ops = {
-        1: lambda a: a,
-        2: lambda a: a[:, ::-1],
-        3: lambda a: a[::-1, ::-1],
-        4: lambda a: a[::-1],
-        5: lambda a: a.swapaxes(0, 1),
-        6: lambda a: np.rot90(a, -1),
-        7: lambda a: a.swapaxes(0, 1)[::-1, ::-1],
-        8: lambda a: np.rot90(a, 1),
-    }
-    return np.ascontiguousarray(ops.get(orientation, ops[1])(image))
-
-
-def oriented_size(data: bytes, *, source: str | os.PathLike[str] = "<bytes>") -> tuple[int, int]:
-    """(h, w) of encoded image bytes as shown, EXIF orientation applied (header only).
-
-    Raises:
-        DatasetError: not an image; LimitError: a header Pillow refuses as a bomb.
-    """
-    h, w = image_header_size(data, source=source)
-    return (w, h) if exif_orientation(data) >= 5 else (h, w)
-
-
-def decode_image_oriented(
-    data: bytes, *, source: str | os.PathLike[str] = "<bytes>", what: str = "image"
-) -> np.ndarray:
-    """`decode_image` with the EXIF orientation applied: (H, W, 3) uint8 RGB as shown."""
-    return apply_orientation(decode_image(data, source=source, what=what), exif_orientation(data))

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from PIL import Image, ImageOps
 
-from gtd.io import decode_image, decode_image_oriented, exif_orientation, oriented_size
+from gtd.io import decode_image, exif_orientation, image_header_size, orient
 
 
 def encoded(image: np.ndarray, orientation: int | None, fmt: str) -> bytes:
@@ -27,8 +27,9 @@ def test_orientation_matches_pillow(orientation: int) -> None:
     data = encoded(image, orientation, "PNG")
     want = np.asarray(ImageOps.exif_transpose(Image.open(io.BytesIO(data))).convert("RGB"))
     assert exif_orientation(data) == orientation
-    np.testing.assert_array_equal(decode_image_oriented(data), want)
-    assert oriented_size(data) == want.shape[:2]
+    np.testing.assert_array_equal(decode_image(data), want)
+    np.testing.assert_array_equal(orient(image, orientation), want)
+    assert image_header_size(data) == want.shape[:2]
 
 
 def test_no_or_bad_orientation_changes_nothing() -> None:
@@ -36,5 +37,5 @@ def test_no_or_bad_orientation_changes_nothing() -> None:
     for data in (encoded(image, None, "PNG"), encoded(image, 9, "PNG"), b"junk"):
         assert exif_orientation(data) == 1
     data = encoded(image, None, "JPEG")
-    assert oriented_size(data) == (4, 6)
-    assert decode_image_oriented(data).shape == decode_image(data).shape
+    assert image_header_size(data) == (4, 6) == decode_image(data).shape[:2]
+    assert orient(image, 1) is image
