@@ -52,13 +52,18 @@ def clip_box(box: Sequence[float], *, height: int, width: int) -> Box:
 
 
 def mask_to_polygon(
-    mask: np.ndarray, *, positive: Sequence[Sequence[float]] = (), max_points: int = MAX_POINTS
+    mask: np.ndarray,
+    *,
+    positive: Sequence[Sequence[float]] = (),
+    keep: np.ndarray | None = None,
+    max_points: int = MAX_POINTS,
 ) -> np.ndarray:
     """Outline one object of a bool mask as a polygon of at most `max_points` vertices.
 
-    The object is the connected component under the positive clicks (all of them, merged
-    through their convex hull when they hit several), else the largest one. Holes are filled:
-    an assisted polygon is a starting point to edit, and one outline edits best.
+    The object is the connected component under the positive clicks and the `keep` pixels (an
+    (H, W) bool mask, e.g. a scribble; all of them, merged through their convex hull when they
+    hit several), else the largest one. Holes are filled: an assisted polygon is a starting
+    point to edit, and one outline edits best.
 
     Returns:
         (N, 2) float64 (x, y), 3 <= N <= max_points.
@@ -75,6 +80,8 @@ def mask_to_polygon(
         k = labels[min(max(round(y), 0), height - 1), min(max(round(x), 0), width - 1)]
         if k > 0:
             hit.add(int(k))
+    if keep is not None:
+        hit.update(int(k) for k in np.unique(labels[keep & mask.astype(bool)]) if k > 0)
     if hit:
         keep = np.isin(labels, sorted(hit))
     else:
@@ -257,7 +264,8 @@ def grabcut_polygon(
     )
     full = np.zeros((height, width), bool)
     full[by : by + bh, bx : bx + bw] = fg[inner]
-    return mask_to_polygon(full, positive=positive, max_points=max_points)
+    keep = None if fixed is None else fixed == 1  # the part scribbled on is the one kept
+    return mask_to_polygon(full, positive=positive, keep=keep, max_points=max_points)
 
 
 def scribble_labels(

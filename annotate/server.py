@@ -339,7 +339,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--timeout",
         type=float,
         default=DEFAULT_TIMEOUT,
-        help=f"seconds a connection may stall before it is closed (default {DEFAULT_TIMEOUT:g})",
+        help="seconds a request may take to arrive whole (line, headers and body) and a "
+        f"connection may idle (default {DEFAULT_TIMEOUT:g})",
     )
     parser.add_argument("--verbose", action="store_true", help="log every request")
     return parser

@@ -325,7 +325,7 @@ def test_errors_name_paths_relative_to_the_root(live: Live) -> None:
         assert status == 404 and str(live.root) not in body.decode()
 
 
-def test_the_standard_library_refusals_are_json_too(live: Live) -> None:
+def test_protocol_refusals_are_json_too(live: Live) -> None:
     status, body = live.request("DELETE", "/api/labels/img_a")
     assert status == 501 and "error" in json.loads(body)
     with socket.create_connection((live.host, live.port), timeout=5) as s:

@@ -368,3 +368,30 @@ def test_a_thousand_polygons_render_and_edit(context: Any, tmp_path: Path) -> No
         assert moved == pytest.approx([vertex[0] + 15, vertex[1] + 9], abs=0.6)
         assert len(saved(root, "big")["shapes"]) == 1000
         assert errors == []
+
+
+def test_scribble_and_new_images_on_the_page(context: Any, scene_server: Live) -> None:
+    page, errors = new_page(context, scene_server.url)
+    page.evaluate("gtdAnnotate.setView(4, 20, 20)")
+    page.keyboard.press("Control+b")
+    drag(page, (20, 20), (145, 100))  # around the disc and the square
+    page.wait_for_function(
+        "() => gtdAnnotate.state.shapes.length === 1 && !gtdAnnotate.state.assistPending"
+    )
+    # Alt+drag scribbles on the square: the request carries it, the polygon follows it.
+    requests: list[Any] = []
+    page.on("request", lambda r: requests.append(r) if "/api/assist/" in r.url else None)
+    page.keyboard.down("Alt")
+    drag(page, (112, 50), (128, 60))
+    page.keyboard.up("Alt")
+    page.wait_for_function("() => !gtdAnnotate.state.assistPending")
+    settle(page)
+    assert json.loads(requests[-1].post_data)["scribble"][0]["erase"] is False
+    _, _, square = scene()
+    assert iou(state(page, "shapes")[0]["points"], square) > 0.8
+    # A photo added to images/ while the page is open appears when the tab gets the focus.
+    write_png(scene_server.root / "images" / "late.png", scene()[0])
+    page.evaluate("window.dispatchEvent(new Event('focus'))")
+    page.wait_for_function("() => gtdAnnotate.state.images.some((x) => x.id === 'late')")
+    assert page.locator("#image-list li[data-id='late']").count() == 1
+    assert errors == []
