@@ -49,7 +49,6 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from annotate import store as st
 from gtd import review
-from gtd.bounded import ValueRefused
 from gtd.errors import DatasetError, GtdError, LimitError
 from gtd.taxonomy import TAXONOMY
 
@@ -293,7 +292,6 @@ def create_app(
         exception_handlers={
             RequestRefused: refused,
             st.StoreError: domain,
-            ValueRefused: domain,
             GtdError: domain,
             OSError: os_error,
             HTTPException: http_exception,

@@ -7,7 +7,7 @@ ROOT). Saves are validated before anything is written and serialised per image b
 stages both files first and then renames them into place, rolling the mask back if the label
 cannot follow, so a label and its mask always belong to the same save. Embedded images (labelme
 `mask` shapes, `imageData`) are checked by their declared size before anything is decoded. JSON
-(request bodies and label files) is read with bounded nesting and numbers (`gtd.bounded`), client
+(request bodies and label files) is read with bounded nesting and integers (`gtd.io.load_json`), client
 numbers are checked to be finite and in range, and images are read with their EXIF orientation
 applied, as browsers and labelme show them.
 
@@ -23,6 +23,7 @@ import binascii
 import contextlib
 import dataclasses
 import json
+import math
 import os
 import re
 import tempfile
@@ -36,7 +37,6 @@ import numpy as np
 from annotate import assist
 from gtd import dataset as gtd_dataset
 from gtd import labelme, review
-from gtd.bounded import NotFinite, id_problem, is_number, loads_json
 from gtd.errors import GtdError
 from gtd.io import (
     DatasetError,
@@ -44,6 +44,7 @@ from gtd.io import (
     decode_image,
     encode_png,
     image_header_size,
+    load_json,
     read_raw,
 )
 from gtd.masks import masks_to_polygons, pack_masks
@@ -142,7 +143,8 @@ class Preannotation:
 
 
 def check_id(image_id: str) -> str:
-    """Return `image_id` if it is a plain file stem (see `gtd.bounded.id_problem`).
+    """Return `image_id` if it is a plain file stem (`gtd.dataset.sample_id_problem`: the rule
+    imports and `validate_dataset` use).
 
     Refuses separators (so `..` segments and absolute paths), leading dots, control characters,
     leading or trailing white space, and IDs too long for a file name with its suffixes.
@@ -150,10 +152,9 @@ def check_id(image_id: str) -> str:
     Raises:
         Forbidden: naming the ID (shortened) and why.
     """
-    problem = id_problem(image_id)
+    problem = gtd_dataset.sample_id_problem(image_id)
     if problem is not None:
-        shown = image_id if len(image_id) <= 60 else image_id[:57] + "..."
-        raise Forbidden(f"forbidden image id {shown!r}: {problem}")
+        raise Forbidden(f"forbidden image id: {problem}")
     return image_id
 
 
@@ -240,7 +241,7 @@ def _link_loose_images(path: Path, images: Path) -> tuple[int, list[str]]:
     for src in _loose_images(path):
         if src.stem in existing:
             continue  # linked on an earlier start (or the same ID is there already)
-        if src.stem in added or id_problem(src.stem) is not None:
+        if src.stem in added or gtd_dataset.sample_id_problem(src.stem) is not None:
             notes.append(f"left out {src.name}: its name is not a usable, unique image ID")
             continue
         added.add(src.stem)
@@ -466,7 +467,10 @@ class AnnotationStore:
             }
         out = []
         for entry in sorted(folder.iterdir(), key=lambda p: p.name):
-            if entry.suffix.lower() not in IMAGE_SUFFIXES or id_problem(entry.stem) is not None:
+            if (
+                entry.suffix.lower() not in IMAGE_SUFFIXES
+                or gtd_dataset.sample_id_problem(entry.stem) is not None
+            ):
                 continue
             try:
                 contained(self.root, entry)
@@ -494,7 +498,7 @@ class AnnotationStore:
             return cached[1]
         if stat.st_size > MAX_LABEL_FILE:
             raise TooLarge(f"larger than {MAX_LABEL_FILE} bytes")
-        obj = loads_json(label_file.read_bytes(), source=f"labels/{label_file.name}")
+        obj = load_json(label_file.read_bytes(), source=f"labels/{label_file.name}")
         if not isinstance(obj, dict):
             raise Invalid("top level must be a JSON object")
         status = review.status_from_flags(obj.get("flags"))
@@ -570,9 +574,7 @@ class AnnotationStore:
         except OSError as e:
             raise Invalid(f"{name} cannot be read: {e.strerror}") from None
         try:
-            obj = loads_json(data, source=name)
-        except LimitError as e:
-            raise TooLarge(f"{name} cannot be opened: {e.reason}") from None
+            obj = load_json(data, source=name)
         except DatasetError as e:
             raise Invalid(f"{name} cannot be opened: {e.reason}") from None
         doc = self._parse_document(
@@ -979,17 +981,13 @@ def _stage(path: Path, data: bytes) -> Path:
 
 
 def parse_body(body: bytes) -> Any:
-    """A request body as JSON, with bounded nesting and numbers (`gtd.bounded.loads_json`).
+    """A request body as JSON, with bounded nesting and integers (`gtd.io.load_json`).
 
     Raises:
-        Malformed: not UTF-8 JSON; TooLarge: nested too deeply or an integer too long.
+        Malformed: not UTF-8 JSON, nested too deeply or an integer too long.
     """
     try:
-        return loads_json(body, source="request body")
-    except LimitError as e:
-        raise TooLarge(f"not a usable JSON document: {e.reason}") from None
-    except NotFinite as e:
-        raise Invalid(f"numbers must be finite: {e.reason}") from None
+        return load_json(body, source="request body")
     except DatasetError as e:
         raise Malformed(f"not a JSON document: {e.reason}") from None
 
@@ -1000,6 +998,17 @@ def json_object(body: bytes) -> dict[str, Any]:
     if not isinstance(obj, dict):
         raise Invalid("the request must be a JSON object")
     return obj
+
+
+def is_number(value: Any) -> bool:
+    """A JSON number (int or float, not bool) that is finite as a float (no NaN, no 1e400,
+    no integer beyond float range)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return False
+    try:
+        return math.isfinite(float(value))
+    except OverflowError:
+        return False
 
 
 def _shown(value: Any) -> str:

@@ -41,6 +41,7 @@ def raw_post(live: Live, path: str, body: bytes) -> tuple[int, dict]:
         (b'{"box": [1e308, 0, 1e308, 10]}', "'box' must be"),
         (b'{"box": [1e400, 0, 10, 10]}', "finite"),
         (b'{"box": [0, 0, NaN, 10]}', "finite"),
+        (b'{"box": [0, 0, ' + b"9" * 60 + b", 10]}", "finite"),
         (b'{"box": [0, 0, ' + b"9" * 401 + b", 10]}", "digits"),
         (b'{"box": [0, 0, ' + b"9" * 5000 + b", 10]}", "digits"),
         (b'{"box": [10, 10, 30, 30], "positive": [[79.5, 5]]}', "outside"),
@@ -72,7 +73,7 @@ def test_saves_with_huge_numbers_or_nesting_are_4xx(live: Live) -> None:
         status, data = live.request(
             "PUT", "/api/labels/img_a", body, {"Content-Type": "application/json"}
         )
-        assert status == 413, data
+        assert status == 400 and b"invalid JSON" in data, data
     assert not (live.root / "labels" / "img_a.json").exists()
 
 
@@ -97,7 +98,7 @@ def test_a_deeply_nested_label_file_is_reported_and_the_list_answers(live: Live)
     assert set(items) == {"img_a", "img_b", "img_c"}
     assert "nested" in items["img_b"]["problem"] and "digits" in items["img_c"]["problem"]
     status, body = live.get_json("/api/labels/img_b")
-    assert status == 413 and body["error"].startswith("labels/img_b.json cannot be opened")
+    assert status == 422 and body["error"].startswith("labels/img_b.json cannot be opened")
 
 
 # ------------------------------------------------------------------ connections
