@@ -354,6 +354,10 @@ def test_stored_outputs_are_cited_and_described() -> None:
             continue
         # the file itself, or a run folder it lies in (results/AREA/RUN/...), not a whole area
         ancestors = [rel, *(a for a in rel.parents if len(a.parts) >= 3)]
+        if (
+            DOCS / rel.parts[0] / rel.parts[1] / "command.txt"
+        ).is_file():  # an area that is one run
+            ancestors.append(Path(rel.parts[0], rel.parts[1]))
         if not any(
             f"{a.as_posix()}/" in cited
             or f"{a.as_posix()})" in cited
@@ -387,7 +391,7 @@ def test_api_reference_covers_every_module() -> None:
     packages = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["mypy"]["packages"]
     assert listed == set(packages)
     assert "gtd.taxonomy" in public_modules("gtd")
-    assert "sim_check.grasp.planner" in public_modules("sim_check")
+    assert "sim_check.experiment" in public_modules("sim_check")
     assert not [m for m in public_modules("models") if "._" in m]
 
 
