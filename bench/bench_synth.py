@@ -4,7 +4,7 @@
 
 For each worker count it runs `gtd.synth.synthesize` into a temporary folder (the real pipeline:
 scene sampling, RGB + depth + segmentation rendering, masks, polygons, PNG/JSON writing) and prints
-wall-clock images/s, its ratio to the target of 10 images/s on 2 cores (DESIGN.md section 11),
+wall-clock images/s, its ratio to the target of 10 images/s on 2 cores (docs/design.md section 11),
 CPU-ms per image, and the share of worker time spent rendering, tracing polygons and writing.
 The baseline, measured in the same run, is the bare MuJoCo cost of the same scenes:
 `mujoco.Renderer` drawing RGB, depth and segmentation of the compiled template (three passes, no

@@ -2,7 +2,7 @@
 
 One definition serves the renderer (geometry and grasp-type labels per part) and the grasp-planning
 checks (masses, friction). Each object is a set of parts; a part is one rendered geom whose shape
-implies the grasp types a hand can apply to it (DESIGN.md section 4), e.g. a mug's body takes a
+implies the grasp types a hand can apply to it (docs/design.md section 4), e.g. a mug's body takes a
 large wrap and its handle a small wrap or a pinch.
 
 The objects themselves are data: object files (`gtd.object_files`, YAML `version: 1`). The built-in
@@ -372,5 +372,5 @@ HOUSEHOLD: tuple[str, ...] = tuple(n for n, o in OBJECTS.items() if o.category =
 """The 12 household objects (the GTD-like set, `gtd/object_sets/household.yaml`)."""
 
 YCB6: tuple[str, ...] = tuple(n for n, o in OBJECTS.items() if o.category == "ycb6")
-"""The six YCB objects of the paper's grasping experiment (DESIGN.md section 9), in its order
+"""The six YCB objects of the paper's grasping experiment (docs/design.md section 9), in its order
 (`gtd/object_sets/ycb6.yaml`): the set the planner was tuned on."""

@@ -1,4 +1,4 @@
-"""The import rules of DESIGN.md §1, read from the source: packages import only up the tree,
+"""The import rules of docs/design.md §1, read from the source: packages import only up the tree,
 nothing imports `train`, sim_check's perception and planning halves do not import each other, and
 no library module imports a command-line module."""
 

@@ -1,4 +1,4 @@
-"""Our planner: the pre-grasp of Ω from depth, then the local search (DESIGN.md section 9).
+"""Our planner: the pre-grasp of Ω from depth, then the local search (docs/design.md section 9).
 
 The grasp point p of Ω is back-projected with the depth image to the surface point p', the
 surface normal n is fitted to the depth around it, and the palm is put at p' + d n, facing the

@@ -5,7 +5,7 @@ planner acts in agree exactly: the object has its real size and mass from `gtd.o
 is a `gtd.camera.Camera` (the synthetic renderer's pinhole conventions: MuJoCo's square-pixel camera
 with vertical field of view `fovy`), and depth is the z distance along the optical axis in metres.
 
-Contact settings follow DESIGN.md section 9: elliptic friction cones, `impratio` 10, and the object's
+Contact settings follow docs/design.md section 9: elliptic friction cones, `impratio` 10, and the object's
 friction wins every contact through `geom_priority` (MuJoCo otherwise takes the larger friction of a
 pair). The hand waits out of view until an attempt places it.
 

@@ -1,4 +1,4 @@
-"""The visual analysis Ω = {O, s*, p} of Deng et al. (2019), section 8 of DESIGN.md.
+"""The visual analysis Ω = {O, s*, p} of Deng et al. (2019), section 8 of docs/design.md.
 
 Given the six grasp-type probability maps and a region of interest O (the salient region's
 bounding box), the grasp type is s* = argmax_s mean(probs[s] inside O) (the paper's Eq. 1), and

@@ -57,7 +57,7 @@ def test_design_examples_of_part_labels():
     assert "large_wrap" in bottle["body"] and {"precision", "tripod"} <= bottle["cap"]
 
 
-# DESIGN.md section 9: diameter (or thickness) and height/length in mm, mass in g
+# docs/design.md section 9: diameter (or thickness) and height/length in mm, mass in g
 YCB_SIZES = {
     "tomato_soup_can": (66, 101, 349),
     "tuna_fish_can": (85, 33, 171),
