@@ -4,21 +4,31 @@ Writes into `--out`:
     model.onnx  probabilities (sigmoid inside the graph), dynamic batch, optionally dynamic
                 height/width; weights inside the one file (torch.export-based exporter)
     model.ts    the same network + sigmoid as TorchScript (torch.jit.load, C++ libtorch)
-    model.json  model card: input layout and normalisation, class order, thresholds, metrics,
-                training config, the measured parity, and a five-line onnxruntime example
+    model.json  model card: input layout and normalisation, the training size, class order,
+                thresholds, metrics, training config and provenance, the opset, the measured
+                parity, and a complete OpenCV + onnxruntime snippet (read, resize, run, threshold)
+
+By default the graph takes the checkpoint's training size, the size `models.load_predictor` runs
+the checkpoint at, so the export is the model that was evaluated. `--size` picks another (and
+says what that changes); `--dynamic` makes height and width dynamic. The ONNX graph has two
+outputs: `probs` (sigmoid inside) and `logits`; a frame of another size is resized to the run
+size, and its logits are resized back before the sigmoid, as the PyTorch Predictor does.
 
 After exporting, each file runs on a seeded sample and must match the PyTorch probabilities
 within `--tolerance` (max abs diff, default 1e-4); otherwise nothing is written and the exit
 status is 1. Files are built in a temporary folder inside `--out` and moved in only when all
 checks pass, so `--out` never holds a half-written or unverified model.
 
-    gtd-export runs/quickstart/best.pt --out exported/ --format onnx torchscript --size 480x640 --dynamic
+    gtd-export runs/quickstart/best.pt --out exported/
+    gtd-export runs/quickstart/best.pt --out exported/ --format onnx --size 640x480 --dynamic
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import hashlib
+import io
 import json
 import math
 import os
@@ -35,7 +45,7 @@ from torch import Tensor, nn
 
 from gtd.errors import CheckFailed, report_error
 from gtd.io import atomic_write_text
-from gtd.sizes import size_type
+from gtd.sizes import format_size, size_type
 from models.checkpoint import load_checkpoint
 from models.networks import count_parameters
 from models.predictor import input_size_of
@@ -51,6 +61,11 @@ DYNAMIC_MIN = 64
 DYNAMIC_MAX = 8192
 INPUT_NAME = "input"
 OUTPUT_NAME = "probs"
+LOGITS_NAME = "logits"
+# torch's exporter writes opset 18 and converts down with onnx's version converter, which fails
+# (and falls back to 18) below 13; the written opset is checked after every export anyway
+MIN_OPSET = 13
+FALLBACK_SIZE = (480, 640)  # a checkpoint that records no training size
 
 
 class ExportError(CheckFailed, RuntimeError):
@@ -67,6 +82,20 @@ class ProbsModel(nn.Module):
     def forward(self, x: Tensor) -> Tensor:
         """(B, C, H, W) normalised input -> (B, K, H, W) probabilities in [0, 1]."""
         return torch.sigmoid(self.model(x))
+
+
+class ProbsLogitsModel(nn.Module):
+    """(B, C, H, W) -> (probs, logits), both (B, K, H, W): the ONNX graph's two outputs (logits
+    are what a consumer resizes to another frame size before the sigmoid)."""
+
+    def __init__(self, model: nn.Module) -> None:
+        super().__init__()
+        self.model = model
+
+    def forward(self, x: Tensor) -> tuple[Tensor, Tensor]:
+        """(B, C, H, W) normalised input -> (probs, logits)."""
+        logits = self.model(x)
+        return torch.sigmoid(logits), logits
 
 
 def sample_inputs(
@@ -95,8 +124,8 @@ def export_onnx(
     dynamic_size: bool = False,
     opset: int | None = None,
     metadata: Mapping[str, str] | None = None,
-) -> None:
-    """Export `sigmoid(model(x))` to one ONNX file with the weights inside.
+) -> int:
+    """Export `sigmoid(model(x))` and `model(x)` to one ONNX file with the weights inside.
 
     Args:
         model: a `build_model` network in eval mode.
@@ -107,8 +136,11 @@ def export_onnx(
         opset: ONNX opset, default the exporter's.
         metadata: key/value strings stored in the file (onnxruntime: get_modelmeta()).
 
+    Returns:
+        The opset of the written file (the default domain's).
+
     Raises:
-        ExportError: the exporter failed.
+        ExportError: the exporter failed, or wrote another opset than `opset`.
     """
     try:
         import onnx
@@ -116,34 +148,45 @@ def export_onnx(
         raise ExportError(
             "ONNX export needs onnx and onnxscript: pip install 'gtd-toolkit[export]'"
         ) from None
-    wrapped = ProbsModel(model).eval()
+    wrapped = ProbsLogitsModel(model).eval()
     dims: dict[int, Any] = {0: torch.export.Dim("batch", min=1, max=4096)}
     if dynamic_size:
         dims[2] = torch.export.Dim("height", min=DYNAMIC_MIN, max=DYNAMIC_MAX)
         dims[3] = torch.export.Dim("width", min=DYNAMIC_MIN, max=DYNAMIC_MAX)
+    log = io.StringIO()
     try:
-        program = torch.onnx.export(
-            wrapped,
-            (sample,),
-            dynamo=True,
-            input_names=[INPUT_NAME],
-            output_names=[OUTPUT_NAME],
-            dynamic_shapes={"x": dims},
-            opset_version=opset,
-            verbose=False,
-        )
+        # the exporter prints a converter's traceback to stderr and goes on at its own opset when
+        # a conversion fails; keep that out of the terminal and check the written opset instead
+        with contextlib.redirect_stderr(log):
+            program = torch.onnx.export(
+                wrapped,
+                (sample,),
+                dynamo=True,
+                input_names=[INPUT_NAME],
+                output_names=[OUTPUT_NAME, LOGITS_NAME],
+                dynamic_shapes={"x": dims},
+                opset_version=opset,
+                verbose=False,
+            )
     except Exception as exc:  # the exporter raises many types; the first line says what failed
         raise ExportError(f"ONNX export failed: {type(exc).__name__}: {_first_line(exc)}") from exc
     if program is None:
         raise ExportError("ONNX export returned no program")
     # One self-contained file (the weights of every model here are far below protobuf's 2 GB).
     program.save(os.fspath(path), external_data=False)
+    proto = onnx.load(os.fspath(path))
+    written = next((o.version for o in proto.opset_import if o.domain in ("", "ai.onnx")), None)
+    if written is None or (opset is not None and written != opset):
+        raise ExportError(
+            f"the ONNX exporter could not write opset {opset} (it wrote {written}); "
+            f"use an opset from {MIN_OPSET} up, or leave --opset out"
+        )
     if metadata:
-        proto = onnx.load(os.fspath(path))
         for key, value in metadata.items():
             entry = proto.metadata_props.add()
             entry.key, entry.value = key, value
         onnx.save(proto, os.fspath(path))
+    return int(written)
 
 
 def export_torchscript(model: nn.Module, path: str | os.PathLike[str]) -> None:
@@ -225,32 +268,64 @@ def max_abs_diff(outputs: Sequence[np.ndarray], references: Sequence[np.ndarray]
 
 
 def usage_snippet(
-    normalization: Mapping[str, Sequence[float]], *, size: tuple[int, int] | None = None
+    normalization: Mapping[str, Sequence[float]],
+    *,
+    size: tuple[int, int],
+    thresholds: Sequence[float],
 ) -> str:
-    """Five lines of Python that run model.onnx on an `image` (and `depth`) with onnxruntime.
+    """A complete Python program that runs model.onnx on one photo with OpenCV and onnxruntime.
+
+    It does what `models.load_predictor(...).probs` does: read (OpenCV reads BGR) -> RGB ->
+    x = (RGB / 255 - mean) / std -> resize to the run size (bilinear, on the float planes) -> run
+    -> resize the logits back to the photo's size (bilinear) -> sigmoid -> threshold. RGB-D models
+    take depth in metres as a 4th plane, resized nearest.
 
     Args:
         normalization: the checkpoint's {"mean", "std"}; 4 channels means RGB-D.
-        size: the fixed (H, W) of a static-size export, or None when height/width are dynamic.
+        size: the (H, W) the network runs at (the static graph's size, or the training size).
+        thresholds: the per-class thresholds, in class order.
     """
-    mean = [round(float(v), 6) for v in normalization["mean"]]
-    std = [round(float(v), 6) for v in normalization["std"]]
-    hw = f"{size[0]}, {size[1]}" if size is not None else "H, W"
+    mean = [round(float(v), 8) for v in normalization["mean"]]
+    std = [round(float(v), 8) for v in normalization["std"]]
+    ths = [round(float(t), 6) for t in thresholds]
+    h, w = size
+    lines = [
+        "import sys",
+        "import cv2, numpy as np, onnxruntime as ort",
+        'session = ort.InferenceSession("model.onnx", providers=["CPUExecutionProvider"])',
+        f"MEAN, STD = np.float32({mean}), np.float32({std})",
+        f"THRESHOLDS = np.float32({ths})  # classes in model.json's order",
+        "image = cv2.imread(sys.argv[1], cv2.IMREAD_COLOR)  # OpenCV reads BGR",
+        "image = cv2.cvtColor(image, cv2.COLOR_BGR2RGB)  # the model takes RGB",
+        "H, W = image.shape[:2]",
+        "x = image.astype(np.float32) / 255.0",
+    ]
     if len(mean) == 4:
-        planes = (
-            f"np.dstack([image / 255.0, depth])  # image ({hw}, 3) uint8 RGB, depth ({hw}) metres"
-        )
-    else:
-        planes = f"image / 255.0  # image: ({hw}, 3) uint8 RGB"
-    return "\n".join(
-        [
-            "import numpy as np, onnxruntime as ort",
-            'session = ort.InferenceSession("model.onnx", providers=["CPUExecutionProvider"])',
-            f"x = {planes}",
-            f"x = ((x - np.float32({mean})) / np.float32({std})).astype(np.float32).transpose(2, 0, 1)[None]",
-            'probs = session.run(["probs"], {"input": x})[0][0]  # (6, H, W) in [0, 1]; masks = probs > thresholds',
+        lines += [
+            "# depth (H, W) float32 metres, 0 = unknown (e.g. a 16-bit PNG times the dataset's depth_scale)",
+            "depth = cv2.imread(sys.argv[2], cv2.IMREAD_UNCHANGED).astype(np.float32) * float(sys.argv[3])",
+            "x = np.dstack([x, depth])",
         ]
-    )
+    lines += ["x = (x - MEAN) / STD  # normalise first, then resize the float planes"]
+    if len(mean) == 4:
+        lines += [
+            f"rgb = cv2.resize(x[..., :3], ({w}, {h}), interpolation=cv2.INTER_LINEAR)",
+            f"d = cv2.resize(x[..., 3], ({w}, {h}), interpolation=cv2.INTER_NEAREST)",
+            "x = np.dstack([rgb, d])  # colour bilinear, depth nearest",
+        ]
+    else:
+        lines += [
+            f"x = cv2.resize(x, ({w}, {h}), interpolation=cv2.INTER_LINEAR)  # to {w}x{h}, bilinear"
+        ]
+    lines += [
+        "x = np.ascontiguousarray(x.transpose(2, 0, 1)[None], np.float32)  # (1, C, h, w)",
+        'logits = session.run(["logits"], {"input": x})[0][0]  # (6, h, w)',
+        "logits = cv2.resize(np.ascontiguousarray(logits.transpose(1, 2, 0)), (W, H), interpolation=cv2.INTER_LINEAR)",
+        "logits = logits.reshape(H, W, -1).transpose(2, 0, 1)  # back to the photo's size, bilinear",
+        "probs = 1.0 / (1.0 + np.exp(-logits))  # (6, H, W) float32 in [0, 1]",
+        "masks = probs > THRESHOLDS[:, None, None]  # (6, H, W) bool; types may overlap",
+    ]
+    return "\n".join(lines)
 
 
 def model_card(
@@ -265,10 +340,21 @@ def model_card(
     parameters: int,
     source: str,
     source_sha256: str,
+    opset: int | None = None,
+    run_size: tuple[int, int] | None = None,
+    size_note: str | None = None,
 ) -> dict[str, Any]:
-    """The model.json content: what a user needs to run the exported model correctly."""
+    """The model.json content: what a user needs to run the exported model correctly.
+
+    Args:
+        size: the (h, w) the graph was traced (and, when static, fixed) at.
+        run_size: the (h, w) consumers resize frames to (the training size for a dynamic graph);
+            default `size`.
+        size_note: what a size other than the training size changes, if it is one.
+    """
     c = int(ckpt["in_channels"])
     h, w = size
+    run_h, run_w = run_size or size
     channels = (
         ["red", "green", "blue", "depth"][:c] if c <= 4 else [f"channel_{i}" for i in range(c)]
     )
@@ -297,12 +383,17 @@ def model_card(
             "normalization": _jsonable(ckpt["normalization"]),
             # the size the network was trained at: `models.load_predictor` resizes frames to it
             "trained_size": list(trained) if (trained := input_size_of(ckpt)) else None,
+            # (h, w) frames are resized to before the graph (the usage snippet does it)
+            "run_size": [run_h, run_w],
+            "resize": "bilinear (OpenCV INTER_LINEAR, torch bilinear align_corners=False) on the "
+            "normalised float planes; depth nearest; logits resized back bilinearly, then sigmoid",
         },
         "output": {
             "name": OUTPUT_NAME,
             "dtype": "float32",
             "shape": ["batch", len(ckpt["class_names"]), dims[2], dims[3]],
             "meaning": "independent per-pixel probabilities (sigmoid), one map per class; types may overlap",
+            "logits": LOGITS_NAME,
         },
         "classes": list(ckpt["class_names"]),
         "thresholds": dict(zip(ckpt["class_names"], ckpt["thresholds"], strict=True)),
@@ -312,12 +403,16 @@ def model_card(
             "checkpoint": source,
             "checkpoint_sha256": source_sha256,
             "checkpoint_format_version": ckpt["format_version"],
+            # where the weights it was fine-tuned from came from, and the data it saw
+            "provenance": _jsonable(ckpt.get("provenance")),
             "created": ckpt.get("created"),
             "torch_version": ckpt.get("torch_version"),
         },
         "export": {
             "torch_version": str(torch.__version__),
             "size": [h, w],
+            "size_note": size_note,
+            "opset": opset,
             "dynamic_batch": True,
             "dynamic_size": dynamic_size,
             "parity_max_abs_diff": dict(parity),
@@ -328,7 +423,12 @@ def model_card(
             "reference_noise_input_scale": NOISE_SCALE,
         },
         "usage": {
-            "onnxruntime": usage_snippet(ckpt["normalization"], size=None if dynamic_size else size)
+            "onnxruntime": usage_snippet(
+                ckpt["normalization"], size=(run_h, run_w), thresholds=ckpt["thresholds"]
+            ),
+            "run": "python snippet.py PHOTO"
+            + (" DEPTH.png DEPTH_SCALE" if c == 4 else "")
+            + "  (in the export folder; the snippet is the 'onnxruntime' text)",
         },
     }
 
@@ -338,7 +438,7 @@ def export_checkpoint(
     out_dir: str | os.PathLike[str],
     *,
     formats: Sequence[str] = FORMATS,
-    size: tuple[int, int] = (480, 640),
+    size: tuple[int, int] | None = None,
     dynamic_size: bool = False,
     tolerance: float = DEFAULT_TOLERANCE,
     opset: int | None = None,
@@ -349,7 +449,8 @@ def export_checkpoint(
         checkpoint: a `save_checkpoint` file.
         out_dir: output folder (created).
         formats: any of "onnx", "torchscript"; model.json is always written.
-        size: (height, width) of the sample; the ONNX input size when not `dynamic_size`.
+        size: (height, width) of the sample, the ONNX input size when not `dynamic_size`;
+            default the checkpoint's training size (else 480x640).
         dynamic_size: dynamic height/width in the ONNX graph (checked at a second size).
         tolerance: largest allowed max abs difference of probabilities.
         opset: ONNX opset, default the exporter's.
@@ -358,18 +459,29 @@ def export_checkpoint(
         The model card written to model.json.
 
     Raises:
-        ValueError: unknown format, or a dynamic size below `DYNAMIC_MIN`.
+        ValueError: unknown format, a dynamic size below `DYNAMIC_MIN`, a tolerance that is not
+            a finite number >= 0, or an opset outside [MIN_OPSET, onnx's latest].
         CheckpointError: bad checkpoint.
         ExportError: export failed or outputs differ; `out_dir` then holds no new file.
     """
     unknown = [f for f in formats if f not in FORMATS]
     if unknown or not formats:
         raise ValueError(f"formats must be some of {', '.join(FORMATS)}, got {list(formats)}")
+    check_tolerance(tolerance)
+    if opset is not None:
+        check_opset(opset)
+    model, ckpt = load_checkpoint(checkpoint)
+    try:
+        trained = input_size_of(ckpt)
+    except ValueError as exc:
+        raise ExportError(f"{checkpoint}: {exc}") from None
+    size = size or trained or FALLBACK_SIZE
     if dynamic_size and min(size) < DYNAMIC_MIN:
         raise ValueError(
             f"dynamic sizes start at {DYNAMIC_MIN} pixels; use --size {DYNAMIC_MIN}x{DYNAMIC_MIN} or more"
         )
-    model, ckpt = load_checkpoint(checkpoint)
+    run_size = (trained or size) if dynamic_size else size
+    note = size_change_note(trained, size=size, dynamic_size=dynamic_size)
     inputs = sample_inputs(
         in_channels=int(ckpt["in_channels"]), size=size, dynamic_size=dynamic_size
     )
@@ -381,6 +493,7 @@ def export_checkpoint(
     try:
         parity: dict[str, float] = {}
         files: dict[str, str] = {}
+        written_opset: int | None = None
         for fmt in dict.fromkeys(formats):
             path = tmp / FILENAMES[fmt]
             if fmt == "onnx":
@@ -389,7 +502,7 @@ def export_checkpoint(
                     "gtd_normalization": json.dumps(_jsonable(ckpt["normalization"])),
                     "gtd_thresholds": json.dumps(list(ckpt["thresholds"])),
                 }
-                export_onnx(
+                written_opset = export_onnx(
                     model,
                     path,
                     sample=inputs[0],
@@ -429,6 +542,9 @@ def export_checkpoint(
             parameters=count_parameters(model),
             source=os.fspath(checkpoint),
             source_sha256=_sha256(Path(checkpoint)),
+            opset=written_opset,
+            run_size=run_size,
+            size_note=note,
         )
         atomic_write_text(tmp / CARD_NAME, json.dumps(card, indent=2, allow_nan=False) + "\n")
         for name in [*files.values(), CARD_NAME]:  # the card last: it describes the files
@@ -436,6 +552,60 @@ def export_checkpoint(
         return card
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
+
+
+def check_tolerance(tolerance: float) -> float:
+    """Return `tolerance` if it is a finite number >= 0.
+
+    Raises:
+        ValueError: NaN, infinite or negative (a check against it would mean nothing).
+    """
+    if not (isinstance(tolerance, int | float) and math.isfinite(tolerance) and tolerance >= 0):
+        raise ValueError(f"tolerance must be a finite number >= 0, got {tolerance!r}")
+    return float(tolerance)
+
+
+def check_opset(opset: int) -> int:
+    """Return `opset` if the exporter can write it (MIN_OPSET up to onnx's latest).
+
+    Raises:
+        ValueError: outside that range.
+    """
+    try:
+        import onnx
+
+        latest = int(onnx.defs.onnx_opset_version())
+    except ImportError:
+        latest = 10**3  # checked after the export instead
+    if isinstance(opset, bool) or not isinstance(opset, int) or not MIN_OPSET <= opset <= latest:
+        raise ValueError(f"opset must be an integer from {MIN_OPSET} to {latest}, got {opset!r}")
+    return opset
+
+
+def size_change_note(
+    trained: tuple[int, int] | None, *, size: tuple[int, int], dynamic_size: bool
+) -> str | None:
+    """What exporting at `size` changes against the training size (None when nothing does)."""
+    if trained is None:
+        return (
+            f"the checkpoint records no training size; the graph is fixed at {format_size(size)}"
+            + (" (dynamic: any size)" if dynamic_size else "")
+        )
+    if dynamic_size:
+        return (
+            f"dynamic height and width: the graph takes any size from {DYNAMIC_MIN}; "
+            f"load_predictor and the card's snippet still resize frames to the training size "
+            f"{format_size(trained)}; running it at another size gives other predictions than "
+            "the evaluated checkpoint"
+        )
+    if tuple(size) != tuple(trained):
+        return (
+            f"the model was trained at {format_size(trained)}; this graph is fixed at "
+            f"{format_size(size)}, so load_predictor and the card's snippet resize frames to "
+            f"{format_size(size)} and its predictions (and gtd-eval's numbers) differ from the "
+            f"checkpoint's; leave --size out to export at {format_size(trained)}"
+        )
+    return None
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -460,19 +630,25 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--size",
         type=_size_arg,
-        default=(480, 640),
-        help="WIDTHxHEIGHT of the sample and of the ONNX input unless --dynamic (default 640x480)",
+        default=None,
+        help="WIDTHxHEIGHT of the sample and of the ONNX input unless --dynamic "
+        "(default: the checkpoint's training size)",
     )
     p.add_argument(
         "--dynamic", action="store_true", help="dynamic height and width in the ONNX graph"
     )
     p.add_argument(
         "--tolerance",
-        type=float,
+        type=_tolerance_arg,
         default=DEFAULT_TOLERANCE,
         help=f"max abs difference of probabilities allowed vs PyTorch (default {DEFAULT_TOLERANCE:g})",
     )
-    p.add_argument("--opset", type=int, default=None, help="ONNX opset (default: the exporter's)")
+    p.add_argument(
+        "--opset",
+        type=_opset_arg,
+        default=None,
+        help=f"ONNX opset, {MIN_OPSET} or later (default: the exporter's)",
+    )
     return p
 
 
@@ -496,10 +672,26 @@ def main(argv: Sequence[str] | None = None) -> int:
         diff = card["export"]["parity_max_abs_diff"][fmt]
         print(f"{out / name}  ({fmt}, max abs diff vs PyTorch {diff:.2e})")
     print(f"{out / CARD_NAME}  (model card)")
+    if card["export"]["size_note"]:
+        print(f"note: {card['export']['size_note']}")
     return 0
 
 
 _size_arg = size_type(minimum=32)  # five 2x poolings
+
+
+def _tolerance_arg(text: str) -> float:
+    try:
+        return check_tolerance(float(text))
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def _opset_arg(text: str) -> int:
+    try:
+        return check_opset(int(text))
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def _first_line(exc: BaseException) -> str:

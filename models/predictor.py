@@ -11,8 +11,9 @@ gtd-sim-check, gtd-annotate, train's evaluation) goes through it:
 
 `probs` runs the network at the size it was trained at (the normalised input resized to it,
 colour bilinear and depth nearest; the output resized back to the frame bilinearly), or at the
-frame's own size with `size="native"`, or at any (h, w). PyTorch resizes the logits, ONNX Runtime
-the probabilities (the sigmoid is inside the exported graph). This module imports neither torch
+frame's own size with `size="native"`, or at any (h, w). Both backends resize the logits back and
+then take the sigmoid (an export's graph has a `logits` output; exports without one have their
+probabilities resized). This module imports neither torch
 nor onnxruntime until a model of that kind is loaded, so light commands stay light.
 """
 
@@ -380,9 +381,12 @@ class Predictor:
                     chans.append(rest[None])
                 resized.append(np.concatenate(chans))
             x = np.stack(resized)
-        session, input_name, output_name = self._runner
+        session, input_name, output_name, logits_name = self._runner
+        # a graph with logits is resized as PyTorch does it (logits back, then the sigmoid), so
+        # an export gives its checkpoint's probabilities; older exports resize probabilities
+        wanted = logits_name or output_name
         try:
-            out = session.run([output_name], {input_name: np.ascontiguousarray(x, np.float32)})[0]
+            out = session.run([wanted], {input_name: np.ascontiguousarray(x, np.float32)})[0]
         except Exception as exc:  # onnxruntime raises its own Fail/InvalidArgument types
             first = str(exc).strip().splitlines()
             raise PredictorError(
@@ -398,12 +402,18 @@ class Predictor:
         if out.shape[-2:] != (th, tw):
             out = np.stack(
                 [
-                    cv2.resize(p.transpose(1, 2, 0), (tw, th), interpolation=cv2.INTER_LINEAR)
+                    cv2.resize(
+                        np.ascontiguousarray(p.transpose(1, 2, 0)),
+                        (tw, th),
+                        interpolation=cv2.INTER_LINEAR,
+                    )
                     .reshape(th, tw, -1)
                     .transpose(2, 0, 1)
                     for p in out
                 ]
             )
+        if logits_name is not None:
+            return (1.0 / (1.0 + np.exp(-out))).astype(np.float32)
         return np.clip(out, 0.0, 1.0)
 
 
@@ -589,6 +599,7 @@ def _load_onnx(path: Path, *, device: str, threads: int | None) -> Predictor:
     if isinstance(classes, list) and isinstance(thresholds, Mapping):
         thresholds = [thresholds.get(c) for c in classes]
     out_name = next((o.name for o in outputs if o.name == "probs"), outputs[0].name)
+    logits_name = next((o.name for o in outputs if o.name == "logits"), None)
     return Predictor(
         name=str(name),
         in_channels=in_channels,
@@ -597,7 +608,7 @@ def _load_onnx(path: Path, *, device: str, threads: int | None) -> Predictor:
         class_names=list(classes) if isinstance(classes, list) else [],
         input_size=input_size,
         backend="onnx",
-        runner=(session, inputs[0].name, out_name),
+        runner=(session, inputs[0].name, out_name, logits_name),
         source=os.fspath(folder),
         device=device,
         fixed_size=fixed,

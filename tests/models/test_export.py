@@ -9,7 +9,7 @@ import pytest
 import torch
 from torch import nn
 
-from models import build_model, predict_probs, save_checkpoint
+from models import build_model, save_checkpoint
 from models import export as ex
 
 onnx = pytest.importorskip("onnx")
@@ -107,21 +107,163 @@ def test_model_card(exported):
     assert card["export"]["dynamic_size"] is True
 
 
-def test_usage_snippet_runs_and_matches_predict_probs(exported, monkeypatch):
-    model, out = exported
+SNIPPET_RUNNER = """
+import sys
+import importlib.abc
+
+BLOCKED = {"torch", "torchvision", "gtd", "models", "eval", "train", "annotate", "sim_check"}
+
+
+class Blocker(importlib.abc.MetaPathFinder):
+    def find_spec(self, name, path=None, target=None):
+        if name.split(".")[0] in BLOCKED:
+            raise ImportError(f"{name} is not importable here")
+        return None
+
+
+sys.meta_path.insert(0, Blocker())
+snippet_path, out_path, *args = sys.argv[1:]
+sys.argv = ["snippet.py", *args]
+scope = {"__name__": "__main__"}
+exec(compile(open(snippet_path).read(), "snippet.py", "exec"), scope)
+import numpy as np
+
+np.save(out_path, scope["probs"])
+np.save(out_path + ".masks.npy", scope["masks"])
+assert not BLOCKED & set(m.split(".")[0] for m in sys.modules), "a blocked module was imported"
+"""
+
+
+def run_card_snippet(folder, tmp_path, *args):
+    """Run the card's snippet as written, with only onnxruntime, numpy and OpenCV importable
+    (python -I, torch and the toolkit blocked); returns (probs, masks)."""
+    import subprocess
+    import sys
+
+    card = json.loads((folder / "model.json").read_text())
+    (tmp_path / "snippet.py").write_text(card["usage"]["onnxruntime"] + "\n")
+    (tmp_path / "runner.py").write_text(SNIPPET_RUNNER)
+    out = tmp_path / f"probs-{len(list(tmp_path.glob('probs-*.npy')))}.npy"
+    subprocess.run(
+        [sys.executable, "-I", str(tmp_path / "runner.py"), str(tmp_path / "snippet.py"), str(out)]
+        + [str(a) for a in args],
+        cwd=folder,
+        check=True,
+        env={"PATH": "/usr/bin:/bin", "OMP_NUM_THREADS": "1"},
+        timeout=120,
+    )
+    return np.load(out), np.load(str(out) + ".masks.npy")
+
+
+@pytest.fixture(scope="module")
+def exported_rgb(tmp_path_factory):
+    """A default export (no --size) of an RGB checkpoint trained at 64x48."""
+    root = tmp_path_factory.mktemp("export_rgb")
+    torch.manual_seed(0)
+    model = build_model("lraspp_mobilenet_v3", in_channels=3)
+    for m in model.modules():
+        if isinstance(m, nn.Conv2d) and m.out_channels == 6:
+            m.weight.data.mul_(20)  # logits over a wide range, where the sigmoid is far from linear
+    save_checkpoint(
+        root / "best.pt",
+        model=model.eval(),
+        model_name="lraspp_mobilenet_v3",
+        model_kwargs={"in_channels": 3},
+        thresholds=THRESHOLDS,
+        input_size=(48, 64),
+    )
+    out = root / "out"
+    assert ex.main([str(root / "best.pt"), "--out", str(out), "--format", "onnx"]) == 0
+    return root / "best.pt", out
+
+
+def test_default_export_runs_at_the_training_size(exported_rgb, capsys):
+    _, out = exported_rgb
     card = json.loads((out / "model.json").read_text())
+    assert card["input"]["shape"] == ["batch", 3, 48, 64]
+    assert card["input"]["trained_size"] == card["input"]["run_size"] == [48, 64]
+    assert card["export"]["size"] == [48, 64] and card["export"]["size_note"] is None
+    assert card["export"]["opset"] >= ex.MIN_OPSET
     snippet = card["usage"]["onnxruntime"]
-    assert len(snippet.splitlines()) == 5
+    for step in (
+        "COLOR_BGR2RGB",
+        "(64, 48), interpolation=cv2.INTER_LINEAR",
+        "(W, H)",
+        "THRESHOLDS",
+    ):
+        assert step in snippet
+
+
+def test_card_snippet_as_written_matches_the_checkpoint(exported_rgb, tmp_path):
+    """The card's snippet, run in a process where only onnxruntime, numpy and OpenCV import, on
+    three photos of odd sizes, gives `load_predictor(checkpoint)`'s probabilities."""
+    import cv2
+
+    from models import load_predictor
+
+    ckpt, out = exported_rgb
+    predictor = load_predictor(ckpt)
+    rng = np.random.default_rng(7)
+    for h, w in [(37, 101), (97, 53), (480, 321)]:
+        # smooth photos (as real ones are) with some texture
+        base = cv2.resize(rng.integers(0, 256, (6, 8, 3), dtype=np.uint8), (w, h))
+        image = np.clip(base + rng.integers(-20, 21, (h, w, 3)), 0, 255).astype(np.uint8)
+        path = tmp_path / f"photo_{w}x{h}.png"
+        cv2.imwrite(str(path), cv2.cvtColor(image, cv2.COLOR_RGB2BGR))
+        probs, masks = run_card_snippet(out, tmp_path, path)
+        expected = predictor.probs(image)
+        assert probs.shape == (6, h, w)
+        np.testing.assert_allclose(probs, expected, rtol=0, atol=1e-4)
+        assert 0.05 < masks.mean() < 0.95  # the comparison covers both sides of the thresholds
+        np.testing.assert_allclose(load_predictor(out).probs(image), expected, rtol=0, atol=1e-4)
+
+
+def test_rgbd_snippet_runs_with_depth(exported, tmp_path):
+    import cv2
+
+    from models import load_predictor
+
+    _model, out = exported
     rng = np.random.default_rng(1)
     image = rng.integers(0, 256, (72, 88, 3), dtype=np.uint8)
-    depth = rng.uniform(0.4, 1.6, (72, 88)).astype(np.float32)
-    monkeypatch.chdir(out)
-    scope = {"image": image, "depth": depth}
-    exec(snippet, scope)
-    expected = predict_probs(
-        model, image, normalization=card["input"]["normalization"], depth=depth
-    )
-    np.testing.assert_allclose(scope["probs"], expected, rtol=0, atol=1e-4)
+    depth_mm = rng.integers(400, 1600, (72, 88)).astype(np.uint16)
+    cv2.imwrite(str(tmp_path / "rgb.png"), cv2.cvtColor(image, cv2.COLOR_RGB2BGR))
+    cv2.imwrite(str(tmp_path / "depth.png"), depth_mm)
+    probs, _ = run_card_snippet(out, tmp_path, tmp_path / "rgb.png", tmp_path / "depth.png", 0.001)
+    depth = depth_mm.astype(np.float32) * np.float32(0.001)
+    # this checkpoint records no training size: the card's run size is the export's, (64, 80)
+    expected = load_predictor(out).probs(image, depth, size=(64, 80))
+    np.testing.assert_allclose(probs, expected, rtol=0, atol=1e-4)
+
+
+def test_other_sizes_say_what_they_change(exported_rgb, tmp_path, capsys):
+    ckpt, _ = exported_rgb
+    card = ex.export_checkpoint(ckpt, tmp_path / "o", formats=["torchscript"], size=(64, 64))
+    assert "trained at 64x48" in card["export"]["size_note"]
+    assert card["input"]["run_size"] == [64, 64]
+    note = ex.size_change_note((48, 64), size=(48, 64), dynamic_size=True)
+    assert "dynamic" in note and "64x48" in note
+
+
+@pytest.mark.parametrize(
+    ("flag", "value"),
+    [
+        ("--tolerance", "nan"),
+        ("--tolerance", "-1"),
+        ("--tolerance", "inf"),
+        ("--opset", "1"),
+        ("--opset", "0"),
+        ("--opset", "100000"),
+    ],
+)
+def test_bad_tolerance_and_opset_are_usage_errors(tmp_path, capsys, flag, value):
+    with pytest.raises(SystemExit) as exit_info:
+        ex.main([str(tmp_path / "best.pt"), "--out", str(tmp_path / "o"), flag, value])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert flag in err and "Traceback" not in err
+    with pytest.raises(ValueError):
+        ex.export_checkpoint(tmp_path / "best.pt", tmp_path / "o", **{flag[2:]: float(value)})
 
 
 def test_segnet_exports_with_max_unpooling_and_a_fixed_size(tmp_path):
@@ -138,7 +280,7 @@ def test_segnet_exports_with_max_unpooling_and_a_fixed_size(tmp_path):
         tmp_path / "segnet.pt", tmp_path / "out", size=(64, 64), tolerance=0.05
     )
     assert card["input"]["shape"] == ["batch", 3, 64, 64]
-    assert "(64, 64, 3) uint8 RGB" in card["usage"]["onnxruntime"]
+    assert "(64, 64), interpolation" in card["usage"]["onnxruntime"]
     x = torch.randn(3, 3, 64, 64, generator=torch.Generator().manual_seed(3))
     ref = _probs(model, x)
     session = ort.InferenceSession(

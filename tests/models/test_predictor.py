@@ -252,9 +252,8 @@ def test_export_folder_gives_the_checkpoints_probabilities(exported: tuple[Path,
     np.testing.assert_allclose(
         o.probs(image, size="native"), t.probs(image, size="native"), atol=1e-4
     )
-    # at the training size ONNX resizes probabilities and PyTorch logits: close, not equal
-    diff = np.abs(o.probs(image) - t.probs(image))
-    assert diff.mean() < 2e-3 and diff.max() < 0.1
+    # at the training size both resize the logits back, then take the sigmoid
+    np.testing.assert_allclose(o.probs(image), t.probs(image), atol=1e-4)
     batch = torch.from_numpy(o.preprocess(image)[None])
     np.testing.assert_allclose(o.probs_batch(batch)[0].numpy(), o.probs(image), atol=1e-6)
 
