@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import glob
+import hashlib
 import math
 import os
 from collections import Counter
@@ -492,6 +493,36 @@ def read_split(root: str | os.PathLike[str], name: str) -> list[str]:
     return ids
 
 
+def dataset_fingerprint(root: str | os.PathLike[str]) -> str:
+    """sha256 of the dataset's image list: each split's IDs (in `SPLITS` order, then any other
+    split file) with their image file's name and byte size, so a changed, added or moved image
+    changes it. Reads no image data (a stat per image).
+
+    Raises:
+        DatasetError: no images folder.
+    """
+    root = Path(root)
+    digest = hashlib.sha256()
+    names = (
+        {p.stem for p in (root / "splits").glob("*.txt")} if (root / "splits").is_dir() else set()
+    )
+    for name in [*[n for n in SPLITS if n in names], *sorted(names - set(SPLITS))]:
+        path = root / "splits" / f"{name}.txt"
+        ids = [line.strip() for line in read_text(path, what="split").splitlines() if line.strip()]
+        for sample_id in sorted(ids):
+            try:
+                image = image_file(root, sample_id)
+                entry = f"{name}\t{image.name}\t{image.stat().st_size}\n"
+            except DatasetError:
+                entry = f"{name}\t{sample_id}\tmissing\n"
+            digest.update(entry.encode("utf-8"))
+    if not names:
+        for sample_id in list_ids(root):
+            image = image_file(root, sample_id)
+            digest.update(f"-\t{image.name}\t{image.stat().st_size}\n".encode())
+    return digest.hexdigest()
+
+
 def split_seed(info: DatasetInfo) -> int:
     """The seed `gtd-data split` uses by default: a gtd-synth dataset's own seed (the one its
     splits were drawn with), else 0."""
@@ -656,6 +687,7 @@ __all__ = [
     "Problem",
     "Sample",
     "create_dataset",
+    "dataset_fingerprint",
     "encode_depth",
     "image_file",
     "list_ids",

@@ -404,7 +404,7 @@ def model_card(
             "checkpoint_sha256": source_sha256,
             "checkpoint_format_version": ckpt["format_version"],
             # where the weights it was fine-tuned from came from, and the data it saw
-            "provenance": _jsonable(ckpt.get("provenance")),
+            "provenance": _jsonable((ckpt.get("extra") or {}).get("provenance")),
             "created": ckpt.get("created"),
             "torch_version": ckpt.get("torch_version"),
         },

@@ -29,6 +29,7 @@ class DataConfig:
         default_factory=dict
     )  # more gtd.render.SceneConfig fields for them, e.g. {layout: experiment, objects: [ycb]}
     synth_workers: int = 2  # rendering processes (the files do not depend on it)
+    fingerprint: str | None = None  # sha256 of the split image lists (filled in by gtd-train)
 
 
 @dataclass
@@ -40,6 +41,8 @@ class ModelConfig:
     weights: str | None = (
         None  # backbone init: a local torchvision weights file, or "imagenet" where bundled
     )
+    init: str | None = None  # start from this gtd-train checkpoint's weights (--weights sets it)
+    init_sha256: str | None = None  # its sha256 (filled in; a rerun checks the file against it)
 
 
 @dataclass
@@ -76,6 +79,10 @@ class TrainConfig:
     schedule: ScheduleConfig = field(default_factory=ScheduleConfig)
     loss: LossConfig = field(default_factory=LossConfig)
     epochs: int = 10
+    steps: int = 0  # total optimiser steps instead of epochs; 0 = epochs decide
+    steps_per_image: float = 0.0  # > 0: steps = max(steps, steps_per_image * train images)
+    eval_every: int = 0  # with steps: optimiser steps between validations; 0 = one pass
+    eval_start: bool = False  # evaluate the starting weights on val first (always with model.init)
     batch_size: int = 8  # per process
     accumulate: int = 1  # gradient accumulation steps per optimiser step
     seed: int = 0

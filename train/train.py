@@ -28,15 +28,16 @@ import torch
 import torch.distributed as dist
 import torch.nn.functional as F
 from torch import Tensor, nn
-from torch.utils.data import DataLoader, DistributedSampler, Subset
+from torch.utils.data import DataLoader, DistributedSampler, RandomSampler, Subset
 from tqdm import tqdm
 
 from eval.metrics import MultiLabelMeter
 from eval.report import metrics_document
 from gtd.config import ConfigError, load_config, save_config, to_dict
 from gtd.data import GTDSegmentation
+from gtd.dataset import dataset_fingerprint
 from gtd.errors import CheckFailed, GtdError, report_error
-from gtd.io import DatasetError, atomic_open, atomic_write_text
+from gtd.io import DatasetError, atomic_open, atomic_write_text, remove_stale_temps
 from gtd.masks import overlay_masks
 from gtd.offscreen import RenderError
 from gtd.stats import dataset_stats, pos_weight
@@ -328,10 +329,147 @@ def _check_config(cfg: TrainConfig) -> None:
             f"data.val_split {cfg.data.val_split!r} is also the train or test split; models are "
             "selected on a split of their own (splits/val.txt; `gtd-data split ROOT` writes it)"
         )
+    for key, number in (("steps", cfg.steps), ("steps_per_image", cfg.steps_per_image)):
+        if not (math.isfinite(number) and number >= 0):
+            raise ConfigError(f"{key} must be >= 0, got {number}")
+    if cfg.eval_every < 0:
+        raise ConfigError(f"eval_every must be >= 0, got {cfg.eval_every}")
     if isinstance(cfg.loss.pos_weight, list) and len(cfg.loss.pos_weight) != NUM_CLASSES:
         raise ConfigError(
             f"loss.pos_weight must list {NUM_CLASSES} numbers, got {len(cfg.loss.pos_weight)}"
         )
+
+
+def uses_steps(cfg: TrainConfig) -> bool:
+    """Whether `cfg` counts optimiser steps (`steps`, `steps_per_image`) rather than epochs."""
+    return cfg.steps > 0 or cfg.steps_per_image > 0
+
+
+def plan_steps(cfg: TrainConfig, n_train: int) -> tuple[int, int]:
+    """(total optimiser steps, steps per validation period) of a steps-based config.
+
+    The total is `steps`, raised to `steps_per_image * n_train` for larger sets; a period is
+    `eval_every` steps, or one pass over the train split when that is 0.
+    """
+    per_pass = max(1, math.ceil(n_train / (cfg.batch_size * cfg.accumulate)))
+    total = max(int(cfg.steps), math.ceil(cfg.steps_per_image * n_train), 1)
+    period = min(cfg.eval_every or per_pass, total)
+    return total, period
+
+
+# config keys that shape the state a run resumes from: a resumed run must keep them
+RESUME_KEYS = (
+    "model.name",
+    "model.options",
+    "data.use_depth",
+    "optim.name",
+    "steps",
+    "steps_per_image",
+    "eval_every",
+    "batch_size",
+    "accumulate",
+)
+
+
+def resume_keys(cfg: TrainConfig) -> dict[str, Any]:
+    """The `RESUME_KEYS` values of `cfg`, as plain data (what `state.pt` records)."""
+    flat = to_dict(cfg)
+    values: dict[str, Any] = {}
+    for key in RESUME_KEYS:
+        node: Any = flat
+        for part in key.split("."):
+            node = node.get(part) if isinstance(node, dict) else None
+        values[key] = node
+    return values
+
+
+def check_resumable(state: Any, cfg: TrainConfig, run_dir: Path) -> None:
+    """Refuse a `state.pt` that is not gtd-train's, or one made with another model, input,
+    optimiser or step plan than `cfg`.
+
+    Raises:
+        ConfigError: "RUN: resumed run was made with ...; start a new run".
+    """
+    if not isinstance(state, dict) or state.get("format") != "gtd-train-state-v1":
+        what = (
+            "a model checkpoint"
+            if isinstance(state, dict) and "state_dict" in state
+            else "not gtd-train's training state"
+        )
+        raise ConfigError(
+            run_dir,
+            f"state.pt is {what}, not a resumable training state; start a new run "
+            "(--weights FILE starts one from a checkpoint's weights)",
+        )
+    made = state.get("config")
+    if not isinstance(made, dict):
+        try:  # states written before they recorded their config: the run's own config.yaml
+            made = resume_keys(load_config(TrainConfig, run_dir / "config.yaml"))
+        except (GtdError, OSError):
+            return
+    now = resume_keys(cfg)
+    changed = [k for k in RESUME_KEYS if k in made and made[k] != now[k]]
+    if changed:
+        was = ", ".join(f"{k}={made[k]!r}" for k in changed)
+        asked = ", ".join(f"{k}={now[k]!r}" for k in changed)
+        raise ConfigError(
+            run_dir, f"resumed run was made with {was} (now {asked}); start a new run"
+        )
+
+
+def _sha256_file(path: Path) -> str:
+    import hashlib
+
+    digest = hashlib.sha256()
+    with path.open("rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def with_provenance(cfg: TrainConfig, initial_weights: Path | None) -> TrainConfig:
+    """`cfg` with what the run starts from filled in: `model.init` (the --weights file) and its
+    sha256, `model.weights` cleared when an init checkpoint replaces all weights, and
+    `data.fingerprint` (the dataset's image list hash).
+
+    Raises:
+        ConfigError: the init file is missing, or its sha256 is not the one the config records.
+    """
+    model_cfg = cfg.model
+    if initial_weights is not None and str(initial_weights) != model_cfg.init:
+        model_cfg = replace(model_cfg, init=str(initial_weights), init_sha256=None)
+    if model_cfg.init is not None:
+        init = Path(model_cfg.init)
+        if not init.is_file():
+            raise ConfigError(init, "model.init: checkpoint not found")
+        digest = _sha256_file(init)
+        if model_cfg.init_sha256 is not None and model_cfg.init_sha256 != digest:
+            raise ConfigError(
+                init,
+                f"model.init has sha256 {digest[:12]}..., the config records "
+                f"{model_cfg.init_sha256[:12]}...: not the checkpoint this run was made from",
+            )
+        model_cfg = replace(model_cfg, init_sha256=digest, weights=None)
+    fingerprint = dataset_fingerprint(cfg.data.root)
+    if cfg.data.fingerprint is not None and cfg.data.fingerprint != fingerprint:
+        print(
+            f"warning: {cfg.data.root}: the dataset's image list changed since this config was "
+            f"written (fingerprint {fingerprint[:12]}..., recorded {cfg.data.fingerprint[:12]}...); "
+            "the run will not reproduce the earlier one",
+            flush=True,
+        )
+    return replace(cfg, model=model_cfg, data=replace(cfg.data, fingerprint=fingerprint))
+
+
+def provenance(cfg: TrainConfig) -> dict[str, Any]:
+    """What a checkpoint records about where its weights and data came from."""
+    return {
+        "init": cfg.model.init,
+        "init_sha256": cfg.model.init_sha256,
+        "backbone_weights": cfg.model.weights,
+        "data_root": cfg.data.root,
+        "data_fingerprint": cfg.data.fingerprint,
+    }
 
 
 def recipe_data_roots() -> list[Path]:
@@ -436,6 +574,18 @@ def build_loaders(
             generator=generator,
             **common,
         )
+    elif uses_steps(cfg):
+        # a validation period of optimiser steps is one "epoch" of the loop: the sampler draws
+        # that many batches, passing over the split as often as it takes (reshuffled each pass)
+        _, period = plan_steps(cfg, len(train_set))
+        n = period * cfg.batch_size * cfg.accumulate
+        train_loader = DataLoader(
+            train_set,
+            batch_size=cfg.batch_size,
+            sampler=RandomSampler(train_set, num_samples=n, generator=generator),
+            drop_last=True,
+            **common,
+        )
     else:
         train_loader = DataLoader(
             train_set,
@@ -524,12 +674,21 @@ def _run(
     out = Path(cfg.out or _default_out(config_name))
     state: dict[str, Any] | None = None
     if resume is not None:
+        _remove_stale(resume, is_main=is_main)
         state = _load_state(resume / "state.pt")
+        check_resumable(state, cfg, resume)
     elif (out / "state.pt").exists():
         raise ConfigError(
             f"{out}: already holds a run; continue it with --resume {out} or choose another --out"
         )
+    else:
+        _remove_stale(out, is_main=is_main)
+    if world_size > 1 and uses_steps(cfg):
+        raise ConfigError("steps and steps_per_image train one process; use epochs with torchrun")
     _ensure_data(cfg, is_main=is_main)
+    if state is None:
+        cfg = with_provenance(cfg, initial_weights)
+        initial_weights = Path(cfg.model.init) if cfg.model.init else None
     _set_determinism(cfg, device)
     _seed_everything(cfg.seed + rank)
 
@@ -538,11 +697,26 @@ def _run(
     train_loader, val_loader, generator = build_loaders(
         cfg, rank=rank, world_size=world_size, normalization=normalization
     )
+    steps_per_epoch = math.ceil(len(train_loader) / cfg.accumulate)
+    n_train = len(train_loader.dataset)  # type: ignore[arg-type]
+    # the loop counts epochs; a steps-based config's epochs are its validation periods
+    loop = cfg
+    if uses_steps(cfg):
+        total, period = plan_steps(cfg, n_train)
+        loop = replace(cfg, epochs=math.ceil(total / period))
+    if is_main and steps_per_epoch < 10:
+        print(
+            f"warning: {'a validation period' if uses_steps(cfg) else 'an epoch'} is only "
+            f"{steps_per_epoch} optimiser steps ({n_train} train images, batch_size "
+            f"{cfg.batch_size}, accumulate {cfg.accumulate}); {loop.epochs * steps_per_epoch} "
+            "steps in all. For a small set use --config own (steps scaled to the dataset), "
+            "or raise epochs / lower batch_size",
+            flush=True,
+        )
     model, net = _build_model(cfg, in_channels, device, world_size)
     optimizer = build_optimizer(cfg, model)
-    steps_per_epoch = math.ceil(len(train_loader) / cfg.accumulate)
     scheduler = torch.optim.lr_scheduler.LambdaLR(
-        optimizer, lambda s: lr_factor(s, cfg=cfg, steps_per_epoch=steps_per_epoch)
+        optimizer, lambda s: lr_factor(s, cfg=loop, steps_per_epoch=steps_per_epoch)
     )
     scaler = torch.amp.GradScaler("cuda") if cfg.amp and device.type == "cuda" else None
     pw = _pos_weight(cfg, device)
@@ -555,18 +729,31 @@ def _run(
     start_epoch, best_iou, stale = 0, -1.0, 0
     history: list[dict[str, Any]] = []
     if state is not None:
-        start_epoch, best_iou, stale, history = _restore_state(
-            state, model, optimizer, scheduler, scaler
-        )
+        try:
+            start_epoch, best_iou, stale, history = _restore_state(
+                state, model, optimizer, scheduler, scaler
+            )
+        except (RuntimeError, KeyError, ValueError, TypeError) as e:
+            first = str(e).strip().splitlines()
+            raise ConfigError(
+                resume,
+                "resumed run was made with another model or optimiser (its state does not fit: "
+                f"{first[0] if first else type(e).__name__}); start a new run",
+            ) from None
     elif initial_weights is not None:
         _load_initial_weights(model, initial_weights, cfg.model.name)
 
     folder: RunFolder | None = None  # only the main process writes
     if is_main:
         folder = RunFolder(out, cfg, in_channels=in_channels, normalization=normalization)
+        length = (
+            f"{loop.epochs * steps_per_epoch} steps, validated every {steps_per_epoch}"
+            if uses_steps(cfg)
+            else f"{cfg.epochs} epochs"
+        )
         print(
-            f"gtd-train: {cfg.model.name} on {cfg.data.root} ({len(train_loader.sampler)} train / "  # type: ignore[arg-type]
-            f"{len(val_loader.dataset)} val images per process), {cfg.epochs} epochs, device {device}, "  # type: ignore[arg-type]
+            f"gtd-train: {cfg.model.name} on {cfg.data.root} ({n_train} train / "
+            f"{len(val_loader.dataset)} val images per process), {length}, device {device}, "  # type: ignore[arg-type]
             f"{world_size} process(es); run folder {out}",
             flush=True,
         )
@@ -580,8 +767,18 @@ def _run(
         source=str(out),
     )
     best_result: dict[str, Any] | None = None
+    start_result: dict[str, Any] | None = None
+    if state is None and (cfg.eval_start or initial_weights is not None):
+        # the weights training starts from, on val: what fine-tuning has to beat; they are
+        # best.pt until an epoch does better
+        meter, _ = evaluate(predictor, val_loader, thresholds=cfg.threshold, show_progress=False)
+        start_result = meter.compute()
+        best_iou = float(start_result["mean_iou"])
+        best_result = start_result
+        if folder is not None:
+            folder.write_start(start_result, model=model)
     try:
-        for epoch in range(start_epoch, cfg.epochs):
+        for epoch in range(start_epoch, loop.epochs):
             t0 = time.perf_counter()
             # every random stream restarts from (seed, epoch, rank), which makes --resume exact
             generator.manual_seed(cfg.seed * 100_003 + epoch)
@@ -632,7 +829,8 @@ def _run(
                     history=history,
                     state=_training_state(
                         model, optimizer, scheduler, scaler, epoch, best_iou, stale, history
-                    ),
+                    )
+                    | {"config": resume_keys(cfg)},
                 )
                 if improved:
                     best_result = result
@@ -658,6 +856,11 @@ def _run(
             f"checkpoints: {out / 'best.pt'} (best {cfg.data.val_split} mean IoU {best_iou:.4f}), "
             f"{out / 'last.pt'}"
         )
+        if start_result is not None:
+            start = cfg.model.init or "the initial weights"
+            print(f"{cfg.data.val_split} split, start ({start}): {_summary(start_result)}")
+            if best_result is not None:
+                print(f"{cfg.data.val_split} split, best.pt:  {_summary(best_result)}")
         if test_result is not None:
             print(f"{cfg.data.test_split} split, best.pt: {_summary(test_result)}")
         print(
@@ -670,6 +873,7 @@ def _run(
         "best_mean_iou": best_iou,
         "history": history,
         "best": best_result,
+        "start": start_result,
         "test": test_result,
     }
 
@@ -726,6 +930,18 @@ def _test_best(
         )
         atomic_write_text(out / "test_metrics.json", json.dumps(doc, indent=2) + "\n")
     return result
+
+
+def _remove_stale(folder: Path, *, is_main: bool) -> None:
+    """Delete the temporary files that a killed checkpoint or state write left in `folder`."""
+    if not is_main or not folder.is_dir():
+        return
+    removed = remove_stale_temps(folder)
+    if removed:
+        print(
+            f"{folder}: removed {len(removed)} temporary file(s) of an interrupted write",
+            flush=True,
+        )
 
 
 def _set_determinism(cfg: TrainConfig, device: torch.device) -> None:
@@ -849,7 +1065,34 @@ class RunFolder:
             "normalization": normalization,
             "thresholds": [cfg.threshold] * NUM_CLASSES,
             "input_size": list(cfg.data.size),
+            "extra": {"provenance": provenance(cfg)},
         }
+
+    def write_start(self, result: dict[str, Any], *, model: nn.Module) -> None:
+        """Write the starting weights' val evaluation (`start_metrics.json`) and make them best.pt
+        (epoch -1), so that a run that never improves on its start keeps its start."""
+        cfg, out = self.cfg, self.out
+        metrics = {
+            "epoch": -1,
+            "start": True,
+            "mean_iou": float(result["mean_iou"]),
+            "per_class_iou": dict(zip(GRASP_TYPES, map(float, result["iou"]), strict=True)),
+        }
+        save_checkpoint(out / "best.pt", model=model, metrics=metrics, **self._ckpt_common)
+        doc = metrics_document(
+            {cfg.model.name: result},
+            meta={
+                cfg.model.name: {
+                    "epoch": -1,
+                    "split": cfg.data.val_split,
+                    "data": cfg.data.root,
+                    "weights": cfg.model.init or "initial",
+                }
+            },
+        )
+        atomic_write_text(out / "start_metrics.json", json.dumps(doc, indent=2) + "\n")
+        atomic_write_text(out / "metrics.json", json.dumps(doc, indent=2) + "\n")
+        print(f"start ({cfg.model.init or 'initial weights'}): {_summary(result)}", flush=True)
 
     def write_epoch(
         self,
