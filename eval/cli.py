@@ -34,6 +34,7 @@ from eval.inference import (
 )
 from eval.metrics import MultiLabelMeter, ThresholdSweep
 from eval.report import write_reports
+from gtd.dataset import MIN_SPLIT_IMAGES
 from gtd.errors import GtdError, report_error
 from gtd.io import DatasetError, atomic_write_bytes
 from gtd.sizes import size_type
@@ -211,6 +212,11 @@ def build_parser() -> argparse.ArgumentParser:
         help="at most this many validation images for --thresholds auto (default: 200)",
     )
     p.add_argument(
+        "--force",
+        action="store_true",
+        help=f"let --thresholds auto tune on fewer than {MIN_SPLIT_IMAGES} validation images",
+    )
+    p.add_argument(
         "--write-thresholds",
         action="store_true",
         help="store the thresholds used into each checkpoint (atomic rewrite)",
@@ -329,6 +335,12 @@ def _choose_thresholds(
         ids = validation_ids(args.data, split=args.val_split, limit=args.val_images)
     except DatasetError as e:
         raise EvalError(f"--thresholds auto tunes on split {args.val_split!r}: {e}") from None
+    if len(ids) < MIN_SPLIT_IMAGES and not args.force:
+        raise EvalError(
+            f"--thresholds auto: split {args.val_split!r} has {len(ids)} image(s), under "
+            f"{MIN_SPLIT_IMAGES}; thresholds tuned on so few fit those images, not the model: "
+            "label more (gtd-data split reports the split sizes) or pass --force"
+        )
     where = args.val_split
     if args.val_split == "train":
         where += " (the model has seen these images)"

@@ -15,13 +15,14 @@ from gtd.dataset import (
     list_ids,
     random_split,
     read_info,
+    split_report,
     split_seed,
     validate_dataset,
     write_splits,
 )
 from gtd.errors import DatasetError, report_error
 from gtd.io import BYTES_PER_PIXEL, DEFAULT_MAX_PIXELS, set_max_pixels
-from gtd.review import REVIEW_STATES, filter_by_status
+from gtd.review import REVIEW_STATES, filter_by_status, read_status
 from gtd.stats import dataset_stats, pos_weight
 
 
@@ -72,9 +73,8 @@ def _export_coco(args: argparse.Namespace) -> int:
 def _split(args: argparse.Namespace) -> int:
     info = read_info(args.root)
     seed = split_seed(info) if args.seed is None else args.seed
-    ids = list_ids(args.root)
-    if args.status:
-        ids = filter_by_status(args.root, ids, args.status)
+    all_ids = list_ids(args.root)
+    ids = filter_by_status(args.root, all_ids, args.status) if args.status else all_ids
     splits = random_split(
         ids,
         test_fraction=args.test_fraction,
@@ -84,6 +84,13 @@ def _split(args: argparse.Namespace) -> int:
     write_splits(args.root, splits)
     counts = ", ".join(f"{name} {len(members)}" for name, members in splits.items())
     print(f"{args.root}: {counts} (seed {seed})")
+    labels = Path(args.root) / "labels"
+    statuses = {i: read_status(labels / f"{i}.json") for i in all_ids}
+    lines, warnings = split_report(splits, statuses=statuses, kept_statuses=args.status)
+    for line in lines:
+        print(line)
+    for warning in warnings:
+        print(f"warning: {warning}", file=sys.stderr)
     return 0
 
 

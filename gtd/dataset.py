@@ -19,6 +19,7 @@ import hashlib
 import math
 import os
 from collections import Counter
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -523,6 +524,63 @@ def dataset_fingerprint(root: str | os.PathLike[str]) -> str:
     return digest.hexdigest()
 
 
+MIN_SPLIT_IMAGES = 5
+"""Below this many images a val or test split's IoU (and thresholds tuned on val) say little."""
+
+
+def split_report(
+    splits: dict[str, list[str]],
+    *,
+    statuses: dict[str, str],
+    kept_statuses: Sequence[str] | None = None,
+) -> tuple[list[str], list[str]]:
+    """What a split includes and leaves out, for `gtd-data split` to print.
+
+    Args:
+        splits: {"train": [...], "val": [...], "test": [...]}, as `random_split` gives.
+        statuses: every image's review status (`gtd.review.read_status`), ID -> status; the
+            images of the dataset, split or not.
+        kept_statuses: the --status values the split was restricted to (None: all images).
+
+    Returns:
+        (lines, warnings): one line for what was left out and why, one per split with its
+        review statuses; warnings for splits under `MIN_SPLIT_IMAGES` images and for images of
+        an unfinished review status that went into a split.
+    """
+    placed = {i for members in splits.values() for i in members}
+    lines: list[str] = []
+    warnings: list[str] = []
+    left = sorted(i for i in statuses if i not in placed)
+    if left:
+        by_status = Counter(statuses[i] for i in left)
+        why = f"--status {' '.join(kept_statuses)}" if kept_statuses else "not split"
+        parts = ", ".join(f"{n} {status}" for status, n in sorted(by_status.items()))
+        example = ", ".join(left[:3]) + (", ..." if len(left) > 3 else "")
+        lines.append(f"left out {len(left)} of {len(statuses)} images ({why}): {parts} ({example})")
+    else:
+        lines.append(f"all {len(statuses)} images are in a split")
+    for name, members in splits.items():
+        counts = Counter(statuses.get(i, "todo") for i in members)
+        parts = ", ".join(f"{n} {status}" for status, n in sorted(counts.items()))
+        lines.append(f"  {name}: {len(members)} images ({parts or 'none'})")
+        unfinished = sorted(i for i in members if statuses.get(i) in ("todo", "needs_review"))
+        if unfinished:
+            example = ", ".join(unfinished[:3]) + (", ..." if len(unfinished) > 3 else "")
+            warnings.append(
+                f"{name} holds {len(unfinished)} image(s) marked todo or needs_review ({example}); "
+                "`--status accepted --status labelled` leaves them out"
+            )
+        if name != "train" and len(members) < MIN_SPLIT_IMAGES:
+            warnings.append(
+                f"{name} has {len(members)} image(s), under {MIN_SPLIT_IMAGES}: its IoU"
+                + (" and thresholds tuned on it" if name == "val" else "")
+                + " say little; label more images or raise --"
+                + ("val" if name == "val" else "test")
+                + "-fraction"
+            )
+    return lines, warnings
+
+
 def split_seed(info: DatasetInfo) -> int:
     """The seed `gtd-data split` uses by default: a gtd-synth dataset's own seed (the one its
     splits were drawn with), else 0."""
@@ -682,6 +740,7 @@ def _validate_splits(root: Path, id_set: set[str]) -> list[Problem]:
 
 
 __all__ = [
+    "MIN_SPLIT_IMAGES",
     "SPLITS",
     "DatasetInfo",
     "Problem",
@@ -698,6 +757,7 @@ __all__ = [
     "read_masks",
     "read_sample",
     "read_split",
+    "split_report",
     "split_seed",
     "validate_dataset",
     "write_info",

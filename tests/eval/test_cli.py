@@ -133,6 +133,7 @@ def test_auto_thresholds_maximise_iou_on_the_validation_split(tiny_dataset, tmp_
         str(out),
         "--thresholds",
         "auto",
+        "--force",  # the tiny set's 4 val images
     )
     assert rc == 0
     doc = json.loads((out / "metrics.json").read_text())
@@ -172,6 +173,16 @@ def test_auto_thresholds_maximise_iou_on_the_validation_split(tiny_dataset, tmp_
     assert json.loads((out2 / "metrics.json").read_text())["mean_iou"] == pytest.approx(
         doc["mean_iou"]
     )
+
+
+def test_auto_thresholds_refuse_fewer_than_five_val_images(tiny_dataset, tmp_path, capsys):
+    preds = tmp_path / "preds"
+    _write_npy(preds, tiny_dataset, TRAIN_IDS + VAL_IDS + TEST_IDS)
+    args = ("--predictions", str(preds), "--data", str(tiny_dataset), "--out", str(tmp_path / "o"))
+    assert _run(*args, "--thresholds", "auto") == 2
+    err = capsys.readouterr().err
+    assert "split 'val' has 4 image(s), under 5" in err and "--force" in err
+    assert not (tmp_path / "o" / "metrics.json").exists()
 
 
 def test_auto_thresholds_on_a_dataset_without_val_say_how_to_add_it(tiny_dataset, tmp_path, capsys):
@@ -379,7 +390,7 @@ def test_auto_thresholds_written_into_the_checkpoint(tiny_dataset, tmp_path):
     out = tmp_path / "out"
     rc = _run(
         "--checkpoint", str(ckpt), "--data", str(tiny_dataset), "--out", str(out),
-        "--thresholds", "auto", "--val-split", "train", "--val-images", "3",
+        "--thresholds", "auto", "--val-split", "train", "--val-images", "3", "--force",
         "--write-thresholds", "--size", "native",
     )  # fmt: skip
     assert rc == 0

@@ -55,20 +55,49 @@ def test_validate_a_folder_that_is_not_a_dataset(tmp_path, capsys):
 
 
 def test_split(tiny, capsys):
-    code, out, _ = _run(capsys, "split", tiny, "--test-fraction", "0.5", "--seed", "3")
+    code, out, err = _run(capsys, "split", tiny, "--test-fraction", "0.5", "--seed", "3")
     assert code == 0
-    assert out == f"{tiny}: train 2, val 1, test 3 (seed 3)\n"
+    assert out.splitlines()[0] == f"{tiny}: train 2, val 1, test 3 (seed 3)"
+    assert out.splitlines()[1] == "all 6 images are in a split"
+    assert "warning: val has 1 image(s), under 5" in err and "--val-fraction" in err
     train, val, test = (read_split(tiny, k) for k in ("train", "val", "test"))
     assert sorted(train + val + test) == list_ids(tiny)
     _run(capsys, "split", tiny, "--test-fraction", "0.5", "--seed", "3")
     assert read_split(tiny, "train") == train  # seeded: the same split again
     code, out, _ = _run(capsys, "split", tiny, "--val-fraction", "0.34")
-    assert code == 0 and out == f"{tiny}: train 3, val 2, test 1 (seed 0)\n"
+    assert code == 0 and out.splitlines()[0] == f"{tiny}: train 3, val 2, test 1 (seed 0)"
     assert main(["validate", str(tiny)]) == 0
     code, _, err = _run(capsys, "split", tiny, "--test-fraction", "1.5")
     assert code == 2 and err.startswith("error: test_fraction must be in [0, 1)")
     code, _, err = _run(capsys, "split", tiny, "--val-fraction", "0.95")
     assert code == 2 and "must leave images for train" in err
+
+
+def test_split_reports_what_it_left_out_and_unfinished_reviews(tiny, capsys):
+    def set_status(sample_id, status):
+        path = tiny / "labels" / f"{sample_id}.json"
+        doc = json.loads(path.read_text())
+        doc["flags"] = {"review": status}
+        path.write_text(json.dumps(doc))
+
+    ids = list_ids(tiny)
+    for sample_id in ids[:4]:
+        set_status(sample_id, "accepted")
+    set_status(ids[4], "needs_review")
+    code, out, err = _run(capsys, "split", tiny, "--status", "accepted", "--test-fraction", "0.25")
+    assert code == 0
+    assert (
+        f"left out 2 of 6 images (--status accepted): 1 labelled, 1 needs_review ({ids[4]}" in out
+    )
+    assert "  train: 2 images (2 accepted)" in out
+    assert (
+        sorted(read_split(tiny, "train") + read_split(tiny, "val") + read_split(tiny, "test"))
+        == ids[:4]
+    )
+    assert "warning: test has 1 image(s), under 5" in err
+    code, out, err = _run(capsys, "split", tiny)  # no --status: the needs_review image goes in
+    assert "all 6 images are in a split" in out
+    assert "1 needs_review" in out and "marked todo or needs_review" in err
 
 
 def test_split_adds_val_to_an_old_dataset_keeping_test(tiny, capsys):
