@@ -572,9 +572,9 @@ def split_report(
             )
         if name != "train" and len(members) < MIN_SPLIT_IMAGES:
             warnings.append(
-                f"{name} has {len(members)} image(s), under {MIN_SPLIT_IMAGES}: its IoU"
-                + (" and thresholds tuned on it" if name == "val" else "")
-                + " say little; label more images or raise --"
+                f"{name} has {len(members)} image(s), under {MIN_SPLIT_IMAGES}: "
+                + ("its IoU and thresholds tuned on it say" if name == "val" else "its IoU says")
+                + " little; label more images or raise --"
                 + ("val" if name == "val" else "test")
                 + "-fraction"
             )
