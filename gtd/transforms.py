@@ -34,6 +34,17 @@ def default_normalization(in_channels: int = 3) -> dict[str, list[float]]:
     return {"mean": mean, "std": std}
 
 
+def letterbox_size(frame: tuple[int, int], box: tuple[int, int]) -> tuple[int, int]:
+    """The (h, w) a (H, W) frame is resized to so that it fits inside `box` (h, w) with its
+    aspect ratio kept (the rest of the box is padded, bottom and right).
+
+    The same expression is written out in the exported model card's snippet.
+    """
+    (fh, fw), (bh, bw) = frame, box
+    scale = min(bh / fh, bw / fw)
+    return max(1, min(bh, round(fh * scale))), max(1, min(bw, round(fw * scale)))
+
+
 def _resize_sample(sample: Sample, size: tuple[int, int]) -> Sample:
     h, w = size
     out = dict(sample)
@@ -79,7 +90,8 @@ class RandomScaleCrop:
 
     With `base` = (h, w), the factor is relative to the image scaled to fit `base` instead, and
     `size` may be smaller: crops of frames at the network's inference size (cheaper steps, same
-    object scale).
+    object scale). The factor 1 covers the base (crops the longer side); with `fit` it fits the
+    frame inside it (pads the shorter side, ignored), as letterbox inference sees frames.
     """
 
     def __init__(
@@ -88,18 +100,21 @@ class RandomScaleCrop:
         *,
         scale: tuple[float, float] = (0.5, 2.0),
         base: tuple[int, int] | None = None,
+        fit: bool = False,
     ) -> None:
         self.size = size
         self.scale = scale
         self.base = base or size
+        self.fit = fit
 
     def __call__(self, sample: Sample) -> Sample:
         h, w = self.size
         s = self.scale[0] + float(torch.rand(())) * (self.scale[1] - self.scale[0])
         ih, iw = sample["image"].shape[:2]
-        # scale relative to the image that would exactly fit the base (default: output) size
+        # scale relative to the image that would exactly cover the base (default: output) size,
+        # or with `fit` fit inside it (the letterbox inference does: padded, not cropped, at 1)
         bh, bw = self.base
-        factor = s * max(bh / ih, bw / iw)
+        factor = s * (min if self.fit else max)(bh / ih, bw / iw)
         sh, sw = max(1, round(ih * factor)), max(1, round(iw * factor))
         out = _resize_sample(sample, (sh, sw))
         ph, pw = max(h - sh, 0), max(w - sw, 0)
@@ -223,14 +238,16 @@ def train_transforms(
     normalization: dict[str, list[float]] | None = None,
     use_depth: bool = False,
     crop: tuple[int, int] | None = None,
+    letterbox: bool = False,
 ) -> Compose:
     """Training pipeline: random scale and crop to `size` (h, w), flip, colour jitter, tensors.
 
-    With `crop` (h, w), images are scaled relative to `size` and cropped to `crop`.
+    With `crop` (h, w), images are scaled relative to `size` and cropped to `crop`. With
+    `letterbox`, scale 1 fits the frame inside `size` (see `RandomScaleCrop`).
     """
     norm = normalization or default_normalization(4 if use_depth else 3)
     steps: list[Callable[[Sample], Any]] = [
-        RandomScaleCrop(crop or size, scale=scale, base=size),
+        RandomScaleCrop(crop or size, scale=scale, base=size, fit=letterbox),
         RandomHorizontalFlip(flip),
     ]
     if jitter > 0:

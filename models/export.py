@@ -48,7 +48,7 @@ from gtd.io import atomic_write_text
 from gtd.sizes import format_size, size_type
 from models.checkpoint import load_checkpoint
 from models.networks import count_parameters
-from models.predictor import input_size_of
+from models.predictor import input_size_of, resize_of
 
 FORMATS = ("onnx", "torchscript")
 FILENAMES = {"onnx": "model.onnx", "torchscript": "model.ts"}
@@ -272,6 +272,7 @@ def usage_snippet(
     *,
     size: tuple[int, int],
     thresholds: Sequence[float],
+    letterbox: bool = False,
 ) -> str:
     """A complete Python program that runs model.onnx on one photo with OpenCV and onnxruntime.
 
@@ -284,6 +285,8 @@ def usage_snippet(
         normalization: the checkpoint's {"mean", "std"}; 4 channels means RGB-D.
         size: the (H, W) the network runs at (the static graph's size, or the training size).
         thresholds: the per-class thresholds, in class order.
+        letterbox: fit the photo inside the run size with its aspect ratio kept and pad it
+            (bottom, right) with black, then crop the padding's logits off.
     """
     mean = [round(float(v), 8) for v in normalization["mean"]]
     std = [round(float(v), 8) for v in normalization["std"]]
@@ -307,19 +310,35 @@ def usage_snippet(
             "x = np.dstack([x, depth])",
         ]
     lines += ["x = (x - MEAN) / STD  # normalise first, then resize the float planes"]
+    if letterbox:
+        lines += [
+            f"s = min({h} / H, {w} / W)  # letterbox: fit inside {w}x{h}, aspect ratio kept",
+            f"h, w = max(1, min({h}, round(H * s))), max(1, min({w}, round(W * s)))",
+        ]
+    else:
+        lines += [f"h, w = {h}, {w}  # the training size; the photo is stretched to it"]
     if len(mean) == 4:
         lines += [
-            f"rgb = cv2.resize(x[..., :3], ({w}, {h}), interpolation=cv2.INTER_LINEAR)",
-            f"d = cv2.resize(x[..., 3], ({w}, {h}), interpolation=cv2.INTER_NEAREST)",
+            "rgb = cv2.resize(x[..., :3], (w, h), interpolation=cv2.INTER_LINEAR)",
+            "d = cv2.resize(x[..., 3], (w, h), interpolation=cv2.INTER_NEAREST)",
             "x = np.dstack([rgb, d])  # colour bilinear, depth nearest",
         ]
     else:
+        lines += ["x = cv2.resize(x, (w, h), interpolation=cv2.INTER_LINEAR)  # bilinear"]
+    if letterbox:
         lines += [
-            f"x = cv2.resize(x, ({w}, {h}), interpolation=cv2.INTER_LINEAR)  # to {w}x{h}, bilinear"
+            f"canvas = np.empty(({h}, {w}, x.shape[2]), np.float32)",
+            "canvas[:] = -MEAN / STD  # pad below and right with black, as training pads",
+            "canvas[:h, :w] = x",
+            "x = canvas",
         ]
     lines += [
         "x = np.ascontiguousarray(x.transpose(2, 0, 1)[None], np.float32)  # (1, C, h, w)",
         'logits = session.run(["logits"], {"input": x})[0][0]  # (6, h, w)',
+    ]
+    if letterbox:
+        lines += ["logits = logits[:, :h, :w]  # the photo's part, without the padding"]
+    lines += [
         "logits = cv2.resize(np.ascontiguousarray(logits.transpose(1, 2, 0)), (W, H), interpolation=cv2.INTER_LINEAR)",
         "logits = logits.reshape(H, W, -1).transpose(2, 0, 1)  # back to the photo's size, bilinear",
         "probs = 1.0 / (1.0 + np.exp(-logits))  # (6, H, W) float32 in [0, 1]",
@@ -355,6 +374,7 @@ def model_card(
     c = int(ckpt["in_channels"])
     h, w = size
     run_h, run_w = run_size or size
+    resize_mode = resize_of(ckpt)
     channels = (
         ["red", "green", "blue", "depth"][:c] if c <= 4 else [f"channel_{i}" for i in range(c)]
     )
@@ -387,6 +407,9 @@ def model_card(
             "run_size": [run_h, run_w],
             "resize": "bilinear (OpenCV INTER_LINEAR, torch bilinear align_corners=False) on the "
             "normalised float planes; depth nearest; logits resized back bilinearly, then sigmoid",
+            # stretch: frames resized to run_size; letterbox: fitted inside it, aspect kept,
+            # padded bottom/right with black, and the padding's logits cropped off
+            "resize_mode": resize_mode,
         },
         "output": {
             "name": OUTPUT_NAME,
@@ -424,7 +447,10 @@ def model_card(
         },
         "usage": {
             "onnxruntime": usage_snippet(
-                ckpt["normalization"], size=(run_h, run_w), thresholds=ckpt["thresholds"]
+                ckpt["normalization"],
+                size=(run_h, run_w),
+                thresholds=ckpt["thresholds"],
+                letterbox=resize_mode == "letterbox",
             ),
             "run": "python snippet.py PHOTO"
             + (" DEPTH.png DEPTH_SCALE" if c == 4 else "")
@@ -473,6 +499,7 @@ def export_checkpoint(
     model, ckpt = load_checkpoint(checkpoint)
     try:
         trained = input_size_of(ckpt)
+        resize_of(ckpt)
     except ValueError as exc:
         raise ExportError(f"{checkpoint}: {exc}") from None
     size = size or trained or FALLBACK_SIZE

@@ -45,6 +45,7 @@ __all__ = [
     "input_size_of",
     "load_predictor",
     "predictor_from_model",
+    "resize_of",
 ]
 
 Size = Literal["trained", "native"] | tuple[int, int]
@@ -117,6 +118,34 @@ def input_size_of(record: Mapping[str, Any]) -> tuple[int, int] | None:
     return h, w
 
 
+RESIZE_MODES = ("stretch", "letterbox")
+
+
+def resize_of(record: Mapping[str, Any]) -> str:
+    """How a checkpoint's (or model card's) frames go to the training size: "stretch" (the
+    default, and what records without one mean) or "letterbox" (aspect kept, padded).
+
+    Looks at "resize", then the gtd-train config's data.resize (a card keeps it under
+    input.resize_mode).
+
+    Raises:
+        ValueError: an unknown mode.
+    """
+    mode = record.get("resize")
+    if mode is None and isinstance(record.get("input"), Mapping):
+        mode = record["input"].get("resize_mode")
+    if mode is None:
+        config = record.get("config")
+        if config is None and isinstance(record.get("training"), Mapping):
+            config = record["training"].get("config")
+        data = config.get("data") if isinstance(config, Mapping) else None
+        mode = data.get("resize") if isinstance(data, Mapping) else None
+    mode = mode or "stretch"
+    if mode not in RESIZE_MODES:
+        raise ValueError(f"resize mode {mode!r} is not one of {', '.join(RESIZE_MODES)}")
+    return str(mode)
+
+
 class Predictor:
     """A loaded grasp-type model and what its output depends on (see the module docstring).
 
@@ -131,6 +160,9 @@ class Predictor:
         source: the file or folder it came from.
         device: where it runs ("cpu", "cuda:0", ...).
         fixed_size: (h, w) of a static-size ONNX graph (the only size it runs at), else None.
+        resize: "stretch" (frames resized to the run size) or "letterbox" (fitted inside it
+            with their aspect ratio kept, `gtd.transforms.letterbox_size`, and padded bottom
+            and right with black, as training pads; the padding's output is cropped off).
     """
 
     def __init__(
@@ -147,6 +179,7 @@ class Predictor:
         source: str = "<model>",
         device: str = "cpu",
         fixed_size: tuple[int, int] | None = None,
+        resize: str = "stretch",
     ) -> None:
         if backend not in _BACKENDS:
             raise PredictorError(source, f"unknown backend {backend!r}")
@@ -175,6 +208,9 @@ class Predictor:
         self.source = source
         self.device = device
         self.fixed_size = fixed_size
+        if resize not in RESIZE_MODES:
+            raise PredictorError(source, f"resize mode {resize!r} is not one of {RESIZE_MODES}")
+        self.resize = resize
         self._runner = runner
         self._stored_thresholds = [float(t) for t in stored]  # as written, for reports
         self._mean = np.asarray(self.normalization["mean"], np.float32)[:, None, None]
@@ -205,6 +241,7 @@ class Predictor:
             "source": self.source,
             "in_channels": self.in_channels,
             "input_size": None if self.input_size is None else list(self.input_size),
+            "resize": self.resize,
             "device": self.device,
             "thresholds": list(self._stored_thresholds),
         }
@@ -339,13 +376,29 @@ class Predictor:
             x = images.detach().float().cpu().numpy()
             return torch.from_numpy(self._onnx_batch(x, run, target)).to(images.device)
 
+    def _inner_size(self, frame: tuple[int, int], run: tuple[int, int]) -> tuple[int, int]:
+        """The (h, w) a frame is resized to inside the run size: all of it, or the letterbox."""
+        if self.resize != "letterbox":
+            return run
+        from gtd.transforms import letterbox_size
+
+        return letterbox_size(frame, run)
+
     def _torch_batch(
         self, images: torch.Tensor, run: tuple[int, int], target: tuple[int, ...]
     ) -> torch.Tensor:
         import torch
         import torch.nn.functional as F
 
-        x = _resize_input_torch(images, run)
+        inner = self._inner_size((int(images.shape[-2]), int(images.shape[-1])), run)
+        x = _resize_input_torch(images, inner)
+        if (
+            inner != run
+        ):  # letterbox: black (0 before normalising) below and right, as training pads
+            canvas = torch.as_tensor(-self._mean / self._std, device=x.device, dtype=x.dtype)
+            canvas = canvas.expand(x.shape[0], -1, run[0], run[1]).clone()
+            canvas[..., : inner[0], : inner[1]] = x
+            x = canvas
         out = self._runner(x)
         if isinstance(out, dict):
             out = out["out"]
@@ -354,6 +407,8 @@ class Predictor:
                 self.source,
                 f"the model returned shape {tuple(out.shape)}; expected ({x.shape[0]}, {NUM_CLASSES}, h, w) logits",
             )
+        if inner != run:
+            out = out[..., : inner[0], : inner[1]]
         if tuple(out.shape[-2:]) != tuple(target):
             out = F.interpolate(out.float(), size=target, mode="bilinear", align_corners=False)
         return torch.sigmoid(out.float())
@@ -363,8 +418,9 @@ class Predictor:
     ) -> np.ndarray:
         import cv2
 
-        h, w = run
-        if tuple(x.shape[-2:]) != run:
+        inner = self._inner_size((int(x.shape[-2]), int(x.shape[-1])), run)
+        h, w = inner
+        if tuple(x.shape[-2:]) != inner:
             resized = []
             for (
                 planes
@@ -381,6 +437,13 @@ class Predictor:
                     chans.append(rest[None])
                 resized.append(np.concatenate(chans))
             x = np.stack(resized)
+        if (
+            inner != run
+        ):  # letterbox: black (0 before normalising) below and right, as training pads
+            canvas = np.empty((x.shape[0], x.shape[1], run[0], run[1]), np.float32)
+            canvas[:] = (-self._mean / self._std)[None]
+            canvas[..., :h, :w] = x
+            x = canvas
         session, input_name, output_name, logits_name = self._runner
         # a graph with logits is resized as PyTorch does it (logits back, then the sigmoid), so
         # an export gives its checkpoint's probabilities; older exports resize probabilities
@@ -398,6 +461,8 @@ class Predictor:
                 f"the model returned shape {out.shape}; expected ({x.shape[0]}, {NUM_CLASSES}, h, w)",
             )
         out = out.astype(np.float32, copy=False)
+        if inner != run:
+            out = out[..., :h, :w]
         th, tw = int(target[0]), int(target[1])
         if out.shape[-2:] != (th, tw):
             out = np.stack(
@@ -442,6 +507,7 @@ def predictor_from_model(
     input_size: tuple[int, int] | None = None,
     class_names: Sequence[str] = GRASP_TYPES,
     source: str = "<model>",
+    resize: str = "stretch",
 ) -> Predictor:
     """A `Predictor` around a network in memory (training's evaluation, tests).
 
@@ -460,6 +526,7 @@ def predictor_from_model(
         runner=model,
         source=source,
         device=device,
+        resize=resize,
     )
 
 
@@ -508,6 +575,7 @@ def _load_torch(path: Path, *, device: str) -> Predictor:
         raise PredictorError(None, str(exc)) from None
     try:
         input_size = input_size_of(ckpt)
+        resize = resize_of(ckpt)
         in_channels = int(ckpt["in_channels"])
     except (TypeError, ValueError) as exc:
         raise PredictorError(path, str(exc)) from None
@@ -522,6 +590,7 @@ def _load_torch(path: Path, *, device: str) -> Predictor:
         runner=model.to(dev).eval(),
         source=str(path),
         device=str(dev),
+        resize=resize,
     )
 
 
@@ -552,6 +621,7 @@ def _load_onnx(path: Path, *, device: str, threads: int | None) -> Predictor:
             if spec.get("trained_size") is not None
             else input_size_of(card)
         )
+        resize = resize_of(card)
     except (KeyError, TypeError, ValueError) as exc:
         raise PredictorError(card_path, f"model card lacks or mangles {exc}") from None
     if not isinstance(onnx_name, str) or "/" in onnx_name or "\\" in onnx_name:
@@ -612,4 +682,5 @@ def _load_onnx(path: Path, *, device: str, threads: int | None) -> Predictor:
         source=os.fspath(folder),
         device=device,
         fixed_size=fixed,
+        resize=resize,
     )

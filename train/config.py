@@ -15,6 +15,8 @@ class DataConfig:
     root: str = "data/synth"  # gtd-v1 dataset folder
     size: tuple[int, int] = (120, 160)  # (height, width) the network sees, train and eval
     crop: tuple[int, int] | None = None  # train on random (h, w) crops of frames scaled to `size`
+    resize: Literal["stretch", "letterbox"] = "stretch"  # frames to `size`: stretched, or fitted
+    # with their aspect ratio kept and padded (photos that are not 4:3); checkpoints record it
     train_split: str = "train"
     val_split: str = "val"  # selects best.pt and early stopping; never the test split
     test_split: str | None = "test"  # best.pt is evaluated on it at the end; None = skip

@@ -322,6 +322,8 @@ def _check_config(cfg: TrainConfig) -> None:
             raise ConfigError(f"{key} must be >= 1, got {value}")
     if cfg.optim.lr <= 0:
         raise ConfigError(f"optim.lr must be > 0, got {cfg.optim.lr}")
+    if cfg.data.resize not in ("stretch", "letterbox"):
+        raise ConfigError(f"data.resize must be stretch or letterbox, got {cfg.data.resize!r}")
     if min(cfg.data.size) < 16:
         raise ConfigError(f"data.size must be at least 16x16, got {cfg.data.size}")
     if cfg.data.val_split in (cfg.data.train_split, cfg.data.test_split):
@@ -537,6 +539,7 @@ def build_loaders(
             normalization=normalization,
             use_depth=cfg.data.use_depth,
             crop=(cfg.data.crop[0], cfg.data.crop[1]) if cfg.data.crop else None,
+            letterbox=cfg.data.resize == "letterbox",
         ),
     )
     # validation at the labels' own resolution: `evaluate` resizes through the Predictor
@@ -764,6 +767,7 @@ def _run(
         normalization=normalization,
         thresholds=cfg.threshold,
         input_size=(int(cfg.data.size[0]), int(cfg.data.size[1])),
+        resize=cfg.data.resize,
         source=str(out),
     )
     best_result: dict[str, Any] | None = None

@@ -264,3 +264,20 @@ def test_train_pipeline_is_reproducible_and_jitter_can_be_off():
     steps = train_transforms((16, 20), jitter=0).transforms
     assert not any(isinstance(t, ColorJitter) for t in steps)
     assert isinstance(train_transforms((16, 20)), Compose)
+
+
+def test_fit_scale_crop_pads_a_portrait_frame_as_letterbox_inference_does():
+    """With `fit` and scale 1 a 24x12 portrait frame is resized to the letterbox size inside
+    (10, 14) and padded (ignored) below and right, as `Predictor` letterboxes frames."""
+    from gtd.transforms import letterbox_size
+
+    sample = _sample(24, 12, 0)
+    with torch.random.fork_rng():
+        torch.manual_seed(0)
+        out = RandomScaleCrop((10, 14), scale=(1.0, 1.0), fit=True)(sample)
+    nh, nw = letterbox_size((24, 12), (10, 14))
+    assert (nh, nw) == (10, 5)
+    assert out["image"].shape == (10, 14, 3)
+    assert out["ignore"][:, nw:].all()  # the padding is ignored
+    assert not out["image"][:, nw:].any()  # black padding
+    _assert_consistent(out)

@@ -157,7 +157,7 @@ def run_card_snippet(folder, tmp_path, *args):
 
 @pytest.fixture(scope="module")
 def exported_rgb(tmp_path_factory):
-    """A default export (no --size) of an RGB checkpoint trained at 64x48."""
+    """A default export (no --size) of an RGB checkpoint trained at 64x48 with letterbox resizing."""
     root = tmp_path_factory.mktemp("export_rgb")
     torch.manual_seed(0)
     model = build_model("lraspp_mobilenet_v3", in_channels=3)
@@ -171,6 +171,7 @@ def exported_rgb(tmp_path_factory):
         model_kwargs={"in_channels": 3},
         thresholds=THRESHOLDS,
         input_size=(48, 64),
+        config={"data": {"size": [48, 64], "resize": "letterbox"}},  # as --config own trains
     )
     out = root / "out"
     assert ex.main([str(root / "best.pt"), "--out", str(out), "--format", "onnx"]) == 0
@@ -185,9 +186,12 @@ def test_default_export_runs_at_the_training_size(exported_rgb, capsys):
     assert card["export"]["size"] == [48, 64] and card["export"]["size_note"] is None
     assert card["export"]["opset"] >= ex.MIN_OPSET
     snippet = card["usage"]["onnxruntime"]
+    assert card["input"]["resize_mode"] == "letterbox"
     for step in (
         "COLOR_BGR2RGB",
-        "(64, 48), interpolation=cv2.INTER_LINEAR",
+        "s = min(48 / H, 64 / W)",
+        "interpolation=cv2.INTER_LINEAR",
+        "logits[:, :h, :w]",
         "(W, H)",
         "THRESHOLDS",
     ):
@@ -196,7 +200,8 @@ def test_default_export_runs_at_the_training_size(exported_rgb, capsys):
 
 def test_card_snippet_as_written_matches_the_checkpoint(exported_rgb, tmp_path):
     """The card's snippet, run in a process where only onnxruntime, numpy and OpenCV import, on
-    three photos of odd sizes, gives `load_predictor(checkpoint)`'s probabilities."""
+    three photos of odd sizes (letterboxed: padded on either side), gives
+    `load_predictor(checkpoint)`'s probabilities; so does the export folder's Predictor."""
     import cv2
 
     from models import load_predictor
@@ -280,7 +285,7 @@ def test_segnet_exports_with_max_unpooling_and_a_fixed_size(tmp_path):
         tmp_path / "segnet.pt", tmp_path / "out", size=(64, 64), tolerance=0.05
     )
     assert card["input"]["shape"] == ["batch", 3, 64, 64]
-    assert "(64, 64), interpolation" in card["usage"]["onnxruntime"]
+    assert "h, w = 64, 64" in card["usage"]["onnxruntime"]
     x = torch.randn(3, 3, 64, 64, generator=torch.Generator().manual_seed(3))
     ref = _probs(model, x)
     session = ort.InferenceSession(

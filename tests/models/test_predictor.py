@@ -318,3 +318,33 @@ def test_bad_export_folders_are_named_errors(tmp_path: Path, changes: dict, mess
     with pytest.raises(PredictorError, match=message) as info:
         load_predictor(folder)
     assert info.value.path is not None and "bad" in info.value.path
+
+
+def test_letterbox_fits_the_frame_with_its_aspect_and_crops_the_padding(tmp_path: Path) -> None:
+    """A letterbox checkpoint (data.resize: letterbox) runs a portrait frame fitted inside its
+    training size, padded with black, and crops the padding's logits off."""
+    import torch.nn.functional as F
+
+    from gtd.transforms import letterbox_size
+
+    model = _save(tmp_path / "lb.pt", config={"data": {"size": [48, 64], "resize": "letterbox"}})
+    p = load_predictor(tmp_path / "lb.pt")
+    assert p.resize == "letterbox" and p.describe()["resize"] == "letterbox"
+    image = _image(90, 40)  # portrait: fitted to 21x48 inside 64x48
+    assert letterbox_size((90, 40), (48, 64)) == (48, 21)
+    x = torch.from_numpy(p.preprocess(image))[None]
+    inner = F.interpolate(x, size=(48, 21), mode="bilinear", align_corners=False)
+    canvas = torch.from_numpy(-p._mean / p._std).expand(1, 3, 48, 64).clone()
+    canvas[..., :48, :21] = inner
+    with torch.no_grad():
+        logits = model(canvas)[..., :48, :21]
+    expected = torch.sigmoid(
+        F.interpolate(logits, size=(90, 40), mode="bilinear", align_corners=False)
+    )[0].numpy()
+    np.testing.assert_allclose(p.probs(image), expected, atol=1e-6)
+    _save(tmp_path / "st.pt")  # the same weights, stretched
+    stretched = load_predictor(tmp_path / "st.pt")
+    assert stretched.resize == "stretch"
+    assert np.abs(stretched.probs(image) - p.probs(image)).max() > 1e-3
+    frame = _image(48, 64)  # a frame of the training size: letterbox and stretch agree
+    np.testing.assert_allclose(stretched.probs(frame), p.probs(frame), atol=1e-6)

@@ -1,11 +1,14 @@
 # Fine-tuning on a small set of your own photos (tens of images): start from a trained checkpoint
 # (`--weights runs/quickstart-.../best.pt`, recorded as model.init with its sha256), train for a
 # number of optimiser steps scaled to the train split rather than for epochs (a 16-image split at
-# batch 4 is 4 steps an epoch), validate every 20 steps and stop early when val stops improving.
+# batch 4 is 4 steps an epoch), validate every 20 steps and stop early when val stops improving,
+# and keep the photos' aspect ratio: frames are fitted inside the training size and padded
+# (letterbox) rather than stretched, in training, gtd-eval, gtd-predict and the export alike.
 # The starting weights are evaluated on val first and printed beside the result.
 data:
   root: data/own
   size: [120, 160]
+  resize: letterbox
   scale: [0.8, 1.25]
   jitter: 0.2
   synth_n: 0  # never render into your own data's folder
