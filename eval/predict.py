@@ -22,7 +22,6 @@ from __future__ import annotations
 import argparse
 import io
 import json
-import sys
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
@@ -30,6 +29,13 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
+from gtd.command import (
+    add_device_option,
+    add_max_pixels_option,
+    apply_limits,
+    command,
+    resolve_device,
+)
 from gtd.dataset import IMAGE_EXTENSIONS
 from gtd.errors import GtdError, report_error
 from gtd.io import atomic_open, atomic_write_text, read_image, write_png
@@ -158,39 +164,33 @@ def build_parser() -> argparse.ArgumentParser:
         "--checkpoint", required=True, help="a gtd-train checkpoint or a gtd-export folder"
     )
     p.add_argument("--out", required=True, type=Path, help="output folder (OUT/<stem>/...)")
-    p.add_argument("--device", default="cpu", help="cpu, cuda or cuda:N (default cpu)")
+    add_device_option(p)
+    add_max_pixels_option(p)
     p.add_argument(
         "--skip-existing", action="store_true", help="skip images whose outputs all exist"
     )
     return p
 
 
+@command
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run `gtd-predict`; returns the exit status."""
+    """Run `gtd-predict`; returns the exit status (0 done, 2 bad input or an unreadable image)."""
     args = build_parser().parse_args(argv)
-    try:
-        images = find_images(args.inputs)
-        predictor = load_predictor(args.checkpoint, device=args.device)
-        if predictor.in_channels != 3:
-            raise PredictError(
-                args.checkpoint,
-                "this model takes RGB-D input; gtd-predict reads photos only "
-                "(score it on a dataset with depth with gtd-eval)",
-            )
-    except (GtdError, OSError) as exc:
-        return report_error(exc)
+    apply_limits(args)
+    images = find_images(args.inputs)
+    predictor = load_predictor(args.checkpoint, device=str(resolve_device(args.device)))
+    if predictor.in_channels != 3:
+        raise PredictError(
+            args.checkpoint,
+            "this model takes RGB-D input; gtd-predict reads photos only "
+            "(score it on a dataset with depth with gtd-eval)",
+        )
     failed = 0
-    try:
-        for _, error in predict_files(
-            predictor, images, args.out, skip_existing=args.skip_existing
-        ):
-            if error is not None:
-                failed += 1
-                report_error(error)
-    except OSError as exc:
-        return report_error(exc)
-    done = len(images) - failed
-    print(f"{args.out}: {done} of {len(images)} image(s) predicted", file=sys.stdout)
+    for _, error in predict_files(predictor, images, args.out, skip_existing=args.skip_existing):
+        if error is not None:
+            failed += 1
+            report_error(error)  # named; the other images are still predicted
+    print(f"{args.out}: {len(images) - failed} of {len(images)} image(s) predicted")
     return 2 if failed else 0
 
 

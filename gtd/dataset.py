@@ -18,6 +18,7 @@ import glob
 import hashlib
 import math
 import os
+import unicodedata
 from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -27,10 +28,12 @@ from typing import Any
 import numpy as np
 import yaml
 
-from gtd.errors import DatasetError, shown
+from gtd.errors import ConfigError, DatasetError, shown
 from gtd.io import (
+    DEPTH_SCALE,
     atomic_write_bytes,
     atomic_write_text,
+    read_depth_png,
     read_image,
     read_raw,
     read_text,
@@ -79,7 +82,7 @@ class DatasetInfo:
     classes: list[str] = field(default_factory=lambda: list(GRASP_TYPES))
     mask_encoding: str = MASK_ENCODING
     image_size: list[int] | None = None
-    depth_scale: float = 0.001
+    depth_scale: float = DEPTH_SCALE
     objects: list[str] = field(default_factory=list)
     source: str = ""
     licence: str = ""
@@ -134,7 +137,7 @@ def parse_info(text: str, *, source: str | os.PathLike[str] = "dataset.yaml") ->
     Raises:
         DatasetError: naming `source` and the key.
     """
-    raw = _safe_yaml(text, source=source)
+    raw = safe_yaml(text, source=source)
     if not isinstance(raw, dict):
         raise DatasetError(source, "must be a YAML mapping")
     bad_keys = [k for k in raw if not isinstance(k, str)]
@@ -177,7 +180,7 @@ class _AliasFound(Exception):
     pass
 
 
-def _safe_yaml(text: str, *, source: str | os.PathLike[str]) -> Any:
+def safe_yaml(text: str, *, source: str | os.PathLike[str]) -> Any:
     """`yaml.safe_load` that also refuses aliases and deep nesting, naming `source`."""
     try:
         return yaml.load(text, Loader=_NoAliasLoader)  # a SafeLoader: no tags run
@@ -281,6 +284,43 @@ def image_file(root: str | os.PathLike[str], sample_id: str) -> Path:
     raise DatasetError(images / f"{sample_id}.png", "image not found")
 
 
+MAX_ID_BYTES = 200  # file names hold 255 bytes: the ID, an extension and a temporary prefix
+
+
+def sample_id_problem(sample_id: str) -> str | None:
+    """Why `sample_id` cannot be a sample ID, or None when it can.
+
+    IDs are file stems and lines of the split files (one ID a line, each line stripped), so an
+    ID must be non-empty, not hidden (a leading "."), without leading or trailing whitespace,
+    line breaks, control characters or path separators, and at most `MAX_ID_BYTES` bytes of
+    UTF-8. Imports refuse such IDs and `validate_dataset` reports them: one rule for both.
+    """
+    if not sample_id:
+        return "the ID is empty"
+    shown_id = repr(sample_id)
+    if sample_id.startswith("."):
+        return f"ID {shown_id} starts with '.' (a hidden file, never listed)"
+    if sample_id != sample_id.strip():
+        return (
+            f"ID {shown_id} has leading or trailing whitespace, which the split files "
+            "(one ID a line, stripped) cannot hold"
+        )
+    if len(f"x{sample_id}x".splitlines()) > 1:
+        return f"ID {shown_id} holds a line break, which the split files cannot hold"
+    bad = next((c for c in sample_id if unicodedata.category(c) in ("Cc", "Cs")), None)
+    if bad is not None:
+        return f"ID {shown_id} holds the control character U+{ord(bad):04X}"
+    if "/" in sample_id or "\\" in sample_id:
+        return f"ID {shown_id} holds a path separator"
+    try:
+        size = len(sample_id.encode("utf-8"))
+    except UnicodeEncodeError:  # lone surrogates from undecodable file names
+        return f"ID {shown_id} is not valid Unicode"
+    if size > MAX_ID_BYTES:
+        return f"ID {shown_id[:40]}... is {size} bytes long; at most {MAX_ID_BYTES} are allowed"
+    return None
+
+
 def list_ids(root: str | os.PathLike[str]) -> list[str]:
     """Sorted IDs of all images in `ROOT/images`."""
     images = Path(root) / "images"
@@ -309,7 +349,7 @@ def write_sample(
     masks: np.ndarray | None = None,
     ignore: np.ndarray | None = None,
     labels: LabelmeDoc | None = None,
-    depth_scale: float = 0.001,
+    depth_scale: float = DEPTH_SCALE,
     image_source: str | os.PathLike[str] | None = None,
 ) -> None:
     """Write one sample's files atomically, the image last.
@@ -382,18 +422,13 @@ def read_masks(
 
 
 def read_depth(
-    root: str | os.PathLike[str], sample_id: str, *, depth_scale: float
+    root: str | os.PathLike[str], sample_id: str, *, depth_scale: float = DEPTH_SCALE
 ) -> np.ndarray | None:
-    """Read depth in metres (H, W) float32 (0 = unknown), or None if the sample has none."""
+    """A sample's depth in metres (H, W) float32 (0 = unknown), or None if it has none."""
     path = Path(root) / "depth" / f"{sample_id}.png"
     if not path.is_file():
         return None
-    raw = read_raw(path)
-    if raw.ndim != 2 or raw.dtype != np.uint16:
-        raise DatasetError(
-            path, f"depth PNG must be single-channel 16-bit, got {raw.shape} {raw.dtype}"
-        )
-    return raw.astype(np.float32) * np.float32(depth_scale)
+    return read_depth_png(path, depth_scale=depth_scale)
 
 
 def read_sample(
@@ -443,9 +478,9 @@ def random_split(
     """
     for name, value in (("test_fraction", test_fraction), ("val_fraction", val_fraction)):
         if not 0.0 <= value < 1.0:
-            raise ValueError(f"{name} must be in [0, 1), got {value}")
+            raise ConfigError(f"{name} must be in [0, 1), got {value}")
     if test_fraction + val_fraction >= 1.0:
-        raise ValueError(
+        raise ConfigError(
             f"test_fraction + val_fraction must leave images for train, got {test_fraction} + {val_fraction}"
         )
     order = np.random.default_rng(seed).permutation(len(ids))
@@ -611,6 +646,10 @@ def validate_dataset(root: str | os.PathLike[str]) -> list[Problem]:
         add(root / "images", f"more than one image with ID {sample_id!r} (e.g. .png and .jpg)")
     ids = sorted(set(ids))
     id_set = set(ids)
+    for sample_id in ids:
+        problem = sample_id_problem(sample_id)
+        if problem:
+            add(image_file(root, sample_id), problem)
     for sub, ext in (("labels", ".json"), ("masks", ".png"), ("depth", ".png")):
         folder = root / sub
         if folder.is_dir():
@@ -740,6 +779,7 @@ def _validate_splits(root: Path, id_set: set[str]) -> list[Problem]:
 
 
 __all__ = [
+    "DEPTH_SCALE",
     "MIN_SPLIT_IMAGES",
     "SPLITS",
     "DatasetInfo",
@@ -753,10 +793,13 @@ __all__ = [
     "parse_info",
     "random_split",
     "read_depth",
+    "read_depth_png",
     "read_info",
     "read_masks",
     "read_sample",
     "read_split",
+    "safe_yaml",
+    "sample_id_problem",
     "split_report",
     "split_seed",
     "validate_dataset",

@@ -43,8 +43,9 @@ import numpy as np
 import torch
 from torch import Tensor, nn
 
-from gtd.errors import CheckFailed, report_error
-from gtd.io import atomic_write_text
+from gtd.command import command
+from gtd.errors import CheckFailed, ConfigError
+from gtd.io import atomic_write_text, check_pixels
 from gtd.sizes import format_size, size_type
 from models.checkpoint import load_checkpoint
 from models.networks import count_parameters
@@ -485,14 +486,16 @@ def export_checkpoint(
         The model card written to model.json.
 
     Raises:
-        ValueError: unknown format, a dynamic size below `DYNAMIC_MIN`, a tolerance that is not
-            a finite number >= 0, or an opset outside [MIN_OPSET, onnx's latest].
+        ConfigError: unknown format, a dynamic size below `DYNAMIC_MIN`, a tolerance that is not
+            a finite number >= 0, an opset outside [MIN_OPSET, onnx's latest], or a training
+            size the checkpoint records badly.
+        LimitError: an export size above `gtd.io.max_pixels()`.
         CheckpointError: bad checkpoint.
         ExportError: export failed or outputs differ; `out_dir` then holds no new file.
     """
     unknown = [f for f in formats if f not in FORMATS]
     if unknown or not formats:
-        raise ValueError(f"formats must be some of {', '.join(FORMATS)}, got {list(formats)}")
+        raise ConfigError(f"formats must be some of {', '.join(FORMATS)}, got {list(formats)}")
     check_tolerance(tolerance)
     if opset is not None:
         check_opset(opset)
@@ -501,10 +504,12 @@ def export_checkpoint(
         trained = input_size_of(ckpt)
         resize_of(ckpt)
     except ValueError as exc:
-        raise ExportError(f"{checkpoint}: {exc}") from None
+        raise ConfigError(checkpoint, str(exc)) from None
     size = size or trained or FALLBACK_SIZE
+    # the sample is allocated at this size, which may come from the checkpoint's header
+    check_pixels(size[0], size[1], source=checkpoint, what="export size")
     if dynamic_size and min(size) < DYNAMIC_MIN:
-        raise ValueError(
+        raise ConfigError(
             f"dynamic sizes start at {DYNAMIC_MIN} pixels; use --size {DYNAMIC_MIN}x{DYNAMIC_MIN} or more"
         )
     run_size = (trained or size) if dynamic_size else size
@@ -585,10 +590,10 @@ def check_tolerance(tolerance: float) -> float:
     """Return `tolerance` if it is a finite number >= 0.
 
     Raises:
-        ValueError: NaN, infinite or negative (a check against it would mean nothing).
+        ConfigError: NaN, infinite or negative (a check against it would mean nothing).
     """
     if not (isinstance(tolerance, int | float) and math.isfinite(tolerance) and tolerance >= 0):
-        raise ValueError(f"tolerance must be a finite number >= 0, got {tolerance!r}")
+        raise ConfigError(f"tolerance must be a finite number >= 0, got {tolerance!r}")
     return float(tolerance)
 
 
@@ -596,7 +601,7 @@ def check_opset(opset: int) -> int:
     """Return `opset` if the exporter can write it (MIN_OPSET up to onnx's latest).
 
     Raises:
-        ValueError: outside that range.
+        ConfigError: outside that range.
     """
     try:
         import onnx
@@ -605,7 +610,7 @@ def check_opset(opset: int) -> int:
     except ImportError:
         latest = 10**3  # checked after the export instead
     if isinstance(opset, bool) or not isinstance(opset, int) or not MIN_OPSET <= opset <= latest:
-        raise ValueError(f"opset must be an integer from {MIN_OPSET} to {latest}, got {opset!r}")
+        raise ConfigError(f"opset must be an integer from {MIN_OPSET} to {latest}, got {opset!r}")
     return opset
 
 
@@ -679,21 +684,19 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+@command
 def main(argv: Sequence[str] | None = None) -> int:
     """Run `gtd-export`; returns the exit status (0 ok, 1 failed export or parity check, 2 bad input)."""
     args = build_parser().parse_args(argv)
-    try:
-        card = export_checkpoint(
-            args.checkpoint,
-            args.out,
-            formats=args.formats,
-            size=args.size,
-            dynamic_size=args.dynamic,
-            tolerance=args.tolerance,
-            opset=args.opset,
-        )
-    except (ValueError, OSError) as exc:  # GtdError is a ValueError
-        return report_error(exc)
+    card = export_checkpoint(
+        args.checkpoint,
+        args.out,
+        formats=args.formats,
+        size=args.size,
+        dynamic_size=args.dynamic,
+        tolerance=args.tolerance,
+        opset=args.opset,
+    )
     out = Path(args.out)
     for fmt, name in card["files"].items():
         diff = card["export"]["parity_max_abs_diff"][fmt]

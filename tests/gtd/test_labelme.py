@@ -387,8 +387,9 @@ def test_doc_masks_keep_overlaps_of_every_shape_type():
     masks = doc_masks(doc)
     assert masks.shape == (6, 48, 64) and masks.dtype == bool
     lw, sw, pi = (class_index(n) for n in ("large_wrap", "small_wrap", "pinch"))
-    # polygon (10, 5)-(30.5, 20.25): vertices round to cols 10..31 (30.5 -> 31) and rows 5..20
-    assert masks[lw].sum() == 22 * 16
+    # polygon (10, 5)-(30.5, 20.25): as labelme (Pillow), the pixels whose centres lie inside or
+    # on the outline, cols 10..30 and rows 5..20
+    assert masks[lw].sum() == 21 * 16
     # rectangle (35, 8)-(44, 18): cols 35..44, rows 8..18; circle radius 4 around (40, 30)
     assert masks[sw].sum() == 10 * 11
     assert masks[pi, 30, 36] and masks[pi, 30, 44] and not masks[pi, 30, 45]
@@ -415,6 +416,26 @@ def test_mask_shape_is_placed_at_its_first_point():
     # written back as a base64 PNG that decodes to the same pixels
     back = parse_labelme(to_dict(doc))
     np.testing.assert_array_equal(back.shapes[0].mask, shape.mask)
+
+
+def test_mask_shape_placement_follows_labelme():
+    small = np.array([[1, 0, 1], [1, 1, 0]], np.uint8) * 255
+    ok, buf = cv2.imencode(".png", small)
+    assert ok
+    data = base64.b64encode(buf.tobytes()).decode("ascii")
+
+    def placed(points):
+        doc = parse_labelme(_valid(shape_type="mask", points=points, mask=data))
+        return doc_masks(doc)[class_index("pinch")]
+
+    # fractional corners: the first one rounded (numpy rounds half to even), the bitmap whole
+    expected = np.zeros((10, 10), bool)
+    expected[2:4, 4:7] = small > 0
+    np.testing.assert_array_equal(placed([[3.6, 2.4], [5.6, 3.4]]), expected)
+    # integer corners span the patch, both included: a box narrower than the bitmap crops it
+    cropped = np.zeros((10, 10), bool)
+    cropped[2:4, 4:6] = small[:, :2] > 0
+    np.testing.assert_array_equal(placed([[4, 2], [5, 3]]), cropped)
 
 
 def test_doc_from_polygons_and_write_read(tmp_path):

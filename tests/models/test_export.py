@@ -336,5 +336,4 @@ def test_bad_input_gives_an_error_not_a_traceback(tmp_path, capsys):
         == 2
     )
     assert "dynamic sizes start at 64" in capsys.readouterr().err
-    with pytest.raises(SystemExit):
-        ex.main([str(tmp_path / "best.pt"), "--out", str(tmp_path / "o"), "--size", "640"])
+    assert ex.main([str(tmp_path / "best.pt"), "--out", str(tmp_path / "o"), "--size", "640"]) == 2
