@@ -262,9 +262,7 @@ def test_other_sizes_say_what_they_change(exported_rgb, tmp_path, capsys):
     ],
 )
 def test_bad_tolerance_and_opset_are_usage_errors(tmp_path, capsys, flag, value):
-    with pytest.raises(SystemExit) as exit_info:
-        ex.main([str(tmp_path / "best.pt"), "--out", str(tmp_path / "o"), flag, value])
-    assert exit_info.value.code == 2
+    assert ex.main([str(tmp_path / "best.pt"), "--out", str(tmp_path / "o"), flag, value]) == 2
     err = capsys.readouterr().err
     assert flag in err and "Traceback" not in err
     with pytest.raises(ValueError):
