@@ -17,13 +17,14 @@ them with depth to world points.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any
 
 import mujoco
 import numpy as np
 
 from gtd.camera import Camera
-from gtd.objects import ObjectSpec, object_body_xml, part_grasp_bits
+from gtd.objects import ObjectSpec, object_assets_xml, object_body_xml, part_grasp_bits
 from gtd.offscreen import OffscreenRenderer, masks_from_geom_ids
 from sim_check.grasp.hands import Hand, hand_spec
 
@@ -63,6 +64,7 @@ def _scene_xml(
     camera: Camera,
     others: Clutter = (),
 ) -> str:
+    assets = object_assets_xml([obj, *(o[0] for o in others)])
     body = object_body_xml(obj, name="object", pos=(xy[0], xy[1], 0.0), quat=_yaw_quat(yaw))
     for i, (spec, oxy, oyaw) in enumerate(others):
         body += "\n" + object_body_xml(
@@ -79,6 +81,7 @@ def _scene_xml(
   </visual>
   <asset>
     <material name="table" rgba="0.62 0.6 0.56 1"/>
+    {assets}
   </asset>
   <worldbody>
     <light pos="0.3 0.3 1.2" dir="-0.3 -0.3 -1" diffuse="0.6 0.6 0.6" castshadow="false"/>
@@ -127,10 +130,9 @@ class TrialScene:
         spec = mujoco.MjSpec.from_string(
             _scene_xml(obj, xy=xy, yaw=yaw, camera=self.camera, others=self.others)
         )
-        named = [("object", obj), *((f"other{i}", o[0]) for i, o in enumerate(self.others))]
-        for body, o in named:
-            for p in o.parts:
-                g = spec.geom(f"{body}/{p.name}")
+        bodies = ["object", *(f"other{i}" for i in range(len(self.others)))]
+        for body in bodies:
+            for g in spec.body(body).geoms:  # the parts, and the collision pieces of mesh parts
                 g.priority = 1  # the object's friction governs its contacts
                 g.condim = 4  # torsional friction: soft fingertips can hold against twisting
         frame = spec.worldbody.add_frame(pos=list(PARK))
@@ -149,7 +151,7 @@ class TrialScene:
         ]
         self.table_geom = m.geom("table").id
         self._is_object = np.zeros(m.ngeom, dtype=bool)
-        self._is_object[self.object_geoms] = True
+        self._is_object[m.geom_bodyid == self.object_body] = True  # mesh parts: their pieces
         self.mocap = int(m.body_mocapid[m.body("hand/mocap").id])
         root = m.body(f"hand/{hand.root_body}").id
         self.root_qpos = int(m.jnt_qposadr[m.body_jntadr[root]])
@@ -321,6 +323,21 @@ class TrialScene:
         return tuple(np.round(self._qpos0[adr : adr + 7], 9).tolist())
 
 
+@dataclass(frozen=True)
+class Frame:
+    """A trial's rendered frame, what perception sees and the planner's depth comes from.
+
+    Attributes:
+        image: (H, W, 3) uint8 RGB.
+        depth: (H, W) float32 metres along the optical axis (0 where nothing was hit).
+        geom: (H, W) int32 geom id per pixel (-1: none): the ground truth of the oracle.
+    """
+
+    image: np.ndarray
+    depth: np.ndarray
+    geom: np.ndarray
+
+
 class TrialRenderer:
     """Offscreen RGB, depth and segmentation of a scene from its camera.
 
@@ -348,6 +365,18 @@ class TrialRenderer:
         """
         image, depth, geom = self._renderer.render(self.scene.data)
         return {"image": image, "depth": depth, "geom": geom}
+
+    def frame(self) -> Frame:
+        """The scene's current state as a `Frame`."""
+        return Frame(**self.render())
+
+    def render_state(self, state: np.ndarray) -> np.ndarray:
+        """The RGB image (H, W, 3) uint8 of a kept physics state (`mujoco.mj_getState` with
+        `mjSTATE_INTEGRATION`, e.g. `AttemptResult.phase_states`); the scene is left in it."""
+        m, d = self.scene.model, self.scene.data
+        mujoco.mj_setState(m, d, state, mujoco.mjtState.mjSTATE_INTEGRATION)
+        mujoco.mj_forward(m, d)
+        return self.render()["image"]
 
 
 def start_frame(scene: TrialScene) -> dict[str, np.ndarray]:
