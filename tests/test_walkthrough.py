@@ -33,7 +33,7 @@ def _photo(i: int) -> tuple[np.ndarray, list[list[float]], str]:
 
 @pytest.mark.slow
 def test_own_data_walkthrough(tmp_path: Path) -> None:
-    from annotate.server import prepare_root
+    from annotate.store import prepare_root
     from eval.cli import main as eval_main
     from gtd.cli import main as data_main
     from models import build_model, load_predictor, save_checkpoint
