@@ -353,14 +353,13 @@ def plan_steps(cfg: TrainConfig, n_train: int) -> tuple[int, int]:
     return total, period
 
 
-# config keys that shape the state a run resumes from: a resumed run must keep them
+# config keys that shape the state a run resumes from: a resumed run must keep them (epochs and
+# steps may grow: that extends the run, as `epochs=20` does)
 RESUME_KEYS = (
     "model.name",
     "model.options",
     "data.use_depth",
     "optim.name",
-    "steps",
-    "steps_per_image",
     "eval_every",
     "batch_size",
     "accumulate",

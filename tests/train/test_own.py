@@ -149,3 +149,12 @@ def test_resume_refuses_a_checkpoint_as_state_and_cleans_temporary_files(
     captured = capsys.readouterr()
     assert "state.pt is a model checkpoint" in captured.err and "start a new run" in captured.err
     assert not stale.exists() and "removed 1 temporary file" in captured.out
+
+
+def test_a_steps_run_resumes_and_grows(tiny_root: Path, tmp_path: Path) -> None:
+    run = tmp_path / "r"
+    assert _train(tiny_root, run, *STEPS) == 0
+    assert len(json.loads((run / "history.json").read_text())) == 2
+    assert main(["--resume", str(run), "steps=6"]) == 0  # one more validation period
+    history = json.loads((run / "history.json").read_text())
+    assert [h["epoch"] for h in history] == [0, 1, 2]
