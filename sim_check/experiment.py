@@ -82,6 +82,7 @@ CONFIG_FLAGS = {
     "seed": "seed",
     "clutter": "clutter",
     "target": "target",
+    "placement": "placement",
     "max_attempts": "max_attempts",
     "n_feasible": "n_feasible",
     "push_k": "attempt.push_k",
@@ -120,11 +121,19 @@ def build_parser() -> argparse.ArgumentParser:
         "not touching; only the target may be lifted (default 1: the target alone)",
     )
     p.add_argument(
+        "--placement",
+        choices=("centre", "table"),
+        help="centre (default: the object within 6 cm of the table centre, one camera pose and "
+        "light) or table (anywhere in the reachable table area with any yaw, the camera pose "
+        "jittered and the light drawn per trial)",
+    )
+    p.add_argument(
         "--target",
         choices=("saliency", "given"),
         help="in clutter, what ours is told of the target: saliency (default: nothing, VOCUS2's "
         "ROI picks an object) or given (the target's box is Ω's ROI, as a detector's box); the "
-        "baseline samples the target either way",
+        "baseline samples the target either way. none: neither is told, the baseline samples "
+        "every visible object, and any one object lifted alone succeeds",
     )
     p.add_argument(
         "--failure-snapshots",
@@ -202,6 +211,8 @@ def run_vision(args: argparse.Namespace, cfg: SimCheckConfig) -> Row:
     """`--vision-only`: `sim_check.vision_check` on this experiment's trial frames."""
     from sim_check.vision_check import run_vision_only, summary_line
 
+    if cfg.placement != "centre":
+        raise ExperimentError("--vision-only runs the centre placement only")
     if not args.checkpoint:
         raise ExperimentError("--vision-only compares a model with the oracle: give --checkpoint")
     if not args.out:
@@ -253,6 +264,8 @@ def experiment_config(cfg: SimCheckConfig, prior: str) -> dict[str, Any]:
         config["clutter"] = cfg.clutter
     if cfg.target != "saliency":
         config["target"] = cfg.target
+    if cfg.placement != "centre":
+        config["placement"] = cfg.placement
     default = asdict(AttemptConfig())
     changed = {k: v for k, v in asdict(cfg.attempt).items() if k != "push_k" and v != default[k]}
     if changed:
@@ -301,7 +314,7 @@ def run_experiment(
         diff.update(
             {
                 k: (old[k], None)
-                for k in ("clutter", "target", "attempt")
+                for k in ("clutter", "target", "placement", "attempt")
                 if k in old and k not in config
             }
         )
@@ -341,6 +354,7 @@ def run_experiment(
             failure_dir=str(snap / "failures") if cfg.failure_snapshots else None,
             failure_methods=("prior", "baseline")[: cfg.failure_snapshots],
             target=cfg.target,
+            placement=cfg.placement,
         )
         for obj, t in shard_trials(objects, cfg.trials, shard)
         if (obj, t) not in done

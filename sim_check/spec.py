@@ -20,7 +20,7 @@ import numpy as np
 from gtd.config import load_config
 from gtd.errors import GtdError
 from gtd.object_files import resolve_objects
-from gtd.objects import HOUSEHOLD, OBJECTS, YCB6, footprint_radius
+from gtd.objects import HOUSEHOLD, OBJECTS, YCB6, footprint_radius, object_bounds
 from sim_check.grasp.attempt import AttemptConfig
 from sim_check.grasp.search import Budget
 
@@ -51,7 +51,13 @@ def seed_kind(seed: int) -> str:
 
 
 TARGETS = ("saliency", "given")
-"""`--target`: what ours is told of the target (`SimCheckConfig.target`)."""
+"""`--target`: what the methods are told of the target (`SimCheckConfig.target`)."""
+
+
+PLACEMENTS = ("centre", "table")
+"""`--placement`: "centre" (the object within 6 cm of the table centre, the fixed camera and
+light) or "table" (anywhere in `TABLE_AREA`, any yaw, the camera pose jittered, the light drawn:
+`table_view`)."""
 
 
 @dataclass(frozen=True)
@@ -64,9 +70,13 @@ class SimCheckConfig:
         trials: trials per object (random placements).
         seed: experiment seed: 0-9 development (tuning allowed), 100 and up report seeds.
         clutter: K objects on the table: the target and K - 1 others around it.
+        placement: "centre" or "table" (`PLACEMENTS`): where the objects stand, and whether the
+            camera pose and the light vary from trial to trial.
         target: what ours is told of the target: "saliency" (nothing, VOCUS2's ROI picks an
             object) or "given" (the target's box is the ROI, as `gtd-analyze --roi` takes a
-            detector's box); the baseline samples the target either way.
+            detector's box); the baseline samples the target either way. "none": neither is
+            told; ours plans on VOCUS2's ROI, the baseline samples every visible object, and
+            lifting any one object alone succeeds.
         max_attempts: attempt budget of both methods.
         n_feasible: both methods search on to this many held grasps, or to the first that
             passes the strict test, and execute the best-ranked.
@@ -83,6 +93,7 @@ class SimCheckConfig:
     trials: int = 10
     seed: int = 0
     clutter: int = 1
+    placement: str = "centre"
     target: str = "saliency"
     max_attempts: int = 40
     n_feasible: int = 3
@@ -131,6 +142,10 @@ def check_sim_config(cfg: SimCheckConfig) -> None:
             raise ExperimentError(f"--{name} must be 32 to 4096 pixels, got {getattr(cfg, name)}")
     if cfg.target not in TARGETS:
         raise ExperimentError(f"--target {cfg.target!r}: choose from {', '.join(TARGETS)}")
+    if cfg.placement not in PLACEMENTS:
+        raise ExperimentError(
+            f"--placement {cfg.placement!r}: choose from {', '.join(PLACEMENTS)}"
+        )
     if cfg.seed < 0:
         raise ExperimentError(f"--seed must be >= 0, got {cfg.seed}")
     if cfg.snapshots < 0:
@@ -184,7 +199,9 @@ class TrialSpec:
         failure_dir: folder for the snapshots of failed trials (the best attempt and why it
             failed), or None.
         failure_methods: the methods whose failed trials get one.
-        target: "saliency" (Ω's ROI from VOCUS2) or "given" (the target's box).
+        target: "saliency" (Ω's ROI from VOCUS2), "given" (the target's box) or "none"
+            (neither method is told the target; any one object lifted alone succeeds).
+        placement: "centre" or "table" (`PLACEMENTS`).
     """
 
     hand: str
@@ -203,13 +220,82 @@ class TrialSpec:
     failure_dir: str | None = None
     failure_methods: tuple[str, ...] = ("prior", "baseline")
     target: str = "saliency"
+    placement: str = "centre"
 
 
-def placement(seed: int, obj: str, trial: int) -> tuple[tuple[float, float], float]:
-    """The random pose of a trial's object: (x, y) within 6 cm of the table centre and any yaw."""
+TABLE_AREA = ((-0.14, 0.10), (-0.14, 0.14))
+"""`--placement table`: the (x, y) ranges (m) the object's centre is drawn from, a 24 x 28 cm
+area of the table in front of the camera (which looks from +x; the table reaches 0.8 m). Both
+planners were checked to approach objects at its corners with the Shadow hand
+(docs/grasping.md, "Placements")."""
+
+
+def placement(
+    seed: int, obj: str, trial: int, *, kind: str = "centre"
+) -> tuple[tuple[float, float], float]:
+    """The random pose of a trial's object: (x, y) and any yaw. "centre": (x, y) within 6 cm of
+    the table centre; "table": anywhere in `TABLE_AREA`."""
+    if kind == "table":
+        rng = np.random.default_rng([seed, sorted(OBJECTS).index(obj), trial, 4])
+        x, y = (float(rng.uniform(lo, hi)) for lo, hi in TABLE_AREA)
+        return (x, y), float(rng.uniform(0, 2 * math.pi))
     rng = np.random.default_rng([seed, sorted(OBJECTS).index(obj), trial, 0])
     xy = rng.uniform(-0.06, 0.06, size=2)
     return (float(xy[0]), float(xy[1])), float(rng.uniform(0, 2 * math.pi))
+
+
+@dataclass(frozen=True)
+class View:
+    """A trial's camera pose (as `gtd.camera.Camera.orbit`) and light.
+
+    Attributes:
+        lookat: world point at the image centre (m).
+        distance: camera to `lookat` (m).
+        azimuth, elevation: degrees, as `mjvCamera`.
+        light_pos: position of the scene's one light (m); it points at the table centre.
+        diffuse: its diffuse intensity (grey).
+        ambient: the headlight's ambient intensity (grey).
+    """
+
+    lookat: tuple[float, float, float] = (0.0, 0.0, 0.04)
+    distance: float = 0.5
+    azimuth: float = 180.0
+    elevation: float = -50.0
+    light_pos: tuple[float, float, float] = (0.3, 0.3, 1.2)
+    diffuse: float = 0.6
+    ambient: float = 0.35
+
+
+TABLE_VIEW = View(distance=0.6)
+"""`--placement table`: the view the camera pose is jittered about (`VIEW_JITTER`); it looks at
+the object, from 10 cm further than the fixed view (`View()`) so that the tallest object stays
+whole in the frame under every jitter (tested)."""
+
+
+VIEW_JITTER = {"lookat": 0.03, "distance": 0.05, "azimuth": 15.0, "elevation": 7.0}
+"""`--placement table`: the camera's jitter, uniform +- these (m, m, degrees, degrees)."""
+
+
+def table_view(seed: int, obj: str, trial: int) -> View:
+    """The camera pose and light of a `--placement table` trial: `TABLE_VIEW` aimed at the
+    object (its placement, half its height) within `VIEW_JITTER`'s lookat jitter, distance,
+    azimuth and elevation jittered; the light anywhere 1-1.4 m above a point within 0.6 m of the
+    table centre, diffuse 0.35-0.8 and ambient 0.2-0.45."""
+    rng = np.random.default_rng([seed, sorted(OBJECTS).index(obj), trial, 5])
+    j, d = VIEW_JITTER, TABLE_VIEW
+    (x, y), _ = placement(seed, obj, trial, kind="table")
+    dx, dy = (float(v) for v in rng.uniform(-j["lookat"], j["lookat"], size=2))
+    height = float(object_bounds(OBJECTS[obj])[1][2])
+    lx, ly = (float(v) for v in rng.uniform(-0.6, 0.6, size=2))
+    return View(
+        lookat=(x + dx, y + dy, height / 2),
+        distance=d.distance + float(rng.uniform(-j["distance"], j["distance"])),
+        azimuth=d.azimuth + float(rng.uniform(-j["azimuth"], j["azimuth"])),
+        elevation=d.elevation + float(rng.uniform(-j["elevation"], j["elevation"])),
+        light_pos=(lx, ly, float(rng.uniform(1.0, 1.4))),
+        diffuse=float(rng.uniform(0.35, 0.8)),
+        ambient=float(rng.uniform(0.2, 0.45)),
+    )
 
 
 CLUTTER_GAP = (0.02, 0.05)
@@ -222,14 +308,14 @@ stand beside or behind the target, never hiding it from the camera."""
 
 
 def clutter(
-    seed: int, obj: str, trial: int, k: int, pool: Sequence[str]
+    seed: int, obj: str, trial: int, k: int, pool: Sequence[str], *, kind: str = "centre"
 ) -> tuple[tuple[str, tuple[float, float], float], ...]:
     """The K - 1 other objects of a cluttered trial: (name, (x, y), yaw) each.
 
     Drawn from `pool` without the target (without repeats while the pool lasts), each at a random
     bearing from the target outside the camera's sector (`CLUTTER_SECTOR`), its footprint disc
     `CLUTTER_GAP` from the target's and clear of the others' (`gtd.objects.footprint_radius`): no
-    object touches another at the start.
+    object touches another at the start. `kind` is the target's `placement`.
 
     Raises:
         ExperimentError: no free spot after many draws.
@@ -241,7 +327,7 @@ def clutter(
     picks = list(rng.permutation(names))
     while len(picks) < k - 1:
         picks += list(rng.permutation(names))
-    (x0, y0), _ = placement(seed, obj, trial)
+    (x0, y0), _ = placement(seed, obj, trial, kind=kind)
     r0 = footprint_radius(OBJECTS[obj])
     placed: list[tuple[str, tuple[float, float], float]] = []
     discs = [(x0, y0, r0)]

@@ -22,7 +22,7 @@ import numpy as np
 
 from gtd.objects import OBJECTS
 from sim_check.results import Row, format_pairs, trial_cause
-from sim_check.spec import TrialSpec, clutter, placement
+from sim_check.spec import TrialSpec, clutter, placement, table_view
 
 if TYPE_CHECKING:
     from models.predictor import Predictor
@@ -182,6 +182,14 @@ class TrialResult:
         return rows
 
 
+def visible_bodies(frame: Frame, scene: TrialScene, *, min_pixels: int = 20) -> list[int]:
+    """Body ids of the objects (target and clutter) with at least `min_pixels` in the frame."""
+    body = np.where(frame.geom >= 0, scene.model.geom_bodyid[np.maximum(frame.geom, 0)], -1)
+    ids, counts = np.unique(body, return_counts=True)
+    seen = set(ids[counts >= min_pixels].tolist())
+    return [int(b) for b in scene.bodies if int(b) in seen]
+
+
 def point_on_target(frame: Frame, scene: TrialScene, point: tuple[int, int]) -> bool:
     """Whether pixel `point` (x, y), clipped to the frame, shows the intended object."""
     h, w = frame.geom.shape
@@ -191,18 +199,42 @@ def point_on_target(frame: Frame, scene: TrialScene, point: tuple[int, int]) -> 
 
 
 def trial_scene(spec: TrialSpec) -> TrialScene:
-    """The trial's scene: its object where `placement` puts it, the clutter around it."""
+    """The trial's scene: its object where `placement` puts it, the clutter around it, and with
+    `--placement table` the camera pose and light of `table_view`."""
+    from gtd.camera import Camera
     from sim_check.grasp.hands import get_hand
-    from sim_check.grasp.scene import TrialScene, trial_camera
+    from sim_check.grasp.scene import Light, TrialScene, trial_camera
 
-    xy, yaw = placement(spec.seed, spec.object, spec.trial)
+    kind = spec.placement
+    xy, yaw = placement(spec.seed, spec.object, spec.trial, kind=kind)
     others = tuple(
         (OBJECTS[n], oxy, oyaw)
-        for n, oxy, oyaw in clutter(spec.seed, spec.object, spec.trial, spec.clutter, spec.pool)
+        for n, oxy, oyaw in clutter(
+            spec.seed, spec.object, spec.trial, spec.clutter, spec.pool, kind=kind
+        )
     )
     camera = trial_camera(width=spec.width, height=spec.height)
+    light = None
+    if kind == "table":
+        v = table_view(spec.seed, spec.object, spec.trial)
+        camera = Camera.orbit(
+            v.lookat,
+            distance=v.distance,
+            azimuth=v.azimuth,
+            elevation=v.elevation,
+            fovy=camera.fovy,
+            width=spec.width,
+            height=spec.height,
+        )
+        light = Light(v.light_pos, v.diffuse, v.ambient)
     return TrialScene(
-        get_hand(spec.hand), OBJECTS[spec.object], xy=xy, yaw=yaw, camera=camera, others=others
+        get_hand(spec.hand),
+        OBJECTS[spec.object],
+        xy=xy,
+        yaw=yaw,
+        camera=camera,
+        others=others,
+        light=light,
     )
 
 
@@ -211,7 +243,10 @@ def run_trial(spec: TrialSpec) -> TrialResult:
 
     With `spec.clutter` K > 1 the K - 1 other objects (`clutter`) stand around the target; the
     saliency ROI picks one of them (`on_target` says whether Ω's point is on the target) and an
-    attempt succeeds only if the target alone is lifted and held.
+    attempt succeeds only if the target alone is lifted and held. With `spec.target` "none"
+    neither method is told the target: ours plans on VOCUS2's ROI, the baseline samples every
+    visible object (`visible_bodies`), and an attempt succeeds when any one object is lifted
+    alone (`sim_check.grasp.scene.TrialScene.set_focus`).
     """
     from sim_check.grasp.attempt import dgb_test
     from sim_check.grasp.baseline import plan_baseline
@@ -238,7 +273,10 @@ def run_trial(spec: TrialSpec) -> TrialResult:
             config=spec.attempt,
         )
         theirs = plan_baseline(
-            scene, rng=np.random.default_rng([*base, 2]), budget=spec.budget, config=spec.attempt
+            scene,
+            rng=np.random.default_rng([*base, 2]),
+            budget=spec.budget,
+            config=spec.attempt,
         )
         # after both searches: the test moves the scene, and every attempt starts from a reset
         dgb = {r.method: r.best is not None and dgb_test(scene, r.best)[0] for r in (ours, theirs)}

@@ -48,6 +48,32 @@ def trial_camera(*, width: int = 640, height: int = 480, fovy: float = 45.0) -> 
     )
 
 
+@dataclass(frozen=True)
+class Light:
+    """The scene's light: one directional-cone light at `pos` (m) aimed at the table centre with
+    grey `diffuse`, and the headlight's grey `ambient`."""
+
+    pos: tuple[float, float, float] = (0.3, 0.3, 1.2)
+    diffuse: float = 0.6
+    ambient: float = 0.35
+
+    def mjcf(self) -> tuple[str, str]:
+        """The headlight's and the light's MJCF elements."""
+        if self == Light():  # the fixed scene's own text, so its renders stay what they were
+            return (
+                '<headlight ambient="0.35 0.35 0.35" diffuse="0.5 0.5 0.5"/>',
+                '<light pos="0.3 0.3 1.2" dir="-0.3 -0.3 -1" diffuse="0.6 0.6 0.6" '
+                'castshadow="false"/>',
+            )
+        a, g = (f"{v:.4f} {v:.4f} {v:.4f}" for v in (self.ambient, self.diffuse))
+        pos = " ".join(f"{v:.4f}" for v in self.pos)
+        aim = " ".join(f"{-v:.4f}" for v in self.pos)
+        return (
+            f'<headlight ambient="{a}" diffuse="0.5 0.5 0.5"/>',
+            f'<light pos="{pos}" dir="{aim}" diffuse="{g}" castshadow="false"/>',
+        )
+
+
 Clutter = tuple[tuple[ObjectSpec, tuple[float, float], float], ...]
 """Other objects of a cluttered trial: (spec, (x, y), yaw) each."""
 
@@ -63,7 +89,9 @@ def _scene_xml(
     yaw: float,
     camera: Camera,
     others: Clutter = (),
+    light: Light | None = None,
 ) -> str:
+    headlight, lamp = (light or Light()).mjcf()
     assets = object_assets_xml([obj, *(o[0] for o in others)])
     body = object_body_xml(obj, name="object", pos=(xy[0], xy[1], 0.0), quat=_yaw_quat(yaw))
     for i, (spec, oxy, oyaw) in enumerate(others):
@@ -77,14 +105,14 @@ def _scene_xml(
   <visual>
     <global offwidth="{camera.width}" offheight="{camera.height}"/>
     <quality shadowsize="0" offsamples="0"/>
-    <headlight ambient="0.35 0.35 0.35" diffuse="0.5 0.5 0.5"/>
+    {headlight}
   </visual>
   <asset>
     <material name="table" rgba="0.62 0.6 0.56 1"/>
     {assets}
   </asset>
   <worldbody>
-    <light pos="0.3 0.3 1.2" dir="-0.3 -0.3 -1" diffuse="0.6 0.6 0.6" castshadow="false"/>
+    {lamp}
     <geom name="table" type="box" size="{tx} {ty} {tz}" pos="0 0 {-tz}" material="table" friction="0.5 0.005 0.0001"/>
     {camera.mjcf(name="cam")}
     {body}
@@ -103,8 +131,13 @@ class TrialScene:
         camera: the camera of the frame.
         object_body: body id of the object.
         object_geoms: (G,) geom ids of the object's parts, in `obj.parts` order.
+        light: the light (`Light`; None: the fixed one).
         others: the clutter objects around it, (spec, (x, y), yaw) each (bodies `other0`, ...;
             `--clutter`): the object is the target, the others must stay on the table.
+        any_target: `--target none`: an attempt may lift any one object (`set_focus`).
+        bodies: (K,) body ids of the target and the clutter objects.
+        body_geoms: per body of `bodies`, its geom ids in part order.
+        focus: the index in `bodies` of the object in focus (`set_focus`; 0 the target).
         other_bodies: (K-1,) body ids of the clutter objects.
         other_geoms: per clutter object, its geom ids in part order.
         geom_finger: (ngeom,) int, finger index of each geom (-2 palm, -1 not the hand).
@@ -121,14 +154,18 @@ class TrialScene:
         camera: Camera | None = None,
         settle_s: float = 0.3,
         others: Clutter = (),
+        light: Light | None = None,
+        any_target: bool = False,
     ) -> None:
         self.hand = hand
+        self.any_target = any_target
         self.obj = obj
         self.camera = camera or trial_camera()
         self.placement = (float(xy[0]), float(xy[1]), float(yaw))
         self.others = tuple(others)
+        self.light = light or Light()
         spec = mujoco.MjSpec.from_string(
-            _scene_xml(obj, xy=xy, yaw=yaw, camera=self.camera, others=self.others)
+            _scene_xml(obj, xy=xy, yaw=yaw, camera=self.camera, others=self.others, light=light)
         )
         bodies = ["object", *(f"other{i}" for i in range(len(self.others)))]
         for body in bodies:
@@ -152,6 +189,9 @@ class TrialScene:
         self.table_geom = m.geom("table").id
         self._is_object = np.zeros(m.ngeom, dtype=bool)
         self._is_object[m.geom_bodyid == self.object_body] = True  # mesh parts: their pieces
+        self.bodies = np.array([self.object_body, *self.other_bodies], dtype=np.int64)
+        self.body_geoms = [self.object_geoms, *self.other_geoms]
+        self.focus = 0
         self.mocap = int(m.body_mocapid[m.body("hand/mocap").id])
         root = m.body(f"hand/{hand.root_body}").id
         self.root_qpos = int(m.jnt_qposadr[m.body_jntadr[root]])
@@ -192,6 +232,37 @@ class TrialScene:
         self._qpos0 = d.qpos.copy()
         self.object_pos0 = d.xpos[self.object_body].copy()
         self.other_pos0 = d.xpos[self.other_bodies].copy()
+        self._bodies_pos0 = d.xpos[self.bodies].copy()
+
+    def set_focus(self, index: int) -> None:
+        """Make object `index` of `bodies` (0 the target, i the clutter object i - 1) the one
+        attempts hold and test (`object_body`, `object_geoms`, `contacts`, the push tests), the
+        rest `other_bodies`, until the next `reset()`, which returns to the target. With
+        `--target none` an attempt judges whichever object its hand holds."""
+        self.focus = int(index)
+        self.object_body = int(self.bodies[index])
+        self.object_geoms = self.body_geoms[index]
+        self.other_bodies = np.delete(self.bodies, index)
+        self._is_object = self.model.geom_bodyid == self.object_body
+        self.object_pos0 = self._bodies_pos0[index].copy()
+        self.other_pos0 = np.delete(self._bodies_pos0, index, axis=0)
+
+    def held_index(self) -> int:
+        """The index in `bodies` of the object the hand presses hardest now (0 when it touches
+        none): the one a `--target none` attempt holds."""
+        d = self.data
+        if d.ncon == 0:
+            return 0
+        con = d.contact
+        body = self.model.geom_bodyid[con.geom]  # (ncon, 2)
+        hand = self.geom_finger[con.geom] != -1
+        adr = con.efc_address
+        force = np.where(adr >= 0, d.efc_force[np.maximum(adr, 0)], 0.0)
+        totals = np.zeros(len(self.bodies))
+        for i, b in enumerate(self.bodies):
+            touch = ((body[:, 0] == b) & hand[:, 1]) | ((body[:, 1] == b) & hand[:, 0])
+            totals[i] = force[touch].sum()
+        return int(totals.argmax()) if totals.max() > 0 else 0
 
     def others_rise(self) -> float:
         """Largest rise (m) of a clutter object above its settled start (0 without clutter)."""
@@ -200,8 +271,11 @@ class TrialScene:
         return float((self.data.xpos[self.other_bodies, 2] - self.other_pos0[:, 2]).max())
 
     def reset(self) -> None:
-        """Back to the settled start: object at rest on the table, the hand parked and open."""
+        """Back to the settled start: object at rest on the table, the hand parked and open;
+        the target in focus (`set_focus`)."""
         m, d = self.model, self.data
+        if self.focus:
+            self.set_focus(0)
         mujoco.mj_resetData(m, d)
         d.qpos[:] = self._qpos0
         d.mocap_pos[self.mocap] = PARK
