@@ -129,7 +129,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--target",
-        choices=("saliency", "given"),
+        choices=("saliency", "given", "none"),
         help="in clutter, what ours is told of the target: saliency (default: nothing, VOCUS2's "
         "ROI picks an object) or given (the target's box is Ω's ROI, as a detector's box); the "
         "baseline samples the target either way. none: neither is told, the baseline samples "

@@ -50,7 +50,7 @@ def seed_kind(seed: int) -> str:
     return "report" if seed >= REPORT_SEED_MIN else "other"
 
 
-TARGETS = ("saliency", "given")
+TARGETS = ("saliency", "given", "none")
 """`--target`: what the methods are told of the target (`SimCheckConfig.target`)."""
 
 
@@ -143,9 +143,7 @@ def check_sim_config(cfg: SimCheckConfig) -> None:
     if cfg.target not in TARGETS:
         raise ExperimentError(f"--target {cfg.target!r}: choose from {', '.join(TARGETS)}")
     if cfg.placement not in PLACEMENTS:
-        raise ExperimentError(
-            f"--placement {cfg.placement!r}: choose from {', '.join(PLACEMENTS)}"
-        )
+        raise ExperimentError(f"--placement {cfg.placement!r}: choose from {', '.join(PLACEMENTS)}")
     if cfg.seed < 0:
         raise ExperimentError(f"--seed must be >= 0, got {cfg.seed}")
     if cfg.snapshots < 0:

@@ -235,6 +235,7 @@ def trial_scene(spec: TrialSpec) -> TrialScene:
         camera=camera,
         others=others,
         light=light,
+        any_target=spec.target == "none",
     )
 
 
@@ -277,6 +278,7 @@ def run_trial(spec: TrialSpec) -> TrialResult:
             rng=np.random.default_rng([*base, 2]),
             budget=spec.budget,
             config=spec.attempt,
+            bodies=visible_bodies(frame, scene) if spec.target == "none" else None,
         )
         # after both searches: the test moves the scene, and every attempt starts from a reset
         dgb = {r.method: r.best is not None and dgb_test(scene, r.best)[0] for r in (ours, theirs)}

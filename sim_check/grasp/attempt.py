@@ -90,7 +90,9 @@ CAUSES = ("held", "strict", "no_contact", "slipped", "other_lifted")
 """Outcome of an attempt (`AttemptResult.cause`): held and passed the strict test; held but failed
 the strict test; the fingers closed without touching the object; touched it but the object did not
 come up with the hand (slipped, dropped or still on the table after the lift); in clutter, another
-object rose with the hand (`AttemptConfig.other_rise`)."""
+object rose with the hand (`AttemptConfig.other_rise`). With `--target none`
+(`TrialScene.any_target`) the object is whichever the hand holds after the squeeze: an attempt
+succeeds when exactly that one rose with the hand and every other stayed on the table."""
 
 
 @dataclass(frozen=True)
@@ -120,6 +122,9 @@ class AttemptResult:
             so that the strict test can run later on the grasps that need it (`search`).
         phase_states: the physics state (`STATE`) at the end of each phase reached
             ("approached", "squeezed", "lifted", "pushed"): what snapshots draw.
+        body: the index in `TrialScene.bodies` of the object the attempt held and was judged
+            on: 0 the target; with `--target none` whichever object the hand pressed hardest
+            after the squeeze (`TrialScene.held_index`).
     """
 
     grasp: Grasp
@@ -137,6 +142,7 @@ class AttemptResult:
     phase_steps: dict[str, int] = field(default_factory=dict, compare=False)
     state: np.ndarray | None = field(default=None, compare=False, repr=False)
     phase_states: dict[str, np.ndarray] = field(default_factory=dict, compare=False, repr=False)
+    body: int = 0
 
 
 def _set_finger_ctrl(
@@ -280,6 +286,8 @@ def execute(
         _set_finger_ctrl(scene, closing, s, open_ctrl, beyond=pre.squeeze)
     step(int(cfg.squeeze_s / dt))
     reached("squeezed")
+    if scene.any_target:  # `--target none`: the attempt judges whichever object it holds
+        scene.set_focus(scene.held_index())
     contacts = scene.contacts()
     pts, nrm = _merged_contacts(contacts)
     fc, eps = (0.0, 0.0)
@@ -372,6 +380,7 @@ def execute(
         phase_steps=phases,
         state=state,
         phase_states=states,
+        body=scene.focus,
     )
     if not (success and strict):
         return res
@@ -404,6 +413,8 @@ def strict_test(
     m, d = scene.model, scene.data
     mujoco.mj_setState(m, d, result.state, STATE)
     mujoco.mj_step(m, d)  # the hold's last step again: the data is where the hold ended
+    if scene.focus != result.body:
+        scene.set_focus(result.body)
     held, moved, turned, n = push_test(scene, config=config)
     return dataclasses.replace(
         result,
@@ -543,6 +554,8 @@ def dgb_test(scene: TrialScene, result: AttemptResult) -> tuple[bool, float, flo
         mujoco.mj_step(m, d)  # the hold's last step again, as `strict_test`
 
     restart()
+    if scene.focus != result.body:
+        scene.set_focus(result.body)
     mass = float(m.body_subtreemass[scene.object_body])
     n = max(1, int(DGB_SECONDS / m.opt.timestep))
     held, moved, turned, _ = _push(

@@ -13,6 +13,9 @@ again (those points cannot be reached by a hand), which does not count as an att
 candidate is sampled on the freshly reset scene (the object at rest where the trial put it, the hand
 parked out of the way), never on the state a previous attempt left.
 
+With `--target none` it is told no target: each candidate samples an object drawn from every object
+the frame shows.
+
 It shares `sim_check.grasp.search.search`, `execute` and the kinematic pre-filter (`TableFilter`: a pose
 whose palm would touch the table is skipped without an attempt) with ours: the same scene, attempt,
 budget and counting rule. It also gets the same hand calibration: the palm spot its power pre-shape
@@ -24,7 +27,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 
 import mujoco
 import numpy as np
@@ -40,7 +43,7 @@ TILT = math.radians(10)
 
 
 def sample_surface(
-    scene: TrialScene, rng: np.random.Generator, *, tries: int = 1000
+    scene: TrialScene, rng: np.random.Generator, *, tries: int = 1000, body: int | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
     """A random surface point of the object with its outward unit normal.
 
@@ -48,6 +51,7 @@ def sample_surface(
         scene: the scene (its current state; call after `reset()`).
         rng: random generator.
         tries: rays to cast before giving up.
+        body: the body id of the object to sample (None: the target, `scene.object_body`).
 
     Returns:
         point (3,), normal (3,) in world.
@@ -56,8 +60,9 @@ def sample_surface(
         RuntimeError: no ray hit the object (e.g. it is not in the scene).
     """
     m, d = scene.model, scene.data
-    centre = d.xipos[scene.object_body].copy()
-    obj = set(np.flatnonzero(m.geom_bodyid == scene.object_body).tolist())  # mesh pieces too
+    body = scene.object_body if body is None else body
+    centre = d.xipos[body].copy()
+    obj = set(np.flatnonzero(m.geom_bodyid == body).tolist())  # mesh pieces too
     geomid = np.zeros(1, dtype=np.int32)
     normal = np.zeros(3)
     for _ in range(tries):
@@ -70,7 +75,9 @@ def sample_surface(
     raise RuntimeError(f"no ray of {tries} hit the object")
 
 
-def baseline_candidates(scene: TrialScene, rng: np.random.Generator) -> Iterator[Grasp]:
+def baseline_candidates(
+    scene: TrialScene, rng: np.random.Generator, *, bodies: Sequence[int] | None = None
+) -> Iterator[Grasp]:
     """Random-normal grasps, forever: power pre-shape, palm along the normal at 0.07 m +- jitter,
     the pre-shape's closing spot facing the point (the hand's calibration, as ours).
 
@@ -78,11 +85,14 @@ def baseline_candidates(scene: TrialScene, rng: np.random.Generator) -> Iterator
         scene: the scene; it is reset before every sample, so each candidate comes from the settled
             start whatever the attempts in between did to the scene.
         rng: random generator.
+        bodies: body ids to sample from, one drawn at random per candidate (`--target none`:
+            every visible object); None: the target.
     """
     pre = scene.hand.preshape("power")
     while True:
         scene.reset()
-        point, normal = sample_surface(scene, rng)
+        body = None if bodies is None else int(rng.choice(np.asarray(bodies)))
+        point, normal = sample_surface(scene, rng, body=body)
         rot = palm_frame(-normal)
         base = grasp_at("power", point, rot, OFFSET, pre.shift, pre.side, guarded=True)
         yield perturb(
@@ -102,6 +112,7 @@ def plan_baseline(
     budget: Budget = PAPER_BUDGET,
     config: AttemptConfig | None = None,
     clearance: float = 0.005,
+    bodies: Sequence[int] | None = None,
 ) -> PlanResult:
     """The baseline's search on a scene.
 
@@ -111,11 +122,12 @@ def plan_baseline(
         budget: attempts and held grasps (`Budget`, the same as ours).
         config: attempt settings (the same as ours).
         clearance: palm-table distance (m) of the shared pre-filter (the same as ours).
+        bodies: the objects to sample (`baseline_candidates`); None: the target.
     """
     t0 = time.perf_counter()
     return search(
         scene,
-        baseline_candidates(scene, rng),
+        baseline_candidates(scene, rng, bodies=bodies),
         method="baseline",
         budget=budget,
         config=config,
