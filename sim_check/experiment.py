@@ -83,6 +83,7 @@ CONFIG_FLAGS = {
     "clutter": "clutter",
     "target": "target",
     "placement": "placement",
+    "occlusion": "occlusion",
     "max_attempts": "max_attempts",
     "n_feasible": "n_feasible",
     "push_k": "attempt.push_k",
@@ -126,6 +127,13 @@ def build_parser() -> argparse.ArgumentParser:
         help="centre (default: the object within 6 cm of the table centre, one camera pose and "
         "light) or table (anywhere in the reachable table area with any yaw, the camera pose "
         "jittered and the light drawn per trial)",
+    )
+    p.add_argument(
+        "--occlusion",
+        action="store_true",
+        default=None,
+        help="in clutter, the tallest other object stands between the camera and the target, "
+        "covering 20-50 %% of its pixels where it can (recorded per trial: column occluded)",
     )
     p.add_argument(
         "--target",
@@ -266,6 +274,8 @@ def experiment_config(cfg: SimCheckConfig, prior: str) -> dict[str, Any]:
         config["target"] = cfg.target
     if cfg.placement != "centre":
         config["placement"] = cfg.placement
+    if cfg.occlusion:
+        config["occlusion"] = True
     default = asdict(AttemptConfig())
     changed = {k: v for k, v in asdict(cfg.attempt).items() if k != "push_k" and v != default[k]}
     if changed:
@@ -314,7 +324,7 @@ def run_experiment(
         diff.update(
             {
                 k: (old[k], None)
-                for k in ("clutter", "target", "placement", "attempt")
+                for k in ("clutter", "target", "placement", "occlusion", "attempt")
                 if k in old and k not in config
             }
         )
@@ -355,6 +365,7 @@ def run_experiment(
             failure_methods=("prior", "baseline")[: cfg.failure_snapshots],
             target=cfg.target,
             placement=cfg.placement,
+            occlusion=cfg.occlusion,
         )
         for obj, t in shard_trials(objects, cfg.trials, shard)
         if (obj, t) not in done

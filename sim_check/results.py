@@ -163,8 +163,10 @@ def _check_row(path: Path, line: int, row: dict[str, Any]) -> None:
 
 def write_results(path: Path, rows: list[Row]) -> None:
     buf = io.StringIO()
+    # `--occlusion` folders alone carry the covered fraction: other folders keep their columns
+    layout = ("occluded",) if any("occluded" in r for r in rows) else ()
     writer = csv.DictWriter(
-        buf, fieldnames=(*FIELDS, *EXTRA_FIELDS), lineterminator="\n", restval=""
+        buf, fieldnames=(*FIELDS, *EXTRA_FIELDS, *layout), lineterminator="\n", restval=""
     )
     writer.writeheader()
     key = {"prior": 0, "baseline": 1}

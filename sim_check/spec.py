@@ -72,6 +72,8 @@ class SimCheckConfig:
         clutter: K objects on the table: the target and K - 1 others around it.
         placement: "centre" or "table" (`PLACEMENTS`): where the objects stand, and whether the
             camera pose and the light vary from trial to trial.
+        occlusion: in clutter, the tallest other object stands between the camera and the
+            target, covering part of it (`sim_check.occlusion`; the `occluded` column).
         target: what ours is told of the target: "saliency" (nothing, VOCUS2's ROI picks an
             object) or "given" (the target's box is the ROI, as `gtd-analyze --roi` takes a
             detector's box); the baseline samples the target either way. "none": neither is
@@ -94,6 +96,7 @@ class SimCheckConfig:
     seed: int = 0
     clutter: int = 1
     placement: str = "centre"
+    occlusion: bool = False
     target: str = "saliency"
     max_attempts: int = 40
     n_feasible: int = 3
@@ -144,6 +147,8 @@ def check_sim_config(cfg: SimCheckConfig) -> None:
         raise ExperimentError(f"--target {cfg.target!r}: choose from {', '.join(TARGETS)}")
     if cfg.placement not in PLACEMENTS:
         raise ExperimentError(f"--placement {cfg.placement!r}: choose from {', '.join(PLACEMENTS)}")
+    if cfg.occlusion and cfg.clutter < 2:
+        raise ExperimentError("--occlusion needs --clutter 2 or more")
     if cfg.seed < 0:
         raise ExperimentError(f"--seed must be >= 0, got {cfg.seed}")
     if cfg.snapshots < 0:
@@ -200,6 +205,7 @@ class TrialSpec:
         target: "saliency" (Ω's ROI from VOCUS2), "given" (the target's box) or "none"
             (neither method is told the target; any one object lifted alone succeeds).
         placement: "centre" or "table" (`PLACEMENTS`).
+        occlusion: the tallest clutter object hides part of the target (`sim_check.occlusion`).
     """
 
     hand: str
@@ -219,6 +225,7 @@ class TrialSpec:
     failure_methods: tuple[str, ...] = ("prior", "baseline")
     target: str = "saliency"
     placement: str = "centre"
+    occlusion: bool = False
 
 
 TABLE_AREA = ((-0.14, 0.10), (-0.14, 0.14))

@@ -126,6 +126,8 @@ class TrialResult:
         baseline: the baseline's plan.
         dgb: method -> its executed grasp passed DexGraspBench's test
             (`sim_check.grasp.attempt.dgb_test`; False without a held grasp).
+        occluded: `--occlusion`: the part of the target's pixels the others hide (the
+            `occluded` column), else None.
     """
 
     spec: TrialSpec
@@ -135,6 +137,7 @@ class TrialResult:
     ours: PlanResult
     baseline: PlanResult
     dgb: Mapping[str, bool] = field(default_factory=dict)
+    occluded: float | None = None
 
     def rows(self) -> list[Row]:
         """The two `results.csv` rows (prior, baseline) with the `FIELDS` and `EXTRA_FIELDS`."""
@@ -179,6 +182,8 @@ class TrialResult:
                     "success_dgb": int(self.dgb.get(res.method, False)),
                 }
             )
+            if self.occluded is not None:
+                rows[-1]["occluded"] = round(self.occluded, 3)
         return rows
 
 
@@ -203,7 +208,7 @@ def trial_scene(spec: TrialSpec) -> TrialScene:
     `--placement table` the camera pose and light of `table_view`."""
     from gtd.camera import Camera
     from sim_check.grasp.hands import get_hand
-    from sim_check.grasp.scene import Light, TrialScene, trial_camera
+    from sim_check.grasp.scene import Clutter, Light, TrialScene, trial_camera
 
     kind = spec.placement
     xy, yaw = placement(spec.seed, spec.object, spec.trial, kind=kind)
@@ -227,16 +232,26 @@ def trial_scene(spec: TrialSpec) -> TrialScene:
             height=spec.height,
         )
         light = Light(v.light_pos, v.diffuse, v.ambient)
-    return TrialScene(
-        get_hand(spec.hand),
-        OBJECTS[spec.object],
-        xy=xy,
-        yaw=yaw,
-        camera=camera,
-        others=others,
-        light=light,
-        any_target=spec.target == "none",
-    )
+
+    def build(others: Clutter) -> TrialScene:
+        return TrialScene(
+            get_hand(spec.hand),
+            OBJECTS[spec.object],
+            xy=xy,
+            yaw=yaw,
+            camera=camera,
+            others=others,
+            light=light,
+            any_target=spec.target == "none",
+        )
+
+    if not (spec.occlusion and others):
+        return build(others)
+    from sim_check.occlusion import occluded_layout
+
+    rng = np.random.default_rng([spec.seed, sorted(OBJECTS).index(spec.object), spec.trial, 6])
+    scene, scene.occluded = occluded_layout(build, others, rng)
+    return scene
 
 
 def run_trial(spec: TrialSpec) -> TrialResult:
@@ -283,7 +298,14 @@ def run_trial(spec: TrialSpec) -> TrialResult:
         # after both searches: the test moves the scene, and every attempt starts from a reset
         dgb = {r.method: r.best is not None and dgb_test(scene, r.best)[0] for r in (ours, theirs)}
         result = TrialResult(
-            spec, frame, seen, point_on_target(frame, scene, seen.omega.point), ours, theirs, dgb
+            spec,
+            frame,
+            seen,
+            point_on_target(frame, scene, seen.omega.point),
+            ours,
+            theirs,
+            dgb,
+            scene.occluded,
         )
         if spec.snapshot_dir is not None:
             snapshot(spec, frame, seen.omega, (ours, theirs), renderer)

@@ -138,6 +138,8 @@ class TrialScene:
         bodies: (K,) body ids of the target and the clutter objects.
         body_geoms: per body of `bodies`, its geom ids in part order.
         focus: the index in `bodies` of the object in focus (`set_focus`; 0 the target).
+        occluded: `--occlusion`: the part of the target's pixels the others hide
+            (`sim_check.occlusion.covered_fraction`); None when not measured.
         other_bodies: (K-1,) body ids of the clutter objects.
         other_geoms: per clutter object, its geom ids in part order.
         geom_finger: (ngeom,) int, finger index of each geom (-2 palm, -1 not the hand).
@@ -159,6 +161,7 @@ class TrialScene:
     ) -> None:
         self.hand = hand
         self.any_target = any_target
+        self.occluded: float | None = None
         self.obj = obj
         self.camera = camera or trial_camera()
         self.placement = (float(xy[0]), float(xy[1]), float(yaw))

@@ -10,9 +10,9 @@ import sys
 import sim_check.spec
 import sim_check.trial as trial
 from sim_check.grasp.search import Budget
-from sim_check.spec import TABLE_AREA, TrialSpec, placement
+from sim_check.spec import TABLE_AREA, TrialSpec, object_names, placement
 
-OBJECTS = sys.argv[1:] or ["tomato_soup_can", "pear"]
+OBJECTS = object_names(",".join(sys.argv[1:]) or "tomato_soup_can,pear")  # registers file objects
 print("object corner_x corner_y method success strict attempts cause")
 for obj, (x, y) in itertools.product(OBJECTS, itertools.product(*TABLE_AREA)):
     yaw = placement(7, obj, 0, kind="table")[1]
