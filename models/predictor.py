@@ -11,8 +11,9 @@ gtd-sim-check, gtd-annotate, train's evaluation) goes through it:
 
 `probs` runs the network at the size it was trained at (the normalised input resized to it,
 colour bilinear and depth nearest; the output resized back to the frame bilinearly), or at the
-frame's own size with `size="native"`, or at any (h, w). PyTorch resizes the logits, ONNX Runtime
-the probabilities (the sigmoid is inside the exported graph). This module imports neither torch
+frame's own size with `size="native"`, or at any (h, w). Both backends resize the logits back and
+then take the sigmoid (an export's graph has a `logits` output; exports without one have their
+probabilities resized). This module imports neither torch
 nor onnxruntime until a model of that kind is loaded, so light commands stay light.
 """
 
@@ -44,6 +45,7 @@ __all__ = [
     "input_size_of",
     "load_predictor",
     "predictor_from_model",
+    "resize_of",
 ]
 
 Size = Literal["trained", "native"] | tuple[int, int]
@@ -92,6 +94,34 @@ def input_size_of(record: Mapping[str, Any]) -> tuple[int, int] | None:
     return h, w
 
 
+RESIZE_MODES = ("stretch", "letterbox")
+
+
+def resize_of(record: Mapping[str, Any]) -> str:
+    """How a checkpoint's (or model card's) frames go to the training size: "stretch" (the
+    default, and what records without one mean) or "letterbox" (aspect kept, padded).
+
+    Looks at "resize", then the gtd-train config's data.resize (a card keeps it under
+    input.resize_mode).
+
+    Raises:
+        ValueError: an unknown mode.
+    """
+    mode = record.get("resize")
+    if mode is None and isinstance(record.get("input"), Mapping):
+        mode = record["input"].get("resize_mode")
+    if mode is None:
+        config = record.get("config")
+        if config is None and isinstance(record.get("training"), Mapping):
+            config = record["training"].get("config")
+        data = config.get("data") if isinstance(config, Mapping) else None
+        mode = data.get("resize") if isinstance(data, Mapping) else None
+    mode = mode or "stretch"
+    if mode not in RESIZE_MODES:
+        raise ValueError(f"resize mode {mode!r} is not one of {', '.join(RESIZE_MODES)}")
+    return str(mode)
+
+
 class Predictor:
     """A loaded grasp-type model and what its output depends on (see the module docstring).
 
@@ -106,6 +136,9 @@ class Predictor:
         source: the file or folder it came from.
         device: where it runs ("cpu", "cuda:0", ...).
         fixed_size: (h, w) of a static-size ONNX graph (the only size it runs at), else None.
+        resize: "stretch" (frames resized to the run size) or "letterbox" (fitted inside it
+            with their aspect ratio kept, `gtd.transforms.letterbox_size`, and padded bottom
+            and right with black, as training pads; the padding's output is cropped off).
     """
 
     def __init__(
@@ -122,6 +155,7 @@ class Predictor:
         source: str = "<model>",
         device: str = "cpu",
         fixed_size: tuple[int, int] | None = None,
+        resize: str = "stretch",
     ) -> None:
         if backend not in _BACKENDS:
             raise PredictorError(source, f"unknown backend {backend!r}")
@@ -155,6 +189,9 @@ class Predictor:
         self.source = source
         self.device = device
         self.fixed_size = fixed_size
+        if resize not in RESIZE_MODES:
+            raise PredictorError(source, f"resize mode {resize!r} is not one of {RESIZE_MODES}")
+        self.resize = resize
         self._runner = runner
         self._stored_thresholds = [float(t) for t in stored]  # as written, for reports
         self._mean = np.asarray(self.normalization["mean"], np.float32)[:, None, None]
@@ -185,6 +222,7 @@ class Predictor:
             "source": self.source,
             "in_channels": self.in_channels,
             "input_size": None if self.input_size is None else list(self.input_size),
+            "resize": self.resize,
             "device": self.device,
             "thresholds": list(self._stored_thresholds),
         }
@@ -320,13 +358,29 @@ class Predictor:
             x = images.detach().float().cpu().numpy()
             return torch.from_numpy(self._onnx_batch(x, run, target)).to(images.device)
 
+    def _inner_size(self, frame: tuple[int, int], run: tuple[int, int]) -> tuple[int, int]:
+        """The (h, w) a frame is resized to inside the run size: all of it, or the letterbox."""
+        if self.resize != "letterbox":
+            return run
+        from gtd.transforms import letterbox_size
+
+        return letterbox_size(frame, run)
+
     def _torch_batch(
         self, images: torch.Tensor, run: tuple[int, int], target: tuple[int, ...]
     ) -> torch.Tensor:
         import torch
         import torch.nn.functional as F
 
-        x = _resize_input_torch(images, run)
+        inner = self._inner_size((int(images.shape[-2]), int(images.shape[-1])), run)
+        x = _resize_input_torch(images, inner)
+        if (
+            inner != run
+        ):  # letterbox: black (0 before normalising) below and right, as training pads
+            canvas = torch.as_tensor(-self._mean / self._std, device=x.device, dtype=x.dtype)
+            canvas = canvas.expand(x.shape[0], -1, run[0], run[1]).clone()
+            canvas[..., : inner[0], : inner[1]] = x
+            x = canvas
         out = self._runner(x)
         if isinstance(out, dict):
             out = out["out"]
@@ -335,6 +389,8 @@ class Predictor:
                 self.source,
                 f"the model returned shape {tuple(out.shape)}; expected ({x.shape[0]}, {NUM_CLASSES}, h, w) logits",
             )
+        if inner != run:
+            out = out[..., : inner[0], : inner[1]]
         if tuple(out.shape[-2:]) != tuple(target):
             out = F.interpolate(out.float(), size=target, mode="bilinear", align_corners=False)
         return torch.sigmoid(out.float())
@@ -344,8 +400,9 @@ class Predictor:
     ) -> np.ndarray:
         import cv2
 
-        h, w = run
-        if tuple(x.shape[-2:]) != run:
+        inner = self._inner_size((int(x.shape[-2]), int(x.shape[-1])), run)
+        h, w = inner
+        if tuple(x.shape[-2:]) != inner:
             resized = []
             for (
                 planes
@@ -362,9 +419,19 @@ class Predictor:
                     chans.append(rest[None])
                 resized.append(np.concatenate(chans))
             x = np.stack(resized)
-        session, input_name, output_name = self._runner
+        if (
+            inner != run
+        ):  # letterbox: black (0 before normalising) below and right, as training pads
+            canvas = np.empty((x.shape[0], x.shape[1], run[0], run[1]), np.float32)
+            canvas[:] = (-self._mean / self._std)[None]
+            canvas[..., :h, :w] = x
+            x = canvas
+        session, input_name, output_name, logits_name = self._runner
+        # a graph with logits is resized as PyTorch does it (logits back, then the sigmoid), so
+        # an export gives its checkpoint's probabilities; older exports resize probabilities
+        wanted = logits_name or output_name
         try:
-            out = session.run([output_name], {input_name: np.ascontiguousarray(x, np.float32)})[0]
+            out = session.run([wanted], {input_name: np.ascontiguousarray(x, np.float32)})[0]
         except Exception as exc:  # onnxruntime raises its own Fail/InvalidArgument types
             first = str(exc).strip().splitlines()
             raise PredictorError(
@@ -376,16 +443,24 @@ class Predictor:
                 f"the model returned shape {out.shape}; expected ({x.shape[0]}, {NUM_CLASSES}, h, w)",
             )
         out = out.astype(np.float32, copy=False)
+        if inner != run:
+            out = out[..., :h, :w]
         th, tw = int(target[0]), int(target[1])
         if out.shape[-2:] != (th, tw):
             out = np.stack(
                 [
-                    cv2.resize(p.transpose(1, 2, 0), (tw, th), interpolation=cv2.INTER_LINEAR)
+                    cv2.resize(
+                        np.ascontiguousarray(p.transpose(1, 2, 0)),
+                        (tw, th),
+                        interpolation=cv2.INTER_LINEAR,
+                    )
                     .reshape(th, tw, -1)
                     .transpose(2, 0, 1)
                     for p in out
                 ]
             )
+        if logits_name is not None:
+            return (1.0 / (1.0 + np.exp(-out))).astype(np.float32)
         return np.clip(out, 0.0, 1.0)
 
 
@@ -414,6 +489,7 @@ def predictor_from_model(
     input_size: tuple[int, int] | None = None,
     class_names: Sequence[str] = GRASP_TYPES,
     source: str = "<model>",
+    resize: str = "stretch",
 ) -> Predictor:
     """A `Predictor` around a network in memory (training's evaluation, tests).
 
@@ -432,6 +508,7 @@ def predictor_from_model(
         runner=model,
         source=source,
         device=device,
+        resize=resize,
     )
 
 
@@ -480,6 +557,7 @@ def _load_torch(path: Path, *, device: str) -> Predictor:
         raise PredictorError(None, str(exc)) from None
     try:
         input_size = input_size_of(ckpt)
+        resize = resize_of(ckpt)
         in_channels = int(ckpt["in_channels"])
     except (TypeError, ValueError) as exc:
         raise PredictorError(path, str(exc)) from None
@@ -494,6 +572,7 @@ def _load_torch(path: Path, *, device: str) -> Predictor:
         runner=model.to(dev).eval(),
         source=str(path),
         device=str(dev),
+        resize=resize,
     )
 
 
@@ -524,6 +603,7 @@ def _load_onnx(path: Path, *, device: str, threads: int | None) -> Predictor:
             if spec.get("trained_size") is not None
             else input_size_of(card)
         )
+        resize = resize_of(card)
     except (KeyError, TypeError, ValueError) as exc:
         raise PredictorError(card_path, f"model card lacks or mangles {exc}") from None
     if not isinstance(onnx_name, str) or "/" in onnx_name or "\\" in onnx_name:
@@ -571,6 +651,7 @@ def _load_onnx(path: Path, *, device: str, threads: int | None) -> Predictor:
     if isinstance(classes, list) and isinstance(thresholds, Mapping):
         thresholds = [thresholds.get(c) for c in classes]
     out_name = next((o.name for o in outputs if o.name == "probs"), outputs[0].name)
+    logits_name = next((o.name for o in outputs if o.name == "logits"), None)
     return Predictor(
         name=str(name),
         in_channels=in_channels,
@@ -579,8 +660,9 @@ def _load_onnx(path: Path, *, device: str, threads: int | None) -> Predictor:
         class_names=list(classes) if isinstance(classes, list) else [],
         input_size=input_size,
         backend="onnx",
-        runner=(session, inputs[0].name, out_name),
+        runner=(session, inputs[0].name, out_name, logits_name),
         source=os.fspath(folder),
         device=device,
         fixed_size=fixed,
+        resize=resize,
     )
