@@ -205,6 +205,11 @@ def table2_markdown(
         where += f"; clutter K = {clutter} (the target and {clutter - 1} other objects)"
     if target == "given":
         where += "; target given (ours' ROI is the target's box, the baseline samples the target)"
+    elif target == "none":
+        where += (
+            "; target none (neither is told it: ours plans on VOCUS2's ROI, the baseline samples "
+            "every visible object; success is any one object lifted alone)"
+        )
     lines = [
         f"Hand: {hand}; prior: {prior}{where}; budget {budget} attempts per method and trial; "
         f"each method searches on to {n_feasible} held grasp(s), or to the first that passes the "

@@ -250,7 +250,8 @@ def trial_scene(spec: TrialSpec) -> TrialScene:
     from sim_check.occlusion import occluded_layout
 
     rng = np.random.default_rng([spec.seed, sorted(OBJECTS).index(spec.object), spec.trial, 6])
-    scene, scene.occluded = occluded_layout(build, others, rng)
+    scene, covered = occluded_layout(build, others, rng)
+    scene.occluded = covered
     return scene
 
 

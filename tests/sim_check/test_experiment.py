@@ -158,8 +158,12 @@ def test_target_given_is_recorded_and_named_in_the_table(tmp_path, capsys):
     assert "target given" in (out / "table2.md").read_text()
     assert main([*args[:-1], "saliency", "--out", str(out)]) == 2  # another experiment
     assert "target" in capsys.readouterr().err
-    assert main([*TINY, "target=none", "--out", str(tmp_path / "x")]) == 2
-    assert "choose from saliency, given" in capsys.readouterr().err
+    assert main([*TINY, "target=nobody", "--out", str(tmp_path / "x")]) == 2
+    assert "choose from saliency, given, none" in capsys.readouterr().err
+    assert main([*TINY, "--occlusion", "--out", str(tmp_path / "y")]) == 2
+    assert "--occlusion needs --clutter 2" in capsys.readouterr().err
+    assert main([*TINY, "placement=everywhere", "--out", str(tmp_path / "z")]) == 2
+    assert "choose from centre, table" in capsys.readouterr().err
 
 
 @pytest.mark.slow

@@ -12,7 +12,8 @@ import sim_check.trial as trial
 from sim_check.grasp.search import Budget
 from sim_check.spec import TABLE_AREA, TrialSpec, object_names, placement
 
-OBJECTS = object_names(",".join(sys.argv[1:]) or "tomato_soup_can,pear")  # registers file objects
+object_names("tune")  # registers the tune objects' file
+OBJECTS = sys.argv[1:] or ["tomato_soup_can", "pear"]
 print("object corner_x corner_y method success strict attempts cause")
 for obj, (x, y) in itertools.product(OBJECTS, itertools.product(*TABLE_AREA)):
     yaw = placement(7, obj, 0, kind="table")[1]
