@@ -5,22 +5,23 @@ usage: python compare_default.py BEFORE_ROOT AFTER_ROOT
 
 import csv
 import sys
+from pathlib import Path
 
-T = {"seconds", "seconds_per_attempt", "vision_seconds", "seconds_first"}
+WALL = {"seconds", "seconds_per_attempt", "vision_seconds", "seconds_first"}
+
+
+def rows(root: str, sub: str) -> tuple[str, list[dict[str, str]]]:
+    text = (Path(root) / sub / "results.csv").read_text()
+    kept = [
+        {k: v for k, v in r.items() if k not in WALL} for r in csv.DictReader(text.splitlines())
+    ]
+    return text.splitlines()[0], kept
+
+
 ok = True
 for sub in ("shadow", "clutter"):
-    a = list(csv.DictReader(open(f"{sys.argv[1]}/{sub}/results.csv")))
-    b = list(csv.DictReader(open(f"{sys.argv[2]}/{sub}/results.csv")))
-    ha = open(f"{sys.argv[1]}/{sub}/results.csv").readline()
-    hb = open(f"{sys.argv[2]}/{sub}/results.csv").readline()
-    same = (
-        ha == hb
-        and len(a) == len(b)
-        and all(
-            {k: v for k, v in x.items() if k not in T} == {k: v for k, v in y.items() if k not in T}
-            for x, y in zip(a, b)
-        )
-    )
+    (ha, a), (hb, b) = rows(sys.argv[1], sub), rows(sys.argv[2], sub)
+    same = ha == hb and a == b
     print(sub, len(a), "rows", "identical (wall-time columns aside)" if same else "DIFFER")
     ok &= same
 print("OK" if ok else "FAIL")
