@@ -5,6 +5,10 @@
 - `make_mask_dataset`: masks written directly, image colours encoding them, an ignore strip and one
   odd-sized test image (evaluation).
 - `make_image_dataset`: unlabelled images, as `gtd-annotate` starts from (annotation).
+- `make_checkpoint`: the one checkpoint factory (a tiny network saved as gtd-train saves it).
+
+`tests/conftest.py` turns them into fixtures: `tiny_dataset`, `labelled_dataset` (fresh copies of
+datasets built once per session) and `checkpoint_factory`.
 """
 
 from __future__ import annotations
@@ -13,12 +17,16 @@ import os
 import struct
 import zlib
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from gtd.dataset import DatasetInfo, create_dataset, random_split, write_sample, write_splits
 from gtd.io import write_png
 from gtd.labelme import doc_from_polygons
+
+if TYPE_CHECKING:
+    from torch import nn
 
 
 def make_tiny_dataset(
@@ -140,3 +148,53 @@ def png_size_bomb(width: int, height: int, *, rows: int = 1) -> bytes:
     ihdr = struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)
     idat = zlib.compress(b"\x00" * ((width + 1) * rows), 9)
     return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", idat) + chunk(b"IEND", b"")
+
+
+FAST_MODEL = "lraspp_mobilenet_v3"
+"""The network the tests build: the smallest registered one."""
+
+
+def make_checkpoint(
+    path: str | os.PathLike[str],
+    *,
+    name: str = FAST_MODEL,
+    in_channels: int = 3,
+    seed: int | None = 0,
+    model_kwargs: dict[str, Any] | None = None,
+    spread_logits: bool = False,
+    randomize_batchnorm: bool = False,
+    **save_kwargs: Any,
+) -> nn.Module:
+    """Build a tiny network with seeded random weights, save it as gtd-train does; returns it (eval mode).
+
+    Args:
+        path: the checkpoint file to write.
+        name: a registered model name.
+        in_channels: 3 (RGB) or 4 (RGB-D).
+        seed: torch's seed for the weights (None: leave the global generator as it is).
+        model_kwargs: stored builder options (default: `in_channels` when it is not 3).
+        spread_logits: scale the 6-channel head so probabilities cover [0, 1] (random heads give
+            logits near 0, where float32 hides small errors: parity and size tests need this).
+        randomize_batchnorm: give BatchNorm non-trivial running means (export parity tests).
+        **save_kwargs: passed to `models.save_checkpoint` (thresholds, input_size, config ...).
+    """
+    import torch
+    from torch import nn
+
+    from models import build_model, save_checkpoint
+
+    if seed is not None:
+        torch.manual_seed(seed)
+    model = build_model(name, in_channels=in_channels)
+    for m in model.modules():
+        if randomize_batchnorm and isinstance(m, nn.BatchNorm2d):
+            assert m.running_mean is not None
+            m.running_mean.normal_(0, 0.1)
+        if spread_logits and isinstance(m, nn.Conv2d) and m.out_channels == 6:
+            m.weight.data.mul_(20)
+    if model_kwargs is None:
+        model_kwargs = {} if in_channels == 3 else {"in_channels": in_channels}
+    save_checkpoint(
+        path, model=model.eval(), model_name=name, model_kwargs=model_kwargs, **save_kwargs
+    )
+    return model

@@ -20,6 +20,7 @@ from gtd.masks import pack_masks
 from tests.tiny_data import MASK_TEST_IDS as TEST_IDS
 from tests.tiny_data import MASK_TRAIN_IDS as TRAIN_IDS
 from tests.tiny_data import MASK_VAL_IDS as VAL_IDS
+from tests.tiny_data import make_checkpoint
 
 
 def _noisy_probs(masks: np.ndarray, rng: np.random.Generator) -> np.ndarray:
@@ -360,15 +361,10 @@ def test_usage_errors(tiny_dataset, tmp_path, capsys):
 
 
 def _checkpoint(path: Path, name: str, *, seed: int, size=(6, 8)) -> Path:
-    from models import build_model, save_checkpoint
-
-    torch.manual_seed(seed)
-    model = build_model(name)
-    save_checkpoint(
+    make_checkpoint(
         path,
-        model=model,
-        model_name=name,
-        model_kwargs={},
+        name=name,
+        seed=seed,
         config={"data": {"size": list(size)}},
         normalization={"mean": [0.5, 0.5, 0.5], "std": [0.25, 0.25, 0.25]},
         thresholds=[0.5, 0.45, 0.5, 0.55, 0.5, 0.5],

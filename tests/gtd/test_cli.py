@@ -9,12 +9,11 @@ import pytest
 from gtd.cli import main
 from gtd.dataset import list_ids, read_masks, read_split
 from gtd.io import write_png
-from tests.tiny_data import make_tiny_dataset
 
 
 @pytest.fixture
-def tiny(tmp_path):
-    return make_tiny_dataset(tmp_path / "tiny", n=6, height=24, width=32)
+def tiny(labelled_dataset):
+    return labelled_dataset  # tests/conftest.py: 6 labelled images of 32x24
 
 
 def _run(capsys, *argv):

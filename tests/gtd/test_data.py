@@ -10,12 +10,11 @@ from gtd.dataset import create_dataset, read_split, write_sample, write_splits
 from gtd.io import DatasetError
 from gtd.taxonomy import NUM_CLASSES, class_index
 from gtd.transforms import eval_transforms, train_transforms
-from tests.tiny_data import make_tiny_dataset
 
 
-@pytest.fixture(scope="module")
-def tiny(tmp_path_factory):
-    return make_tiny_dataset(tmp_path_factory.mktemp("tiny"), n=6, height=24, width=32)
+@pytest.fixture
+def tiny(labelled_dataset):
+    return labelled_dataset  # tests/conftest.py: 6 labelled images of 32x24
 
 
 def _snapshot(root):

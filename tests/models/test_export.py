@@ -7,10 +7,10 @@ import json
 import numpy as np
 import pytest
 import torch
-from torch import nn
 
-from models import build_model, predictor_from_model, save_checkpoint
 from models import export as ex
+from models import predictor_from_model
+from tests.tiny_data import make_checkpoint
 
 onnx = pytest.importorskip("onnx")
 ort = pytest.importorskip("onnxruntime")
@@ -19,25 +19,18 @@ THRESHOLDS = [0.3, 0.4, 0.5, 0.5, 0.6, 0.7]
 
 
 def _checkpoint(path, name="lraspp_mobilenet_v3", in_channels=3):
-    torch.manual_seed(0)
-    model = build_model(name, in_channels=in_channels)
-    for m in model.modules():
-        if isinstance(m, nn.BatchNorm2d):
-            m.running_mean.normal_(0, 0.1)
-        if isinstance(m, nn.Conv2d) and m.out_channels == 6:
-            # random heads give logits near 0 (probs near 0.5, where float32 hides small errors);
-            # spread them so the parity checks see the whole [0, 1] range
-            m.weight.data.mul_(20)
-    save_checkpoint(
+    # random BatchNorm statistics, and heads spread over [0, 1] so the parity checks see it all
+    return make_checkpoint(
         path,
-        model=model.eval(),
-        model_name=name,
+        name=name,
+        in_channels=in_channels,
         model_kwargs={"in_channels": in_channels},
+        spread_logits=True,
+        randomize_batchnorm=True,
         config={"recipe": "quickstart", "epochs": 3},
         metrics={"miou": 0.5, "iou": [0.5] * 6, "bad": float("nan")},
         thresholds=THRESHOLDS,
     )
-    return model.eval()
 
 
 @pytest.fixture(scope="module")

@@ -16,6 +16,7 @@ import models
 from gtd.taxonomy import GRASP_TYPES
 from gtd.transforms import ToTensor, default_normalization
 from models import PredictorError, load_predictor, predictor_from_model
+from tests.tiny_data import make_checkpoint
 
 THRESHOLDS = [0.3, 0.4, 0.5, 0.5, 0.6, 0.7]
 NAME = "lraspp_mobilenet_v3"
@@ -35,17 +36,17 @@ def _model(in_channels: int = 3) -> nn.Module:
 
 
 def _save(path: Path, *, in_channels: int = 3, input_size=(48, 64), **kw) -> nn.Module:
-    model = _model(in_channels)
-    models.save_checkpoint(
+    return make_checkpoint(
         path,
-        model=model,
-        model_name=NAME,
+        name=NAME,
+        in_channels=in_channels,
+        seed=None,
         model_kwargs={"in_channels": in_channels},
+        spread_logits=True,
         thresholds=THRESHOLDS,
         input_size=input_size,
         **kw,
     )
-    return model
 
 
 @pytest.fixture(scope="module")

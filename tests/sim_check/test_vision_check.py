@@ -14,7 +14,6 @@ from gtd.objects import OBJECTS
 from gtd.taxonomy import GRASP_TYPES
 
 # torchvision (and triton with it) must load before any Mesa EGL context exists
-from models import build_model, save_checkpoint
 from sim_check.experiment import (
     EXTRA_FIELDS,
     FIELDS,
@@ -25,6 +24,7 @@ from sim_check.experiment import (
     run_trial,
 )
 from sim_check.vision_check import VISION_FIELDS, compare_frame, vision_summary
+from tests.tiny_data import make_checkpoint
 
 
 class _Stub:
@@ -134,13 +134,7 @@ def test_summary_counts() -> None:
 @pytest.fixture(scope="module")
 def tiny_checkpoint(tmp_path_factory: pytest.TempPathFactory) -> Path:
     path = tmp_path_factory.mktemp("ckpt") / "tiny.pt"
-    save_checkpoint(
-        path,
-        model=build_model("lraspp_mobilenet_v3"),
-        model_name="lraspp_mobilenet_v3",
-        model_kwargs={},
-        input_size=(60, 80),
-    )
+    make_checkpoint(path, seed=None, input_size=(60, 80))
     return path
 
 

@@ -8,6 +8,7 @@ import shutil
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 import pytest
 import torch
@@ -15,7 +16,6 @@ import torch
 from gtd.config import ConfigError, load_config
 from gtd.dataset import list_ids, random_split, read_split, write_splits
 from gtd.objects import YCB6
-from tests.tiny_data import make_tiny_dataset
 from train.config import NAMED_CONFIGS, TrainConfig
 from train.train import TrainingError, lr_factor, main, multilabel_loss, run, train_one_epoch
 
@@ -34,8 +34,8 @@ TINY = [
 
 
 @pytest.fixture(scope="module")
-def tiny_root(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    root = make_tiny_dataset(tmp_path_factory.mktemp("data") / "tiny", n=8)
+def tiny_root(tmp_path_factory: pytest.TempPathFactory, tiny_datasets: Any) -> Path:
+    root = tiny_datasets.labelled(tmp_path_factory.mktemp("data") / "tiny", n=8)
     ids = list_ids(root)  # 4 train, 2 val, 2 test
     write_splits(root, random_split(ids, test_fraction=0.25, val_fraction=0.25, seed=0))
     return root

@@ -277,12 +277,12 @@ def test_tiny_grey_rgba_images(
     assert np.load(out / "saliency.npy").shape == shape[:2]
 
 
-def test_real_checkpoint_of_the_fast_model(image_path: Path, tmp_path: Path) -> None:
-    torch.manual_seed(0)
+def test_real_checkpoint_of_the_fast_model(
+    image_path: Path, tmp_path: Path, checkpoint_factory: Any
+) -> None:
     name = "lraspp_mobilenet_v3"
     assert name in models.list_models()
-    ckpt = tmp_path / "fast.pt"
-    models.save_checkpoint(ckpt, model=models.build_model(name), model_name=name, model_kwargs={})
+    ckpt = checkpoint_factory("fast.pt", name=name)
     out = tmp_path / "out"
     assert (
         main([str(image_path), "--checkpoint", str(ckpt), "--saliency", "fast", "--out", str(out)])
