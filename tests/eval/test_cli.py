@@ -121,6 +121,7 @@ def test_two_prediction_folders_png_and_npy_are_compared(tiny_dataset, tmp_path)
     )
 
 
+@pytest.mark.slow
 def test_auto_thresholds_maximise_iou_on_the_validation_split(tiny_dataset, tmp_path):
     preds = tmp_path / "preds"
     _write_npy(preds, tiny_dataset, TRAIN_IDS + VAL_IDS + TEST_IDS)
@@ -386,6 +387,7 @@ def _reference(ckpt_path: Path, root: Path, ids: list[str], *, size, thresholds)
     return meter.compute()
 
 
+@pytest.mark.slow
 def test_two_checkpoints_compared_with_their_stored_settings(tiny_dataset, tmp_path):
     a = _checkpoint(tmp_path / "a.pt", "lraspp_mobilenet_v3", seed=0)
     b = _checkpoint(tmp_path / "b.pt", "lraspp_mobilenet_v3", seed=1, size=(8, 8))
@@ -418,6 +420,7 @@ def test_two_checkpoints_compared_with_their_stored_settings(tiny_dataset, tmp_p
     assert table.count("| lraspp_mobilenet_v3 (") == 2
 
 
+@pytest.mark.slow
 def test_auto_thresholds_written_into_the_checkpoint(tiny_dataset, tmp_path):
     from models import read_checkpoint
 
@@ -460,6 +463,7 @@ def test_auto_thresholds_written_into_the_checkpoint(tiny_dataset, tmp_path):
     assert doc2["mean_iou"] == pytest.approx(doc["mean_iou"], nan_ok=True)
 
 
+@pytest.mark.slow
 def test_checkpoints_and_predictions_side_by_side_and_bad_checkpoint(
     tiny_dataset, tmp_path, capsys
 ):

@@ -285,6 +285,7 @@ def test_best_thresholds_find_the_separating_threshold_and_keep_default_for_abse
     np.testing.assert_allclose(meter.compute()["iou"][:2], [1.0, 1.0])
 
 
+@pytest.mark.slow
 def test_reduce_from_all_processes_with_gloo():
     with tempfile.TemporaryDirectory() as tmp:
         result = os.path.join(tmp, "r.npz")

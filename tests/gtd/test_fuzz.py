@@ -187,6 +187,7 @@ def test_labelme_reader_gives_a_document_or_a_named_error(obj):
         assert str(result).startswith("fuzz.json: ")
 
 
+@pytest.mark.slow
 @SETTINGS
 @given(st.one_of(st.binary(max_size=300), labelme_docs.map(lambda d: json.dumps(d).encode())))
 def test_labelme_files_give_a_document_or_a_named_error(tmp_path, data):
@@ -305,6 +306,7 @@ def _import(base: Path, data: bytes):
         shutil.rmtree(work, ignore_errors=True)
 
 
+@pytest.mark.slow
 @SETTINGS
 @given(coco_docs)
 def test_coco_reader_gives_a_dataset_or_a_named_error(coco_images, doc):

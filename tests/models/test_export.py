@@ -50,11 +50,13 @@ def _probs(model, x):
         return torch.sigmoid(model(x)).numpy()
 
 
+@pytest.mark.slow
 def test_files_are_written_and_weights_are_inside_the_onnx_file(exported):
     _, out = exported
     assert sorted(p.name for p in out.iterdir()) == ["model.json", "model.onnx", "model.ts"]
 
 
+@pytest.mark.slow
 def test_onnx_parity_with_dynamic_batch_and_size(exported):
     model, out = exported
     session = ort.InferenceSession(str(out / "model.onnx"), providers=["CPUExecutionProvider"])
@@ -69,6 +71,7 @@ def test_onnx_parity_with_dynamic_batch_and_size(exported):
     assert json.loads(meta["gtd_classes"])[0] == "large_wrap"
 
 
+@pytest.mark.slow
 def test_torchscript_parity(exported):
     model, out = exported
     scripted = torch.jit.load(str(out / "model.ts"))
@@ -78,6 +81,7 @@ def test_torchscript_parity(exported):
             np.testing.assert_allclose(scripted(x).numpy(), _probs(model, x), rtol=0, atol=1e-4)
 
 
+@pytest.mark.slow
 def test_model_card(exported):
     model, out = exported
     card = json.loads((out / "model.json").read_text())
@@ -100,6 +104,7 @@ def test_model_card(exported):
     assert card["export"]["dynamic_size"] is True
 
 
+@pytest.mark.slow
 def test_usage_snippet_runs_and_matches_the_predictor(exported, monkeypatch):
     model, out = exported
     card = json.loads((out / "model.json").read_text())
@@ -118,6 +123,7 @@ def test_usage_snippet_runs_and_matches_the_predictor(exported, monkeypatch):
     np.testing.assert_allclose(scope["probs"], expected, rtol=0, atol=1e-4)
 
 
+@pytest.mark.slow
 def test_segnet_exports_with_max_unpooling_and_a_fixed_size(tmp_path):
     """SegNet's unpooling with the encoder's indices survives ONNX and TorchScript export.
 
@@ -147,6 +153,7 @@ def test_segnet_exports_with_max_unpooling_and_a_fixed_size(tmp_path):
         session.run(["probs"], {"input": torch.randn(1, 3, 64, 96).numpy()})
 
 
+@pytest.mark.slow
 def test_export_is_refused_when_outputs_differ(tmp_path, monkeypatch, capsys):
     _checkpoint(tmp_path / "best.pt")
     out = tmp_path / "out"

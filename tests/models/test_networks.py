@@ -26,7 +26,11 @@ def test_list_models_has_the_required_models():
 
 # RGB-D for the fast models only: the ResNet/VGG builds cost seconds each (the 4-channel stem of
 # those is checked in test_weights_file_initialises_the_resnet_backbone).
-CASES = [(name, 3) for name in list_models()] + [(name, 4) for name in [*FAST, "segnet_vgg16"]]
+HEAVY = {"deeplab_resnet101", "deeplab_resnet50", "segnet_vgg16"}  # seconds to build: slow
+CASES = [
+    pytest.param(name, c, marks=[pytest.mark.slow] if name in HEAVY else [])
+    for name, c in [(n, 3) for n in list_models()] + [(n, 4) for n in [*FAST, "segnet_vgg16"]]
+]
 
 
 @pytest.mark.parametrize(("name", "in_channels"), CASES)
@@ -133,6 +137,7 @@ def _save(state: dict, path: Path) -> Path:
     return path
 
 
+@pytest.mark.slow
 def test_weights_file_initialises_the_resnet_backbone(tmp_path):
     torch.manual_seed(1)
     resnet = torchvision.models.resnet50(weights=None)

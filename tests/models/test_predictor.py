@@ -235,6 +235,7 @@ def exported(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
     return root / "best.pt", out
 
 
+@pytest.mark.slow
 def test_export_folder_loads_with_the_same_contract(exported: tuple[Path, Path]) -> None:
     ckpt, folder = exported
     t, o = load_predictor(ckpt), load_predictor(folder, threads=1)
@@ -248,6 +249,7 @@ def test_export_folder_loads_with_the_same_contract(exported: tuple[Path, Path])
     assert card["input"]["trained_size"] == [48, 64]
 
 
+@pytest.mark.slow
 def test_export_folder_gives_the_checkpoints_probabilities(exported: tuple[Path, Path]) -> None:
     ckpt, folder = exported
     t, o = load_predictor(ckpt), load_predictor(folder, threads=1)

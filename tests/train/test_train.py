@@ -121,6 +121,7 @@ def test_a_dataset_without_val_is_refused_with_how_to_add_it(
     assert "also the train or test split" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_resume_matches_an_uninterrupted_run(tiny_root: Path, tmp_path: Path) -> None:
     full = tmp_path / "full"
     run(
@@ -140,6 +141,7 @@ def test_resume_matches_an_uninterrupted_run(tiny_root: Path, tmp_path: Path) ->
         assert torch.equal(a[k], b[k]), k
 
 
+@pytest.mark.slow
 def test_ddp_two_processes_on_cpu(tiny_root: Path, tmp_path: Path) -> None:
     out = tmp_path / "ddp"
     env = {**os.environ, "OMP_NUM_THREADS": "1", "OMP_WAIT_POLICY": "PASSIVE"}
