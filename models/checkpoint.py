@@ -35,7 +35,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from gtd.errors import GtdError
+from gtd.errors import GtdError, shown
 from gtd.io import atomic_open
 from gtd.normalization import check_normalization, default_normalization
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
@@ -175,8 +175,21 @@ def read_checkpoint(path: str | os.PathLike[str], *, map_location: Any = "cpu") 
         )
     if not isinstance(ckpt["state_dict"], dict) or not isinstance(ckpt["model_kwargs"], dict):
         raise CheckpointError(f"{path}: state_dict and model_kwargs must be dicts")
+    # sizes the model is built with: checked before anything of that size is allocated
+    for key, default, top in (("in_channels", 3, 4), ("num_classes", NUM_CLASSES, MAX_CLASSES)):
+        for where, value in (
+            (f"model_kwargs.{key}", ckpt["model_kwargs"].get(key, default)),
+            (key, ckpt[key]),
+        ):
+            if isinstance(value, bool) or not isinstance(value, int) or not 1 <= value <= top:
+                raise CheckpointError(
+                    path, f"{where} must be an integer in [1, {top}], got {shown(value)}"
+                )
     return ckpt
 
+
+MAX_CLASSES = 64
+"""The most output channels a checkpoint may declare (the grasp types are 6)."""
 
 _GLOBAL = re.compile(r"GLOBAL\s+([\w.]+)")
 

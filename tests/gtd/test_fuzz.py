@@ -1,11 +1,12 @@
-"""Property-based fuzzing of the three readers of outside input: labelme JSON, COCO JSON and
-dataset.yaml. Any input gives a result or a named error (`GtdError`), never another exception,
+"""Property-based fuzzing of the readers of outside input: labelme JSON, COCO JSON, dataset.yaml,
+`.npy`/`.npz` predictions and checkpoint metadata. Any input gives a result or a named error (`GtdError`), never another exception,
 and stays within a memory bound (the pixel limit is lowered for these tests, and the peak of
 traced allocations of every example is checked)."""
 
 from __future__ import annotations
 
 import base64
+import io
 import json
 import resource
 import shutil
@@ -376,3 +377,193 @@ def test_dataset_yaml_files_of_any_bytes(tmp_path, data):
     (tmp_path / "dataset.yaml").write_bytes(data)
     result = bounded(lambda: read_info(tmp_path))
     assert isinstance(result, DatasetInfo | GtdError)
+
+
+# --- .npy / .npz predictions ------------------------------------------------------------------
+
+PRED_SHAPE = (6, 12, 16)
+npy_dtypes = st.sampled_from(["<f4", "<f8", ">f4", "<f2", "<i8", "|u1", "|b1", "<c8", "|O"])
+claimed_shapes = st.one_of(
+    st.just(PRED_SHAPE),
+    st.lists(mostly(st.integers(0, 20), st.sampled_from([10**5, 2**31, 2**40])), max_size=4).map(
+        tuple
+    ),
+)
+
+
+@st.composite
+def npy_files(draw):
+    """Bytes a predictions folder may hold under ID.npy: real arrays, headers claiming any shape
+    over any payload, .npz archives, and junk."""
+    kind = draw(st.sampled_from(["array", "header", "npz", "bytes"]))
+    if kind == "bytes":
+        return draw(st.binary(max_size=300))
+    buf = io.BytesIO()
+    if kind == "array":
+        shape = draw(st.sampled_from([PRED_SHAPE, (6, 8, 8), (12, 16), (6, 12, 16, 1), ()]))
+        values = draw(st.sampled_from([0.25, 0.0, 1.0, float("nan"), 3.0, -1.0]))
+        dtype = draw(st.sampled_from(["<f4", "<f8", "<i4", "|b1"]))
+        with np.errstate(invalid="ignore"):  # NaN cast to an integer dtype: any value will do
+            array = np.full(shape, values).astype(dtype)
+        np.save(buf, array, allow_pickle=False)
+        data = buf.getvalue()
+        cut = draw(st.one_of(st.none(), st.integers(0, len(data))))
+        return data if cut is None else data[:cut]
+    if kind == "npz":
+        np.savez(buf, probs=np.zeros(PRED_SHAPE, np.float32))
+        return buf.getvalue()
+    header = {
+        "descr": draw(npy_dtypes),
+        "fortran_order": draw(st.booleans()),
+        "shape": draw(claimed_shapes),
+    }
+    np.lib.format.write_array_header_1_0(buf, header)
+    return buf.getvalue() + draw(st.binary(max_size=200))
+
+
+@SETTINGS
+@given(npy_files())
+def test_npy_predictions_give_probabilities_or_a_named_error(tmp_path, data):
+    """A header claiming (6, 100000, 100000) float64 in 200 bytes must not allocate 447 GiB."""
+    from eval.inference import read_prediction
+    from gtd.io import read_npy
+
+    path = tmp_path / "te0.npy"
+    path.write_bytes(data)
+    result = bounded(lambda: read_prediction(path, shape=PRED_SHAPE[1:]))
+    if not isinstance(result, GtdError):
+        assert result.shape == PRED_SHAPE and result.dtype == np.float32
+        assert np.isfinite(result).all() and result.min() >= 0 and result.max() <= 1
+    result = bounded(lambda: read_npy(path))
+    if not isinstance(result, GtdError):
+        assert result.nbytes <= 64 * LIMIT * 16
+
+
+# --- checkpoint metadata --------------------------------------------------------------------
+
+CHILD_DATA_MB = 1536  # address space a checkpoint load may add (the tiny model needs ~50 MB)
+
+
+def _in_child_with_memory_limit(fn):
+    """Run fn() in a forked child whose data segment may grow by CHILD_DATA_MB at most
+    (`RLIMIT_DATA`: an allocation sized by a file's header fails there instead of swapping);
+    returns ("ok", repr), ("named", message) or ("other", repr) of what fn gave."""
+    import multiprocessing
+    import os
+
+    def child(conn):
+        with open(f"/proc/{os.getpid()}/status") as f:
+            data_kb = next(int(line.split()[1]) for line in f if line.startswith("VmData:"))
+        limit = (data_kb << 10) + (CHILD_DATA_MB << 20)
+        resource.setrlimit(resource.RLIMIT_DATA, (limit, limit))
+        try:
+            conn.send(("ok", repr(fn())[:200]))
+        except GtdError as e:
+            conn.send(("named", str(e)))
+        except BaseException as e:
+            conn.send(("other", f"{type(e).__name__}: {e}"[:500]))
+        finally:
+            conn.close()
+
+    ctx = multiprocessing.get_context("fork")
+    parent, child_end = ctx.Pipe(duplex=False)
+    proc = ctx.Process(target=child, args=(child_end,))
+    proc.start()
+    child_end.close()
+    got = parent.recv() if parent.poll(120) else ("other", "no answer in 120 s")
+    proc.join(30)
+    return got
+
+
+@pytest.fixture(scope="module")
+def tiny_checkpoint_dict(tmp_path_factory):
+    import torch
+
+    from models import read_checkpoint
+    from tests.tiny_data import make_checkpoint
+
+    path = tmp_path_factory.mktemp("ckpt") / "tiny.pt"
+    make_checkpoint(path, input_size=(24, 32))
+    ckpt = read_checkpoint(path)
+    assert isinstance(ckpt["state_dict"], dict) and torch.is_tensor(
+        next(iter(ckpt["state_dict"].values()))
+    )
+    return ckpt
+
+
+metadata = st.fixed_dictionaries(
+    {},
+    optional={
+        "input_size": mostly(
+            st.lists(sizes, min_size=2, max_size=2),
+            json_values,
+            st.just([65536, 65536]),
+            st.just([2**40, 1]),
+        ),
+        "config": st.one_of(
+            json_values,
+            st.fixed_dictionaries(
+                {"data": st.fixed_dictionaries({"size": st.lists(sizes, max_size=3)})}
+            ),
+        ),
+        "normalization": st.one_of(
+            json_values,
+            st.fixed_dictionaries(
+                {
+                    "mean": st.lists(coordinates, max_size=5),
+                    "std": st.lists(coordinates, max_size=5),
+                }
+            ),
+        ),
+        "thresholds": st.one_of(json_values, st.lists(coordinates, max_size=7)),
+        "class_names": st.one_of(json_values, st.just(list(GRASP_TYPES)[::-1])),
+        "model_kwargs": st.one_of(
+            json_values,
+            st.fixed_dictionaries(
+                {},
+                optional={
+                    "in_channels": sizes,
+                    "num_classes": sizes,
+                    "output_stride": sizes,
+                    "weights": st.text(max_size=10),
+                },
+            ),
+        ),
+        "in_channels": sizes,
+        "num_classes": sizes,
+        "model_name": st.one_of(st.just("deeplab_resnet101"), st.text(max_size=10), json_values),
+        "format_version": st.one_of(st.integers(-2, 5), json_values),
+    },
+)
+
+
+@pytest.mark.slow  # a forked child per example: about a minute
+@settings(
+    max_examples=40,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
+)
+@given(metadata)
+def test_checkpoint_metadata_gives_a_predictor_or_a_named_error(
+    tiny_checkpoint_dict, tmp_path, changes
+):
+    """Any checkpoint metadata loads into a `Predictor` that runs, or is a named error, within
+    a memory bound: a declared input size of 65536x65536 must be refused, not allocated."""
+    import torch
+
+    from models import load_predictor
+
+    path = tmp_path / "fuzzed.pt"
+    torch.save({**tiny_checkpoint_dict, **changes}, path)
+
+    def load_and_run():
+        gtd_io.set_max_pixels(LIMIT)
+        predictor = load_predictor(path)
+        probs = predictor.probs(np.zeros((24, 32, 3), np.uint8))
+        assert probs.shape == (6, 24, 32)
+        return predictor
+
+    outcome, detail = _in_child_with_memory_limit(load_and_run)
+    assert outcome in ("ok", "named"), detail
+    if outcome == "named":
+        assert "fuzzed.pt" in detail or detail.strip(), detail
