@@ -545,6 +545,10 @@ def read_npy(
     declared, dtype, fortran, offset = read_npy_header(path)
     if shape is not None and declared != tuple(shape):
         raise DatasetError(path, f"{what} has shape {declared}, expected {tuple(shape)}")
+    if any(d > max_pixels() for d in declared):  # also for arrays with a zero-length axis
+        raise LimitError(
+            path, f"{what} of shape {declared} has an axis above the limit of {max_pixels()}"
+        )
     if len(declared) >= 2:
         check_pixels(declared[-2], declared[-1], source=path, what=what)
     count = math.prod(declared)
