@@ -13,11 +13,11 @@ again (those points cannot be reached by a hand), which does not count as an att
 candidate is sampled on the freshly reset scene (the object at rest where the trial put it, the hand
 parked out of the way), never on the state a previous attempt left.
 
-It shares `sim_check.grasp.planner.search`, `execute` and the kinematic pre-filter (`TableFilter`: a pose
+It shares `sim_check.grasp.search.search`, `execute` and the kinematic pre-filter (`TableFilter`: a pose
 whose palm would touch the table is skipped without an attempt) with ours: the same scene, attempt,
-budget and counting rule. What it does not get is ours' palm `shift` (the Shadow pre-shapes' 5 cm
-towards the fingers): that is part of our method, the baseline's palm contact point faces the
-surface point as Veres et al. place it.
+budget and counting rule. It also gets the same hand calibration: the palm spot its power pre-shape
+closes on (`PreShape.shift` and `side`, the Shadow hand's upper palm 5 cm towards the fingers from
+the palm contact point) faces the sampled surface point, as ours faces p' with it.
 """
 
 from __future__ import annotations
@@ -29,17 +29,10 @@ from collections.abc import Iterator
 import mujoco
 import numpy as np
 
-from sim_check.grasp.planner import (
-    AttemptConfig,
-    Grasp,
-    PlanResult,
-    TableFilter,
-    grasp_at,
-    palm_frame,
-    perturb,
-    search,
-)
+from sim_check.grasp.attempt import AttemptConfig
+from sim_check.grasp.geometry import Grasp, grasp_at, palm_frame, perturb
 from sim_check.grasp.scene import TrialScene
+from sim_check.grasp.search import PAPER_BUDGET, Budget, PlanResult, TableFilter, search
 
 OFFSET = 0.07
 JITTER = 0.03
@@ -64,7 +57,7 @@ def sample_surface(
     """
     m, d = scene.model, scene.data
     centre = d.xipos[scene.object_body].copy()
-    obj = set(scene.object_geoms.tolist())
+    obj = set(np.flatnonzero(m.geom_bodyid == scene.object_body).tolist())  # mesh pieces too
     geomid = np.zeros(1, dtype=np.int32)
     normal = np.zeros(3)
     for _ in range(tries):
@@ -78,18 +71,20 @@ def sample_surface(
 
 
 def baseline_candidates(scene: TrialScene, rng: np.random.Generator) -> Iterator[Grasp]:
-    """Random-normal grasps, forever: power pre-shape, palm along the normal at 0.07 m +- jitter.
+    """Random-normal grasps, forever: power pre-shape, palm along the normal at 0.07 m +- jitter,
+    the pre-shape's closing spot facing the point (the hand's calibration, as ours).
 
     Args:
         scene: the scene; it is reset before every sample, so each candidate comes from the settled
             start whatever the attempts in between did to the scene.
         rng: random generator.
     """
+    pre = scene.hand.preshape("power")
     while True:
         scene.reset()
         point, normal = sample_surface(scene, rng)
         rot = palm_frame(-normal)
-        base = grasp_at("power", point, rot, OFFSET, guarded=True)
+        base = grasp_at("power", point, rot, OFFSET, pre.shift, pre.side, guarded=True)
         yield perturb(
             base,
             point,
@@ -104,8 +99,7 @@ def plan_baseline(
     scene: TrialScene,
     *,
     rng: np.random.Generator,
-    max_attempts: int = 40,
-    n_feasible: int = 1,
+    budget: Budget = PAPER_BUDGET,
     config: AttemptConfig | None = None,
     clearance: float = 0.005,
 ) -> PlanResult:
@@ -114,8 +108,7 @@ def plan_baseline(
     Args:
         scene: the trial scene (the same one ours plans in).
         rng: random generator of the samples.
-        max_attempts: attempt budget (40, as ours).
-        n_feasible: feasible grasps to collect before stopping (ranked as ours).
+        budget: attempts and held grasps (`Budget`, the same as ours).
         config: attempt settings (the same as ours).
         clearance: palm-table distance (m) of the shared pre-filter (the same as ours).
     """
@@ -124,8 +117,7 @@ def plan_baseline(
         scene,
         baseline_candidates(scene, rng),
         method="baseline",
-        max_attempts=max_attempts,
-        n_feasible=n_feasible,
+        budget=budget,
         config=config,
         started=t0,
         prefilter=TableFilter(scene, clearance=clearance),

@@ -14,15 +14,11 @@ from gtd.objects import OBJECTS
 from gtd.taxonomy import GRASP_TYPES
 
 # torchvision (and triton with it) must load before any Mesa EGL context exists
-from sim_check.experiment import (
-    EXTRA_FIELDS,
-    FIELDS,
-    TrialSpec,
-    main,
-    placement,
-    read_results,
-    run_trial,
-)
+from sim_check.experiment import main
+from sim_check.grasp.search import Budget
+from sim_check.results import EXTRA_FIELDS, FIELDS, read_results
+from sim_check.spec import TrialSpec, placement
+from sim_check.trial import trial_rows
 from sim_check.vision_check import VISION_FIELDS, compare_frame, vision_summary
 from tests.tiny_data import make_checkpoint
 
@@ -97,6 +93,31 @@ def test_a_model_choosing_either_of_the_oracles_tied_types_agrees() -> None:
     row = {**result, "oracle_tied_types": "|".join(result["oracle_tied_types"])}
     s = vision_summary([row])
     assert s["agreement"] == 1.0 and s["agreement_strict"] == 0.0
+    # p on the apple's body, which affords precision: accepted, on the object
+    assert result["accepted"] == 1 and result["on_object"] == 1
+    assert s["accepted_rate"] == 1.0 and s["on_object_rate"] == 1.0
+
+
+def test_a_point_is_accepted_only_for_the_types_of_the_part_under_it() -> None:
+    from sim_check.grasp.hands import get_hand
+    from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
+    from sim_check.vision_check import point_checks
+
+    scene = TrialScene(
+        get_hand("gripper"), OBJECTS["mug"], camera=trial_camera(width=320, height=240)
+    )
+    frame = start_frame(scene)
+    for part, gid in zip(scene.obj.parts, scene.object_geoms, strict=True):
+        ys, xs = np.nonzero(frame["geom"] == gid)
+        if len(xs) == 0:
+            continue
+        p = (int(xs[len(xs) // 2]), int(ys[len(ys) // 2]))
+        for t in GRASP_TYPES:
+            checks = point_checks(frame["geom"], scene, p, t)
+            assert checks == {"accepted": int(t in part.grasp_types), "on_object": 1}
+    table = np.nonzero(~np.isin(frame["geom"], scene.object_geoms))
+    off = (int(table[1][0]), int(table[0][0]))
+    assert point_checks(frame["geom"], scene, off, "power") == {"accepted": 0, "on_object": 0}
 
 
 def test_summary_counts() -> None:
@@ -149,6 +170,7 @@ def test_vision_only_cli(
     assert (
         "s* agreement" in printed and "median point error" in printed and "ROI hit rate" in printed
     )
+    assert "s* accepted" in printed and "p on the object" in printed
     with (out / "vision.csv").open() as f:
         reader = csv.DictReader(f)
         rows = list(reader)
@@ -159,6 +181,8 @@ def test_vision_only_cli(
     for r in rows:
         assert r["grasp_type"] in GRASP_TYPES and r["oracle_grasp_type"] in GRASP_TYPES
         assert r["roi_on_object"] in ("0", "1")
+        assert r["accepted"] in ("0", "1") and r["on_object"] in ("0", "1")
+        assert r["object_set"] == "ycb6"  # both are YCB objects, run as a list of names
         assert r["point_error_mm"] == "" or float(r["point_error_mm"]) >= 0
     doc = json.loads((out / "vision.json").read_text())
     assert doc["summary"]["frames"] == 4 and doc["model"]["input_size"] == [60, 80]
@@ -168,11 +192,13 @@ def test_vision_only_cli(
 
 
 def test_results_record_the_oracles_grasp_type(tiny_checkpoint: Path, tmp_path: Path) -> None:
-    spec = TrialSpec("gripper", "apple", 0, 0, False, str(tiny_checkpoint), 1, None, 160, 120)
-    rows = run_trial(spec)
+    spec = TrialSpec(
+        "gripper", "apple", 0, 0, False, str(tiny_checkpoint), Budget(1), None, 160, 120
+    )
+    rows = trial_rows(spec)
     assert set(rows[0]) == set(FIELDS) | set(EXTRA_FIELDS)
     assert rows[0]["oracle_grasp_type"] in GRASP_TYPES and rows[1]["oracle_grasp_type"] == ""
-    oracle = run_trial(TrialSpec("gripper", "apple", 0, 0, True, None, 1, None, 160, 120))
+    oracle = trial_rows(TrialSpec("gripper", "apple", 0, 0, True, None, Budget(1), None, 160, 120))
     assert oracle[0]["oracle_grasp_type"] == oracle[0]["grasp_type"]
     assert rows[0]["oracle_grasp_type"] == oracle[0]["grasp_type"]  # the same frame and ROI
     # a results.csv written before the column existed still resumes

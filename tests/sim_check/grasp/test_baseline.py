@@ -1,16 +1,19 @@
 """Baseline: surface samples on the object, every candidate from the freshly reset scene, the shared
 pre-filter and counting rule."""
 
+import dataclasses
+import itertools
 import math
 
 import numpy as np
 import pytest
 
 from gtd.objects import OBJECTS
+from sim_check.grasp.attempt import AttemptConfig, execute, table_clearance
 from sim_check.grasp.baseline import OFFSET, baseline_candidates, plan_baseline, sample_surface
 from sim_check.grasp.hands import get_hand
-from sim_check.grasp.planner import AttemptConfig, execute, table_clearance
 from sim_check.grasp.scene import TrialScene
+from sim_check.grasp.search import Budget
 
 
 def _on_soup_can(point, centre_xy=(0.0, 0.0)):
@@ -79,7 +82,25 @@ def test_the_baseline_skips_palm_into_table_poses_without_counting_them():
     """On the flat tuna can many random normals put the palm into the table: those are checked
     and skipped, not attempted, and the budget counts attempts only."""
     scene = TrialScene(get_hand("gripper"), OBJECTS["tuna_fish_can"])
-    res = plan_baseline(scene, rng=np.random.default_rng(0), max_attempts=3, n_feasible=1)
+    res = plan_baseline(scene, rng=np.random.default_rng(0), budget=Budget(3))
     assert 1 <= len(res.tried) <= 3
     assert res.rejected > 0 and res.checks == len(res.tried) + res.rejected
     assert all(table_clearance(scene, r.grasp) >= 0.005 for r in res.tried)
+
+
+def test_the_baseline_faces_the_point_with_the_spot_its_power_preshape_closes_on():
+    """The hand's calibration, as ours: the closing spot `shift` along the palm's x (and `side`
+    along its y) from the palm contact point faces the sampled surface point, where the palm
+    contact point of a hand without a shift goes."""
+    gripper = get_hand("gripper")
+    power = dataclasses.replace(gripper.preshape("power"), shift=0.05, side=-0.01)
+    hand = dataclasses.replace(gripper, preshapes={**gripper.preshapes, "power": power})
+    can = OBJECTS["tomato_soup_can"]
+    shifted = baseline_candidates(TrialScene(hand, can), np.random.default_rng(1))
+    plain = baseline_candidates(TrialScene(gripper, can), np.random.default_rng(1))
+    for g, ref in itertools.islice(zip(shifted, plain, strict=True), 6):
+        spot = g.target + 0.05 * g.rotation[:, 0] - 0.01 * g.rotation[:, 1]
+        assert _on_soup_can(ref.target)  # the sampled point
+        np.testing.assert_allclose(spot, ref.target, atol=1e-12)
+        np.testing.assert_allclose(g.rotation, ref.rotation, atol=1e-12)
+        assert np.linalg.norm(g.target - ref.target) == pytest.approx(math.hypot(0.05, 0.01))
