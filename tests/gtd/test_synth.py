@@ -96,6 +96,7 @@ def test_resume_renders_only_missing_samples_byte_identically(made, tmp_path):
     assert validate_dataset(copy) == []
 
 
+@pytest.mark.slow
 def test_worker_processes_give_the_same_bytes(made, tmp_path):
     root, _ = made
     other = tmp_path / "ds"

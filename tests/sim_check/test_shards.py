@@ -100,6 +100,7 @@ def test_shards_of_different_settings_are_refused_at_the_run_and_at_the_merge(tm
     assert main(["--merge", str(out)]) == 0
 
 
+@pytest.mark.slow
 def test_an_engine_runs_the_shards_and_merges_them_to_the_bytes_of_one_process(
     tmp_path, monkeypatch, capsys
 ):
