@@ -175,6 +175,13 @@ def read_checkpoint(path: str | os.PathLike[str], *, map_location: Any = "cpu") 
         )
     if not isinstance(ckpt["state_dict"], dict) or not isinstance(ckpt["model_kwargs"], dict):
         raise CheckpointError(f"{path}: state_dict and model_kwargs must be dicts")
+    names = ckpt["class_names"]
+    if (
+        not isinstance(names, list | tuple)
+        or len(names) > MAX_CLASSES
+        or not all(isinstance(n, str) for n in names)
+    ):
+        raise CheckpointError(path, f"class_names must be a list of names, got {shown(names)}")
     # sizes the model is built with: checked before anything of that size is allocated
     for key, default, top in (("in_channels", 3, 4), ("num_classes", NUM_CLASSES, MAX_CLASSES)):
         for where, value in (
