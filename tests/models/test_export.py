@@ -57,11 +57,13 @@ def _probs(model, x):
         return torch.sigmoid(model(x)).numpy()
 
 
+@pytest.mark.slow
 def test_files_are_written_and_weights_are_inside_the_onnx_file(exported):
     _, out = exported
     assert sorted(p.name for p in out.iterdir()) == ["model.json", "model.onnx", "model.ts"]
 
 
+@pytest.mark.slow
 def test_onnx_parity_with_dynamic_batch_and_size(exported):
     model, out = exported
     session = ort.InferenceSession(str(out / "model.onnx"), providers=["CPUExecutionProvider"])
@@ -76,6 +78,7 @@ def test_onnx_parity_with_dynamic_batch_and_size(exported):
     assert json.loads(meta["gtd_classes"])[0] == "large_wrap"
 
 
+@pytest.mark.slow
 def test_torchscript_parity(exported):
     model, out = exported
     scripted = torch.jit.load(str(out / "model.ts"))
@@ -85,6 +88,7 @@ def test_torchscript_parity(exported):
             np.testing.assert_allclose(scripted(x).numpy(), _probs(model, x), rtol=0, atol=1e-4)
 
 
+@pytest.mark.slow
 def test_model_card(exported):
     model, out = exported
     card = json.loads((out / "model.json").read_text())
@@ -178,6 +182,7 @@ def exported_rgb(tmp_path_factory):
     return root / "best.pt", out
 
 
+@pytest.mark.slow
 def test_default_export_runs_at_the_training_size(exported_rgb, capsys):
     _, out = exported_rgb
     card = json.loads((out / "model.json").read_text())
@@ -198,6 +203,7 @@ def test_default_export_runs_at_the_training_size(exported_rgb, capsys):
         assert step in snippet
 
 
+@pytest.mark.slow
 def test_card_snippet_as_written_matches_the_checkpoint(exported_rgb, tmp_path):
     """The card's snippet, run in a process where only onnxruntime, numpy and OpenCV import, on
     three photos of odd sizes (letterboxed: padded on either side), gives
@@ -223,6 +229,7 @@ def test_card_snippet_as_written_matches_the_checkpoint(exported_rgb, tmp_path):
         np.testing.assert_allclose(load_predictor(out).probs(image), expected, rtol=0, atol=1e-4)
 
 
+@pytest.mark.slow
 def test_rgbd_snippet_runs_with_depth(exported, tmp_path):
     import cv2
 
@@ -241,6 +248,7 @@ def test_rgbd_snippet_runs_with_depth(exported, tmp_path):
     np.testing.assert_allclose(probs, expected, rtol=0, atol=1e-4)
 
 
+@pytest.mark.slow
 def test_other_sizes_say_what_they_change(exported_rgb, tmp_path, capsys):
     ckpt, _ = exported_rgb
     card = ex.export_checkpoint(ckpt, tmp_path / "o", formats=["torchscript"], size=(64, 64))
@@ -269,6 +277,7 @@ def test_bad_tolerance_and_opset_are_usage_errors(tmp_path, capsys, flag, value)
         ex.export_checkpoint(tmp_path / "best.pt", tmp_path / "o", **{flag[2:]: float(value)})
 
 
+@pytest.mark.slow
 def test_segnet_exports_with_max_unpooling_and_a_fixed_size(tmp_path):
     """SegNet's unpooling with the encoder's indices survives ONNX and TorchScript export.
 
@@ -298,6 +307,7 @@ def test_segnet_exports_with_max_unpooling_and_a_fixed_size(tmp_path):
         session.run(["probs"], {"input": torch.randn(1, 3, 64, 96).numpy()})
 
 
+@pytest.mark.slow
 def test_export_is_refused_when_outputs_differ(tmp_path, monkeypatch, capsys):
     _checkpoint(tmp_path / "best.pt")
     out = tmp_path / "out"
