@@ -40,7 +40,7 @@ def _save(path: Path, *, in_channels: int = 3, input_size=(48, 64), **kw) -> nn.
         path,
         name=NAME,
         in_channels=in_channels,
-        seed=None,
+        seed=0,
         model_kwargs={"in_channels": in_channels},
         spread_logits=True,
         thresholds=THRESHOLDS,
