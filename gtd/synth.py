@@ -28,7 +28,14 @@ from typing import Any
 import cv2
 import numpy as np
 
-from gtd.command import add_shard_option, command, non_negative_int, positive_int
+from gtd.command import (
+    add_max_pixels_option,
+    add_shard_option,
+    apply_limits,
+    command,
+    non_negative_int,
+    positive_int,
+)
 from gtd.config import from_dict
 from gtd.dataset import (
     DEPTH_SCALE,
@@ -370,7 +377,7 @@ def check_options(
     try:
         check_pixels(config.height, config.width, source="--size", what="image")
     except LimitError as e:
-        raise ConfigError(e.reason) from None
+        raise ConfigError(f"--size {size}: {e.reason}") from None
     try:
         random_split([], test_fraction=test_fraction, val_fraction=val_fraction)
     except ValueError as e:
@@ -549,6 +556,7 @@ def build_parser() -> argparse.ArgumentParser:
         what="sample indices",
         note="no splits are written: run `gtd-data split ROOT` once all shards are done",
     )
+    add_max_pixels_option(p)
     p.add_argument("--preview", action="store_true", help="write ROOT/preview.png, a contact sheet")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     add_executor_arguments(p)
@@ -583,6 +591,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of `gtd-synth`; returns the exit status."""
     argv = list(sys.argv[1:] if argv is None else argv)
     args = build_parser().parse_args(argv)
+    apply_limits(args)
     if args.executor or args.shards:
         run_sharded(args, argv)
     config = SceneConfig(

@@ -20,6 +20,7 @@ from gtd.masks import pack_masks
 from tests.tiny_data import MASK_TEST_IDS as TEST_IDS
 from tests.tiny_data import MASK_TRAIN_IDS as TRAIN_IDS
 from tests.tiny_data import MASK_VAL_IDS as VAL_IDS
+from tests.tiny_data import make_checkpoint
 
 
 def _noisy_probs(masks: np.ndarray, rng: np.random.Generator) -> np.ndarray:
@@ -120,6 +121,7 @@ def test_two_prediction_folders_png_and_npy_are_compared(tiny_dataset, tmp_path)
     )
 
 
+@pytest.mark.slow
 def test_auto_thresholds_maximise_iou_on_the_validation_split(tiny_dataset, tmp_path):
     preds = tmp_path / "preds"
     _write_npy(preds, tiny_dataset, TRAIN_IDS + VAL_IDS + TEST_IDS)
@@ -371,15 +373,10 @@ def test_usage_errors(tiny_dataset, tmp_path, capsys):
 
 
 def _checkpoint(path: Path, name: str, *, seed: int, size=(6, 8)) -> Path:
-    from models import build_model, save_checkpoint
-
-    torch.manual_seed(seed)
-    model = build_model(name)
-    save_checkpoint(
+    make_checkpoint(
         path,
-        model=model,
-        model_name=name,
-        model_kwargs={},
+        name=name,
+        seed=seed,
         config={"data": {"size": list(size)}},
         normalization={"mean": [0.5, 0.5, 0.5], "std": [0.25, 0.25, 0.25]},
         thresholds=[0.5, 0.45, 0.5, 0.55, 0.5, 0.5],
@@ -401,6 +398,7 @@ def _reference(ckpt_path: Path, root: Path, ids: list[str], *, size, thresholds)
     return meter.compute()
 
 
+@pytest.mark.slow
 def test_two_checkpoints_compared_with_their_stored_settings(tiny_dataset, tmp_path):
     a = _checkpoint(tmp_path / "a.pt", "lraspp_mobilenet_v3", seed=0)
     b = _checkpoint(tmp_path / "b.pt", "lraspp_mobilenet_v3", seed=1, size=(8, 8))
@@ -433,6 +431,7 @@ def test_two_checkpoints_compared_with_their_stored_settings(tiny_dataset, tmp_p
     assert table.count("| lraspp_mobilenet_v3 (") == 2
 
 
+@pytest.mark.slow
 def test_auto_thresholds_written_into_the_checkpoint(tiny_dataset, tmp_path):
     from models import read_checkpoint
 
@@ -475,6 +474,7 @@ def test_auto_thresholds_written_into_the_checkpoint(tiny_dataset, tmp_path):
     assert doc2["mean_iou"] == pytest.approx(doc["mean_iou"], nan_ok=True)
 
 
+@pytest.mark.slow
 def test_checkpoints_and_predictions_side_by_side_and_bad_checkpoint(
     tiny_dataset, tmp_path, capsys
 ):
