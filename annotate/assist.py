@@ -13,6 +13,7 @@ from collections.abc import Sequence
 import cv2
 import numpy as np
 
+from gtd import roi
 from gtd.masks import masks_to_polygons, rasterize_shape
 from gtd.taxonomy import NUM_CLASSES
 
@@ -318,7 +319,7 @@ def probs_polygon(
 
     Args:
         prob: (H, W) float32 probability of one grasp type.
-        threshold: a pixel belongs to the type where prob >= threshold.
+        threshold: a pixel belongs to the type where prob > threshold (`gtd.roi.positive`).
 
     Raises:
         AssistError: no pixel of the type in the box (and no click to start from).
@@ -327,7 +328,7 @@ def probs_polygon(
     bx, by, bw, bh = box
     inside = np.zeros((height, width), bool)
     inside[by : by + bh, bx : bx + bw] = True
-    region = (prob >= threshold) & inside
+    region = roi.positive(prob, threshold) & inside
     if (positive or negative) and image is not None:
         return grabcut_polygon(
             image, box, positive=positive, negative=negative, prior=region, max_points=max_points

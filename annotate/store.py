@@ -48,6 +48,7 @@ from gtd.io import (
     read_raw,
 )
 from gtd.masks import masks_to_polygons, pack_masks
+from gtd.roi import positive
 from gtd.taxonomy import GRASP_TYPES, IGNORE_BIT, TAXONOMY
 
 
@@ -124,7 +125,7 @@ class Preannotation:
     Attributes:
         predictor: has `probs(image, depth)` -> (6, H, W) float32 in [0, 1] at the image's size
             (a `models.load_predictor` result).
-        threshold: a pixel belongs to grasp type k where probs[k] >= threshold (one value, or
+        threshold: a pixel belongs to grasp type k where probs[k] > threshold (one value, or
             six, one per grasp type, as checkpoints store them).
         epsilon: Douglas-Peucker tolerance in pixels for simplifying the traced contours.
         min_area: proposals smaller than this many pixels are dropped.
@@ -811,7 +812,7 @@ class AnnotationStore:
             raise NotFound("pre-annotation needs gtd-annotate --checkpoint")
         image = self.read_image(image_id)
         probs = self._probs(image_id, image)
-        masks = probs >= pre.thresholds()[:, None, None]  # (6, H, W) bool
+        masks = positive(probs, pre.thresholds())  # (6, H, W) bool
         polygons = masks_to_polygons(masks, epsilon=pre.epsilon, min_area=pre.min_area)
         shapes = labelme.to_dict(
             labelme.doc_from_polygons(
