@@ -244,3 +244,70 @@ def middle_move(points: np.ndarray | None, point: np.ndarray, axis: np.ndarray) 
         return np.zeros(3)
     t = (points - point) @ axis
     return 0.5 * float(t.min() + t.max()) * axis
+
+
+@dataclass(frozen=True)
+class PartGeometry:
+    """A part as depth and its mask show it (`measure_part`), in the table frame (z up, the
+    table's top at z = 0), metres.
+
+    Attributes:
+        axis: (3,) unit principal axis of the part's points (the axis a wrap lies along).
+        length: extent of the points along `axis` (2nd to 98th percentile).
+        width: extent across `axis` as the camera sees it: along the direction perpendicular to
+            the axis and the line of sight (the silhouette's width; the depth extent shows only
+            the near half of a round part).
+        height: the part's top above the table (its highest points, `region_top`'s band).
+        top: (3,) centre of the part's highest points (`region_top`).
+        depth: the part's vertical extent as seen (top to its lowest visible point).
+    """
+
+    axis: np.ndarray
+    length: float
+    width: float
+    height: float
+    top: np.ndarray
+    depth: float = 0.0
+
+
+def measure_part(
+    depth: np.ndarray, mask: np.ndarray, camera: Camera, *, band: float = 0.01
+) -> PartGeometry | None:
+    """What a pre-shape needs to know of a part, from depth and the part's mask only (the same
+    for a model's mask and the oracle's): its axis, length, width across the axis and height.
+
+    Args:
+        depth: (H, W) float32 metres.
+        mask: (H, W) bool, the part's pixels (Ω's `part`, or its `region`).
+        camera: camera of `depth`.
+        band: as `region_top`.
+
+    Returns:
+        The measures, or None when fewer than 10 pixels of the mask have depth.
+    """
+    pts = region_points(depth, mask, camera)
+    if pts is None:
+        return None
+    centre = pts.mean(axis=0)
+    _, _, vt = np.linalg.svd(pts - centre, full_matrices=False)
+    axis = vt[0]
+    cam_pos, _ = camera.pose()
+    sight = centre - np.asarray(cam_pos, dtype=np.float64)
+    across = np.cross(axis, sight)
+    if np.linalg.norm(across) < 1e-9:  # the axis along the line of sight: the next PCA axis
+        across = vt[1]
+    across = across / np.linalg.norm(across)
+
+    def extent(direction: np.ndarray) -> float:
+        lo, hi = np.percentile(pts @ direction, [2.0, 98.0])
+        return float(hi - lo)
+
+    top = pts[pts[:, 2] >= pts[:, 2].max() - band].mean(axis=0)
+    return PartGeometry(
+        axis=axis,
+        length=extent(axis),
+        width=extent(across),
+        height=float(pts[:, 2].max()),
+        top=top,
+        depth=extent(np.array([0.0, 0.0, 1.0])),
+    )

@@ -25,7 +25,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from types import MappingProxyType
-from typing import Any
+from typing import Any, Literal
 
 import mujoco
 import numpy as np
@@ -89,6 +89,9 @@ class PreShape:
             clips it at the actuator's range), for pre-shapes whose open pose is already
             flexed, where a fraction of the closing range is little; None: the hand's
             `Hand.squeeze` fraction.
+        rule: "top" or "wrap": `offset`, `shift` and `side` are not this pre-shape's own but
+            follow from the measured part and the hand's forward kinematics at `ctrl`
+            (`sim_check.grasp.preshapes.fit_preshape`); None: as given.
     """
 
     fingers: tuple[str, ...]
@@ -101,6 +104,7 @@ class PreShape:
     middle: bool = False
     slide: float = 0.0
     squeeze: float | None = None
+    rule: Literal["top", "wrap"] | None = None
 
 
 @dataclass(frozen=True)
@@ -296,37 +300,25 @@ def _shadow_preshapes() -> dict[str, PreShape]:
     post = _shadow_ctrl(THJ4=-0.25, THJ3=1.222)
     tuck = {f"{k}{j}": v for k in ("RF", "LF") for j, v in _TUCK.items()}
     tuck_mf = {f"MF{j}": v for j, v in _TUCK.items()}
-    # the fingers close around the upper palm, just below the knuckles (body z 0.095): the
-    # pre-shapes aim that spot, 5 cm above the palm contact point, at the surface point. Power
-    # ends the approach on the touch, the palm pressed on (offset -1 cm): 8 mm away, a sphere
-    # turned in the hand under the strict test's push. The large wrap raises the thumb
-    # straight out of the palm beside the wrist (THJ3 at its limit, THJ4 -0.25): the fingers
-    # alone reach less than halfway round a 7.5 cm can and their tips push it towards the
-    # wrist, where the raised thumb stops it; opposed and flat (THJ4 0.5, as for power), the
-    # thumb hit the side of the tall chips can on the approach and knocked it over. The wrap
-    # takes its part at the middle, the palm 1 cm lower, the part's axis 4.5 cm above the
-    # palm contact point, the palm 5 mm off (development seeds 1-3, side-wrap grids,
-    # `bench/preshape_grid.py --side`: the chips can passed with the palm 0-6 cm below its
-    # middle and in 1 of the 18 cells above it, the soup can 0-2 cm below with the axis
-    # 4-5.5 cm up; `docs/results/sim_check/dev_round6/`).
-    # From above (precision, small wrap) the part's top lies 4.5-5 cm up the palm and 4-4.5 cm
-    # towards the thumb, between thumb and fingers, the palm 5.6 cm above it for precision
-    # (the middle of the cells where the tuna can passed the strict test at its true top centre;
-    # the planner aims at the top estimated from depth, a few mm off, and there 5.0 cm passed in
-    # 3 of 10 development trials, 5.6 cm in 10) and 6 cm for the small wrap (the offset of the
-    # local-search neighbour that held first on the lying banana, development seed 1). The
-    # grasps from above squeeze by an angle: from the flexed rim pose 0.15 of the closing range
-    # is 0.07 rad, and that grip let the tuna can and the banana turn under the push (README,
-    # "Grasp planning").
+    # power, pinch and tripod close around the upper palm, just below the knuckles (body z
+    # 0.095): they aim that spot, 5 cm above the palm contact point, at the surface point;
+    # power ends the approach on the touch, the palm pressed on (offset -1 cm). The large wrap
+    # raises the thumb straight out of the palm beside the wrist (THJ3 at its limit, THJ4
+    # -0.25): the fingers push the part towards the wrist, where the raised thumb stops it; it
+    # takes its part at the middle. Where the palm goes for the large wrap and the grasps from
+    # above (precision, small wrap) follows from the measured part and the hand's own
+    # kinematics (`rule`, `sim_check.grasp.preshapes`), not from numbers fitted to objects.
+    # The grasps from above squeeze by an angle: from the flexed rim pose a fraction of the
+    # closing range is little.
     up = _SHADOW_CLOSING_SHIFT
     pre = {
         "large_wrap": PreShape(
-            (), post, 0.005, 0.045, -0.01, middle=True, slide=_SHADOW_PALM_WIDTH / 2
+            (), post, 0.0, middle=True, slide=_SHADOW_PALM_WIDTH / 2, rule="wrap"
         ),
-        "small_wrap": PreShape((), _RIM, 0.06, 0.045, -0.045, top_down=True, squeeze=1.2),
+        "small_wrap": PreShape((), _RIM, 0.0, top_down=True, squeeze=1.2, rule="top"),
         "power": PreShape((), wrap, -0.01, up),
         "pinch": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up),
-        "precision": PreShape((), _RIM, 0.056, 0.0475, -0.0425, top_down=True, squeeze=1.2),
+        "precision": PreShape((), _RIM, 0.0, top_down=True, squeeze=1.2, rule="top"),
         "tripod": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, **tuck), 0.03, up),
     }
     return _with_fingers(pre, _SHADOW_MAP, _SHADOW_FINGERS)

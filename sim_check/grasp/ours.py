@@ -31,6 +31,7 @@ from sim_check.grasp.attempt import AttemptConfig, table_clearance
 from sim_check.grasp.geometry import (
     Grasp,
     grasp_at,
+    measure_part,
     middle_move,
     palm_frame,
     palm_offsets,
@@ -38,10 +39,12 @@ from sim_check.grasp.geometry import (
     region_axis,
     region_points,
     region_top,
+    rotation_about,
     surface_normal,
     tilted_towards_table,
 )
 from sim_check.grasp.hands import PreShape
+from sim_check.grasp.preshapes import fit_preshape
 from sim_check.grasp.scene import Frame, TrialScene
 from sim_check.grasp.search import (
     PAPER_BUDGET,
@@ -85,6 +88,7 @@ def pregrasp(
     *,
     region: np.ndarray | None = None,
     part: np.ndarray | None = None,
+    turn: float = 0.0,
 ) -> tuple[Grasp, np.ndarray]:
     """The pre-grasp of Ω: palm at p' + d n facing the surface.
 
@@ -102,6 +106,8 @@ def pregrasp(
         region: (H, W) bool, pixels of the s* region (sets the palm's axes); optional.
         part: (H, W) bool, the whole part the region lies on (the ROI may cut the region to a
             strip of it); default `region`.
+        turn: radians the palm turns about the approach once it faces the part
+            (`sim_check.grasp.preshapes.Fit.turn`).
 
     Returns:
         (grasp, the surface point it faces (3,): p', or the part's top).
@@ -114,7 +120,7 @@ def pregrasp(
     axis = region_axis(depth, region, camera) if region is not None else None
     if axis is not None and preshape.along_x:
         axis = np.cross(normal, axis)  # the palm's y across the part: its x along it
-    rot = palm_frame(-normal, axis)
+    rot = palm_frame(-normal, axis) @ rotation_about(2, turn)
     if preshape.middle and axis is not None and part is not None and top is None:
         point = point + middle_move(region_points(depth, part, camera), point, rot[:, 1])
     return grasp_at(grasp_type, point, rot, preshape.offset, preshape.shift, preshape.side), point
@@ -186,8 +192,9 @@ def prior_pregrasp(
     clearance: float = 0.005,
     gap: Callable[[Grasp], float] | None = None,
 ) -> tuple[Grasp, np.ndarray]:
-    """The pre-grasp our local search starts from: `pregrasp` with the hand's pre-shape for s*,
-    cleared of the table (`clear_pregrasp`: the pre-grasp slides up by at most the pre-shape's
+    """The pre-grasp our local search starts from: `pregrasp` with the hand's pre-shape for s*
+    fitted to the part as depth and Ω's part mask show it (`measure_part`, `fit_preshape`: the
+    same for a model's Ω and the oracle's), cleared of the table (`clear_pregrasp`: the pre-grasp slides up by at most the pre-shape's
     `slide`, then the approach tilts towards the top of Ω's region).
 
     Args:
@@ -200,16 +207,20 @@ def prior_pregrasp(
     Returns:
         (pre-grasp, the surface point the search pivots about).
     """
-    pre = scene.hand.preshape(omega.grasp_type)
     region = omega.region
+    mask = omega.part if omega.part is not None else region
+    measured = measure_part(depth, mask, scene.camera) if mask is not None else None
+    fit = fit_preshape(scene.hand, omega.grasp_type, measured)
+    pre = fit.preshape
     base, pivot = pregrasp(
         depth,
         omega.point,
-        omega.grasp_type,
+        fit.grasp_type,
         scene.camera,
         pre,
         region=region,
         part=omega.part,
+        turn=fit.turn,
     )
     top = region_top(depth, region, scene.camera) if region is not None else None
     return clear_pregrasp(

@@ -6,6 +6,7 @@ import numpy as np
 
 from sim_check.grasp.geometry import Grasp, grasp_at, palm_frame
 from sim_check.grasp.hands import get_hand
+from sim_check.grasp.preshapes import wrap_offsets
 
 HAS_SHADOW = importlib.util.find_spec("gymnasium_robotics") is not None
 SOUP_R = 0.033
@@ -22,4 +23,7 @@ def side_grasp(hand_name: str, shift=(0.0, 0.0, 0.0)) -> Grasp:
     rot = palm_frame(np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
     surface = np.array([SOUP_R, 0.0, 0.05]) + np.asarray(shift)
     pre = hand.preshape("large_wrap")
-    return grasp_at("large_wrap", surface, rot, SIDE_OFFSET[hand_name], pre.shift, pre.side)
+    shift, side = (
+        wrap_offsets(hand, "large_wrap", SOUP_R) if pre.rule == "wrap" else (pre.shift, pre.side)
+    )
+    return grasp_at("large_wrap", surface, rot, SIDE_OFFSET[hand_name], shift, side)

@@ -12,6 +12,7 @@ from sim_check.grasp.attempt import AttemptConfig, dgb_test, execute, push_test,
 from sim_check.grasp.baseline import OFFSET
 from sim_check.grasp.geometry import grasp_at, palm_frame
 from sim_check.grasp.hands import get_hand
+from sim_check.grasp.preshapes import TOUCH, fit_preshape, wrap_offsets
 from sim_check.grasp.scene import TrialRenderer, TrialScene, trial_camera
 from tests.sim_check.grasp.grasps import HAS_SHADOW, SOUP_R, side_grasp
 
@@ -83,8 +84,8 @@ def test_the_shadow_rim_grasp_squeezes_by_an_angle_and_withstands_the_push():
     """From the flexed rim pose, 0.15 of the closing range is 0.07 rad of squeeze: the can
     turned or moved out of that grip under the strict test's push, and holds with 1.2 rad."""
     hand = get_hand("shadow")
-    pre = hand.preshape("precision")
-    weak = dataclasses.replace(pre, squeeze=None)
+    pre = fit_preshape(hand, "precision", None).preshape
+    weak = dataclasses.replace(hand.preshape("precision"), squeeze=None)
     loose = dataclasses.replace(hand, preshapes={**hand.preshapes, "precision": weak})
     for h, cause in ((hand, "held"), (loose, "strict")):
         scene = TrialScene(h, OBJECTS["tuna_fish_can"])
@@ -101,6 +102,8 @@ def test_the_shadow_large_wrap_holds_the_tall_can_on_its_raised_thumb():
     hand = get_hand("shadow")
     pre = hand.preshape("large_wrap")
     flat = dataclasses.replace(pre, ctrl=hand.preshape("power").ctrl)
+    shift, side = wrap_offsets(hand, "large_wrap", 0.0375)  # the chips can's radius
+    pre = dataclasses.replace(pre, offset=TOUCH, shift=shift, side=side)
     opposed = dataclasses.replace(hand, preshapes={**hand.preshapes, "large_wrap": flat})
     for h, held in ((hand, True), (opposed, False)):
         scene = TrialScene(h, OBJECTS["chips_can"])

@@ -11,6 +11,7 @@ from gtd.objects import OBJECTS
 from sim_check.grasp.attempt import AttemptConfig
 from sim_check.grasp.geometry import grasp_at, palm_frame
 from sim_check.grasp.hands import get_hand
+from sim_check.grasp.preshapes import fit_preshape
 from sim_check.grasp.scene import TrialScene
 from sim_check.grasp.search import Budget, TableFilter, local_search_candidates, search
 from tests.sim_check.grasp.grasps import HAS_SHADOW, SOUP_R, side_grasp
@@ -80,7 +81,7 @@ def test_the_shadow_precision_preshape_lifts_the_tuna_can_by_its_rim_from_above(
     search around the top-down pre-grasp finds a lift within a few attempts (the old fingertip
     pre-shape, fingers straight out, lifted it from none of 350 top-down poses tried)."""
     hand = get_hand("shadow")
-    pre = hand.preshape("precision")
+    pre = fit_preshape(hand, "precision", None).preshape
     assert pre.top_down
     scene = TrialScene(hand, OBJECTS["tuna_fish_can"])
     top = scene.object_pos() + np.array([0.0, 0.0, 0.033])

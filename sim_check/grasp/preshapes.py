@@ -1,0 +1,235 @@
+"""Pre-shapes from measured geometry: where the palm goes for s*, from the part as depth shows it.
+
+A pre-shape's open pose (`PreShape.ctrl`) is the hand's; where the palm goes relative to the part
+follows from two measurements, never from a constant fitted to an object:
+
+- the part (`sim_check.grasp.geometry.measure_part`, from depth and Ω's part mask only, the same
+  for a model's mask and the oracle's): its axis, width across the axis, height and top;
+- the hand in that open pose (`reach`, forward kinematics of the hand's own model): where the
+  thumb's and the closing fingers' distal phalanges are in the palm frame, where the knuckles are
+  and how thick the thumb is.
+
+The rules (`PreShape.rule`; pre-shapes without a rule keep their offsets):
+
+- ``"top"`` (grasps from above): along the pre-shape's closing path (`reach`), the pose at which
+  the thumb's and the closing fingers' distal phalanges are the part's width apart; the middle
+  between them at that pose is where the part's middle goes: its top above that point (`shift`,
+  `side`) by half the part's visible depth (`offset`: the digits close at the part's half
+  height), and the palm turned about the approach so that the line from the thumb to the
+  fingers crosses the part's axis (`Fit.turn`). For the fingertip grasps (precision, tripod) a
+  part narrower than the closest the thumb and fingers come on that path (`Reach.min_gap`) is
+  not held between their tips: the hand's pinch (thumb against the index, opposed) takes it
+  instead, along the surface normal (a wrap from above curls the fingers under the part and
+  keeps its pose). An upright part (its axis within 45
+  degrees of vertical) is not taken from above: its top is too small for the grip and the fingers
+  close past it. It is wrapped from the side as ``"wrap"`` does, with the hand's large wrap.
+- ``"wrap"`` (a wrap from the side): the part, of radius r = width / 2, lies against the palm
+  tangent to the knuckle line, so that the proximal phalanges close on its far side
+  (shift = knuckle x - r), but no nearer to the thumb than its radius plus the thumb's thickness
+  (shift >= thumb x + r + thumb radius: the raised thumb must not stand in the part). `side`: the
+  mean y of the closing digits (the thumb's and the fingers' phalanges). The palm stops `TOUCH`
+  before the surface.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from sim_check.grasp.geometry import PartGeometry
+from sim_check.grasp.hands import Hand, PreShape, fingers_for
+
+TOUCH = 0.005
+"""Palm stand-off (m) of a side wrap at its pre-grasp: the approach ends 5 mm before the touch
+(every hand's wraps, every object)."""
+UPRIGHT = math.radians(45)
+"""A part whose axis is within this angle of vertical stands upright (`"top"` wraps it instead)."""
+
+
+CLOSING_STEPS = 21
+"""Poses of the closing path (`reach`) that forward kinematics measures, open to closed."""
+
+
+@dataclass(frozen=True)
+class Reach:
+    """Where a pre-shape's digits are along its closing path, in the palm frame (x towards the
+    fingers, y, z out of the palm), metres, from the hand model's forward kinematics: the open
+    pose, then the closing fingers' actuators moved evenly to their `Finger.closed` values (the
+    path the attempt's closing follows) in `CLOSING_STEPS` poses.
+
+    Attributes:
+        thumb: (S, 3) centre of the thumb's distal phalanx (its collision geom) at each pose.
+        fingers: (S, 3) mean centre of the other closing fingers' distal phalanges.
+        digits_y: mean y of the thumb's and every closing finger's distal phalanx, open.
+        knuckle_x: x of the first closing finger's base joint (the knuckle line).
+        thumb_radius: radius of the thumb's distal collision geom.
+        tip_radius: mean radius of the closing fingers' distal collision geoms.
+    """
+
+    thumb: np.ndarray
+    fingers: np.ndarray
+    digits_y: float
+    knuckle_x: float
+    thumb_radius: float
+    tip_radius: float
+
+    def at_width(self, width: float) -> int:
+        """The first pose of the path at which thumb and fingers are no more than `width` apart,
+        surface to surface (the open pose where the part is wider than the open hand)."""
+        gaps = (
+            np.linalg.norm(self.fingers - self.thumb, axis=1) - self.thumb_radius - self.tip_radius
+        )
+        below = np.flatnonzero(gaps <= width)
+        return int(below[0]) if below.size else len(gaps) - 1 if width < gaps.min() else 0
+
+    @property
+    def min_gap(self) -> float:
+        """The narrowest the thumb and fingers come together, surface to surface: a part
+        narrower than this is not held between them."""
+        gaps = np.linalg.norm(self.fingers - self.thumb, axis=1)
+        return float(gaps.min()) - self.thumb_radius - self.tip_radius
+
+    def centre(self, pose: int = 0) -> np.ndarray:
+        """(3,) the middle between the thumb and the fingers at pose `pose`."""
+        return 0.5 * (self.thumb[pose] + self.fingers[pose])
+
+
+_REACH: dict[tuple[str, str], Reach] = {}
+
+
+def reach(hand: Hand, grasp_type: str) -> Reach:
+    """The digits of `hand`'s pre-shape for `grasp_type` along its closing path (cached per hand
+    name and type)."""
+    key = (hand.name, grasp_type)
+    if key in _REACH:
+        return _REACH[key]
+    m = hand.load().compile()
+    d = mujoco.MjData(m)
+    pre = hand.preshape(grasp_type)
+    open_ctrl = dict(pre.ctrl)
+    closed = {
+        a: c
+        for f in hand.fingers
+        if f.name in pre.fingers
+        for a, c in zip(f.actuators, f.closed, strict=True)
+    }
+    site = m.site("palm_centre").id
+    thumb_name = hand.finger_map["thumb"]
+    others = [f for f in fingers_for(hand, grasp_type) if f != thumb_name] or [
+        f.name for f in hand.fingers if f.name != thumb_name
+    ]
+
+    def distal_geom(finger: str) -> int:
+        body = m.body(hand.finger(finger).bodies[-1]).id
+        return [
+            g
+            for g in range(m.ngeom)
+            if m.geom_bodyid[g] == body and (m.geom_contype[g] or m.geom_conaffinity[g])
+        ][-1]
+
+    geoms = {f: distal_geom(f) for f in (thumb_name, *others)}
+    thumbs, fingers, ys = [], [], []
+    for s in np.linspace(0.0, 1.0, CLOSING_STEPS):
+        mujoco.mj_resetData(m, d)
+        for name, value in open_ctrl.items():
+            a = m.actuator(name).id
+            if m.actuator_trntype[a] == mujoco.mjtTrn.mjTRN_JOINT:  # the attempt's start pose
+                target = value + s * (closed[name] - value) if name in closed else value
+                j = m.actuator_trnid[a, 0]
+                lo, hi = m.jnt_range[j]
+                d.qpos[m.jnt_qposadr[j]] = np.clip(target, lo, hi) if m.jnt_limited[j] else target
+        mujoco.mj_kinematics(m, d)
+        origin, rot = d.site_xpos[site], d.site_xmat[site].reshape(3, 3)
+        at = {f: rot.T @ (d.geom_xpos[g] - origin) for f, g in geoms.items()}
+        thumbs.append(at[thumb_name])
+        fingers.append(np.mean([at[f] for f in others], axis=0))
+        ys.append(float(np.mean([p[1] for p in at.values()])))
+        if s == 0.0:
+            first = m.body(hand.finger(others[0]).bodies[0]).id
+            knuckle_x = float((rot.T @ (d.xpos[first] - origin))[0])
+    out = Reach(
+        thumb=np.array(thumbs),
+        fingers=np.array(fingers),
+        digits_y=ys[0],
+        knuckle_x=knuckle_x,
+        thumb_radius=float(m.geom_size[geoms[thumb_name]][0]),
+        tip_radius=float(np.mean([m.geom_size[geoms[f]][0] for f in others])),
+    )
+    _REACH[key] = out
+    return out
+
+
+@dataclass(frozen=True)
+class Fit:
+    """A pre-shape fitted to a measured part.
+
+    Attributes:
+        grasp_type: the pre-shape the hand executes (s*, or the large wrap for an upright part
+            that s* would take from above).
+        preshape: its offsets and flags, from the rule.
+        turn: radians about the approach that the palm turns after facing the part (``"top"``:
+            the thumb-to-fingers line across the part's axis).
+    """
+
+    grasp_type: str
+    preshape: PreShape
+    turn: float = 0.0
+
+
+def upright(part: PartGeometry) -> bool:
+    """Whether the part's axis is within `UPRIGHT` of vertical and the part longer than wide."""
+    return part.length > part.width and abs(float(part.axis[2])) > math.cos(UPRIGHT)
+
+
+def wrap_offsets(hand: Hand, grasp_type: str, radius: float) -> tuple[float, float]:
+    """(shift, side) of the ``"wrap"`` rule for a part of `radius` (see the module)."""
+    r = reach(hand, grasp_type)
+    shift = max(r.knuckle_x - radius, r.thumb[0, 0] + radius + r.thumb_radius)
+    return shift, r.digits_y
+
+
+def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
+    """The pre-shape of s* for the measured part (the module's rules; none: as the hand has it).
+
+    Args:
+        hand: the hand.
+        grasp_type: s*.
+        part: the part as measured (`measure_part`), or None when depth shows too little of it
+            (a ``"wrap"`` then takes r as a quarter of the thumb-to-fingers distance).
+    """
+    pre = hand.preshape(grasp_type)
+    if pre.rule == "top" and part is not None and upright(part) and grasp_type != "large_wrap":
+        side = hand.preshape("large_wrap")
+        if side.rule == "wrap":
+            return fit_preshape(hand, "large_wrap", part)
+    if pre.rule == "top" and part is not None and grasp_type in ("precision", "tripod"):
+        if part.width < reach(hand, grasp_type).min_gap and hand.preshape("pinch").rule is None:
+            return Fit("pinch", hand.preshape("pinch"))
+    if pre.rule == "top":
+        r = reach(hand, grasp_type)
+        pose = r.at_width(part.width) if part is not None else 0
+        c = r.centre(pose)
+        grip = 0.5 * part.depth if part is not None else 0.0
+        line = r.fingers[pose] - r.thumb[pose]
+        turn = -math.atan2(float(line[1]), float(line[0])) if part is not None else 0.0
+        return Fit(
+            grasp_type,
+            dataclasses.replace(
+                pre, offset=float(c[2]) - grip, shift=float(c[0]), side=float(c[1])
+            ),
+            turn,
+        )
+    if pre.rule == "wrap":
+        r = reach(hand, grasp_type)
+        radius = (
+            part.width / 2
+            if part is not None
+            else 0.25 * float(np.linalg.norm(r.fingers[0] - r.thumb[0]))
+        )
+        shift, side = wrap_offsets(hand, grasp_type, radius)
+        return Fit(grasp_type, dataclasses.replace(pre, offset=TOUCH, shift=shift, side=side))
+    return Fit(grasp_type, pre)

@@ -1,0 +1,103 @@
+"""Pre-shapes from measured geometry: the part measured from depth and its mask, the rules that
+place the palm from those measures and the hand's own kinematics."""
+
+import math
+
+import numpy as np
+import pytest
+
+from gtd.objects import OBJECTS
+from sim_check.grasp.geometry import PartGeometry, measure_part
+from sim_check.grasp.hands import get_hand
+from sim_check.grasp.preshapes import TOUCH, fit_preshape, reach, upright, wrap_offsets
+from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
+from tests.sim_check.grasp.grasps import HAS_SHADOW, SOUP_R
+
+needs_shadow = pytest.mark.skipif(not HAS_SHADOW, reason="needs gymnasium-robotics")
+
+
+def part(
+    axis, width: float, length: float = 0.1, height: float = 0.1, depth: float = 0.03
+) -> PartGeometry:
+    a = np.asarray(axis, dtype=np.float64)
+    top = np.array([0.0, 0.0, height])
+    return PartGeometry(a / np.linalg.norm(a), length, width, height, top, depth)
+
+
+def test_the_soup_can_measured_from_depth_and_its_mask_stands_6_6_cm_wide_10_cm_high():
+    camera = trial_camera(width=320, height=240)
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
+    frame = start_frame(scene)
+    body = frame["geom"] == scene.object_geoms[0]
+    can = measure_part(frame["depth"], body, camera)
+    assert can is not None and upright(can)
+    assert can.width == pytest.approx(2 * SOUP_R, abs=0.008)
+    assert can.height == pytest.approx(0.097, abs=0.006)  # the body below the 2 mm lid
+    assert abs(can.axis[2]) > 0.95
+    assert measure_part(frame["depth"], np.zeros_like(body), camera) is None
+
+
+def test_the_lying_banana_measures_long_across_the_view_and_low():
+    camera = trial_camera(width=320, height=240)
+    scene = TrialScene(get_hand("gripper"), OBJECTS["banana"], yaw=0.6, camera=camera)
+    frame = start_frame(scene)
+    banana = measure_part(frame["depth"], np.isin(frame["geom"], scene.object_geoms), camera)
+    assert banana is not None and not upright(banana)
+    assert banana.length > 2 * banana.width and banana.height < 0.045
+
+
+@needs_shadow
+def test_a_grasp_from_above_centres_the_part_where_the_digits_are_its_width_apart():
+    """The tuna can's 8.5 cm lid: the closing path's pose at which thumb and fingers are 8.5 cm
+    apart; the can's half height at their middle, the closing line across the part's axis."""
+    hand = get_hand("shadow")
+    r = reach(hand, "precision")
+    gaps = np.linalg.norm(r.fingers - r.thumb, axis=1) - r.thumb_radius - r.tip_radius
+    assert np.all(np.diff(gaps) < 0)  # closing brings them together
+    pose = r.at_width(0.085)
+    assert gaps[pose] <= 0.085 < gaps[pose - 1]
+    fit = fit_preshape(hand, "precision", part((1, 0, 0), 0.085, depth=0.033))
+    assert fit.grasp_type == "precision" and fit.preshape.top_down
+    c = r.centre(pose)
+    assert (fit.preshape.shift, fit.preshape.side) == pytest.approx((c[0], c[1]))
+    assert fit.preshape.offset == pytest.approx(c[2] - 0.033 / 2)
+    line = r.fingers[pose] - r.thumb[pose]
+    turned = np.array([[math.cos(fit.turn), -math.sin(fit.turn)], [math.sin(fit.turn), math.cos(fit.turn)]]) @ line[:2]  # fmt: skip
+    assert abs(turned[1]) < 1e-9 and turned[0] > 0  # the closing line along the palm's x: across
+
+
+@needs_shadow
+def test_a_part_narrower_than_the_closed_digits_is_pinched_instead():
+    hand = get_hand("shadow")
+    narrow = reach(hand, "precision").min_gap - 0.005
+    fit = fit_preshape(hand, "precision", part((1, 0, 0), narrow))
+    assert fit.grasp_type == "pinch" and fit.preshape == hand.preshape("pinch")
+
+
+@needs_shadow
+def test_an_upright_part_that_s_star_would_take_from_above_is_wrapped_from_its_side():
+    hand = get_hand("shadow")
+    fit = fit_preshape(hand, "small_wrap", part((0, 0.1, 1), 0.025, length=0.1))
+    assert fit.grasp_type == "large_wrap" and not fit.preshape.top_down
+    lying = fit_preshape(hand, "small_wrap", part((1, 0.1, 0), 0.025, length=0.1))
+    assert lying.grasp_type == "small_wrap" and lying.preshape.top_down
+
+
+@needs_shadow
+def test_a_side_wrap_lies_tangent_to_the_knuckles_but_clear_of_the_raised_thumb():
+    hand = get_hand("shadow")
+    r = reach(hand, "large_wrap")
+    for radius in (0.01, 0.02, 0.033, 0.0375, 0.05):
+        fit = fit_preshape(hand, "large_wrap", part((0, 0, 1), 2 * radius))
+        shift, side = wrap_offsets(hand, "large_wrap", radius)
+        assert (fit.preshape.shift, fit.preshape.side) == (shift, side)
+        assert fit.preshape.offset == TOUCH
+        assert shift + radius >= r.knuckle_x - 1e-9  # reaches the knuckle line
+        assert shift - radius >= r.thumb[0, 0] + r.thumb_radius - 1e-9  # clear of the thumb
+        assert side == pytest.approx(r.digits_y)
+
+
+def test_pre_shapes_without_a_rule_keep_their_own_offsets():
+    hand = get_hand("gripper")
+    for t in ("large_wrap", "precision", "power"):
+        assert fit_preshape(hand, t, part((0, 0, 1), 0.03)).preshape == hand.preshape(t)
