@@ -123,6 +123,7 @@ class Hand:
         source: where the model comes from (a file path).
         load: builds a fresh `mujoco.MjSpec` of the bare hand (root body at the world origin, the
             site `palm_centre` present).
+        palm_width: width (m) of the palm across the fingers (0: not used by its rules).
     """
 
     name: str
@@ -135,6 +136,7 @@ class Hand:
     squeeze: float
     source: str
     load: Callable[[], mujoco.MjSpec]
+    palm_width: float = 0.0
 
     def finger(self, name: str) -> Finger:
         """The finger called `name`."""
@@ -436,6 +438,7 @@ def get_hand(name: str) -> Hand:
             squeeze=0.15,
             source=str(shadow_asset_dir() / "reach.xml"),
             load=_load_shadow,
+            palm_width=_SHADOW_PALM_WIDTH,
         )
     if name == "barrett":
         return Hand(

@@ -16,11 +16,15 @@ The rules (`PreShape.rule`; pre-shapes without a rule keep their offsets):
   between them at that pose is where the part's middle goes: its top above that point (`shift`,
   `side`) by half the part's visible depth (`offset`: the digits close at the part's half
   height), and the palm turned about the approach so that the line from the thumb to the
-  fingers crosses the part's axis (`Fit.turn`). For the fingertip grasps (precision, tripod) a
-  part narrower than the closest the thumb and fingers come on that path (`Reach.min_gap`) is
-  not held between their tips: the hand's pinch (thumb against the index, opposed) takes it
-  instead, along the surface normal (a wrap from above curls the fingers under the part and
-  keeps its pose). An upright part (its axis within 45
+  fingers crosses the part's axis (`Fit.turn`). The fingertip grasps (precision, tripod) hold
+  the part between their tips: across its width where the width is at least the closest the
+  thumb and fingers come on that path (`Reach.min_gap`), else along its length (the closing
+  line along the axis) where that is, else the hand's pinch (thumb against the index, opposed)
+  takes it along the surface normal. A wrap from above curls the fingers under the part: the
+  open pose's middle between thumb and fingers goes over the part's top, level with it, the part
+  along the palm's y as in every wrap (no turn). A pinch of a part lower than half the palm's width (a side approach
+  would put the palm in the table) is taken from above as a precision grasp, when one of its
+  sizes fits between the tips. An upright part (its axis within 45
   degrees of vertical) is not taken from above: its top is too small for the grip and the fingers
   close past it. It is wrapped from the side as ``"wrap"`` does, with the hand's large wrap.
 - ``"wrap"`` (a wrap from the side): the part, of radius r = width / 2, lies against the palm
@@ -206,16 +210,39 @@ def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
         side = hand.preshape("large_wrap")
         if side.rule == "wrap":
             return fit_preshape(hand, "large_wrap", part)
-    if pre.rule == "top" and part is not None and grasp_type in ("precision", "tripod"):
-        if part.width < reach(hand, grasp_type).min_gap and hand.preshape("pinch").rule is None:
-            return Fit("pinch", hand.preshape("pinch"))
+    if (
+        grasp_type == "pinch"
+        and pre.rule is None
+        and part is not None
+        and part.height < hand.palm_width / 2
+        and hand.preshape("precision").rule == "top"
+    ):  # a side approach this low puts the palm in the table: the fingertips from above
+        above = fit_preshape(hand, "precision", part)
+        if above.grasp_type == "precision":
+            return above
     if pre.rule == "top":
         r = reach(hand, grasp_type)
-        pose = r.at_width(part.width) if part is not None else 0
+        pose, turn = 0, 0.0
+        if part is not None:
+            line = r.fingers - r.thumb
+            across = None
+            if grasp_type in ("precision", "tripod"):  # the tips must hold it between them
+                fits = [
+                    (size, quarter)
+                    for size, quarter in ((part.width, 0.0), (part.length, math.pi / 2))
+                    if size >= r.min_gap
+                ]
+                if not fits:
+                    if hand.preshape("pinch").rule is None:
+                        return Fit("pinch", hand.preshape("pinch"))
+                    fits = [(part.width, 0.0)]
+                across = fits[0]
+            if across is not None:
+                size, quarter = across
+                pose = r.at_width(size)
+                turn = quarter - math.atan2(float(line[pose, 1]), float(line[pose, 0]))
         c = r.centre(pose)
-        grip = 0.5 * part.depth if part is not None else 0.0
-        line = r.fingers[pose] - r.thumb[pose]
-        turn = -math.atan2(float(line[1]), float(line[0])) if part is not None else 0.0
+        grip = 0.5 * part.depth if part is not None and pose > 0 else 0.0
         return Fit(
             grasp_type,
             dataclasses.replace(

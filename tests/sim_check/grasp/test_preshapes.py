@@ -67,11 +67,36 @@ def test_a_grasp_from_above_centres_the_part_where_the_digits_are_its_width_apar
 
 
 @needs_shadow
-def test_a_part_narrower_than_the_closed_digits_is_pinched_instead():
+def test_a_part_narrower_than_the_closed_digits_is_held_along_its_length_or_pinched():
     hand = get_hand("shadow")
-    narrow = reach(hand, "precision").min_gap - 0.005
-    fit = fit_preshape(hand, "precision", part((1, 0, 0), narrow))
+    r = reach(hand, "precision")
+    narrow = r.min_gap - 0.005
+    fit = fit_preshape(hand, "precision", part((1, 0, 0), narrow, length=narrow))
     assert fit.grasp_type == "pinch" and fit.preshape == hand.preshape("pinch")
+    long = fit_preshape(hand, "precision", part((1, 0, 0), narrow, length=0.05))
+    pose = r.at_width(0.05)
+    line = r.fingers[pose] - r.thumb[pose]
+    assert long.grasp_type == "precision"
+    assert long.turn == pytest.approx(math.pi / 2 - math.atan2(line[1], line[0]))
+
+
+@needs_shadow
+def test_a_pinch_lower_than_half_the_palm_comes_from_above_a_high_one_from_the_side():
+    """A 1 cm high domino: a side approach would put the palm in the table."""
+    hand = get_hand("shadow")
+    low = fit_preshape(hand, "pinch", part((1, 0, 0), 0.025, length=0.05, height=0.01))
+    assert low.grasp_type == "precision" and low.preshape.top_down
+    high = fit_preshape(hand, "pinch", part((1, 0, 0), 0.025, length=0.05, height=0.1))
+    assert high.grasp_type == "pinch" and high.preshape == hand.preshape("pinch")
+
+
+@needs_shadow
+def test_a_wrap_from_above_keeps_the_open_digits_level_with_the_top_and_does_not_turn():
+    hand = get_hand("shadow")
+    fit = fit_preshape(hand, "small_wrap", part((1, 0, 0), 0.04, length=0.09))
+    c = reach(hand, "small_wrap").centre(0)
+    assert fit.turn == 0.0
+    assert (fit.preshape.shift, fit.preshape.side, fit.preshape.offset) == pytest.approx(tuple(c))
 
 
 @needs_shadow
