@@ -207,8 +207,7 @@ def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
     """
     pre = hand.preshape(grasp_type)
     if pre.rule == "top" and part is not None and upright(part) and grasp_type != "large_wrap":
-        side = hand.preshape("large_wrap")
-        if side.rule == "wrap":
+        if hand.preshape("large_wrap").rule == "wrap":
             return fit_preshape(hand, "large_wrap", part)
     if (
         grasp_type == "pinch"
