@@ -12,7 +12,7 @@ from sim_check.grasp.attempt import AttemptConfig, dgb_test, execute, push_test,
 from sim_check.grasp.baseline import OFFSET
 from sim_check.grasp.geometry import grasp_at, palm_frame
 from sim_check.grasp.hands import get_hand
-from sim_check.grasp.preshapes import TOUCH, fit_preshape, wrap_offsets
+from sim_check.grasp.preshapes import TOUCH, wrap_offsets
 from sim_check.grasp.scene import TrialRenderer, TrialScene, trial_camera
 from tests.sim_check.grasp.grasps import HAS_SHADOW, SOUP_R, side_grasp
 
@@ -84,7 +84,10 @@ def test_the_shadow_rim_grasp_squeezes_by_an_angle_and_withstands_the_push():
     """From the flexed rim pose, 0.15 of the closing range is 0.07 rad of squeeze: the can
     turned or moved out of that grip under the strict test's push, and holds with 1.2 rad."""
     hand = get_hand("shadow")
-    pre = fit_preshape(hand, "precision", None).preshape
+    # a known pose that holds (the palm 5.6 cm above the lid's centre, which lies 4.75 cm up the
+    # palm and 4.25 cm towards the thumb): fixed here, a single pose is not what the pre-shape
+    # rules are for
+    pre = dataclasses.replace(hand.preshape("precision"), offset=0.056, shift=0.0475, side=-0.0425)
     weak = dataclasses.replace(hand.preshape("precision"), squeeze=None)
     loose = dataclasses.replace(hand, preshapes={**hand.preshapes, "precision": weak})
     for h, cause in ((hand, "held"), (loose, "strict")):
