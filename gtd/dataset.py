@@ -15,10 +15,12 @@ from __future__ import annotations
 
 import dataclasses
 import glob
+import hashlib
 import math
 import os
 import unicodedata
 from collections import Counter
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -527,6 +529,93 @@ def read_split(root: str | os.PathLike[str], name: str) -> list[str]:
     return ids
 
 
+def dataset_fingerprint(root: str | os.PathLike[str]) -> str:
+    """sha256 of the dataset's image list: each split's IDs (in `SPLITS` order, then any other
+    split file) with their image file's name and byte size, so a changed, added or moved image
+    changes it. Reads no image data (a stat per image).
+
+    Raises:
+        DatasetError: no images folder.
+    """
+    root = Path(root)
+    digest = hashlib.sha256()
+    names = (
+        {p.stem for p in (root / "splits").glob("*.txt")} if (root / "splits").is_dir() else set()
+    )
+    for name in [*[n for n in SPLITS if n in names], *sorted(names - set(SPLITS))]:
+        path = root / "splits" / f"{name}.txt"
+        ids = [line.strip() for line in read_text(path, what="split").splitlines() if line.strip()]
+        for sample_id in sorted(ids):
+            try:
+                image = image_file(root, sample_id)
+                entry = f"{name}\t{image.name}\t{image.stat().st_size}\n"
+            except DatasetError:
+                entry = f"{name}\t{sample_id}\tmissing\n"
+            digest.update(entry.encode("utf-8"))
+    if not names:
+        for sample_id in list_ids(root):
+            image = image_file(root, sample_id)
+            digest.update(f"-\t{image.name}\t{image.stat().st_size}\n".encode())
+    return digest.hexdigest()
+
+
+MIN_SPLIT_IMAGES = 5
+"""Below this many images a val or test split's IoU (and thresholds tuned on val) say little."""
+
+
+def split_report(
+    splits: dict[str, list[str]],
+    *,
+    statuses: dict[str, str],
+    kept_statuses: Sequence[str] | None = None,
+) -> tuple[list[str], list[str]]:
+    """What a split includes and leaves out, for `gtd-data split` to print.
+
+    Args:
+        splits: {"train": [...], "val": [...], "test": [...]}, as `random_split` gives.
+        statuses: every image's review status (`gtd.review.read_status`), ID -> status; the
+            images of the dataset, split or not.
+        kept_statuses: the --status values the split was restricted to (None: all images).
+
+    Returns:
+        (lines, warnings): one line for what was left out and why, one per split with its
+        review statuses; warnings for splits under `MIN_SPLIT_IMAGES` images and for images of
+        an unfinished review status that went into a split.
+    """
+    placed = {i for members in splits.values() for i in members}
+    lines: list[str] = []
+    warnings: list[str] = []
+    left = sorted(i for i in statuses if i not in placed)
+    if left:
+        by_status = Counter(statuses[i] for i in left)
+        why = f"--status {' '.join(kept_statuses)}" if kept_statuses else "not split"
+        parts = ", ".join(f"{n} {status}" for status, n in sorted(by_status.items()))
+        example = ", ".join(left[:3]) + (", ..." if len(left) > 3 else "")
+        lines.append(f"left out {len(left)} of {len(statuses)} images ({why}): {parts} ({example})")
+    else:
+        lines.append(f"all {len(statuses)} images are in a split")
+    for name, members in splits.items():
+        counts = Counter(statuses.get(i, "todo") for i in members)
+        parts = ", ".join(f"{n} {status}" for status, n in sorted(counts.items()))
+        lines.append(f"  {name}: {len(members)} images ({parts or 'none'})")
+        unfinished = sorted(i for i in members if statuses.get(i) in ("todo", "needs_review"))
+        if unfinished:
+            example = ", ".join(unfinished[:3]) + (", ..." if len(unfinished) > 3 else "")
+            warnings.append(
+                f"{name} holds {len(unfinished)} image(s) marked todo or needs_review ({example}); "
+                "`--status accepted --status labelled` leaves them out"
+            )
+        if name != "train" and len(members) < MIN_SPLIT_IMAGES:
+            warnings.append(
+                f"{name} has {len(members)} image(s), under {MIN_SPLIT_IMAGES}: "
+                + ("its IoU and thresholds tuned on it say" if name == "val" else "its IoU says")
+                + " little; label more images or raise --"
+                + ("val" if name == "val" else "test")
+                + "-fraction"
+            )
+    return lines, warnings
+
+
 def split_seed(info: DatasetInfo) -> int:
     """The seed `gtd-data split` uses by default: a gtd-synth dataset's own seed (the one its
     splits were drawn with), else 0."""
@@ -691,11 +780,13 @@ def _validate_splits(root: Path, id_set: set[str]) -> list[Problem]:
 
 __all__ = [
     "DEPTH_SCALE",
+    "MIN_SPLIT_IMAGES",
     "SPLITS",
     "DatasetInfo",
     "Problem",
     "Sample",
     "create_dataset",
+    "dataset_fingerprint",
     "encode_depth",
     "image_file",
     "list_ids",
@@ -709,6 +800,7 @@ __all__ = [
     "read_split",
     "safe_yaml",
     "sample_id_problem",
+    "split_report",
     "split_seed",
     "validate_dataset",
     "write_info",

@@ -254,9 +254,8 @@ def test_export_folder_gives_the_checkpoints_probabilities(exported: tuple[Path,
     np.testing.assert_allclose(
         o.probs(image, size="native"), t.probs(image, size="native"), atol=1e-4
     )
-    # at the training size ONNX resizes probabilities and PyTorch logits: close, not equal
-    diff = np.abs(o.probs(image) - t.probs(image))
-    assert diff.mean() < 2e-3 and diff.max() < 0.1
+    # at the training size both resize the logits back, then take the sigmoid
+    np.testing.assert_allclose(o.probs(image), t.probs(image), atol=1e-4)
     batch = torch.from_numpy(o.preprocess(image)[None])
     np.testing.assert_allclose(o.probs_batch(batch)[0].numpy(), o.probs(image), atol=1e-6)
 
@@ -321,6 +320,36 @@ def test_bad_export_folders_are_named_errors(tmp_path: Path, changes: dict, mess
     with pytest.raises(PredictorError, match=message) as info:
         load_predictor(folder)
     assert info.value.path is not None and "bad" in info.value.path
+
+
+def test_letterbox_fits_the_frame_with_its_aspect_and_crops_the_padding(tmp_path: Path) -> None:
+    """A letterbox checkpoint (data.resize: letterbox) runs a portrait frame fitted inside its
+    training size, padded with black, and crops the padding's logits off."""
+    import torch.nn.functional as F
+
+    from gtd.transforms import letterbox_size
+
+    model = _save(tmp_path / "lb.pt", config={"data": {"size": [48, 64], "resize": "letterbox"}})
+    p = load_predictor(tmp_path / "lb.pt")
+    assert p.resize == "letterbox" and p.describe()["resize"] == "letterbox"
+    image = _image(90, 40)  # portrait: fitted to 21x48 inside 64x48
+    assert letterbox_size((90, 40), (48, 64)) == (48, 21)
+    x = torch.from_numpy(p.preprocess(image))[None]
+    inner = F.interpolate(x, size=(48, 21), mode="bilinear", align_corners=False)
+    canvas = torch.from_numpy(-p._mean / p._std).expand(1, 3, 48, 64).clone()
+    canvas[..., :48, :21] = inner
+    with torch.no_grad():
+        logits = model(canvas)[..., :48, :21]
+    expected = torch.sigmoid(
+        F.interpolate(logits, size=(90, 40), mode="bilinear", align_corners=False)
+    )[0].numpy()
+    np.testing.assert_allclose(p.probs(image), expected, atol=1e-6)
+    _save(tmp_path / "st.pt")  # the same weights, stretched
+    stretched = load_predictor(tmp_path / "st.pt")
+    assert stretched.resize == "stretch"
+    assert np.abs(stretched.probs(image) - p.probs(image)).max() > 1e-3
+    frame = _image(48, 64)  # a frame of the training size: letterbox and stretch agree
+    np.testing.assert_allclose(stretched.probs(frame), p.probs(frame), atol=1e-6)
 
 
 def test_a_declared_input_size_above_the_pixel_limit_is_refused_before_allocating(
