@@ -206,9 +206,14 @@ def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
             (a ``"wrap"`` then takes r as a quarter of the thumb-to-fingers distance).
     """
     pre = hand.preshape(grasp_type)
-    if pre.rule == "top" and part is not None and upright(part) and grasp_type != "large_wrap":
-        if hand.preshape("large_wrap").rule == "wrap":
-            return fit_preshape(hand, "large_wrap", part)
+    if (
+        pre.rule == "top"
+        and part is not None
+        and upright(part)
+        and grasp_type != "large_wrap"
+        and hand.preshape("large_wrap").rule == "wrap"
+    ):
+        return fit_preshape(hand, "large_wrap", part)
     if (
         grasp_type == "pinch"
         and pre.rule is None

@@ -10,14 +10,15 @@ import sys
 from pathlib import Path
 
 for folder in sys.argv[1:]:
-    rows = list(csv.DictReader(open(Path(folder) / "results.csv", newline="")))
+    with open(Path(folder) / "results.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
     print(folder)
     for method in ("prior", "baseline"):
         rs = [r for r in rows if r["method"] == method]
         if not rs:
             continue
 
-        def pct(key: str) -> float:
+        def pct(key: str, rs: list[dict[str, str]] = rs) -> float:
             return 100 * sum(int(r[key]) for r in rs) / len(rs)
 
         print(
