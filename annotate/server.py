@@ -37,7 +37,8 @@ from annotate.store import (
     Preannotation,
     prepare_root,
 )
-from gtd.errors import report_error
+from gtd.command import add_device_option, parse_threshold, resolve_device
+from gtd.errors import GtdError, report_error
 from gtd.io import DatasetError
 from gtd.taxonomy import TAXONOMY
 
@@ -320,9 +321,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--epsilon", type=float, default=1.5, help="polygon simplification in pixels (default 1.5)"
     )
-    parser.add_argument(
-        "--device", default="cpu", help="torch device for pre-annotation (default cpu)"
-    )
+    add_device_option(parser, what="the pre-annotation model")
     parser.add_argument(
         "--max-body-mb",
         type=float,
@@ -360,14 +359,15 @@ def main(argv: list[str] | None = None) -> int:
             print(note, file=sys.stderr)
         preannotation = None
         if args.checkpoint is not None:
-            if args.threshold is not None and not 0.0 < args.threshold < 1.0:
-                raise DatasetError(
-                    args.checkpoint, f"--threshold must be in (0, 1), got {args.threshold}"
-                )
+            if args.threshold is not None:
+                try:
+                    parse_threshold(args.threshold)
+                except GtdError as e:
+                    raise DatasetError(args.checkpoint, e.reason) from None
             try:
                 preannotation = load_preannotation(
                     args.checkpoint,
-                    device=args.device,
+                    device=str(resolve_device(args.device)),
                     threshold=args.threshold,
                     epsilon=args.epsilon,
                 )
