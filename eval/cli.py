@@ -29,6 +29,7 @@ from eval.inference import (
     Sink,
     evaluate_model,
     evaluate_predictions,
+    object_set_groups,
     validation_ids,
 )
 from eval.metrics import MultiLabelMeter, ThresholdSweep
@@ -340,6 +341,11 @@ def evaluate(args: argparse.Namespace) -> dict[str, Path]:
     device = resolve_device(args.device)
     cands = _load_candidates(args, device)
     results: dict[str, dict[str, Any]] = {}
+    by_set: dict[str, dict[str, dict[str, Any]]] = {}
+    try:
+        groups = object_set_groups(args.data, split=args.split)
+    except DatasetError as e:
+        raise EvalError(str(e)) from None
     meta: dict[str, dict[str, Any]] = {}
     sources: list[str] = []
     for c in cands:
@@ -352,7 +358,18 @@ def evaluate(args: argparse.Namespace) -> dict[str, Path]:
                 args.thresholds, predictor=c.predictor, model_name=c.name
             )
         meter = MultiLabelMeter(NUM_CLASSES, thresholds=thresholds, empty_class=args.empty_class)
-        _run(c, args, [meter], split=args.split, ids=None, device=device, desc=c.name)
+        if groups:  # one pass per object set, the whole split's meter fed by all of them
+            per_set: dict[str, dict[str, Any]] = {}
+            for set_name, ids in groups.items():
+                m = MultiLabelMeter(
+                    NUM_CLASSES, thresholds=thresholds, empty_class=args.empty_class
+                )
+                desc = f"{c.name} {set_name}"
+                _run(c, args, [meter, m], split=None, ids=ids, device=device, desc=desc)
+                per_set[set_name] = m.compute()
+            by_set[c.name] = per_set
+        else:
+            _run(c, args, [meter], split=args.split, ids=None, device=device, desc=c.name)
         results[c.name] = meter.compute()
         sources.append(f"{c.name}: {source}")
         meta[c.name] = {
@@ -379,7 +396,12 @@ def evaluate(args: argparse.Namespace) -> dict[str, Path]:
         f"{'; '.join(sources)}. A class absent from both ground truth and prediction: {rule}."
     )
     return write_reports(
-        args.out, results, meta=meta, caption=caption, include_paper=not args.no_paper
+        args.out,
+        results,
+        meta=meta,
+        caption=caption,
+        include_paper=not args.no_paper,
+        by_set=by_set,
     )
 
 

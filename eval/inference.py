@@ -25,7 +25,7 @@ from tqdm import tqdm
 from gtd.data import DataLoader, GTDSegmentation
 from gtd.dataset import read_split
 from gtd.errors import ConfigError
-from gtd.io import DatasetError, read_npy, read_npy_header, read_raw
+from gtd.io import DatasetError, read_json, read_npy, read_npy_header, read_raw
 from gtd.masks import unpack_masks
 from gtd.taxonomy import NUM_CLASSES
 from gtd.transforms import eval_transforms
@@ -37,6 +37,7 @@ __all__ = [
     "evaluate_model",
     "evaluate_predictions",
     "find_prediction_file",
+    "object_set_groups",
     "read_prediction",
     "validation_ids",
 ]
@@ -293,3 +294,29 @@ def validation_ids(
         order = np.random.default_rng(seed).permutation(len(ids))[:limit]
         ids = sorted(ids[i] for i in order)
     return list(ids)
+
+
+def object_set_groups(root: str | os.PathLike[str], *, split: str) -> dict[str, list[str]]:
+    """The sample IDs of a split by the object set each image shows, from the per-image scene
+    record `gtd-synth` writes (labels/ID.json: `gtd_synth.object_set`).
+
+    Returns:
+        {set name: IDs} in set-name order; {} when no image of the split records its set (a
+        dataset from elsewhere, or from a `gtd-synth` that did not record it). Images without a
+        record then count as "unknown".
+
+    Raises:
+        DatasetError: a missing split or an unreadable label file.
+    """
+    groups: dict[str, list[str]] = {}
+    recorded = False
+    for sample_id in read_split(root, split):
+        path = Path(root) / "labels" / f"{sample_id}.json"
+        name = None
+        if path.is_file():
+            doc = read_json(path)
+            record = doc.get("gtd_synth") if isinstance(doc, dict) else None
+            name = record.get("object_set") if isinstance(record, dict) else None
+        recorded = recorded or isinstance(name, str)
+        groups.setdefault(name if isinstance(name, str) else "unknown", []).append(sample_id)
+    return dict(sorted(groups.items())) if recorded else {}

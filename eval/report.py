@@ -133,12 +133,25 @@ def metrics_document(
     results: Mapping[str, Mapping[str, Any]],
     *,
     meta: Mapping[str, Mapping[str, Any]] | None = None,
+    by_set: Mapping[str, Mapping[str, Mapping[str, Any]]] | None = None,
 ) -> dict[str, Any]:
-    """`metrics.json` content: the per-model object for one model, {name: object} for several."""
+    """`metrics.json` content: the per-model object for one model, {name: object} for several.
+
+    `by_set` (model -> object set -> `MultiLabelMeter.compute()`) adds "object_sets": {set:
+    {"mean_iou", "iou" per class, "num_images"}} to each model's object."""
     if not results:
         raise ValueError("no results to report")
     meta = meta or {}
     docs = {name: model_summary(r, meta=meta.get(name)) for name, r in results.items()}
+    for name, per_set in (by_set or {}).items():
+        docs[name]["object_sets"] = {
+            s: {
+                "mean_iou": _num(r["mean_iou"]),
+                "iou": {c: _num(v) for c, v in zip(r["class_names"], r["iou"], strict=True)},
+                "num_images": int(r["num_images"]),
+            }
+            for s, r in per_set.items()
+        }
     return next(iter(docs.values())) if len(docs) == 1 else docs
 
 
@@ -191,8 +204,10 @@ def table_markdown(
     *,
     caption: str = "",
     include_paper: bool = True,
+    by_set: Mapping[str, Mapping[str, Mapping[str, Any]]] | None = None,
 ) -> str:
     """The paper's Table 1 layout: rows = models, columns = the six grasp types + average IoU.
+    With `by_set`, a second table gives the IoU per object set the images came from.
 
     Args:
         results: model name -> `MultiLabelMeter.compute()` output.
@@ -208,6 +223,20 @@ def table_markdown(
         lines.append(f"| {model} | " + " | ".join(cells) + " |")
     if caption:
         lines += ["", caption]
+    if by_set:
+        lines += [
+            "",
+            "Per-class IoU per object set",
+            "",
+            "| Model | Object set | Images | " + " | ".join(names) + " | Average |",
+            "|---|---|---:|" + "---:|" * (len(names) + 1),
+        ]
+        for model, per_set in by_set.items():
+            for set_name, r in per_set.items():
+                cells = [_fmt(v) for v in r["iou"]] + [_fmt(r["mean_iou"])]
+                lines.append(
+                    f"| {model} | {set_name} | {r['num_images']} | " + " | ".join(cells) + " |"
+                )
     if include_paper and names == list(GRASP_TYPES):
         lines += [
             "",
@@ -312,8 +341,10 @@ def write_reports(
     meta: Mapping[str, Mapping[str, Any]] | None = None,
     caption: str = "",
     include_paper: bool = True,
+    by_set: Mapping[str, Mapping[str, Mapping[str, Any]]] | None = None,
 ) -> dict[str, Path]:
     """Write metrics.json, per_class_iou.csv, table.md, confusion_matrix.png and iou_bars.png.
+    `by_set`: model -> object set -> result, reported beside the whole split's.
 
     Returns:
         name -> path of each file written.
@@ -329,11 +360,12 @@ def write_reports(
         "confusion": out / "confusion_matrix.png",
         "bars": out / "iou_bars.png",
     }
-    doc = metrics_document(results, meta=meta)
+    doc = metrics_document(results, meta=meta, by_set=by_set)
     atomic_write_text(paths["metrics"], json.dumps(doc, indent=2, allow_nan=False) + "\n")
     atomic_write_text(paths["csv"], _csv_text(per_class_rows(results)))
     atomic_write_text(
-        paths["table"], table_markdown(results, caption=caption, include_paper=include_paper)
+        paths["table"],
+        table_markdown(results, caption=caption, include_paper=include_paper, by_set=by_set),
     )
     atomic_write_bytes(paths["confusion"], _png_bytes(confusion_figure(results)))
     atomic_write_bytes(

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import cv2
 import mujoco
 import numpy as np
 
@@ -39,7 +40,7 @@ _N_LIGHTS = 4
 _HIDDEN_GROUP = 5  # geom group the default mjvOption does not draw
 
 
-def _texture_bank_xml() -> str:
+def _texture_bank_xml(extra: int = 0) -> str:
     """A fixed bank of MuJoCo builtin 2-D textures (checker, gradient, flat; some with edge, cross
     or random-speckle marks). Per image a material picks one, with a random repetition per metre,
     and the geom colour tints it, so appearance varies without recompiling the model."""
@@ -62,11 +63,56 @@ def _texture_bank_xml() -> str:
             f'<texture name="tex_{i}" type="2d" builtin="{kind}" rgb1="{rgb1}" rgb2="{rgb2}"{marks} '
             f'width="128" height="128"/>'
         )
+    for i in range(N_TEXTURES, N_TEXTURES + extra):
+        # placeholders whose pixels `SceneModel` replaces with `procedural_texture` images
+        lines.append(
+            f'<texture name="tex_{i}" type="2d" builtin="flat" rgb1="1 1 1" rgb2="1 1 1" '
+            f'width="{_PROC_SIZE}" height="{_PROC_SIZE}"/>'
+        )
     lines.append(
         '<texture name="sky" type="skybox" builtin="gradient" rgb1="0.6 0.65 0.7" rgb2="0.15 0.15 0.18" '
         'width="256" height="256"/>'
     )
     return "\n".join(lines)
+
+
+_PROC_SIZE = 128
+_PROC_SEED = 20190061  # fixed: like the builtin bank, part of the renderer
+
+
+def procedural_texture(rng: np.random.Generator, *, size: int = _PROC_SIZE) -> np.ndarray:
+    """A (size, size, 3) uint8 image texture: fractal value noise, stripes, blobs or speckle in
+    two to three random colours, the surfaces that photos have and flat builtin textures lack."""
+    kind = int(rng.integers(4))
+
+    def fractal(octaves: int) -> np.ndarray:
+        out = np.zeros((size, size), np.float32)
+        for o in range(octaves):
+            cells = 2 ** (o + 2)
+            grid = rng.uniform(0, 1, (cells, cells)).astype(np.float32)
+            out += cv2.resize(grid, (size, size), interpolation=cv2.INTER_CUBIC) / 2**o
+        out -= out.min()
+        return out / max(float(out.max()), 1e-6)
+
+    if kind == 0:  # clouds, wood, marble-like noise
+        t = fractal(int(rng.integers(3, 6)))
+    elif kind == 1:  # stripes bent by noise
+        yy, xx = np.mgrid[0:size, 0:size].astype(np.float32) / size
+        a = rng.uniform(0, np.pi)
+        freq = rng.uniform(2, 12)
+        u = np.cos(a) * xx + np.sin(a) * yy + rng.uniform(0.0, 0.3) * fractal(3)
+        t = 0.5 + 0.5 * np.sin(2 * np.pi * freq * u)
+    elif kind == 2:  # blobs: thresholded noise
+        t = (fractal(3) > rng.uniform(0.35, 0.65)).astype(np.float32)
+        t = cv2.GaussianBlur(t, (0, 0), rng.uniform(0.5, 2.0))
+    else:  # fine speckle over a gradient
+        t = 0.6 * rng.uniform(0, 1, (size, size)).astype(np.float32) + 0.4 * fractal(2)
+    colours = rng.uniform(0, 1, (3, 3)).astype(np.float32)
+    # two colours blended by t, a third one mixed in by a second noise field
+    img = colours[0] * (1 - t[..., None]) + colours[1] * t[..., None]
+    mix = fractal(2)[..., None] * rng.uniform(0.0, 0.5)
+    img = img * (1 - mix) + colours[2] * mix
+    return np.clip(img * 255 + 0.5, 0, 255).astype(np.uint8)
 
 
 def _bank_colours(rng: np.random.Generator) -> tuple[str, str]:
@@ -89,12 +135,12 @@ def template_xml(config: SceneConfig) -> str:
     instances = [
         (f"{n}_{k}", n) for n in config.objects for k in range(config.instances_per_object)
     ]
-    assets = [_texture_bank_xml()]
+    assets = [_texture_bank_xml(config.extra_textures)]
     meshes = object_assets_xml(OBJECTS[n] for n in config.objects)
     if meshes:
         assets.append(meshes)
     mats = ["table", "floor", *(i for i, _ in instances)]
-    mats += [f"distractor_{j}" for j in range(config.max_distractors)]
+    mats += [f"distractor_{j}" for j in range(config.slots)]
     for m in mats:
         assets.append(
             f'<material name="mat_{m}" texture="tex_0" texuniform="true" rgba="1 1 1 1"/>'
@@ -105,7 +151,7 @@ def template_xml(config: SceneConfig) -> str:
         bodies.append(
             object_body_xml(OBJECTS[name], name=inst, pos=_t3(park), material=f"mat_{inst}")
         )
-    for j in range(config.max_distractors):
+    for j in range(config.slots):
         park = _PARK + np.array([0.0, 0.6 * (j + 1), 0.0])
         bodies.append(
             f'<body name="distractor_{j}" pos="{park[0]} {park[1]} {park[2]}">'
@@ -190,8 +236,17 @@ class SceneModel:
             mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_MATERIAL, i)[4:]: i for i in range(m.nmat)
         }
         self._tex = [
-            mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_TEXTURE, f"tex_{i}") for i in range(N_TEXTURES)
+            mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_TEXTURE, f"tex_{i}")
+            for i in range(config.n_textures)
         ]
+        # before any GL context exists, so the renderer uploads these pixels
+        tex_rng = np.random.default_rng(_PROC_SEED)
+        for tid in self._tex[N_TEXTURES:]:
+            adr, n = int(m.tex_adr[tid]), _PROC_SIZE * _PROC_SIZE * int(m.tex_nchannel[tid])
+            pixels = procedural_texture(tex_rng)
+            if int(m.tex_nchannel[tid]) == 4:
+                pixels = np.concatenate([pixels, np.full_like(pixels[..., :1], 255)], axis=-1)
+            m.tex_data[adr : adr + n] = pixels.reshape(-1)
         self._table_geoms = [
             mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n)
             for n in ("table/top", *(f"table/leg_{i}" for i in range(4)))
@@ -199,11 +254,11 @@ class SceneModel:
         self._floor_geom = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "floor")
         self._distractor_body = [
             mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"distractor_{j}")
-            for j in range(config.max_distractors)
+            for j in range(config.slots)
         ]
         self._distractor_geom = [
             mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"distractor_{j}/geom")
-            for j in range(config.max_distractors)
+            for j in range(config.slots)
         ]
         # template values that `apply` restores before each scene, so no state leaks between images
         self._defaults = {
@@ -231,6 +286,7 @@ class SceneModel:
                 "light_castshadow",
                 "cam_pos",
                 "cam_quat",
+                "cam_fovy",
             )
         }
 
@@ -295,6 +351,7 @@ class SceneModel:
         m.vis.headlight.diffuse[:] = scene.headlight[1]
         m.cam_pos[0] = scene.camera.pos
         m.cam_quat[0] = scene.camera.quat
+        m.cam_fovy[0] = scene.camera.fovy
         mujoco.mj_forward(m, d)
 
     def _set_look(self, mat: int, look: Look, bank: list[int]) -> None:
@@ -348,12 +405,20 @@ class SyntheticRenderer:
         self.scene_model.apply(scene)
         image, depth, geom_ids = self.renderer.render(self.scene_model.data)
         masks = masks_from_geom_ids(geom_ids, self.scene_model.geom_bits)
+        if scene.blur > 0:  # optics first: defocus and motion soften, then the sensor adds noise
+            image = cv2.GaussianBlur(image, (0, 0), scene.blur)
         if rng is not None and scene.noise > 0:
             # luminance noise, one draw per pixel for all channels (a third of the cost of per-channel)
             noise = np.rint(
                 np.float32(scene.noise) * rng.standard_normal(image.shape[:2], dtype=np.float32)
             )
             image = np.clip(image + noise.astype(np.int16)[..., None], 0, 255).astype(np.uint8)
+        if scene.jpeg_quality > 0:
+            ok, buf = cv2.imencode(
+                ".jpg", image[..., ::-1], [cv2.IMWRITE_JPEG_QUALITY, scene.jpeg_quality]
+            )
+            if ok:
+                image = np.ascontiguousarray(cv2.imdecode(buf, cv2.IMREAD_COLOR)[..., ::-1])
         return RenderedSample(image, depth, masks, geom_ids, scene)
 
     def render(self, *, seed: int, index: int) -> RenderedSample:

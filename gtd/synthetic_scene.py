@@ -23,7 +23,9 @@ from gtd.errors import ConfigError
 from gtd.objects import OBJECTS, ObjectSpec, part_bounds
 
 N_TEXTURES = 40
-"""Size of the scene template's texture bank; a `Look` picks one of them."""
+"""Size of the scene template's bank of builtin textures; a `Look` picks one of them."""
+MAX_EXTRA_TEXTURES = 200
+"""Most procedural textures a config may add to the bank."""
 _LIE_DOWN = frozenset({"bottle", "soda_can", "mug", "tomato_soup_can", "chips_can", "pen"})
 """Objects that also appear lying on their side (the others rest in their own frame's pose)."""
 
@@ -58,7 +60,26 @@ class SceneConfig:
         layout: "tabletop" (clutter from any view, the GTD stand-in) or "experiment": frames like
             those of the grasping experiment (`gtd-sim-check`): one object standing near the
             centre of a large table, seen by its camera (0.5 m away, 50 degrees down), with
-            the pose, colours and lights varied around the experiment's; no distractors.
+            the pose, colours and lights varied around the experiment's; no distractors unless
+            `experiment_distractors` says so.
+        extra_textures: procedural image textures (fractal noise, stripes, blobs in random
+            colours, `gtd.synthetic_render.procedural_texture`) added to the template's bank of
+            MuJoCo builtin textures; looks then draw from both.
+        texture_probability: share of objects, tables and floors that get a bank texture (the
+            rest are plain); None keeps each layout's own shares.
+        fovy_jitter: the field of view varies by up to this many degrees either way per image
+            (the intrinsics of each image are recorded in its scene record).
+        max_blur: largest Gaussian blur sigma in pixels (uniform from 0 per image), before the
+            sensor noise.
+        jpeg_probability: share of images passed through JPEG compression (quality 30-95) after
+            the sensor noise.
+        experiment_distractors: most unlabelled distractors per image in the experiment layout
+            (they stand on the table around the object, away from it).
+        experiment_spread: factor on the experiment layout's ranges of object position, camera
+            distance, elevation, azimuth and target (1: the experiment's own variation).
+
+    Every option after `layout` leaves the random draws of a config without it unchanged, so
+    datasets made before the option existed render the same pixels.
     """
 
     width: int = 640
@@ -72,6 +93,13 @@ class SceneConfig:
     shadow_probability: float = 0.5
     max_noise: float = 3.0
     layout: str = "tabletop"
+    extra_textures: int = 0
+    texture_probability: float | None = None
+    fovy_jitter: float = 0.0
+    max_blur: float = 0.0
+    jpeg_probability: float = 0.0
+    experiment_distractors: int = 0
+    experiment_spread: float = 1.0
 
     def __post_init__(self) -> None:
         unknown = [n for n in self.objects if n not in OBJECTS]
@@ -97,6 +125,20 @@ class SceneConfig:
             raise ConfigError("shadow_probability must be in [0, 1]")
         if self.layout not in LAYOUTS:
             raise ConfigError(f"layout {self.layout!r} is not one of {', '.join(LAYOUTS)}")
+        if not 0 <= self.extra_textures <= MAX_EXTRA_TEXTURES:
+            raise ConfigError(f"extra_textures must be in [0, {MAX_EXTRA_TEXTURES}]")
+        if self.texture_probability is not None and not 0.0 <= self.texture_probability <= 1.0:
+            raise ConfigError("texture_probability must be in [0, 1] (or null)")
+        if not 0.0 <= self.fovy_jitter < self.fovy - 5.0 or self.fovy + self.fovy_jitter > 120.0:
+            raise ConfigError("fovy_jitter must be >= 0 and keep fovy within [5, 120] degrees")
+        if not 0.0 <= self.max_blur <= 10.0:
+            raise ConfigError("max_blur must be in [0, 10] pixels")
+        if not 0.0 <= self.jpeg_probability <= 1.0:
+            raise ConfigError("jpeg_probability must be in [0, 1]")
+        if self.experiment_distractors < 0:
+            raise ConfigError("experiment_distractors must be >= 0")
+        if not 0.0 < self.experiment_spread <= 3.0:
+            raise ConfigError("experiment_spread must be in (0, 3]")
 
     def to_dict(self) -> dict[str, Any]:
         """Plain-YAML form (lists, not tuples)."""
@@ -113,7 +155,36 @@ class SceneConfig:
             "max_noise": self.max_noise,
             # only when not the default, so datasets made before layouts existed keep their record
             **({"layout": self.layout} if self.layout != "tabletop" else {}),
+            **{
+                f.name: getattr(self, f.name)
+                for f in dataclasses.fields(self)
+                if f.name in _LATER_OPTIONS and getattr(self, f.name) != f.default
+            },
         }
+
+    @property
+    def n_textures(self) -> int:
+        """Textures a look may pick: the builtin bank and the procedural ones."""
+        return N_TEXTURES + self.extra_textures
+
+    @property
+    def slots(self) -> int:
+        """Distractor slots the scene template needs."""
+        return max(self.max_distractors, self.experiment_distractors)
+
+
+_LATER_OPTIONS = frozenset(
+    {
+        "extra_textures",
+        "texture_probability",
+        "fovy_jitter",
+        "max_blur",
+        "jpeg_probability",
+        "experiment_distractors",
+        "experiment_spread",
+    }
+)
+"""Options recorded only when set, so dataset.yaml records made before them stay valid."""
 
 
 def intrinsics(config: SceneConfig) -> dict[str, float]:
@@ -209,6 +280,9 @@ class SyntheticScene:
     noise: float  # RGB noise standard deviation in 8-bit levels
     shadows: bool = False  # the key light casts shadows
     extra: dict[str, Any] = field(default_factory=dict)
+    # out of the repr, so the reference hashes of scene draws (tests/gtd/data) stay valid
+    blur: float = field(default=0.0, repr=False)  # Gaussian blur sigma in pixels, before noise
+    jpeg_quality: int = field(default=0, repr=False)  # JPEG quality after the noise; 0 = none
 
 
 def _rand_colour(rng: np.random.Generator) -> tuple[float, float, float, float]:
@@ -230,8 +304,19 @@ def _jitter_colour(
     return (round(r, 4), round(g, 4), round(b, 4), 1.0)
 
 
-def _rand_look(rng: np.random.Generator, *, p_plain: float, repeat: tuple[float, float]) -> Look:
-    texture = -1 if rng.uniform() < p_plain else int(rng.integers(N_TEXTURES))
+def _rand_look(
+    rng: np.random.Generator,
+    *,
+    p_plain: float,
+    repeat: tuple[float, float],
+    config: SceneConfig | None = None,
+) -> Look:
+    n = N_TEXTURES
+    if config is not None:
+        n = config.n_textures
+        if config.texture_probability is not None:
+            p_plain = 1.0 - config.texture_probability
+    texture = -1 if rng.uniform() < p_plain else int(rng.integers(n))
     return Look(
         texture=texture,
         repeat=float(np.exp(rng.uniform(math.log(repeat[0]), math.log(repeat[1])))),
@@ -388,13 +473,13 @@ def sample_scene(rng: np.random.Generator, config: SceneConfig) -> SyntheticScen
                 pos=(float(xy[0]), float(xy[1]), float(-lo[2])),
                 quat=quat,
                 rgba=colours,
-                look=_rand_look(rng, p_plain=0.4, repeat=(4.0, 40.0)),
+                look=_rand_look(rng, p_plain=0.4, repeat=(4.0, 40.0), config=config),
             )
         )
 
     distractors = []
     for _ in range(int(rng.integers(0, config.max_distractors + 1))):
-        d = _sample_distractor(rng, centre, spread, placed_rects)
+        d = _sample_distractor(rng, centre, spread, placed_rects, config=config)
         if d is not None:
             distractors.append(d)
 
@@ -440,7 +525,7 @@ def sample_scene(rng: np.random.Generator, config: SceneConfig) -> SyntheticScen
             )
         )
 
-    return SyntheticScene(
+    scene = SyntheticScene(
         placements=tuple(placements),
         distractors=tuple(distractors),
         lights=tuple(lights),
@@ -448,12 +533,29 @@ def sample_scene(rng: np.random.Generator, config: SceneConfig) -> SyntheticScen
         camera=camera,
         table_size=(float(rng.uniform(0.5, 0.9)), float(rng.uniform(0.45, 0.7))),
         table_rgba=_rand_colour(rng),
-        table_look=_rand_look(rng, p_plain=0.2, repeat=(1.5, 20.0)),
+        table_look=_rand_look(rng, p_plain=0.2, repeat=(1.5, 20.0), config=config),
         floor_rgba=_rand_colour(rng),
-        floor_look=_rand_look(rng, p_plain=0.2, repeat=(0.5, 8.0)),
+        floor_look=_rand_look(rng, p_plain=0.2, repeat=(0.5, 8.0), config=config),
         noise=float(rng.uniform(0.0, config.max_noise)),
         shadows=bool(rng.uniform() < config.shadow_probability),
     )
+    return _sensor_draws(rng, scene, config)
+
+
+def _sensor_draws(
+    rng: np.random.Generator, scene: SyntheticScene, config: SceneConfig
+) -> SyntheticScene:
+    """The draws of the later options (field of view, blur, JPEG), made after all others and
+    only for the options that are on, so configs without them keep their random streams."""
+    camera = scene.camera
+    if config.fovy_jitter > 0:
+        fovy = config.fovy + float(rng.uniform(-config.fovy_jitter, config.fovy_jitter))
+        camera = dataclasses.replace(camera, fovy=fovy)
+    blur = float(rng.uniform(0.0, config.max_blur)) if config.max_blur > 0 else 0.0
+    quality = 0
+    if config.jpeg_probability > 0 and rng.uniform() < config.jpeg_probability:
+        quality = int(rng.integers(30, 96))
+    return dataclasses.replace(scene, camera=camera, blur=blur, jpeg_quality=quality)
 
 
 def _sample_experiment_scene(rng: np.random.Generator, config: SceneConfig) -> SyntheticScene:
@@ -463,8 +565,9 @@ def _sample_experiment_scene(rng: np.random.Generator, config: SceneConfig) -> S
     azimuth, +-1.5 cm of target), its grey table and light varied around theirs."""
     name = config.objects[int(rng.integers(len(config.objects)))]
     spec = OBJECTS[name]
-    lo, _ = _rotated_bounds(spec, (1.0, 0.0, 0.0, 0.0))
-    reach = EXPERIMENT_XY + 0.02
+    lo, hi = _rotated_bounds(spec, (1.0, 0.0, 0.0, 0.0))
+    k = config.experiment_spread
+    reach = (EXPERIMENT_XY + 0.02) * k
     xy = rng.uniform(-reach, reach, 2)
     yaw = float(rng.uniform(0, 2 * math.pi))
     colour = _jitter_colour(rng, spec.rgba) if rng.uniform() < 0.75 else _rand_colour(rng)
@@ -474,13 +577,13 @@ def _sample_experiment_scene(rng: np.random.Generator, config: SceneConfig) -> S
         pos=(float(xy[0]), float(xy[1]), float(-lo[2])),
         quat=_yaw_quat(yaw),
         rgba={p.name: colour for p in spec.parts},
-        look=_rand_look(rng, p_plain=0.8, repeat=(4.0, 40.0)),
+        look=_rand_look(rng, p_plain=0.8, repeat=(4.0, 40.0), config=config),
     )
     # camera: the experiment's (azimuth 180 in MuJoCo's convention = on the +x side, looking -x)
-    target = np.asarray(EXPERIMENT_LOOKAT) + np.append(rng.uniform(-0.015, 0.015, 2), 0.0)
-    elevation = math.radians(EXPERIMENT_ELEVATION + rng.uniform(-5, 5))
-    azimuth = math.radians(rng.uniform(-15, 15))
-    distance = EXPERIMENT_DISTANCE * rng.uniform(0.9, 1.1)
+    target = np.asarray(EXPERIMENT_LOOKAT) + np.append(rng.uniform(-0.015 * k, 0.015 * k, 2), 0.0)
+    elevation = math.radians(EXPERIMENT_ELEVATION + rng.uniform(-5 * k, 5 * k))
+    azimuth = math.radians(rng.uniform(-15 * k, 15 * k))
+    distance = EXPERIMENT_DISTANCE * rng.uniform(1 - 0.1 * k, 1 + 0.1 * k)
     camera = _camera_around(
         target,
         distance=distance,
@@ -513,7 +616,7 @@ def _sample_experiment_scene(rng: np.random.Generator, config: SceneConfig) -> S
             )
         )
     table = _jitter_colour(rng, EXPERIMENT_TABLE_RGBA) if rng.uniform() < 0.7 else _rand_colour(rng)
-    return SyntheticScene(
+    scene = SyntheticScene(
         placements=(placement,),
         distractors=(),
         lights=tuple(lights),
@@ -521,12 +624,23 @@ def _sample_experiment_scene(rng: np.random.Generator, config: SceneConfig) -> S
         camera=camera,
         table_size=EXPERIMENT_TABLE_HALF,
         table_rgba=table,
-        table_look=_rand_look(rng, p_plain=0.7, repeat=(1.5, 20.0)),
+        table_look=_rand_look(rng, p_plain=0.7, repeat=(1.5, 20.0), config=config),
         floor_rgba=_rand_colour(rng),
-        floor_look=_rand_look(rng, p_plain=0.2, repeat=(0.5, 8.0)),
+        floor_look=_rand_look(rng, p_plain=0.2, repeat=(0.5, 8.0), config=config),
         noise=float(rng.uniform(0.0, config.max_noise)),
         shadows=bool(rng.uniform() < config.shadow_probability),
     )
+    if config.experiment_distractors > 0:
+        # clutter around the object, outside its footprint: the tabletop layout's distractors
+        hx, hy = (hi[:2] - lo[:2]) / 2 + 0.01
+        placed = [_Rect(float(xy[0]), float(xy[1]), float(hx), float(hy), yaw)]
+        found = []
+        for _ in range(int(rng.integers(0, config.experiment_distractors + 1))):
+            d = _sample_distractor(rng, xy, 0.12, placed, config=config)
+            if d is not None:
+                found.append(d)
+        scene = dataclasses.replace(scene, distractors=tuple(found))
+    return _sensor_draws(rng, scene, config)
 
 
 def _t3(v: np.ndarray) -> tuple[float, float, float]:
@@ -539,7 +653,12 @@ def _rotate2d(v: np.ndarray, angle: float) -> np.ndarray:
 
 
 def _sample_distractor(
-    rng: np.random.Generator, centre: np.ndarray, spread: float, placed: list[_Rect]
+    rng: np.random.Generator,
+    centre: np.ndarray,
+    spread: float,
+    placed: list[_Rect],
+    *,
+    config: SceneConfig,
 ) -> Distractor | None:
     """Unlabelled clutter shaped unlike the labelled objects: flat slabs (books, boards, paper),
     discs (plates, coasters) and blocks too big for one hand, so no shape is labelled in one image
@@ -577,7 +696,7 @@ def _sample_distractor(
                 pos=(float(xy[0]), float(xy[1]), float(half[2])),
                 quat=_yaw_quat(yaw),
                 rgba=_rand_colour(rng),
-                look=_rand_look(rng, p_plain=0.3, repeat=(2.0, 30.0)),
+                look=_rand_look(rng, p_plain=0.3, repeat=(2.0, 30.0), config=config),
             )
     return None
 
@@ -592,9 +711,27 @@ def scene_record(scene: SyntheticScene) -> dict[str, Any]:
             "convention": "mujoco: looks along -z, y up",
         },
         "objects": [
-            {"instance": p.instance, "object": p.object, "pos": list(p.pos), "quat": list(p.quat)}
+            {
+                "instance": p.instance,
+                "object": p.object,
+                "object_set": OBJECTS[p.object].category,
+                "pos": list(p.pos),
+                "quat": list(p.quat),
+            }
             for p in scene.placements
         ],
+        # the image's object set: the one set its labelled objects come from, else "mixed"
+        "object_set": image_object_set(scene),
+        "fovy": scene.camera.fovy,
         "distractors": len(scene.distractors),
         "lights": len(scene.lights),
+        **({"blur": scene.blur} if scene.blur else {}),
+        **({"jpeg_quality": scene.jpeg_quality} if scene.jpeg_quality else {}),
     }
+
+
+def image_object_set(scene: SyntheticScene) -> str:
+    """The object set (an object's `category`: its object file's stem) of a scene's labelled
+    objects: the one they share, "mixed" for several, "none" for no object."""
+    sets = {OBJECTS[p.object].category for p in scene.placements}
+    return sets.pop() if len(sets) == 1 else ("mixed" if sets else "none")

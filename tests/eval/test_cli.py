@@ -14,7 +14,7 @@ import torch
 
 from eval.cli import main, read_thresholds_file
 from eval.metrics import MultiLabelMeter, ThresholdSweep
-from gtd.dataset import read_sample, write_splits
+from gtd.dataset import read_sample, write_sample, write_splits
 from gtd.io import write_png
 from gtd.masks import pack_masks
 from tests.tiny_data import MASK_TEST_IDS as TEST_IDS
@@ -492,3 +492,40 @@ def test_checkpoints_and_predictions_side_by_side_and_bad_checkpoint(
     assert "error:" in err and "junk.pt" in err
     assert _run("--checkpoint", str(tmp_path / "missing.pt"), "--data", str(tiny_dataset)) == 2
     assert "missing.pt" in _error(capsys)
+
+
+def test_iou_per_object_set_when_the_dataset_records_it(tiny_dataset, tmp_path):
+    """Images whose scene record names their object set are reported per set as well; the whole
+    split's numbers stay those of all its images together."""
+    from gtd.labelme import labelme_from_masks
+
+    sets = {TEST_IDS[0]: "train", TEST_IDS[1]: "test", TEST_IDS[2]: "test"}
+    for sid, name in sets.items():
+        s = read_sample(tiny_dataset, sid)
+        doc = labelme_from_masks(
+            s.masks, image_path=f"../images/{sid}.png", extra={"gtd_synth": {"object_set": name}}
+        )
+        write_sample(tiny_dataset, sid, image=s.image, masks=s.masks, ignore=s.ignore, labels=doc)
+    pred = tmp_path / "pred"
+    _write_npy(pred, tiny_dataset, TEST_IDS)
+    out = tmp_path / "out"
+    assert _run("--predictions", str(pred), "--data", str(tiny_dataset), "--out", str(out)) == 0
+    doc = json.loads((out / "metrics.json").read_text())
+    assert set(doc["object_sets"]) == {"test", "train"}
+    for name in ("train", "test"):
+        ids = [i for i, n in sets.items() if n == name]
+        exp = _expected(tiny_dataset, pred, ids)
+        got = doc["object_sets"][name]
+        assert got["num_images"] == len(ids)
+        assert got["mean_iou"] == pytest.approx(exp["mean_iou"])
+    whole = _expected(tiny_dataset, pred, TEST_IDS)
+    assert [doc["per_class"][t]["tp"] for t in doc["per_class"]] == list(whole["tp"])
+    assert "Per-class IoU per object set" in (out / "table.md").read_text()
+
+
+def test_no_object_set_section_without_records(tiny_dataset, tmp_path):
+    pred = tmp_path / "pred"
+    _write_npy(pred, tiny_dataset, TEST_IDS)
+    out = tmp_path / "out"
+    assert _run("--predictions", str(pred), "--data", str(tiny_dataset), "--out", str(out)) == 0
+    assert "object_sets" not in json.loads((out / "metrics.json").read_text())

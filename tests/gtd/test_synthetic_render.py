@@ -247,3 +247,111 @@ def test_experiment_layout_shows_one_object_as_the_grasping_experiment_sees_it()
     assert seen == set(YCB6)
     with pytest.raises(ValueError, match="layout 'shelf'"):
         SceneConfig(layout="shelf")
+
+
+# the options that carry a model over to photos: textures, field of view, blur, JPEG, distractors
+RANDOMISED = {
+    "extra_textures": 8,
+    "texture_probability": 1.0,
+    "fovy_jitter": 8.0,
+    "max_blur": 2.0,
+    "jpeg_probability": 1.0,
+    "experiment_distractors": 3,
+    "experiment_spread": 1.5,
+}
+
+
+def test_later_options_leave_existing_draws_and_records_unchanged():
+    """A config without the later options draws the scenes it drew before they existed (the
+    options draw last and only when on) and records no new key in dataset.yaml."""
+    base = SceneConfig(width=64, height=48, layout="experiment")
+    assert not set(RANDOMISED) & set(base.to_dict())
+    on = dataclasses.replace(base, fovy_jitter=5.0, max_blur=1.0, jpeg_probability=0.5)
+    for i in range(5):
+        a, b = sample_scene(sample_rng(1, i), base), sample_scene(sample_rng(1, i), on)
+        assert a.placements == b.placements and a.lights == b.lights
+        assert a.camera.pos == b.camera.pos and a.camera.fovy == base.fovy
+        assert a.blur == 0 and a.jpeg_quality == 0
+    assert on.to_dict()["max_blur"] == 1.0
+
+
+def test_randomised_scenes_vary_fovy_blur_jpeg_and_add_distractors():
+    from gtd.objects import YCB6
+
+    cfg = SceneConfig(width=64, height=48, objects=YCB6, layout="experiment", **RANDOMISED)
+    scenes = [sample_scene(sample_rng(2, i), cfg) for i in range(30)]
+    fovys = [s.camera.fovy for s in scenes]
+    assert min(fovys) >= 37 and max(fovys) <= 53 and len(set(fovys)) == 30
+    assert all(0 <= s.blur <= 2 for s in scenes) and len({s.blur for s in scenes}) == 30
+    assert all(30 <= s.jpeg_quality <= 95 for s in scenes)
+    assert any(s.distractors for s in scenes)
+    assert all(len(s.distractors) <= 3 and len(s.placements) == 1 for s in scenes)
+    looks = [p.look.texture for s in scenes for p in s.placements] + [
+        s.table_look.texture for s in scenes
+    ]
+    assert all(t >= 0 for t in looks) and any(t >= 40 for t in looks)  # procedural ones used
+    assert cfg.to_dict()["experiment_distractors"] == 3
+
+
+def test_randomised_render_keeps_exact_masks_and_varies_the_pixels():
+    """Blur and JPEG change the image only: masks still come from segmentation, distractors carry
+    no label, the procedural textures reach the GL context, and the camera's fovy is used."""
+    from gtd.objects import YCB6
+
+    cfg = SceneConfig(width=64, height=48, objects=YCB6, layout="experiment", **RANDOMISED)
+    with SyntheticRenderer(cfg) as r:
+        i = _first_index_with(r, lambda s: bool(s.distractors))
+        sample = r.render(seed=0, index=i)
+        plain = r.render_scene(dataclasses.replace(sample.scene, blur=0.0, jpeg_quality=0))
+        assert np.array_equal(sample.masks, plain.masks)
+        assert not np.array_equal(sample.image, plain.image)
+        bits = r.scene_model.geom_bits
+        labelled = sample.masks.any(0)
+        assert np.array_equal(labelled, bits[np.maximum(sample.geom_ids, 0)].astype(bool))
+        assert r.scene_model.model.cam_fovy[0] == pytest.approx(sample.scene.camera.fovy)
+        tex = r.scene_model._tex[40]
+        m = r.scene_model.model
+        n = int(m.tex_width[tex] * m.tex_height[tex] * m.tex_nchannel[tex])
+        assert m.tex_data[m.tex_adr[tex] : m.tex_adr[tex] + n].std() > 5  # not the flat placeholder
+
+
+def test_procedural_textures_are_fixed_and_varied():
+    from gtd.synthetic_render import procedural_texture
+
+    a = [procedural_texture(np.random.default_rng(3), size=32) for _ in range(2)]
+    assert np.array_equal(a[0], a[1]) and a[0].shape == (32, 32, 3) and a[0].dtype == np.uint8
+    rng = np.random.default_rng(4)
+    many = [procedural_texture(rng, size=32) for _ in range(8)]
+    assert all(t.std() > 1 for t in many)
+    assert len({t.tobytes() for t in many}) == 8
+
+
+def test_scene_record_names_each_objects_set():
+    from gtd.objects import HOUSEHOLD, YCB6
+    from gtd.synthetic_scene import image_object_set, scene_record
+
+    cfg = SceneConfig(width=64, height=48, objects=(YCB6[0], HOUSEHOLD[0]), max_objects=2)
+    sets = set()
+    for i in range(20):
+        scene = sample_scene(sample_rng(0, i), cfg)
+        rec = scene_record(scene)
+        assert [o["object_set"] for o in rec["objects"]] == [
+            OBJECTS[p.object].category for p in scene.placements
+        ]
+        assert rec["object_set"] == image_object_set(scene)
+        sets.add(rec["object_set"])
+    assert sets == {"ycb6", "household", "mixed"}
+
+
+def test_later_options_are_validated():
+    for bad in (
+        {"extra_textures": -1},
+        {"texture_probability": 1.5},
+        {"fovy_jitter": 44.0},
+        {"max_blur": -1.0},
+        {"jpeg_probability": 2.0},
+        {"experiment_distractors": -1},
+        {"experiment_spread": 0.0},
+    ):
+        with pytest.raises(ValueError):
+            SceneConfig(**bad)
