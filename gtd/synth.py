@@ -18,6 +18,7 @@ from __future__ import annotations
 import argparse
 import multiprocessing
 import os
+import sys
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -48,7 +49,14 @@ from gtd.masks import overlay_masks
 from gtd.object_files import register_objects, registered_objects, resolve_objects
 from gtd.objects import HOUSEHOLD, OBJECTS, YCB6, ObjectSpec
 from gtd.offscreen import gl_backend
-from gtd.shard import Shard
+from gtd.shard import (
+    Shard,
+    ShardRunner,
+    add_executor_arguments,
+    executor_options,
+    run_shards,
+    shard_argv,
+)
 from gtd.sizes import size_type
 from gtd.synthetic_render import SyntheticRenderer
 from gtd.synthetic_scene import LAYOUTS, SceneConfig, intrinsics, scene_record
@@ -543,13 +551,40 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--preview", action="store_true", help="write ROOT/preview.png, a contact sheet")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    add_executor_arguments(p)
     return p
+
+
+def run_sharded(args: argparse.Namespace, argv: Sequence[str]) -> None:
+    """`--executor E --shards N`: the N shards rendered by engine E (each resumes what it has),
+    then the splits (and preview) of the union written here, as one process would.
+
+    Raises:
+        DatasetError: with --shard, or when a shard failed.
+    """
+    if not args.shard.whole:
+        raise DatasetError(args.out, "--executor/--shards run every shard: drop --shard")
+    count = args.shards or 1
+    runner = ShardRunner(main, tuple(shard_argv(argv)))
+    codes = run_shards(
+        runner,
+        count,
+        executor=args.executor or "local",
+        folder=args.out,
+        options=executor_options(args.executor_option),
+    )
+    failed = [f"{i}/{count}" for i, c in enumerate(codes) if c != 0]
+    if failed:
+        raise DatasetError(args.out, f"shards {failed} failed; rerun the command to resume")
 
 
 @command(interrupted="interrupted; re-run the same command to continue")
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of `gtd-synth`; returns the exit status."""
+    argv = list(sys.argv[1:] if argv is None else argv)
     args = build_parser().parse_args(argv)
+    if args.executor or args.shards:
+        run_sharded(args, argv)
     config = SceneConfig(
         height=args.size[0],
         width=args.size[1],
