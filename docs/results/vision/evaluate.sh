@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Evaluate one checkpoint: IoU per object set on the object-set frames (train, test and ycb6
+# objects, seed 1000, the sim recipe's scene options; rendered by render.py) and the real-photo
+# check. Usage: bash docs/results/vision/evaluate.sh CHECKPOINT NAME
+#   writes docs/results/vision/NAME/{eval/,real_photos.json,real_photos.txt}
+set -euo pipefail
+ckpt=$1 name=$2 out=docs/results/vision/$2
+export OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 MUJOCO_GL=egl MPLBACKEND=Agg PYTHONPATH=$PWD
+mkdir -p "$out"
+python -m eval.cli --checkpoint "$ckpt" --data data/synth-objects-eval --split all \
+  --out "$out/eval" --no-progress --no-paper | tee "$out/eval.txt"
+rm -f "$out/eval/confusion_matrix.png" "$out/eval/iou_bars.png"  # keep the stored outputs small
+python bench/real_photos.py --checkpoint "$ckpt" --out "$out" | tee "$out/real_photos.txt"
