@@ -35,6 +35,10 @@ from gtd.io import atomic_write_text, read_image
 from gtd.taxonomy import GRASP_TYPES
 
 DEFAULT_SET = Path(__file__).with_name("real_photos.yaml")
+_ROOT = Path(__file__).resolve().parents[1]
+SHARED = (_ROOT / "shared", _ROOT.parent / "shared", _ROOT.parent.parent / "shared")
+"""Where the project's shared/ folder may be: in the repository, beside it, or beside a worktree's
+parent."""
 
 
 @dataclass(frozen=True)
@@ -50,8 +54,13 @@ class PhotoObject:
 
 def photo_path(entry: dict[str, Any]) -> Path | None:
     """Where an entry's photo lies: inside an installed Python package (`package` + `file`
-    relative to the package folder) or at an absolute path of a Debian package; None when the
-    package is not installed."""
+    relative to the package folder), at an absolute path of a Debian package (`file`), or in the
+    project's shared/ folder (`shared`); None when it is not there."""
+    if "shared" in entry:
+        for base in SHARED:
+            if (base / str(entry["shared"])).is_file():
+                return base / str(entry["shared"])
+        return None
     file = str(entry["file"])
     if "package" in entry:
         spec = importlib.util.find_spec(str(entry["package"]))
@@ -80,8 +89,8 @@ def read_set(path: str | Path) -> tuple[dict[str, Path], list[PhotoObject], list
         name = str(entry["name"])
         where = photo_path(entry)
         if where is None:
-            source = entry.get("package") or entry.get("debian")
-            missing.append(f"{name} ({entry['file']}; install {source})")
+            source = entry.get("package") or entry.get("debian") or "the shared/ folder"
+            missing.append(f"{name} ({entry.get('file') or entry['shared']}; needs {source})")
             continue
         found[name] = where
         for obj in entry["objects"]:

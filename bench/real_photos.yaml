@@ -11,10 +11,14 @@
 #     (skimage.data.coffee); shippable, read in place all the same.
 #   apc2016_obj3.jpg: labelme's tutorial image, in a package under GPL-3+ (debian/copyright
 #     gives no separate licence for the photo): read in place.
+#   fruits.png: OpenCV's sample fruits.jpg (Debian opencv-doc 4.6.0, examples/data; the package
+#     states no separate licence for the photo), as converted to PNG in the project's shared
+#     reference folder (shared/reference/vocus2/images, sources.json): read in place.
 #   2011_000003.jpg: a PASCAL VOC 2011 photo (Flickr, the VOC terms of use) in labelme's
 #     examples: read in place, never copied.
+# `shared: PATH` is relative to the project's shared/ folder (in the repository or beside it).
 # Boxes: the APC and VOC ones are the bounding boxes of the packages' own labelme polygons; the
-# coffee ones were drawn by eye on a 50-pixel grid.
+# coffee and fruits ones were drawn by eye on a 50-pixel grid.
 version: 1
 photos:
   - name: coffee
@@ -53,3 +57,22 @@ photos:
         box: [369, 159, 18, 53]
         preferred: large_wrap
         accepted: [large_wrap, small_wrap, power]
+  - name: fruits
+    shared: reference/vocus2/images/fruits.png
+    objects:
+      - name: orange_wedge
+        box: [95, 40, 335, 430]
+        preferred: power
+        accepted: [power, precision]
+      - name: lime
+        box: [415, 120, 225, 180]
+        preferred: power
+        accepted: [power, precision]
+      - name: lemon_half
+        box: [400, 245, 240, 235]
+        preferred: power
+        accepted: [power, precision]
+      - name: kiwi_half
+        box: [0, 270, 150, 210]
+        preferred: power
+        accepted: [power, precision]
