@@ -106,7 +106,7 @@ def read_set(path: str | Path) -> tuple[dict[str, Path], list[PhotoObject], list
             if len(box) != 4 or box[2] < 1 or box[3] < 1:
                 raise ConfigError(f"{path}: {name}/{obj['name']}: box must be x, y, w, h")
             objects.append(
-                PhotoObject(name, str(obj["name"]), box, str(obj["preferred"]), accepted)  # type: ignore[arg-type]
+                PhotoObject(name, str(obj["name"]), box, str(obj["preferred"]), accepted)
             )
     return found, objects, missing
 

@@ -417,8 +417,9 @@ class SyntheticRenderer:
             ok, buf = cv2.imencode(
                 ".jpg", image[..., ::-1], [cv2.IMWRITE_JPEG_QUALITY, scene.jpeg_quality]
             )
-            if ok:
-                image = np.ascontiguousarray(cv2.imdecode(buf, cv2.IMREAD_COLOR)[..., ::-1])
+            decoded = cv2.imdecode(buf, cv2.IMREAD_COLOR) if ok else None
+            if decoded is not None:
+                image = np.ascontiguousarray(decoded[..., ::-1])
         return RenderedSample(image, depth, masks, geom_ids, scene)
 
     def render(self, *, seed: int, index: int) -> RenderedSample:
