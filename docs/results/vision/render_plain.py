@@ -8,8 +8,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[3]))
 
-from gtd.dataset import read_split, write_splits  # noqa: E402
-from gtd.synth import ensure_synthetic  # noqa: E402
+from gtd.dataset import read_split, write_splits
+from gtd.synth import ensure_synthetic
 
 
 def main() -> None:
