@@ -344,8 +344,8 @@ def evaluate(args: argparse.Namespace) -> dict[str, Path]:
     by_set: dict[str, dict[str, dict[str, Any]]] = {}
     try:
         groups = object_set_groups(args.data, split=args.split)
-    except DatasetError as e:
-        raise EvalError(str(e)) from None
+    except DatasetError:
+        groups = {}  # the evaluation itself names what is wrong with the dataset
     meta: dict[str, dict[str, Any]] = {}
     sources: list[str] = []
     for c in cands:
