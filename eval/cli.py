@@ -43,6 +43,7 @@ from gtd.command import (
     command,
     resolve_device,
 )
+from gtd.dataset import MIN_SPLIT_IMAGES
 from gtd.errors import GtdError
 from gtd.io import DatasetError, atomic_write_bytes, read_json, read_text
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
@@ -203,6 +204,11 @@ def build_parser() -> argparse.ArgumentParser:
         help="at most this many validation images for --thresholds auto (default: 200)",
     )
     p.add_argument(
+        "--force",
+        action="store_true",
+        help=f"let --thresholds auto tune on fewer than {MIN_SPLIT_IMAGES} validation images",
+    )
+    p.add_argument(
         "--write-thresholds",
         action="store_true",
         help="store the thresholds used into each checkpoint (atomic rewrite)",
@@ -313,6 +319,12 @@ def _choose_thresholds(
         ids = validation_ids(args.data, split=args.val_split, limit=args.val_images)
     except DatasetError as e:
         raise EvalError(f"--thresholds auto tunes on split {args.val_split!r}: {e}") from None
+    if len(ids) < MIN_SPLIT_IMAGES and not args.force:
+        raise EvalError(
+            f"--thresholds auto: split {args.val_split!r} has {len(ids)} image(s), under "
+            f"{MIN_SPLIT_IMAGES}; thresholds tuned on so few fit those images, not the model: "
+            "label more (gtd-data split reports the split sizes) or pass --force"
+        )
     where = args.val_split
     if args.val_split == "train":
         where += " (the model has seen these images)"

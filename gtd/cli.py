@@ -17,13 +17,14 @@ from gtd.dataset import (
     list_ids,
     random_split,
     read_info,
+    split_report,
     split_seed,
     validate_dataset,
     write_splits,
 )
 from gtd.errors import DatasetError
 from gtd.label_map import LabelMap, label_table, read_label_map, write_starting_map
-from gtd.review import REVIEW_STATES, filter_by_status
+from gtd.review import REVIEW_STATES, filter_by_status, read_status
 from gtd.stats import dataset_stats, pos_weight
 
 
@@ -108,9 +109,8 @@ def _export_coco(args: argparse.Namespace) -> int:
 def _split(args: argparse.Namespace) -> int:
     info = read_info(args.root)
     seed = split_seed(info) if args.seed is None else args.seed
-    ids = list_ids(args.root)
-    if args.status:
-        ids = filter_by_status(args.root, ids, args.status)
+    all_ids = list_ids(args.root)
+    ids = filter_by_status(args.root, all_ids, args.status) if args.status else all_ids
     splits = random_split(
         ids,
         test_fraction=args.test_fraction,
@@ -120,6 +120,13 @@ def _split(args: argparse.Namespace) -> int:
     write_splits(args.root, splits)
     counts = ", ".join(f"{name} {len(members)}" for name, members in splits.items())
     print(f"{args.root}: {counts} (seed {seed})")
+    labels = Path(args.root) / "labels"
+    statuses = {i: read_status(labels / f"{i}.json") for i in all_ids}
+    lines, warnings = split_report(splits, statuses=statuses, kept_statuses=args.status)
+    for line in lines:
+        print(line)
+    for warning in warnings:
+        print(f"warning: {warning}", file=sys.stderr)
     return 0
 
 
