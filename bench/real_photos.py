@@ -1,14 +1,17 @@
 """Real-photo check: a model's s* inside given boxes against a preferred and an accepted set.
 
     python bench/real_photos.py --checkpoint CKPT [--checkpoint CKPT2 ...] [--set bench/real_photos.yaml]
-                                [--size trained|native|WxH] [--out DIR]
+                                [--size trained|native|WxH] [--context F] [--out DIR]
 
 For every photo of the set (`bench/real_photos.yaml`: photos inside installed packages, read in
 place, with one box and a preferred + accepted grasp-type set per object), the model's maps go
 through `sim_check.vision.analysis.analyze_image` with the boxes as ROIs (what `gtd-analyze
 --roi` runs), and s* of each box is compared with the object's preferred type and accepted set.
 Beside each model: the best constant answer (one grasp type for every object, chosen with the
-labels, so an upper bound on any constant) and its hits. Prints a table per model and writes
+labels, so an upper bound on any constant) and its hits. `--context F` analyses each box in a
+window F times its larger side around it, resized to the model's training size, so the object
+appears at about the scale of the training frames (a photo's close-up object is many times
+larger). Prints a table per model and writes
 `real_photos.json` (every box's s*, its six scores, hits) to --out.
 
 A photo whose package is not installed is left out and named (`pip install scikit-image`,
@@ -25,6 +28,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
@@ -127,10 +132,40 @@ def best_constant(objects: Sequence[PhotoObject]) -> dict[str, Any]:
     return {"grasp_type": t, "preferred": preferred, "accepted": accepted}
 
 
+def context_crop(
+    image: np.ndarray, box: Sequence[int], *, context: float, size: tuple[int, int]
+) -> tuple[np.ndarray, tuple[int, int, int, int]]:
+    """The window around `box` whose height is `context` times the box's larger side (at the
+    aspect of `size` = (h, w)), edge-padded where it leaves the image and resized to `size`, and
+    the box in its pixels: the object at about the scale the training frames show objects."""
+    import cv2
+
+    x, y, w, h = box
+    win_h = context * max(h, w * size[0] / size[1])
+    win_w = win_h * size[1] / size[0]
+    cx, cy = x + w / 2, y + h / 2
+    x0, y0 = round(cx - win_w / 2), round(cy - win_h / 2)
+    x1, y1 = x0 + round(win_w), y0 + round(win_h)
+    pad = max(0, -x0, -y0, x1 - image.shape[1], y1 - image.shape[0])
+    padded = cv2.copyMakeBorder(image, pad, pad, pad, pad, cv2.BORDER_REPLICATE)
+    crop = padded[y0 + pad : y1 + pad, x0 + pad : x1 + pad]
+    sx, sy = size[1] / crop.shape[1], size[0] / crop.shape[0]
+    out = cv2.resize(crop, (size[1], size[0]), interpolation=cv2.INTER_AREA)
+    bx, by = round((x - x0) * sx), round((y - y0) * sy)
+    return out, (bx, by, max(1, round(w * sx)), max(1, round(h * sy)))
+
+
 def score_model(
-    checkpoint: str, photos: dict[str, Path], objects: Sequence[PhotoObject], *, size: Any
+    checkpoint: str,
+    photos: dict[str, Path],
+    objects: Sequence[PhotoObject],
+    *,
+    size: Any,
+    context: float | None = None,
 ) -> list[dict[str, Any]]:
-    """s* of every box under one model, with its scores and hits."""
+    """s* of every box under one model, with its scores and hits. With `context`, each box is
+    analysed in its own `context_crop` at the model's training size instead of in the whole
+    photo."""
     from models import load_predictor
     from sim_check.vision.analysis import analyze_image
 
@@ -139,8 +174,18 @@ def score_model(
     for name, path in photos.items():
         mine = [o for o in objects if o.photo == name]
         image = read_image(path)
-        result = analyze_image(image, predictor=predictor, rois=[o.box for o in mine], size=size)
-        for o, omega in zip(mine, result.omegas, strict=True):
+        if context is None:
+            result = analyze_image(
+                image, predictor=predictor, rois=[o.box for o in mine], size=size
+            )
+            omegas = list(result.omegas)
+        else:
+            train_size = predictor.input_size or (240, 320)
+            omegas = []
+            for o in mine:
+                crop, box = context_crop(image, o.box, context=context, size=train_size)
+                omegas += analyze_image(crop, predictor=predictor, rois=[box], size=size).omegas
+        for o, omega in zip(mine, omegas, strict=True):
             rows.append(
                 {
                     "photo": name,
@@ -188,6 +233,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--checkpoint", action="append", required=True, help="model (repeatable)")
     p.add_argument("--set", default=str(DEFAULT_SET), help="the photo set (YAML)")
     p.add_argument("--out", default=None, help="folder for real_photos.json")
+    p.add_argument(
+        "--context",
+        type=float,
+        default=None,
+        help="analyse each box in a window CONTEXT times its larger side, resized to the "
+        "model's training size (default: the whole photo, as gtd-analyze --roi)",
+    )
     add_network_size_option(p)
     return p
 
@@ -206,10 +258,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         "photos": {k: str(v) for k, v in photos.items()},
         "left_out": missing,
         "best_constant": constant,
+        "context": args.context,
         "models": {},
     }
     for ckpt in args.checkpoint:
-        rows = score_model(ckpt, photos, objects, size=args.size)
+        rows = score_model(ckpt, photos, objects, size=args.size, context=args.context)
         print(table(ckpt, rows, constant) + "\n")
         report["models"][ckpt] = {
             "preferred": sum(r["preferred_hit"] for r in rows),

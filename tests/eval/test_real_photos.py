@@ -104,3 +104,18 @@ def test_boxes_are_scored_with_the_model(tmp_path, capsys):
         assert row["preferred_hit"] == (row["s_star"] == row["preferred"])
     assert report["best_constant"]["preferred"] == 1
     assert "best constant answer" in capsys.readouterr().out
+    # each box in its own window at the training size: still one s* per box
+    args = ["--checkpoint", str(ckpt), "--set", str(path), "--out", str(out), "--context", "3"]
+    assert real_photos.main(args) == 0
+    report = json.loads((out / "real_photos.json").read_text())
+    assert report["context"] == 3 and len(report["models"][str(ckpt)]["boxes"]) == 2
+
+
+def test_context_crop_puts_the_box_at_the_training_scale():
+    image = np.zeros((100, 200, 3), np.uint8)
+    image[40:60, 150:190] = 255  # a 40 x 20 box near the right edge
+    crop, box = real_photos.context_crop(image, (150, 40, 40, 20), context=3.0, size=(24, 32))
+    assert crop.shape == (24, 32, 3)
+    x, y, w, h = box
+    assert w == round(32 / 3) and abs(x + w / 2 - 16) <= 1 and abs(y + h / 2 - 12) <= 1
+    assert crop[y + h // 2, x + w // 2].min() == 255  # the box's content is at the box

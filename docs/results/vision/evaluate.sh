@@ -11,3 +11,5 @@ python -m eval.cli --checkpoint "$ckpt" --data data/synth-objects-eval --split a
   --out "$out/eval" --no-progress --no-paper | tee "$out/eval.txt"
 rm -f "$out/eval/confusion_matrix.png" "$out/eval/iou_bars.png"  # keep the stored outputs small
 python bench/real_photos.py --checkpoint "$ckpt" --out "$out" | tee "$out/real_photos.txt"
+mkdir -p "$out/context3"  # each box in a window 3 times its size, at the training size
+python bench/real_photos.py --checkpoint "$ckpt" --context 3 --out "$out/context3" | tee "$out/context3/real_photos.txt"
