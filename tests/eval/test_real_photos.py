@@ -4,15 +4,22 @@ constant answer, and the scoring of boxes through analyze_image."""
 from __future__ import annotations
 
 import importlib.util
+import json
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+import torch
 import yaml
 
 from gtd.errors import ConfigError
 from gtd.io import write_png
+
+# torchvision (through models) is imported at collection, before any test opens an EGL context:
+# importing it after one crashed in triton's import on this machine
+from models import build_model, load_predictor, save_checkpoint
+from sim_check.vision.analysis import grasp_type_scores
 
 BENCH = Path(__file__).resolve().parents[2] / "bench" / "real_photos.py"
 spec = importlib.util.spec_from_file_location("real_photos", BENCH)
@@ -69,13 +76,6 @@ def test_best_constant_counts_preferred_then_accepted():
 def test_boxes_are_scored_with_the_model(tmp_path, capsys):
     """s* of each box is the argmax of the model's mean scores inside it (sim_check's
     grasp_type_scores on the model's maps), and the report counts the hits."""
-    import json
-
-    import torch
-
-    from models import build_model, load_predictor, save_checkpoint
-    from sim_check.vision.analysis import grasp_type_scores
-
     torch.manual_seed(0)
     ckpt = tmp_path / "m.pt"
     save_checkpoint(
