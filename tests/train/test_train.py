@@ -15,7 +15,6 @@ import torch
 
 from gtd.config import ConfigError, load_config
 from gtd.dataset import list_ids, random_split, read_split, write_splits
-from gtd.objects import YCB6
 from train.config import NAMED_CONFIGS, TrainConfig
 from train.train import TrainingError, lr_factor, main, multilabel_loss, run, train_one_epoch
 
@@ -206,9 +205,14 @@ def test_shipped_configs_load() -> None:
     assert scratch.model.weights is None  # learns from scratch
     sim = load_config(TrainConfig, "sim", named=NAMED_CONFIGS)
     assert sim.data.synth_scene["layout"] == "experiment" and sim.data.crop == (120, 160)
+    # the train objects of the object-level split only: never a tune, test or ycb6 object
+    from gtd.object_files import load_set
     from gtd.synth import scene_config
 
-    assert scene_config((240, 320), sim.data.synth_scene).objects == YCB6
+    objects = scene_config((240, 320), sim.data.synth_scene).objects
+    assert objects == tuple(o.name for o in load_set("train"))
+    held_out = {o.name for name in ("tune", "test", "ycb6") for o in load_set(name)}
+    assert not set(objects) & held_out
     finetune = load_config(TrainConfig, "finetune", named=NAMED_CONFIGS)
     assert (finetune.model.name, finetune.model.weights) == ("lraspp_mobilenet_v2", "imagenet")
 
