@@ -1,5 +1,5 @@
 data:
-  root: data/synth-sim
+  root: data/synth-sim-objects
   size:
   - 240
   - 320
@@ -22,10 +22,18 @@ data:
   - 320
   synth_scene:
     objects:
-    - ycb
+    - train
     layout: experiment
     max_distractors: 0
-    shadow_probability: 0.2
+    shadow_probability: 0.3
+    max_noise: 6.0
+    extra_textures: 40
+    texture_probability: 0.6
+    fovy_jitter: 8.0
+    max_blur: 1.5
+    jpeg_probability: 0.5
+    experiment_distractors: 3
+    experiment_spread: 1.5
   synth_workers: 2
 model:
   name: lraspp_mobilenet_v2
@@ -56,4 +64,4 @@ device: auto
 early_stopping: 0
 threshold: 0.5
 log_images: 4
-out: runs/sim
+out: runs/sim-objects
