@@ -28,7 +28,8 @@ import torch
 import torch.distributed as dist
 import torch.nn.functional as F
 from torch import Tensor, nn
-from torch.utils.data import DataLoader, DistributedSampler, RandomSampler, Subset
+from torch.utils.data import DataLoader as TorchDataLoader
+from torch.utils.data import DistributedSampler, RandomSampler, Subset
 from tqdm import tqdm
 
 from eval.metrics import MultiLabelMeter
@@ -36,7 +37,7 @@ from eval.report import metrics_document
 from gtd.command import command
 from gtd.command import resolve_device as _resolve_device
 from gtd.config import ConfigError, load_config, save_config, to_dict
-from gtd.data import GTDSegmentation
+from gtd.data import DataLoader, GTDSegmentation
 from gtd.dataset import dataset_fingerprint
 from gtd.errors import CheckFailed, GtdError
 from gtd.io import DatasetError, atomic_open, atomic_write_text, remove_stale_temps
@@ -155,7 +156,7 @@ def train_one_epoch(
     model: nn.Module,
     criterion: Any,
     optimizer: torch.optim.Optimizer,
-    data_loader: DataLoader[Any],
+    data_loader: TorchDataLoader[Any],
     lr_scheduler: torch.optim.lr_scheduler.LRScheduler,
     device: torch.device,
     epoch: int,
@@ -518,7 +519,7 @@ def _ensure_data(cfg: TrainConfig, *, is_main: bool) -> None:
 
 def build_loaders(
     cfg: TrainConfig, *, rank: int, world_size: int, normalization: dict[str, list[float]]
-) -> tuple[DataLoader[Any], DataLoader[Any], torch.Generator]:
+) -> tuple[TorchDataLoader[Any], TorchDataLoader[Any], torch.Generator]:
     """Train and validation loaders; the train loader's generator is reseeded every epoch."""
     size = tuple(cfg.data.size)
     train_set = GTDSegmentation(
