@@ -277,16 +277,27 @@ def remove_stale_temps(folder: str | os.PathLike[str]) -> list[Path]:
             min_age = _STALE_AFTER_S if fcntl is not None else _STALE_UNLOCKED_S
             if not p.is_file() or now - p.stat().st_mtime < min_age:
                 continue
-            fd = os.open(p, os.O_RDONLY)
         except OSError:
             continue
-        try:
-            if lock_fd(fd, blocking=False):
-                p.unlink(missing_ok=True)
-                removed.append(p)
-        finally:
-            os.close(fd)
+        if remove_if_unlocked(p):
+            removed.append(p)
     return removed
+
+
+def remove_if_unlocked(path: str | os.PathLike[str]) -> bool:
+    """Delete a temporary file unless a live writer holds its lock (`atomic_open`); whether it
+    was deleted."""
+    try:
+        fd = os.open(path, os.O_RDONLY)
+    except OSError:
+        return False
+    try:
+        if lock_fd(fd, blocking=False):
+            Path(path).unlink(missing_ok=True)
+            return True
+        return False
+    finally:
+        os.close(fd)
 
 
 class LockedError(DatasetError):

@@ -50,7 +50,14 @@ from gtd.dataset import (
     write_splits,
 )
 from gtd.errors import ConfigError
-from gtd.io import DatasetError, LimitError, check_pixels, lock_fd, write_png, writer_lock
+from gtd.io import (
+    DatasetError,
+    LimitError,
+    check_pixels,
+    remove_if_unlocked,
+    write_png,
+    writer_lock,
+)
 from gtd.labelme import labelme_from_masks
 from gtd.masks import overlay_masks
 from gtd.object_files import register_objects, registered_objects, resolve_objects
@@ -333,15 +340,7 @@ def _remove_stale_temporaries(root: Path, shard: Shard) -> None:
             stem = p.name[1:].split(".", 1)[0]
             if stem.isdigit() and not shard.owns(int(stem)):
                 continue
-            try:
-                fd = os.open(p, os.O_RDONLY)
-            except OSError:
-                continue
-            try:
-                if lock_fd(fd, blocking=False):
-                    p.unlink(missing_ok=True)
-            finally:
-                os.close(fd)
+            remove_if_unlocked(p)
 
 
 def lock_path(root: str | os.PathLike[str], shard: Shard) -> Path:
