@@ -151,9 +151,15 @@ def evaluate_model(
 
 
 def find_prediction_file(pred_dir: str | os.PathLike[str], sample_id: str) -> Path | None:
-    """`DIR/ID.npy` (probabilities) if present, else `DIR/ID.png` (bit-packed masks), else None."""
-    for ext in (".npy", ".png"):
-        path = Path(pred_dir) / f"{sample_id}{ext}"
+    """`DIR/ID.npy` (probabilities) if present, else `DIR/ID.png` (bit-packed masks), else
+    gtd-predict's `DIR/ID/probs.npy` or `DIR/ID/masks.png`, else None."""
+    folder = Path(pred_dir)
+    for path in (
+        folder / f"{sample_id}.npy",
+        folder / f"{sample_id}.png",
+        folder / sample_id / "probs.npy",
+        folder / sample_id / "masks.png",
+    ):
         if path.is_file():
             return path
     return None

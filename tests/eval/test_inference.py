@@ -149,6 +149,21 @@ def test_prediction_set_reads_npy_and_png(tiny_dataset, tmp_path):
     np.testing.assert_array_equal(r["tp"], expected_tp)
 
 
+def test_prediction_set_reads_gtd_predict_folders(tiny_dataset, tmp_path):
+    """gtd-predict's layout, `DIR/ID/probs.npy` (or `masks.png`), is read as `DIR/ID.npy`."""
+    preds = tmp_path / "p"
+    for sid in TEST_IDS:
+        (preds / sid).mkdir(parents=True)
+        np.save(preds / sid / "probs.npy", read_sample(tiny_dataset, sid).masks.astype(np.float32))
+    ds = PredictionSet(preds, tiny_dataset, split="test")
+    assert [f.relative_to(preds).as_posix() for f in ds.files] == [
+        f"{sid}/probs.npy" for sid in TEST_IDS
+    ]
+    meter = MultiLabelMeter(empty_class="zero")
+    evaluate_predictions(ds, [meter], batch_size=2, progress=False)
+    assert not meter.compute()["fp"].any()
+
+
 def test_read_prediction_errors(tmp_path):
     bad = tmp_path / "x.npy"
     bad.write_bytes(b"not numpy")
