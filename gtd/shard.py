@@ -75,6 +75,8 @@ EXECUTOR_FLAGS = ("--executor", "--shards", "--executor-option")
 
 def add_executor_arguments(parser: argparse.ArgumentParser) -> None:
     """Add `--executor`, `--shards N` and `--executor-option KEY=VALUE` to a command."""
+    from gtd.command import positive_int  # gtd.command builds on this module
+
     parser.add_argument(
         "--executor",
         choices=EXECUTORS,
@@ -86,7 +88,7 @@ def add_executor_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--shards",
-        type=_positive,
+        type=positive_int,
         default=None,
         metavar="N",
         help="number of shards for --executor (default 1)",
@@ -99,16 +101,6 @@ def add_executor_arguments(parser: argparse.ArgumentParser) -> None:
         help="passed to the engine: submitit's update_parameters (e.g. timeout_min=60, "
         "slurm_partition=gpu, cluster=local) or ray's remote options (e.g. num_cpus=2)",
     )
-
-
-def _positive(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        value = 0
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text!r}")
-    return value
 
 
 def executor_options(items: Sequence[str]) -> dict[str, Any]:

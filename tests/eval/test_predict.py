@@ -8,23 +8,19 @@ from pathlib import Path
 import cv2
 import numpy as np
 import pytest
-import torch
 
 from eval.predict import find_images, main
 from gtd.io import read_raw
 from gtd.masks import unpack_masks
-from models import build_model, load_predictor, save_checkpoint
+from models import load_predictor
+from tests.tiny_data import make_checkpoint
 
 
 @pytest.fixture(scope="module")
 def checkpoint(tmp_path_factory: pytest.TempPathFactory) -> Path:
     path = tmp_path_factory.mktemp("ckpt") / "best.pt"
-    torch.manual_seed(0)
-    model = build_model("lraspp_mobilenet_v3", in_channels=3)
-    save_checkpoint(
+    make_checkpoint(
         path,
-        model=model.eval(),
-        model_name="lraspp_mobilenet_v3",
         model_kwargs={"in_channels": 3},
         thresholds=[0.3, 0.4, 0.5, 0.5, 0.6, 0.7],
         input_size=(48, 64),

@@ -13,8 +13,7 @@ import yaml
 
 from gtd.config import load_config
 from gtd.dataset import dataset_fingerprint, list_ids, random_split, write_splits
-from models import build_model, save_checkpoint
-from tests.tiny_data import make_tiny_dataset
+from tests.tiny_data import make_checkpoint, make_tiny_dataset
 from train.config import NAMED_CONFIGS, TrainConfig
 from train.train import main, plan_steps
 
@@ -43,15 +42,7 @@ def tiny_root(tmp_path_factory: pytest.TempPathFactory) -> Path:
 @pytest.fixture(scope="module")
 def init_ckpt(tmp_path_factory: pytest.TempPathFactory) -> Path:
     path = tmp_path_factory.mktemp("init") / "start.pt"
-    torch.manual_seed(3)
-    model = build_model("lraspp_mobilenet_v3", in_channels=3)
-    save_checkpoint(
-        path,
-        model=model.eval(),
-        model_name="lraspp_mobilenet_v3",
-        model_kwargs={"in_channels": 3},
-        input_size=(48, 64),
-    )
+    make_checkpoint(path, seed=3, model_kwargs={"in_channels": 3}, input_size=(48, 64))
     return path
 
 
