@@ -235,16 +235,24 @@ planners were checked to approach objects at its corners with the Shadow hand
 (docs/grasping.md, "Placements")."""
 
 
+def object_index(name: str) -> int:
+    """The object's place among the registered objects' sorted names: the per-object part of
+    every trial's random-number seed. Objects registered from files take places too, so a run's
+    draws depend on which objects its command registered (the same for every shard and worker
+    of one command)."""
+    return sorted(OBJECTS).index(name)
+
+
 def placement(
     seed: int, obj: str, trial: int, *, kind: str = "centre"
 ) -> tuple[tuple[float, float], float]:
     """The random pose of a trial's object: (x, y) and any yaw. "centre": (x, y) within 6 cm of
     the table centre; "table": anywhere in `TABLE_AREA`."""
     if kind == "table":
-        rng = np.random.default_rng([seed, sorted(OBJECTS).index(obj), trial, 4])
+        rng = np.random.default_rng([seed, object_index(obj), trial, 4])
         x, y = (float(rng.uniform(lo, hi)) for lo, hi in TABLE_AREA)
         return (x, y), float(rng.uniform(0, 2 * math.pi))
-    rng = np.random.default_rng([seed, sorted(OBJECTS).index(obj), trial, 0])
+    rng = np.random.default_rng([seed, object_index(obj), trial, 0])
     xy = rng.uniform(-0.06, 0.06, size=2)
     return (float(xy[0]), float(xy[1])), float(rng.uniform(0, 2 * math.pi))
 
@@ -286,7 +294,7 @@ def table_view(seed: int, obj: str, trial: int) -> View:
     object (its placement, half its height) within `VIEW_JITTER`'s lookat jitter, distance,
     azimuth and elevation jittered; the light anywhere 1-1.4 m above a point within 0.6 m of the
     table centre, diffuse 0.35-0.8 and ambient 0.2-0.45."""
-    rng = np.random.default_rng([seed, sorted(OBJECTS).index(obj), trial, 5])
+    rng = np.random.default_rng([seed, object_index(obj), trial, 5])
     j, d = VIEW_JITTER, TABLE_VIEW
     (x, y), _ = placement(seed, obj, trial, kind="table")
     dx, dy = (float(v) for v in rng.uniform(-j["lookat"], j["lookat"], size=2))
@@ -327,7 +335,7 @@ def clutter(
     """
     if k <= 1:
         return ()
-    rng = np.random.default_rng([seed, sorted(OBJECTS).index(obj), trial, 3])
+    rng = np.random.default_rng([seed, object_index(obj), trial, 3])
     names = [n for n in pool if n != obj] or [n for n in OBJECTS if n != obj]
     picks = list(rng.permutation(names))
     while len(picks) < k - 1:

@@ -22,7 +22,7 @@ import numpy as np
 
 from gtd.objects import OBJECTS
 from sim_check.results import Row, format_pairs, trial_cause
-from sim_check.spec import TrialSpec, clutter, placement, table_view
+from sim_check.spec import TrialSpec, clutter, object_index, placement, table_view
 
 if TYPE_CHECKING:
     from models.predictor import Predictor
@@ -249,7 +249,7 @@ def trial_scene(spec: TrialSpec) -> TrialScene:
         return build(others)
     from sim_check.occlusion import occluded_layout
 
-    rng = np.random.default_rng([spec.seed, sorted(OBJECTS).index(spec.object), spec.trial, 6])
+    rng = np.random.default_rng([spec.seed, object_index(spec.object), spec.trial, 6])
     scene, covered = occluded_layout(build, others, rng)
     scene.occluded = covered
     return scene
@@ -280,7 +280,7 @@ def run_trial(spec: TrialSpec) -> TrialResult:
         frame = renderer.frame()
         roi = target_box(frame, scene) if spec.target == "given" else None
         seen = frame_omega(frame, scene, network, roi=roi)
-        base = [spec.seed, sorted(OBJECTS).index(spec.object), spec.trial]
+        base = [spec.seed, object_index(spec.object), spec.trial]
         ours = plan(
             scene,
             frame,
