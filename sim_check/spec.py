@@ -19,7 +19,7 @@ import numpy as np
 
 from gtd.config import load_config
 from gtd.errors import GtdError
-from gtd.object_files import resolve_objects
+from gtd.object_files import BUILTIN_SETS, resolve_objects
 from gtd.objects import HOUSEHOLD, OBJECTS, YCB6, footprint_radius, object_bounds
 from sim_check.grasp.attempt import AttemptConfig
 from sim_check.grasp.search import Budget
@@ -161,11 +161,12 @@ def check_sim_config(cfg: SimCheckConfig) -> None:
 
 
 def object_set(arg: str, name: str) -> str:
-    """The set an object was run as part of: `--objects` itself when it names a set, else the
-    first built-in set (`OBJECT_SETS`) holding the object, else ""."""
-    if arg in OBJECT_SETS:
+    """The set an object was run as part of: `--objects` itself when it names a set (ycb6,
+    household, train, tune, test), else the object's own set (`ObjectSpec.category`, the stem of
+    its object file, as `gtd-synth` records it for `gtd-eval`'s IoU per object set)."""
+    if arg in OBJECT_SETS or arg in BUILTIN_SETS:
         return arg
-    return next((k for k, names in OBJECT_SETS.items() if name in names), "")
+    return OBJECTS[name].category
 
 
 def object_names(arg: str) -> tuple[str, ...]:
