@@ -6,6 +6,7 @@ data:
   crop:
   - 120
   - 160
+  resize: stretch
   train_split: train
   val_split: val
   test_split: test
@@ -35,10 +36,13 @@ data:
     experiment_distractors: 3
     experiment_spread: 1.5
   synth_workers: 2
+  fingerprint: 6699a4489d46df519d64e85e6729b4cdd4fd676c005d87cc0ef85127dab9dcaf
 model:
   name: lraspp_mobilenet_v2
   options: {}
   weights: imagenet
+  init: null
+  init_sha256: null
 optim:
   name: adamw
   lr: 0.002
@@ -55,6 +59,10 @@ loss:
   pos_weight: none
   dice_weight: 1.0
 epochs: 8
+steps: 0
+steps_per_image: 0.0
+eval_every: 0
+eval_start: false
 batch_size: 8
 accumulate: 1
 seed: 0
@@ -64,4 +72,4 @@ device: auto
 early_stopping: 0
 threshold: 0.5
 log_images: 4
-out: runs/sim-objects
+out: /work/runs/sim-objects
