@@ -45,10 +45,21 @@ def load_point(folder: Path) -> dict[str, Any]:
         "accepted": vision["accepted_rate"],
         "on_object": vision["on_object_rate"],
         "agreement": vision["agreement"],
-        "photos_preferred": model["preferred"],
-        "photos_accepted": model["accepted"],
-        "photos_n": model["objects"],
-        "constant": photos["best_constant"],
+        **photo_counts(model),
+    }
+
+
+def photo_counts(model: dict[str, Any]) -> dict[str, Any]:
+    """Preferred / accepted hits on the real-photo set's test split and on all its photos."""
+    test, every = model["splits"]["test"], model["splits"]["all"]
+    return {
+        "photos_preferred": test["preferred"],
+        "photos_accepted": test["accepted"],
+        "photos_n": test["n"],
+        "photos_all_preferred": every["preferred"],
+        "photos_all_n": every["n"],
+        "constant": test["best_constant"],
+        "constant_all": every["best_constant"],
     }
 
 
@@ -56,8 +67,8 @@ def table(points: list[dict[str, Any]]) -> str:
     rows = [
         "| point | train frames | epochs | images seen | train minutes (loaded) | val mean IoU "
         "| IoU train / test / ycb6 objects | tune objects: s* accepted / p' on object / s* agreement "
-        "| photos: preferred / accepted |",
-        "|---|---:|---:|---:|---:|---:|---|---|---|",
+        "| real photos, test split: preferred / accepted | all photos: preferred |",
+        "|---|---:|---:|---:|---:|---:|---|---|---|---|",
     ]
     for p in points:
         f = lambda x: "n/a" if x is None else f"{x:.3f}"  # noqa: E731
@@ -67,14 +78,17 @@ def table(points: list[dict[str, Any]]) -> str:
             f"| {f(p['iou_train'])} / {f(p['iou_test'])} / {f(p['iou_ycb6'])} "
             f"| {100 * p['accepted']:.1f} % / {100 * p['on_object']:.1f} % / "
             f"{100 * p['agreement']:.1f} % ({p['tune_frames']} frames) "
-            f"| {p['photos_preferred']} / {p['photos_accepted']} of {p['photos_n']} |"
+            f"| {p['photos_preferred']} / {p['photos_accepted']} of {p['photos_n']} "
+            f"| {p['photos_all_preferred']} of {p['photos_all_n']} |"
         )
-    c = points[0]["constant"]
+    c, a, p0 = points[0]["constant"], points[0]["constant_all"], points[0]
     rows.append(
         f"\ntargets: val mean IoU 0.5 (the issue's is on the test split), s* accepted 85 %, "
         f"p' on the object 90 % (the issue's are on the test objects; tune objects here), "
-        f"photos {PHOTO_TARGET} of 10 preferred; the best constant answer ({c['grasp_type']}) "
-        f"gets {c['preferred']} / {c['accepted']} of {points[0]['photos_n']}"
+        f"photos {PHOTO_TARGET} of 10 preferred; the best constant answer gets "
+        f"{c['preferred']} / {c['accepted']} of {p0['photos_n']} on the test split "
+        f"({c['grasp_type']}) and {a['preferred']} of {p0['photos_all_n']} preferred on all "
+        f"photos ({a['grasp_type']})"
     )
     return "\n".join(rows)
 
@@ -95,7 +109,7 @@ def figure(points: list[dict[str, Any]], path: Path) -> None:
         ("IoU test objects", "iou_test", "C1"),
         ("s* accepted (tune)", "accepted", "C2"),
         ("p' on object (tune)", "on_object", "C3"),
-        ("photos preferred / 10", "photos_frac", "C4"),
+        ("real photos preferred (test split)", "photos_frac", "C4"),
     ]
     markers = "osd^v<>"
     for ax, x, label in (
