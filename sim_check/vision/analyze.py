@@ -196,8 +196,9 @@ def list_images(paths: Sequence[str]) -> tuple[list[Path], bool]:
         (files, batch): batch is False for exactly one file given as a file.
 
     Raises:
-        AnalyzeError: a path that does not exist, a folder without images, or two images with
-            the same stem (their outputs would share OUT/STEM).
+        AnalyzeError: a path that does not exist, a folder without images (a dataset root is
+            pointed to its images/), or two images with the same stem (their outputs would
+            share OUT/STEM).
     """
     files: list[Path] = []
     for text in paths:
@@ -206,6 +207,12 @@ def list_images(paths: Sequence[str]) -> tuple[list[Path], bool]:
             found = sorted(
                 f for f in path.iterdir() if f.is_file() and f.suffix.lower() in IMAGE_SUFFIXES
             )
+            if not found and (path / "images").is_dir():
+                # A dataset root (or any folder holding images/): point to where its images lie.
+                raise AnalyzeError(
+                    f"{path}: no images here, but {path / 'images'} holds the dataset's images:"
+                    f" pass {path / 'images'}"
+                )
             if not found:
                 raise AnalyzeError(
                     f"{path}: no images ({', '.join(IMAGE_SUFFIXES)}) in this folder"

@@ -162,6 +162,22 @@ def test_errors_are_one_line(
     assert err.startswith("error: ") and message in err and "Traceback" not in err
 
 
+def test_dataset_root_points_to_images(
+    image_path: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    root = tmp_path / "data"
+    (root / "images").mkdir(parents=True)
+    (root / "dataset.yaml").write_text("format: gtd-v1\n")
+    write_png(root / "images" / "a.png", read_image(image_path))
+    assert main([str(root), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert (
+        err
+        == f"error: {root}: no images here, but {root / 'images'} holds the dataset's images: pass {root / 'images'}\n"
+    )
+    assert main([str(root / "images"), "--out", str(tmp_path / "o")]) == 0
+
+
 def test_with_checkpoint(image_path: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     ckpt = tmp_path / "model.pt"
     torch.save({"weights": torch.zeros(1)}, ckpt)
