@@ -197,8 +197,8 @@ def build(
     out: Path, photos: Sequence[Photo], index: dict[str, Any], index_path: Path
 ) -> dict[str, Any]:
     """Write the dataset for `photos` (all present) into `out`; returns a summary:
-    {"photos", "parts", "shapes", "per_type": {type: parts}, "splits": {name: [IDs]},
-    "problems": [str]}."""
+    {"photos", "parts", "per_photo": {ID: parts}, "shapes", "per_type": {type: parts},
+    "splits": {name: [IDs]}, "problems": [str]}."""
     create_dataset(
         out,
         DatasetInfo(
@@ -218,14 +218,15 @@ def build(
             photo, index_path, height=image.shape[0], width=image.shape[1]
         )
     per_type = dict.fromkeys(GRASP_TYPES, 0)
-    parts = shapes = 0
+    per_photo: dict[str, int] = {}
+    shapes = 0
     with annotation_server(out) as (host, port):
         for image_id, doc in docs.items():
             put_labels(host, port, image_id, doc)
             groups: dict[Any, set[str]] = {}
             for k, s in enumerate(doc["shapes"]):
                 groups.setdefault(s.get("group_id", f"shape {k}"), set()).add(s["label"])
-            parts += len(groups)
+            per_photo[image_id] = len(groups)
             shapes += len(doc["shapes"])
             for types in groups.values():
                 for t in types:
@@ -234,7 +235,8 @@ def build(
     write_splits(out, splits)
     return {
         "photos": len(photos),
-        "parts": parts,
+        "parts": sum(per_photo.values()),
+        "per_photo": per_photo,
         "shapes": shapes,
         "per_type": per_type,
         "splits": splits,
@@ -265,7 +267,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 1
     summary = build(args.out, present, index, args.index)
     types = ", ".join(f"{t} {n}" for t, n in summary["per_type"].items())
-    sizes = ", ".join(f"{name} {len(ids)}" for name, ids in summary["splits"].items())
+    sizes = ", ".join(
+        f"{name} {len(ids)} ({sum(summary['per_photo'][i] for i in ids)} parts)"
+        for name, ids in summary["splits"].items()
+    )
     print(
         f"{args.out}: {summary['photos']} photos, {summary['parts']} parts "
         f"({summary['shapes']} shapes); parts per type: {types}; splits by photo: {sizes}"

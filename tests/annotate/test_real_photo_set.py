@@ -4,6 +4,7 @@ the annotation server, the line for a missing package."""
 from __future__ import annotations
 
 import importlib.util
+import json
 import sys
 from pathlib import Path
 
@@ -12,7 +13,7 @@ import pytest
 import yaml
 
 from gtd.dataset import read_masks, read_split, validate_dataset
-from gtd.io import load_json
+from gtd.io import load_json, write_png
 from gtd.labelme import parse_labelme
 from gtd.taxonomy import class_index
 
@@ -121,3 +122,58 @@ def test_bad_index_is_one_error_line(tmp_path: Path, capsys: pytest.CaptureFixtu
     assert real_photo_set.main(argv) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and "photo 0: missing install, licence, split" in err
+
+
+def test_assist_on_real_photos_mode(tmp_path: Path) -> None:
+    """`bench/assist_priors.py --real` on a one-photo index: two touching parts of one colour,
+    hand polygons, a tiny checkpoint's maps; every method gets a row, the scribble finds both."""
+    from tests.tiny_data import make_checkpoint
+
+    bench = BENCH.with_name("assist_priors.py")
+    spec = importlib.util.spec_from_file_location("assist_priors", bench)
+    assert spec is not None and spec.loader is not None
+    assist_priors = importlib.util.module_from_spec(spec)
+    sys.modules["assist_priors"] = assist_priors
+    spec.loader.exec_module(assist_priors)
+
+    rng = np.random.default_rng(0)
+    image = rng.normal(120, 6, (120, 160, 3))
+    image[30:90, 40:80] = (200, 40, 40)  # the body
+    image[40:80, 80:120] = (200, 40, 40)  # the lid beside it, same colour
+    write_png(tmp_path / "photo.png", np.clip(image, 0, 255).astype(np.uint8))
+    (tmp_path / "labels").mkdir()
+    shapes = [
+        {"label": "large_wrap", "points": [[40, 30], [79, 30], [79, 89], [40, 89]],
+         "group_id": 0, "description": "body", "shape_type": "polygon", "flags": {}},
+        {"label": "pinch", "points": [[80, 40], [119, 40], [119, 79], [80, 79]],
+         "group_id": 1, "description": "lid", "shape_type": "polygon", "flags": {}},
+    ]  # fmt: skip
+    doc = {"version": "5.5.0", "flags": {}, "shapes": shapes, "imagePath": "../images/p.png",
+           "imageData": None, "imageHeight": 120, "imageWidth": 160}  # fmt: skip
+    (tmp_path / "labels" / "p.json").write_text(json.dumps(doc))
+    index = {
+        "photos": [{"id": "p", "file": str(tmp_path / "photo.png"), "install": "-",
+                    "licence": "CC0", "split": "test"}],
+        "assist": [{"photo": "p", "part": "body", "neighbour": "lid"},
+                   {"photo": "p", "part": "lid", "neighbour": "body"}],
+    }  # fmt: skip
+    (tmp_path / "index.yaml").write_text(yaml.safe_dump(index))
+    make_checkpoint(tmp_path / "ck.pt")
+    out = tmp_path / "table.txt"
+    argv = [
+        "--real",
+        "--checkpoint",
+        str(tmp_path / "ck.pt"),
+        "--index",
+        str(tmp_path / "index.yaml"),
+    ]
+    assert assist_priors.main([*argv, "--out", str(out)]) == 0
+    lines = out.read_text().splitlines()
+    assert lines[0].startswith("$ python bench/assist_priors.py --real --checkpoint")
+    assert lines[1].startswith("# checkpoint sha256 ")
+    header, rows, mean = lines[2].split(), [r.split() for r in lines[3:5]], lines[5].split()
+    assert header == ["frame", "part", "map", "of", "map", "peak", "box", "box+click", "map",
+                      "map+grabcut", "scribble"]  # fmt: skip
+    assert [r[:3] for r in rows] == [["p", "body", "large_wrap"], ["p", "lid", "pinch"]]
+    assert all(float(r[-1]) > 0.9 for r in rows)  # the scribble keeps GrabCut on each part
+    assert mean[:3] == ["mean", "2", "parts"] and len(mean) == 8
