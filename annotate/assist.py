@@ -14,6 +14,7 @@ import cv2
 import numpy as np
 
 from gtd import roi
+from gtd.errors import GtdError
 from gtd.masks import masks_to_polygons, rasterize_shape
 from gtd.taxonomy import NUM_CLASSES
 
@@ -38,18 +39,19 @@ class AssistError(ValueError):
 
 
 def clip_box(box: Sequence[float], *, height: int, width: int) -> Box:
-    """Round a float (x, y, w, h) box outwards to whole pixels and clip it to the image.
+    """Clip a client's float (x, y, w, h) box to the image by `gtd.roi.clip_roi`'s rule.
+
+    A box dragged up or left (negative w or h) is turned round first.
 
     Raises:
-        AssistError: the box is smaller than 2x2 pixels inside the image.
+        AssistError: the box is not 4 finite numbers or covers less than 2x2 pixels of the image.
     """
-    x, y, w, h = (float(v) for v in box)
-    x0, y0 = max(int(np.floor(min(x, x + w))), 0), max(int(np.floor(min(y, y + h))), 0)
-    x1 = min(int(np.ceil(max(x, x + w))), width - 1)
-    y1 = min(int(np.ceil(max(y, y + h))), height - 1)
-    if x1 - x0 < 1 or y1 - y0 < 1:
-        raise AssistError("the box must be at least 2x2 pixels inside the image")
-    return x0, y0, x1 - x0 + 1, y1 - y0 + 1
+    try:
+        x, y, w, h = (float(v) for v in box)
+        turned = (min(x, x + w), min(y, y + h), abs(w), abs(h))
+        return roi.clip_roi(turned, (height, width), min_size=2)
+    except (TypeError, ValueError, GtdError):
+        raise AssistError("the box must be at least 2x2 pixels inside the image") from None
 
 
 def mask_to_polygon(

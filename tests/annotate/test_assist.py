@@ -73,7 +73,11 @@ def test_degenerate_boxes_are_refused() -> None:
         assist.clip_box([10, 10, 0, 30], height=H, width=W)
     with pytest.raises(assist.AssistError, match="at least 2x2"):
         assist.clip_box([500, 10, 30, 30], height=H, width=W)
-    assert assist.clip_box([-5, -5, 20.2, 20], height=H, width=W) == (0, 0, 17, 16)
+    # The pixels the box touches, as gtd.roi.clip_roi counts them (columns 0..15, rows 0..14).
+    assert assist.clip_box([-5, -5, 20.2, 20], height=H, width=W) == (0, 0, 16, 15)
+    assert assist.clip_box([20, 30, -10, -10], height=H, width=W) == (10, 20, 10, 10)
+    with pytest.raises(assist.AssistError, match="at least 2x2"):
+        assist.clip_box([1, 2, float("nan"), 3], height=H, width=W)
 
 
 def test_probs_polygon_is_the_thresholded_map_in_the_box() -> None:
@@ -199,7 +203,8 @@ def test_a_real_checkpoint_assists_by_type(scene_root: Path, tmp_path: Path) -> 
         )
         assert status == 200, body
         pts = np.asarray(body["points"])
-        assert pts.min(axis=0).tolist() == [10, 20] and pts.max(axis=0).tolist() == [60, 60]
+        # Every pixel of the box is positive: columns 10..59, rows 20..59.
+        assert pts.min(axis=0).tolist() == [10, 20] and pts.max(axis=0).tolist() == [59, 59]
 
 
 def test_brush_endpoint(live: Live) -> None:
