@@ -269,7 +269,11 @@ def _as_list(batch: list[dict[str, Any]]) -> list[dict[str, Any]]:
 def prediction_grid(
     samples: list[dict[str, Tensor]], *, normalization: dict[str, list[float]], threshold: float
 ) -> np.ndarray:
-    """(H', W', 3) uint8 grid: one row per sample, columns image / ground truth / prediction."""
+    """(H', W', 3) uint8 grid: one row per sample, columns image / ground truth / prediction.
+
+    Validation runs at each image's own size, so rows of photos of different sizes are padded
+    with black on the right to the widest row.
+    """
     mean = torch.tensor(normalization["mean"][:3]).view(3, 1, 1)
     std = torch.tensor(normalization["std"][:3]).view(3, 1, 1)
     rows = []
@@ -284,7 +288,8 @@ def prediction_grid(
         gt = overlay_masks(image, s["masks"].numpy() > 0.5)
         pred = overlay_masks(image, s["probs"].numpy() > threshold)
         rows.append(np.concatenate([image, gt, pred], axis=1))
-    return np.concatenate(rows, axis=0)
+    width = max(row.shape[1] for row in rows)
+    return np.concatenate([np.pad(r, ((0, 0), (0, width - r.shape[1]), (0, 0))) for r in rows])
 
 
 # --------------------------------------------------------------------------- run setup

@@ -10,13 +10,22 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 import torch
 
 from gtd.config import ConfigError, load_config
 from gtd.dataset import list_ids, random_split, read_split, write_splits
 from train.config import NAMED_CONFIGS, TrainConfig
-from train.train import TrainingError, lr_factor, main, multilabel_loss, run, train_one_epoch
+from train.train import (
+    TrainingError,
+    lr_factor,
+    main,
+    multilabel_loss,
+    prediction_grid,
+    run,
+    train_one_epoch,
+)
 
 TINY = [
     "model.name=lraspp_mobilenet_v3",
@@ -271,6 +280,24 @@ def test_loss_ignores_ignored_pixels() -> None:
         logits, masks, torch.zeros_like(ignore), pos_weight=torch.full((6,), 3.0)
     )
     assert weighted > plain
+
+
+def test_the_logged_prediction_grid_takes_validation_photos_of_different_sizes() -> None:
+    # validation runs at each photo's own size: rows of a mixed-size set differ in width
+    g = torch.Generator().manual_seed(0)
+    samples = [
+        {
+            "image": torch.rand(3, h, w, generator=g),
+            "masks": (torch.rand(6, h, w, generator=g) > 0.5).float(),
+            "probs": torch.rand(6, h, w, generator=g),
+        }
+        for h, w in ((6, 8), (5, 4))
+    ]
+    norm = {"mean": [0.0, 0.0, 0.0], "std": [1.0, 1.0, 1.0]}
+    grid = prediction_grid(samples, normalization=norm, threshold=0.5)
+    assert grid.shape == (11, 24, 3) and grid.dtype == np.uint8
+    assert not grid[6:, 12:].any()  # the narrower row padded with black
+    assert grid[6:, :12].any()
 
 
 def test_lr_schedules() -> None:
