@@ -1,9 +1,10 @@
 data:
-  root: /tmp/own_exp/source
+  root: /work/runs/own_exp/source
   size:
   - 120
   - 160
   crop: null
+  resize: stretch
   train_split: train
   val_split: val
   test_split: test
@@ -56,4 +57,4 @@ device: auto
 early_stopping: 0
 threshold: 0.5
 log_images: 4
-out: /tmp/own_exp/start
+out: /work/runs/own_exp/start
