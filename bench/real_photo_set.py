@@ -7,7 +7,8 @@ The index (`bench/real_photo_set/index.yaml`) lists each photo: where its packag
 (read there, never copied into the repository), the command that installs it, its licence, its
 split, and its labels: `labels/ID.json` beside the index (labelme JSON whose labels are grasp
 types), or a package's own labelme JSON read in place with a `label_map` from object labels to
-grasp types. The builder:
+grasp types; and `preferred`, each part's first-choice grasp type for the real-photo check
+(`bench/real_photos.py`). The builder:
 
 1. writes each photo as OUT/images/ID.png (RGB; grey photos are converted), and `dataset.yaml`;
 2. starts the annotation server (`annotate.server.make_server`) over OUT on a free port and
@@ -64,6 +65,34 @@ class Photo:
     entry: dict[str, Any]
 
 
+@dataclass(frozen=True)
+class Part:
+    """One labelled part of a label document: the shapes that share a group_id (a shape without
+    one is a part of its own)."""
+
+    key: str  # "group G" or "shape K"
+    description: str
+    grasp_types: frozenset[str]
+    shapes: tuple[int, ...]  # indices into the document's shapes, in order
+
+
+def parts(doc: dict[str, Any]) -> list[Part]:
+    """The parts of a labelme document (dict, grasp-type labels), in order of first shape."""
+    groups: dict[str, list[int]] = {}
+    for k, s in enumerate(doc["shapes"]):
+        g = s.get("group_id")
+        groups.setdefault(f"shape {k}" if g is None else f"group {g}", []).append(k)
+    return [
+        Part(
+            key=key,
+            description=next((str(doc["shapes"][k].get("description") or "") for k in ks), ""),
+            grasp_types=frozenset(str(doc["shapes"][k]["label"]) for k in ks),
+            shapes=tuple(ks),
+        )
+        for key, ks in groups.items()
+    ]
+
+
 def locate(entry: dict[str, Any]) -> tuple[Path | None, str]:
     """(path or None, the path looked for) of an entry's photo: `file` inside the Python package
     `python`, or `file` as an absolute path (a Debian package's)."""
@@ -82,8 +111,8 @@ def read_index(path: str | Path) -> tuple[dict[str, Any], list[Photo]]:
     """The index and its photos, in index order.
 
     Raises:
-        ConfigError: a photo without `id`, `file`, `install`, `licence` or a valid `split`, or an
-            ID listed twice.
+        ConfigError: a photo without `id`, `file`, `install`, `licence` or a valid `split`, an
+            ID listed twice, or a `preferred` that is not a mapping to grasp types.
     """
     index = read_yaml(path)
     photos: list[Photo] = []
@@ -95,6 +124,15 @@ def read_index(path: str | Path) -> tuple[dict[str, Any], list[Photo]]:
             raise ConfigError(path, f"photo {entry['id']}: split must be one of {SPLITS}")
         if any(p.id == entry["id"] for p in photos):
             raise ConfigError(path, f"photo {entry['id']} is listed twice")
+        preferred = entry.get("preferred") or {}
+        if not isinstance(preferred, dict) or any(
+            not isinstance(v, str) or v not in GRASP_TYPES for v in preferred.values()
+        ):
+            raise ConfigError(
+                path,
+                f"photo {entry['id']}: preferred must map part descriptions to grasp types "
+                f"({', '.join(GRASP_TYPES)})",
+            )
         found, where = locate(entry)
         photos.append(
             Photo(
@@ -223,13 +261,11 @@ def build(
     with annotation_server(out) as (host, port):
         for image_id, doc in docs.items():
             put_labels(host, port, image_id, doc)
-            groups: dict[Any, set[str]] = {}
-            for k, s in enumerate(doc["shapes"]):
-                groups.setdefault(s.get("group_id", f"shape {k}"), set()).add(s["label"])
-            per_photo[image_id] = len(groups)
+            found = parts(doc)
+            per_photo[image_id] = len(found)
             shapes += len(doc["shapes"])
-            for types in groups.values():
-                for t in types:
+            for part in found:
+                for t in part.grasp_types:
                     per_type[t] += 1
     splits = {name: [p.id for p in photos if p.split == name] for name in SPLITS}
     write_splits(out, splits)

@@ -1,29 +1,38 @@
-"""Real-photo check: a model's s* inside given boxes against a preferred and an accepted set.
+"""Real-photo check: a model's s* inside the parts of the labelled real-photo set against the
+grasp type a person picks first and the types that hold the part.
 
-    python bench/real_photos.py --checkpoint CKPT [--checkpoint CKPT2 ...] [--set bench/real_photos.yaml]
+    python bench/real_photos.py --checkpoint CKPT [--checkpoint CKPT2 ...]
+                                [--split all|train|val|test] [--index INDEX.yaml]
                                 [--size trained|native|WxH] [--context F] [--out DIR]
 
-For every photo of the set (`bench/real_photos.yaml`: photos inside installed packages, read in
-place, with one box and a preferred + accepted grasp-type set per object), the model's maps go
-through `sim_check.vision.analysis.analyze_image` with the boxes as ROIs (what `gtd-analyze
---roi` runs), and s* of each box is compared with the object's preferred type and accepted set.
-Beside each model: the best constant answer (one grasp type for every object, chosen with the
-labels, so an upper bound on any constant) and its hits. `--context F` analyses each box in a
-window F times its larger side around it, resized to the model's training size, so the object
-appears at about the scale of the training frames (a photo's close-up object is many times
-larger). Prints a table per model and writes
-`real_photos.json` (every box's s*, its six scores, hits) to --out.
+The set is the real-photo GTD set (`bench/real_photo_set/index.yaml` and its labels, the photos
+read where their packages installed them; `bench/real_photo_set.py` builds the same photos into
+a gtd-v1 dataset). Every labelled part is one object: its box is the bounding box of its polygons
+(the shapes that share a group_id), `accepted` its labelled grasp types, and `preferred` the
+type its photo's `preferred` entry names (a part with one type prefers it). `--split` keeps the
+photos of one split of the set's split by photo: a model fine-tuned on the train split is scored
+on `--split test` only.
 
-A photo whose package is not installed is left out and named (`pip install scikit-image`,
-`apt-get install labelme-examples`); with none left the exit status is 2.
+For every photo the model's maps go through `sim_check.vision.analysis.analyze_image` with the
+boxes as ROIs (what `gtd-analyze --roi` runs), and s* of each box is compared with the object's
+preferred type and accepted set. Per split it prints the preferred and accepted hits of n with
+95 % Wilson intervals, beside the best constant answer (one grasp type for every object of the
+split, chosen with the labels, so an upper bound on any constant). `--context F` analyses each box
+in a window F times its larger side around it, resized to the model's training size, so the
+object appears at about the scale of the training frames. `real_photos.json` in --out keeps
+every box's s*, its six scores and hits, the checkpoints' sha256 and the per-split counts.
+
+A photo whose package is not installed is left out with one line naming the install command;
+with none left the exit status is 2.
 """
 
 from __future__ import annotations
 
 import argparse
-import importlib.util
+import hashlib
 import json
 import sys
+from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -32,87 +41,107 @@ from typing import Any
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from real_photo_set import DEFAULT_INDEX, SPLITS, Photo, label_document, parts, read_index
 
 from gtd.command import add_network_size_option, command
-from gtd.config import read_yaml
 from gtd.errors import ConfigError, GtdError
 from gtd.io import atomic_write_text, read_image
+from gtd.labelme import LabelmeDoc, doc_masks, parse_labelme
 from gtd.taxonomy import GRASP_TYPES
-
-DEFAULT_SET = Path(__file__).with_name("real_photos.yaml")
-_ROOT = Path(__file__).resolve().parents[1]
-SHARED = (_ROOT / "shared", _ROOT.parent / "shared", _ROOT.parent.parent / "shared")
-"""Where the project's shared/ folder may be: in the repository, beside it, or beside a worktree's
-parent."""
+from sim_check.vision.saliency import bounding_box
 
 
 @dataclass(frozen=True)
 class PhotoObject:
-    """One labelled object: its photo, box (x, y, w, h) and grasp types."""
+    """One labelled part of a photo: its box (x, y, w, h) and grasp types."""
 
     photo: str
+    split: str
     name: str
     box: tuple[int, int, int, int]
     preferred: str
     accepted: frozenset[str]
 
 
-def photo_path(entry: dict[str, Any]) -> Path | None:
-    """Where an entry's photo lies: inside an installed Python package (`package` + `file`
-    relative to the package folder), at an absolute path of a Debian package (`file`), or in the
-    project's shared/ folder (`shared`); None when it is not there."""
-    if "shared" in entry:
-        for base in SHARED:
-            if (base / str(entry["shared"])).is_file():
-                return base / str(entry["shared"])
-        return None
-    file = str(entry["file"])
-    if "package" in entry:
-        spec = importlib.util.find_spec(str(entry["package"]))
-        if spec is None or spec.origin is None:
-            return None
-        path = Path(spec.origin).parent / file
-    else:
-        path = Path(file)
-    return path if path.is_file() else None
-
-
-def read_set(path: str | Path) -> tuple[dict[str, Path], list[PhotoObject], list[str]]:
-    """The set's photos found ({name: path}), its objects (of the found photos) and the photos
-    left out (with the package to install).
+def photo_objects(photo: Photo, index_path: Path, *, height: int, width: int) -> list[PhotoObject]:
+    """The objects of one photo of the index: one per labelled part, its box the bounding box of
+    the part's rasterised shapes, its preferred type from the photo's `preferred` entry.
 
     Raises:
-        ConfigError: a malformed set file (unknown grasp type, preferred not accepted, bad box).
+        ConfigError: a part with several grasp types and no preferred entry, a preferred type
+            the part does not carry, an entry that names no part, a part with no pixel inside
+            the photo.
     """
-    doc = read_yaml(path)
-    if doc.get("version") != 1 or not isinstance(doc.get("photos"), list):
-        raise ConfigError(f"{path}: needs version: 1 and a list of photos")
+    doc = label_document(photo, index_path, height=height, width=width)
+    parsed = parse_labelme(doc, source=index_path)
+    chosen: dict[str, str] = dict(photo.entry.get("preferred") or {})
+    found = parts(doc)
+    names = Counter(p.description for p in found)
+    unused = sorted(set(chosen) - set(names))
+    if unused:
+        raise ConfigError(index_path, f"photo {photo.id}: preferred names no part: {unused}")
+    objects = []
+    for part in found:
+        where = f"photo {photo.id}, part {part.description or part.key}"
+        preferred = chosen.get(part.description)
+        if preferred is None:
+            if len(part.grasp_types) > 1:
+                raise ConfigError(
+                    index_path,
+                    f"{where}: has {', '.join(sorted(part.grasp_types))}; its preferred type "
+                    "goes in the photo's `preferred`",
+                )
+            (preferred,) = part.grasp_types
+        if preferred not in part.grasp_types:
+            raise ConfigError(
+                index_path, f"{where}: preferred {preferred} is not among its grasp types"
+            )
+        sub = LabelmeDoc(
+            shapes=[parsed.shapes[k] for k in part.shapes],
+            image_path="",
+            image_height=height,
+            image_width=width,
+        )
+        try:
+            box = bounding_box(doc_masks(sub).any(axis=0))
+        except ValueError:
+            raise ConfigError(
+                index_path, f"{where}: no pixel of it lies inside the photo"
+            ) from None
+        name = (
+            part.description
+            if names[part.description] == 1
+            else (f"{part.description} ({part.key})")
+        )
+        objects.append(PhotoObject(photo.id, photo.split, name, box, preferred, part.grasp_types))
+    return objects
+
+
+def read_check_set(
+    index_path: str | Path, *, split: str = "all"
+) -> tuple[dict[str, Path], list[PhotoObject], list[str]]:
+    """The photos of `split` ("all" for every split) found ({id: path}), their objects, and one
+    line per photo left out (with its install command).
+
+    Raises:
+        ConfigError: a malformed index or label file, a part without a valid preferred type.
+    """
+    index_path = Path(index_path)
+    _, photos = read_index(index_path)
     found: dict[str, Path] = {}
     objects: list[PhotoObject] = []
     missing: list[str] = []
-    for entry in doc["photos"]:
-        name = str(entry["name"])
-        where = photo_path(entry)
-        if where is None:
-            source = entry.get("package") or entry.get("debian") or "the shared/ folder"
-            missing.append(f"{name} ({entry.get('file') or entry['shared']}; needs {source})")
+    for photo in photos:
+        if split != "all" and photo.split != split:
             continue
-        found[name] = where
-        for obj in entry["objects"]:
-            accepted = frozenset(obj["accepted"])
-            unknown = sorted(({obj["preferred"]} | accepted) - set(GRASP_TYPES))
-            if unknown or obj["preferred"] not in accepted:
-                raise ConfigError(
-                    f"{path}: {name}/{obj['name']}: unknown grasp types {unknown}"
-                    if unknown
-                    else f"{path}: {name}/{obj['name']}: preferred must be among accepted"
-                )
-            box = tuple(int(v) for v in obj["box"])
-            if len(box) != 4 or box[2] < 1 or box[3] < 1:
-                raise ConfigError(f"{path}: {name}/{obj['name']}: box must be x, y, w, h")
-            objects.append(
-                PhotoObject(name, str(obj["name"]), box, str(obj["preferred"]), accepted)
-            )
+        if photo.path is None:
+            missing.append(f"{photo.id} ({photo.where}; {photo.install})")
+            continue
+        image = read_image(photo.path)
+        found[photo.id] = photo.path
+        objects += photo_objects(photo, index_path, height=image.shape[0], width=image.shape[1])
     return found, objects, missing
 
 
@@ -189,6 +218,7 @@ def score_model(
             rows.append(
                 {
                     "photo": name,
+                    "split": o.split,
                     "object": o.name,
                     "box": list(o.box),
                     "s_star": omega.grasp_type,
@@ -204,34 +234,88 @@ def score_model(
     return rows
 
 
-def table(name: str, rows: Sequence[dict[str, Any]], constant: dict[str, Any]) -> str:
-    n = len(rows)
+def wilson(hits: int, n: int) -> tuple[float, float]:
+    """The 95 % Wilson score interval of the rate hits / n (scipy's)."""
+    from scipy.stats import binomtest
+
+    ci = binomtest(hits, n).proportion_ci(confidence_level=0.95, method="wilson")
+    return float(ci.low), float(ci.high)
+
+
+def split_summary(
+    rows: Sequence[dict[str, Any]], objects: Sequence[PhotoObject]
+) -> dict[str, dict[str, Any]]:
+    """Per split present in `objects` (in SPLITS order), and "all" when there are several: n, the
+    photos, the model's preferred and accepted hits with their Wilson intervals, and the split's
+    best constant answer with its own."""
+    present = [s for s in SPLITS if any(o.split == s for o in objects)]
+    out = {}
+    for split in present + (["all"] if len(present) > 1 else []):
+        mine = [r for r in rows if split in ("all", r["split"])]
+        objs = [o for o in objects if split in ("all", o.split)]
+        n = len(objs)
+        constant = best_constant(objs)
+        counts = {
+            "preferred": sum(r["preferred_hit"] for r in mine),
+            "accepted": sum(r["accepted_hit"] for r in mine),
+        }
+        out[split] = {
+            "n": n,
+            "photos": sorted({o.photo for o in objs}),
+            **counts,
+            **{f"{k}_ci95": wilson(v, n) for k, v in counts.items()},
+            "best_constant": constant
+            | {f"{k}_ci95": wilson(constant[k], n) for k in ("preferred", "accepted")},
+        }
+    return out
+
+
+def _rate(hits: int, n: int, ci: Sequence[float]) -> str:
+    return f"{hits} of {n} ({hits / n:.0%}, {ci[0]:.0%}-{ci[1]:.0%})"
+
+
+def table(name: str, rows: Sequence[dict[str, Any]], splits: dict[str, dict[str, Any]]) -> str:
+    """The per-box table of one model and its per-split summary."""
     lines = [
         f"model {name}",
-        "| photo | object | s* | max score | preferred | accepted | hit (pref / acc) |",
-        "|---|---|---|---:|---|---|---|",
+        "| split | photo | object | box | s* | max score | preferred | accepted | hit (pref / acc) |",
+        "|---|---|---|---|---|---:|---|---|---|",
     ]
     for r in rows:
         lines.append(
-            f"| {r['photo']} | {r['object']} | {r['s_star']} | {max(r['scores'].values()):.3f} | "
-            f"{r['preferred']} | {', '.join(r['accepted'])} | "
+            f"| {r['split']} | {r['photo']} | {r['object']} | {' '.join(map(str, r['box']))} | "
+            f"{r['s_star']} | {max(r['scores'].values()):.3f} | {r['preferred']} | "
+            f"{', '.join(r['accepted'])} | "
             f"{'yes' if r['preferred_hit'] else 'no'} / {'yes' if r['accepted_hit'] else 'no'} |"
         )
-    pref = sum(r["preferred_hit"] for r in rows)
-    acc = sum(r["accepted_hit"] for r in rows)
     lines += [
         "",
-        f"model: preferred {pref} of {n}, accepted {acc} of {n}; best constant answer "
-        f"({constant['grasp_type']}): preferred {constant['preferred']} of {n}, accepted "
-        f"{constant['accepted']} of {n}",
+        "| split | photos | n | model: preferred (95 % CI) | model: accepted (95 % CI) | best "
+        "constant | its preferred (95 % CI) | its accepted (95 % CI) |",
+        "|---|---:|---:|---|---|---|---|---|",
     ]
+    for split, s in splits.items():
+        c, n = s["best_constant"], s["n"]
+        lines.append(
+            f"| {split} | {len(s['photos'])} | {n} | "
+            f"{_rate(s['preferred'], n, s['preferred_ci95'])} | "
+            f"{_rate(s['accepted'], n, s['accepted_ci95'])} | {c['grasp_type']} | "
+            f"{_rate(c['preferred'], n, c['preferred_ci95'])} | "
+            f"{_rate(c['accepted'], n, c['accepted_ci95'])} |"
+        )
     return "\n".join(lines)
 
 
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--checkpoint", action="append", required=True, help="model (repeatable)")
-    p.add_argument("--set", default=str(DEFAULT_SET), help="the photo set (YAML)")
+    p.add_argument("--index", default=str(DEFAULT_INDEX), help="the real-photo set's index")
+    p.add_argument(
+        "--split",
+        choices=("all", *SPLITS),
+        default="all",
+        help="score the photos of one split of the set (default: all, with a row per split)",
+    )
     p.add_argument("--out", default=None, help="folder for real_photos.json")
     p.add_argument(
         "--context",
@@ -247,27 +331,32 @@ def build_parser() -> argparse.ArgumentParser:
 @command
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    photos, objects, missing = read_set(args.set)
+    photos, objects, missing = read_check_set(args.index, split=args.split)
     for m in missing:
         print(f"left out: {m}", file=sys.stderr)
     if not objects:
-        raise GtdError(args.set, "no photo of the set is installed")
-    constant = best_constant(objects)
+        raise GtdError(args.index, f"no photo of split {args.split} is installed")
     report: dict[str, Any] = {
-        "set": str(args.set),
+        "index": str(args.index),
+        "split": args.split,
         "photos": {k: str(v) for k, v in photos.items()},
         "left_out": missing,
-        "best_constant": constant,
+        "best_constant": best_constant(objects),
         "context": args.context,
         "models": {},
     }
     for ckpt in args.checkpoint:
+        with open(ckpt, "rb") as f:
+            sha256 = hashlib.file_digest(f, "sha256").hexdigest()
         rows = score_model(ckpt, photos, objects, size=args.size, context=args.context)
-        print(table(ckpt, rows, constant) + "\n")
+        splits = split_summary(rows, objects)
+        print(table(f"{ckpt} (sha256 {sha256})", rows, splits) + "\n")
         report["models"][ckpt] = {
+            "sha256": sha256,
             "preferred": sum(r["preferred_hit"] for r in rows),
             "accepted": sum(r["accepted_hit"] for r in rows),
             "objects": len(rows),
+            "splits": splits,
             "boxes": rows,
         }
     if args.out:

@@ -22,6 +22,19 @@
 #   Debian labelme-examples (/usr/share/doc/labelme-examples/copyright): "Files: *", GPL-3+; the
 #     tutorial photo's polygons are labelme's own, read in place from its JSON and mapped to grasp
 #     types by `label_map` (nothing of that file is copied here).
+#   PASCAL VOC 2011 photo 2011_000003 (in Debian labelme-examples' instance_segmentation
+#     example): Flickr, under the VOC terms of use; read in place with labelme's own polygons
+#     (only its bottle is mapped), never copied.
+#
+# The real-photo check (`python bench/real_photos.py`) takes one object per part (the shapes of
+# one group_id), its box the bounding box of the part's polygons, `accepted` its grasp types and
+# `preferred` the type a person uses first for it. The rule for `preferred`: the grasp a person
+# uses first to pick the object up from where it lies in the photo, judged by eye on the photo
+# (a pencil, a coin, a saucer, a handle or a flat shell pinched; a small cube, lid or candy by
+# three fingertips, tripod; a block, a bar, a note pad, a wheel or a lighter by the thumb against
+# the fingertips, precision; a box, a bottle or a cup's body wrapped, large_wrap; a ball, a fruit
+# or a rounded toy in the palm, power). A part with one grasp type prefers that type; every part with more
+# names its choice in its photo's `preferred: {part description: grasp type}`.
 version: 1
 name: real_photos
 photos:
@@ -31,6 +44,7 @@ photos:
     install: pip install scikit-image
     licence: CC0 (Rachel Michetti, via scikit-image)
     split: test
+    preferred: {cup handle: pinch, saucer: pinch}
   - id: coins
     python: skimage
     file: data/coins.png
@@ -42,6 +56,7 @@ photos:
     install: apt-get install -y opencv-doc
     licence: Apache-2.0 AND BSD-3-Clause (OpenCV samples, Debian opencv-doc)
     split: train
+    preferred: {pencil: pinch}
   - id: orange
     file: /usr/share/doc/opencv-doc/examples/data/orange.jpg
     install: apt-get install -y opencv-doc
@@ -57,26 +72,52 @@ photos:
     install: apt-get install -y opencv-doc
     licence: Apache-2.0 AND BSD-3-Clause (OpenCV samples, Debian opencv-doc)
     split: train
+    preferred: {cookie box: large_wrap, rice box: large_wrap}
   - id: stuff
     file: /usr/share/doc/opencv-doc/examples/data/stuff.jpg
     install: apt-get install -y opencv-doc
     licence: Apache-2.0 AND BSD-3-Clause (OpenCV samples, Debian opencv-doc)
     split: test
+    preferred: {lid: tripod, pencil: pinch, lighter: precision}
   - id: rubberwhale1
     file: /usr/share/doc/opencv-doc/examples/data/rubberwhale1.png
     install: apt-get install -y opencv-doc
     licence: Apache-2.0 AND BSD-3-Clause (OpenCV samples, Debian opencv-doc)
     split: train
+    preferred: {rubber whale: power, cuttlebone: pinch, wooden wheel: precision, yellow box: large_wrap}
   - id: smarties
     file: /usr/share/doc/opencv-doc/examples/data/smarties.png
     install: apt-get install -y opencv-doc
     licence: Apache-2.0 AND BSD-3-Clause (OpenCV samples, Debian opencv-doc)
     split: train
+    preferred:  # every candy by three fingertips
+      red candy left: tripod
+      red candy: tripod
+      brown candy: tripod
+      orange candy: tripod
+      red candy right: tripod
+      blue candy: tripod
+      blue candy top: tripod
+      green candy top: tripod
+      green candy right: tripod
+      red candy bottom: tripod
+      blue candy bottom: tripod
+      orange candy bottom: tripod
+      green candy corner: tripod
+      brown candy bottom: tripod
   - id: blox
     file: /usr/share/doc/opencv-doc/examples/data/blox.jpg
     install: apt-get install -y opencv-doc
     licence: Apache-2.0 AND BSD-3-Clause (OpenCV samples, Debian opencv-doc)
     split: val
+    preferred:
+      cube on base: tripod
+      cube left: tripod
+      wedge: tripod
+      bar on plate: precision
+      standing block: precision
+      block right: precision
+      slab: pinch
   - id: pca_test1
     file: /usr/share/doc/opencv-doc/examples/data/pca_test1.jpg
     install: apt-get install -y opencv-doc
@@ -93,6 +134,19 @@ photos:
       mead_index_cards: [pinch]
       highland_6539_self_stick_notes: [pinch, precision]
       shelf: []
+    preferred:
+      kong_air_dog_squeakair_tennis_ball: power
+      highland_6539_self_stick_notes: precision
+  - id: voc_2011_000003
+    file: /usr/share/doc/labelme-examples/examples/instance_segmentation/data_annotated/2011_000003.jpg
+    install: apt-get install -y labelme-examples
+    licence: PASCAL VOC 2011 (Flickr; the VOC terms of use), in Debian labelme-examples
+    split: test
+    labelme: /usr/share/doc/labelme-examples/examples/instance_segmentation/data_annotated/2011_000003.json
+    label_map:  # the bottle in the man's hand; the people are not objects to grasp
+      bottle: [large_wrap]
+      person: []
+      __ignore__: []
 # Parts with a touching neighbour of a similar colour, for the assist measured on real photos
 # (`python bench/assist_priors.py --real`): each part, by its `description`, and the neighbour a
 # brush scribble marks as background.
