@@ -105,15 +105,14 @@ def photo_objects(photo: Photo, index_path: Path, *, height: int, width: int) ->
             image_width=width,
         )
         try:
-            box = bounding_box(doc_masks(sub).any(axis=0))
+            box = bounding_box(np.asarray(doc_masks(sub).any(axis=0)))
         except ValueError:
             raise ConfigError(
                 index_path, f"{where}: no pixel of it lies inside the photo"
             ) from None
+        # parts of one name (six propellers) are told apart by their group
         name = (
-            part.description
-            if names[part.description] == 1
-            else (f"{part.description} ({part.key})")
+            part.description if names[part.description] == 1 else f"{part.description} ({part.key})"
         )
         objects.append(PhotoObject(photo.id, photo.split, name, box, preferred, part.grasp_types))
     return objects
@@ -328,6 +327,14 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _shown(path: Path) -> str:
+    """`path` relative to the repository when it lies inside it (stored outputs stay the same
+    in every checkout)."""
+    root = Path(__file__).resolve().parents[1]
+    resolved = path.resolve()
+    return str(resolved.relative_to(root)) if resolved.is_relative_to(root) else str(path)
+
+
 @command
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
@@ -337,7 +344,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not objects:
         raise GtdError(args.index, f"no photo of split {args.split} is installed")
     report: dict[str, Any] = {
-        "index": str(args.index),
+        "index": _shown(Path(args.index)),
         "split": args.split,
         "photos": {k: str(v) for k, v in photos.items()},
         "left_out": missing,

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Evaluate one checkpoint: IoU per object set on the object-set frames (train, test and ycb6
 # objects, seed 1000, the sim recipe's scene options; rendered by render.py) and the real-photo
-# check. Usage: bash docs/results/vision/evaluate.sh CHECKPOINT NAME
+# check (bench/real_photos.py: every split of the real-photo set, whole photos and --context 3). Usage: bash docs/results/vision/evaluate.sh CHECKPOINT NAME
 #   writes docs/results/vision/NAME/{eval/,real_photos.json,real_photos.txt}
 set -euo pipefail
 ckpt=$1 name=$2 out=docs/results/vision/$2
