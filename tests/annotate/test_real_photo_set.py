@@ -177,3 +177,22 @@ def test_assist_on_real_photos_mode(tmp_path: Path) -> None:
     assert [r[:3] for r in rows] == [["p", "body", "large_wrap"], ["p", "lid", "pinch"]]
     assert all(float(r[-1]) > 0.9 for r in rows)  # the scribble keeps GrabCut on each part
     assert mean[:3] == ["mean", "2", "parts"] and len(mean) == 8
+
+
+def test_parts_group_shapes_by_group_id() -> None:
+    shape = {"points": [[0, 0], [1, 0], [1, 1]], "shape_type": "polygon", "flags": {}}
+    doc = {
+        "shapes": [
+            {**shape, "label": "power", "group_id": 3, "description": "ball"},
+            {**shape, "label": "pinch", "group_id": None, "description": "coin"},
+            {**shape, "label": "precision", "group_id": 3, "description": "ball"},
+            {**shape, "label": "pinch", "description": "coin"},
+        ]
+    }
+    found = real_photo_set.parts(doc)
+    assert [(p.key, p.description, p.shapes) for p in found] == [
+        ("group 3", "ball", (0, 2)),
+        ("shape 1", "coin", (1,)),
+        ("shape 3", "coin", (3,)),
+    ]
+    assert found[0].grasp_types == {"power", "precision"}
