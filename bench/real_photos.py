@@ -327,6 +327,21 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def report_json(report: dict[str, Any]) -> str:
+    """The report as indented JSON with one line per box (the stored outputs stay small and
+    readable in a diff)."""
+    models = report["models"]
+    slots = {f"@boxes {i}@": m["boxes"] for i, m in enumerate(models.values())}
+    shallow = report | {
+        "models": {k: m | {"boxes": s} for (k, m), s in zip(models.items(), slots, strict=True)}
+    }
+    text = json.dumps(shallow, indent=2)
+    for slot, rows in slots.items():
+        lines = ",\n      ".join(json.dumps(r) for r in rows)
+        text = text.replace(json.dumps(slot), f"[\n      {lines}\n    ]")
+    return text + "\n"
+
+
 def _shown(path: Path) -> str:
     """`path` relative to the repository when it lies inside it (stored outputs stay the same
     in every checkout)."""
@@ -369,7 +384,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.out:
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
-        atomic_write_text(out / "real_photos.json", json.dumps(report, indent=2) + "\n")
+        atomic_write_text(out / "real_photos.json", report_json(report))
         print(f"wrote {out / 'real_photos.json'}")
     return 0
 
