@@ -89,9 +89,10 @@ class PreShape:
             clips it at the actuator's range), for pre-shapes whose open pose is already
             flexed, where a fraction of the closing range is little; None: the hand's
             `Hand.squeeze` fraction.
-        rule: "top" or "wrap": `offset`, `shift` and `side` are not this pre-shape's own but
-            follow from the measured part and the hand's forward kinematics at `ctrl`
-            (`sim_check.grasp.preshapes.fit_preshape`); None: as given.
+        rule: "top", "wrap" or "jaw": `offset`, `shift` and `side` are not this pre-shape's own
+            but follow from the measured part and the hand's forward kinematics at `ctrl`
+            (`sim_check.grasp.preshapes.fit_preshape`; "jaw": `sim_check.grasp.jaw_rules`);
+            None: as given.
     """
 
     fingers: tuple[str, ...]
@@ -104,7 +105,7 @@ class PreShape:
     middle: bool = False
     slide: float = 0.0
     squeeze: float | None = None
-    rule: Literal["top", "wrap"] | None = None
+    rule: Literal["top", "wrap", "jaw"] | None = None
 
 
 @dataclass(frozen=True)
@@ -396,12 +397,10 @@ _GRIPPER_MAP = {
 
 
 def _gripper_preshapes() -> dict[str, PreShape]:
+    # every grasp type opens the jaws fully; where they go follows from the measured part and
+    # the jaws' own kinematics (`rule`, `sim_check.grasp.jaw_rules`), the same rule whatever s*
     open_ = (("left", 0.0), ("right", 0.0))
-    # the precision types come straight down onto the part's top (`top_down`), jaws either side
-    offsets = {"large_wrap": 0.03, "small_wrap": 0.06, "power": 0.03}
-    pre = {
-        t: PreShape((), open_, offsets.get(t, 0.05), top_down=t not in offsets) for t in GRASP_TYPES
-    }
+    pre = {t: PreShape((), open_, 0.0, rule="jaw") for t in GRASP_TYPES}
     return _with_fingers(pre, _GRIPPER_MAP, _GRIPPER_FINGERS)
 
 

@@ -121,7 +121,7 @@ def pregrasp(
     if axis is not None and preshape.along_x:
         axis = np.cross(normal, axis)  # the palm's y across the part: its x along it
     rot = palm_frame(-normal, axis) @ rotation_about(2, turn)
-    if preshape.middle and axis is not None and part is not None and top is None:
+    if preshape.middle and axis is not None and part is not None:
         point = point + middle_move(region_points(depth, part, camera), point, rot[:, 1])
     return grasp_at(grasp_type, point, rot, preshape.offset, preshape.shift, preshape.side), point
 
