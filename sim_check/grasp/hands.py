@@ -89,10 +89,10 @@ class PreShape:
             clips it at the actuator's range), for pre-shapes whose open pose is already
             flexed, where a fraction of the closing range is little; None: the hand's
             `Hand.squeeze` fraction.
-        rule: "top", "wrap" or "jaw": `offset`, `shift` and `side` are not this pre-shape's own
-            but follow from the measured part and the hand's forward kinematics at `ctrl`
-            (`sim_check.grasp.preshapes.fit_preshape`; "jaw": `sim_check.grasp.jaw_rules`);
-            None: as given.
+        rule: "top", "wrap", "jaw", "tips" or "palm": `offset`, `shift` and `side` are not this
+            pre-shape's own but follow from the measured part and the hand's forward kinematics
+            at `ctrl` (`sim_check.grasp.preshapes.fit_preshape`; "jaw", "tips", "palm": the jaw
+            hands' rules, `sim_check.grasp.jaw_rules`); None: as given.
     """
 
     fingers: tuple[str, ...]
@@ -105,7 +105,7 @@ class PreShape:
     middle: bool = False
     slide: float = 0.0
     squeeze: float | None = None
-    rule: Literal["top", "wrap", "jaw"] | None = None
+    rule: Literal["top", "wrap", "jaw", "tips", "palm"] | None = None
 
 
 @dataclass(frozen=True)
@@ -363,20 +363,21 @@ def _barrett_ctrl(spread: float, j1: float = 0.0, j2: float = 0.3) -> tuple[tupl
 
 def _barrett_preshapes() -> dict[str, PreShape]:
     # wraps and power open the fingers as far as their joints allow (j1 = -0.2 rad): the 12.5 cm
-    # fingers point along the approach and must straddle the object, not stub into it
+    # fingers point along the approach and must straddle the object, not stub into it; the palm
+    # goes onto the part (`rule` "palm"). Precision types: fingertips first, opened as wide as
+    # the wraps and straight (j2 = 0), so that the tips straddle a part as wide as the palm,
+    # coming straight down onto the part's top (`rule` "tips"); f1 and f2 spread a little
+    # (pinch: f3 against f1) or to a three-way star (tripod: 60 degrees each). Where the palm
+    # goes follows from the measured part and the hand's own kinematics
+    # (`sim_check.grasp.jaw_rules`).
     wide = _barrett_ctrl(0.0, -0.2)
     pre = {
-        "large_wrap": PreShape((), wide, 0.005),
-        "small_wrap": PreShape((), wide, 0.005, along_x=True),
-        "power": PreShape((), wide, 0.005),
-        # precision types: fingertips first, opened as wide as the wraps and straight (j2 = 0), so
-        # that the tips straddle a part as wide as the palm (the 8.5 cm tuna can's rim: curled,
-        # they landed on its lid), coming straight down onto the part's top (`top_down`: at a
-        # rim, the normal at p' points halfway off the lid); f1 and f2 spread a little (pinch:
-        # f3 against f1) or to a three-way star (tripod: 60 degrees each)
-        "pinch": PreShape((), _barrett_ctrl(0.5, -0.2, 0.0), 0.05, top_down=True),
-        "precision": PreShape((), _barrett_ctrl(0.5, -0.2, 0.0), 0.05, top_down=True),
-        "tripod": PreShape((), _barrett_ctrl(1.05, -0.2, 0.0), 0.05, top_down=True),
+        "large_wrap": PreShape((), wide, 0.0, rule="palm"),
+        "small_wrap": PreShape((), wide, 0.0, along_x=True, rule="palm"),
+        "power": PreShape((), wide, 0.0, rule="palm"),
+        "pinch": PreShape((), _barrett_ctrl(0.5, -0.2, 0.0), 0.0, top_down=True, rule="tips"),
+        "precision": PreShape((), _barrett_ctrl(0.5, -0.2, 0.0), 0.0, top_down=True, rule="tips"),
+        "tripod": PreShape((), _barrett_ctrl(1.05, -0.2, 0.0), 0.0, top_down=True, rule="tips"),
     }
     return _with_fingers(pre, _BARRETT_MAP, _BARRETT_FINGERS)
 

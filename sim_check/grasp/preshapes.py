@@ -206,7 +206,7 @@ def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
             (a ``"wrap"`` then takes r as a quarter of the thumb-to-fingers distance).
     """
     pre = hand.preshape(grasp_type)
-    if pre.rule == "jaw":  # the jaw hands' rules
+    if pre.rule in ("jaw", "tips", "palm"):  # the jaw hands' rules
         from sim_check.grasp.jaw_rules import fit_jaws
 
         return fit_jaws(hand, grasp_type, part)
