@@ -35,8 +35,7 @@ SOUP_R = 0.033
 def side_grasp(z: float = 0.05, y: float = 0.0):
     """The gripper's jaws across the soup can from +x at height z."""
     rot = palm_frame(np.array([-1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0]))
-    pre = get_hand("gripper").preshape("large_wrap")
-    return grasp_at("large_wrap", np.array([SOUP_R, y, z]), rot, pre.offset, pre.shift, pre.side)
+    return grasp_at("large_wrap", np.array([SOUP_R, y, z]), rot, 0.03)  # palm 3 cm off the can
 
 
 def test_the_early_exit_when_on_ends_the_lift_of_a_lost_grasp():

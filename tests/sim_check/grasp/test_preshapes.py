@@ -122,7 +122,8 @@ def test_a_side_wrap_lies_tangent_to_the_knuckles_but_clear_of_the_raised_thumb(
         assert side == pytest.approx(r.digits_y)
 
 
+@needs_shadow
 def test_pre_shapes_without_a_rule_keep_their_own_offsets():
-    hand = get_hand("gripper")
-    for t in ("large_wrap", "precision", "power"):
+    hand = get_hand("shadow")
+    for t in ("power", "pinch", "tripod"):
         assert fit_preshape(hand, t, part((0, 0, 1), 0.03)).preshape == hand.preshape(t)
