@@ -1,5 +1,5 @@
 """Pre-shape probe: a grid of top-down grasps at the top centre of a part, or of side wraps of an
-upright cylinder, per open pose.
+upright cylinder, or of moves about a rule's pre-grasp, per open pose.
 
 For each open pose given (JSON: actuator name -> ctrl, replacing the grasp type's pre-shape ctrl),
 each palm offset above the top, each `shift` and `side` (where the top centre lands on the palm,
@@ -9,12 +9,20 @@ this part from above at all, and with which open pose?" in a minute, before any 
 tune on development seeds (0-9) only. With `--side` the grasps are side wraps of the object's
 first part, an upright cylinder: the palm comes horizontally from the camera's side towards its
 axis, palm y down, and `--sides` are heights of the palm contact point above the part's middle.
+The grid's offsets, shifts and sides are the grasp's own: a pre-shape's fitted values
+(`PreShape.rule`, whose own `offset`, `shift` and `side` are 0) are not read. With `--rule` the
+grasps are the planner's pre-grasp instead (`sim_check.grasp.ours.pregrasp` with the rule's fit,
+`fit_preshape`, of the object measured from the settled frame's depth and the object's mask, p at
+the mask's middle), moved by each offset, shift and side (deltas; the line printed per trial
+scene says what the rule chose).
 
     OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 python bench/preshape_grid.py --hand shadow \
         --object tuna_fish_can --type precision --poses '[{"THJ4": 1.0, "FFJ2": 1.0}]'
     OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 python bench/preshape_grid.py --hand shadow \
         --object tomato_soup_can --type large_wrap --side --offsets=-0.002,0.005 \
         --shifts 0.03,0.035,0.04,0.045,0.05 --sides=-0.02,-0.01,0,0.01 --seeds 1,2
+    OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 python bench/preshape_grid.py --hand gripper \
+        --object tuna_fish_can --type power --rule --offsets=-0.01,0,0.01 --shifts 0 --sides 0
 """
 
 from __future__ import annotations
@@ -31,13 +39,25 @@ import numpy as np
 
 from gtd.objects import OBJECTS
 from sim_check.grasp.attempt import execute
-from sim_check.grasp.geometry import grasp_at, palm_frame
+from sim_check.grasp.geometry import Grasp, grasp_at, measure_part, palm_frame, palm_offsets
 from sim_check.grasp.hands import get_hand
-from sim_check.grasp.scene import TrialScene, trial_camera
+from sim_check.grasp.ours import pregrasp
+from sim_check.grasp.preshapes import fit_preshape
+from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
 from sim_check.spec import placement, seed_kind
 
 Job = tuple[
-    str, str, str, int, int, str, tuple[float, ...], tuple[float, ...], tuple[float, ...], bool
+    str,
+    str,
+    str,
+    int,
+    int,
+    str,
+    tuple[float, ...],
+    tuple[float, ...],
+    tuple[float, ...],
+    bool,
+    bool,
 ]
 
 
@@ -76,9 +96,39 @@ def side_frame(
     return points, palm_frame(approach, np.array([0.0, 0.0, 1.0]))
 
 
+def rule_pregrasp(scene: TrialScene, grasp_type: str) -> tuple[Grasp, np.ndarray, str]:
+    """The planner's pre-grasp by the pre-shape's rule for the whole object as Ω's part: the
+    object measured from the settled frame's depth and mask, p at the mask pixel nearest its
+    centroid. Returns (pre-grasp, the point it faces, what the rule chose)."""
+    frame = start_frame(scene)
+    mask = np.isin(frame["geom"], scene.object_geoms)
+    ys, xs = np.nonzero(mask)
+    if len(xs) == 0:
+        raise SystemExit(f"{scene.obj.name}: not in view")
+    k = int(np.argmin((xs - xs.mean()) ** 2 + (ys - ys.mean()) ** 2))
+    part = measure_part(frame["depth"], mask, scene.camera)
+    fit = fit_preshape(scene.hand, grasp_type, part)
+    grasp, point = pregrasp(
+        frame["depth"],
+        (int(xs[k]), int(ys[k])),
+        fit.grasp_type,
+        scene.camera,
+        fit.preshape,
+        region=mask,
+        part=mask,
+        turn=fit.turn,
+    )
+    pre = fit.preshape
+    how = (
+        f"{fit.grasp_type} {'from above' if pre.top_down else 'from the side'}, offset "
+        f"{pre.offset:.3f}, shift {pre.shift:.3f}, side {pre.side:.3f}, turn {fit.turn:.2f}"
+    )
+    return grasp, point, how
+
+
 def outcomes(job: Job) -> tuple[str, Counter[tuple[float, float, float, str]]]:
     """Causes per (offset, shift, side) of one open pose on one trial scene."""
-    hand_name, obj, gtype, seed, trial, pose, offsets, shifts, sides, side_wrap = job
+    hand_name, obj, gtype, seed, trial, pose, offsets, shifts, sides, side_wrap, rule = job
     hand = get_hand(hand_name)
     if pose:
         pre = hand.preshape(gtype)
@@ -92,14 +142,22 @@ def outcomes(job: Job) -> tuple[str, Counter[tuple[float, float, float, str]]]:
         hand = dataclasses.replace(hand, preshapes={**hand.preshapes, gtype: pre})
     xy, yaw = placement(seed, obj, trial)
     scene = TrialScene(hand, OBJECTS[obj], xy=xy, yaw=yaw, camera=trial_camera())
-    if side_wrap:
+    if rule:
+        base, point, how = rule_pregrasp(scene, gtype)
+        print(f"  seed {seed} trial {trial}: the rule's pre-grasp: {how}", flush=True)
+        rot, at = base.rotation, palm_offsets(base, point)
+    elif side_wrap:
         points, rot = side_frame(scene, sides)
     else:
         top = top_centre(scene)
         rot = palm_frame(np.array([0.0, 0.0, -1.0]), np.array([np.cos(yaw), np.sin(yaw), 0.0]))
     counts: Counter[tuple[float, float, float, str]] = Counter()
     for offset, shift, side in itertools.product(offsets, shifts, sides):
-        if side_wrap:  # `side`: the height above the part's middle
+        if rule:  # moves about the rule's pre-grasp
+            grasp = grasp_at(
+                base.grasp_type, point, rot, at[0] + offset, at[1] + shift, at[2] + side
+            )
+        elif side_wrap:  # `side`: the height above the part's middle
             grasp = grasp_at(gtype, points[side], rot, offset, shift)
         else:
             grasp = grasp_at(gtype, top, rot, offset, shift, side)
@@ -119,6 +177,11 @@ def main() -> None:
         "--sides", default="0.0", help="and along its y (m; Shadow thumb at -y); --side: heights"
     )
     p.add_argument("--side", action="store_true", help="side wraps of an upright cylinder")
+    p.add_argument(
+        "--rule",
+        action="store_true",
+        help="moves about the rule's pre-grasp (offsets, shifts, sides are deltas)",
+    )
     p.add_argument("--seeds", default="1", help="comma-separated; 0-9 are development seeds")
     p.add_argument("--trials", type=int, default=2)
     p.add_argument("--workers", type=int, default=2)
@@ -129,7 +192,19 @@ def main() -> None:
     seeds = [int(s) for s in args.seeds.split(",")]
     poses = [json.dumps(d, sort_keys=True) if d else "" for d in json.loads(args.poses)]
     jobs = [
-        (args.hand, args.object, args.type, s, t, pose, offsets, shifts, sides, args.side)
+        (
+            args.hand,
+            args.object,
+            args.type,
+            s,
+            t,
+            pose,
+            offsets,
+            shifts,
+            sides,
+            args.side,
+            args.rule,
+        )
         for pose in poses
         for s in seeds
         for t in range(args.trials)
