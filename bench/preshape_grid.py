@@ -44,7 +44,7 @@ from sim_check.grasp.hands import get_hand
 from sim_check.grasp.ours import pregrasp
 from sim_check.grasp.preshapes import fit_preshape
 from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
-from sim_check.spec import placement, seed_kind
+from sim_check.spec import object_names, placement, seed_kind
 
 Job = tuple[
     str,
@@ -169,6 +169,9 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--hand", default="shadow", choices=("shadow", "barrett", "gripper"))
     p.add_argument("--object", default="tuna_fish_can")
+    p.add_argument(
+        "--objects", default="ycb6", help="the set or object file --object comes from (e.g. tune)"
+    )
     p.add_argument("--type", default="precision", help="grasp type whose pre-shape is varied")
     p.add_argument("--poses", default="[{}]", help="JSON list of {actuator: ctrl} open poses")
     p.add_argument("--offsets", default="0.01,0.03,0.05,0.07", help="palm above the top (m)")
@@ -186,6 +189,8 @@ def main() -> None:
     p.add_argument("--trials", type=int, default=2)
     p.add_argument("--workers", type=int, default=2)
     args = p.parse_args()
+    if args.object not in object_names(args.objects):  # registers an object file's objects
+        raise SystemExit(f"{args.object} is not in {args.objects}")
     offsets = tuple(float(v) for v in args.offsets.split(","))
     shifts = tuple(float(v) for v in args.shifts.split(","))
     sides = tuple(float(v) for v in args.sides.split(","))
