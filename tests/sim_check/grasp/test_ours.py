@@ -8,7 +8,13 @@ import pytest
 
 from gtd.objects import OBJECTS
 from sim_check.grasp.attempt import table_clearance
-from sim_check.grasp.geometry import grasp_at, middle_move, palm_frame, region_axis
+from sim_check.grasp.geometry import (
+    grasp_at,
+    middle_move,
+    palm_frame,
+    region_axis,
+    region_points,
+)
 from sim_check.grasp.hands import PreShape, get_hand
 from sim_check.grasp.ours import clear_pregrasp, pregrasp
 from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
@@ -49,8 +55,9 @@ def test_small_wraps_lie_along_the_fingers_only_where_a_thumb_presses_them_on(ha
     assert not any(get_hand(hand).preshape(t).along_x for t in ("large_wrap", "power"))
 
 
-@pytest.mark.parametrize("hand", ["shadow", "barrett", "gripper"])
+@pytest.mark.parametrize("hand", ["shadow", "barrett"])
 def test_every_hand_takes_a_precision_grasp_from_above_and_wraps_along_the_normal(hand):
+    """(The gripper's approach follows from the part, whatever s*: `jaw_rules`.)"""
     if hand == "shadow" and not HAS_SHADOW:
         pytest.skip("needs gymnasium-robotics")
     assert get_hand(hand).preshape("precision").top_down
@@ -76,6 +83,27 @@ def test_a_top_down_pregrasp_faces_down_onto_the_parts_top_not_the_rim_normal():
     assert grasp.rotation[:, 2] == pytest.approx([0.0, 0.0, -1.0])
     assert np.hypot(top[0], top[1]) < 0.01 and top[2] == pytest.approx(0.033, abs=0.003)
     assert grasp.position[2] == pytest.approx(top[2] + 0.05)
+
+
+def test_a_middle_grasp_from_above_moves_the_top_to_the_parts_middle_along_the_palms_y():
+    camera = trial_camera(width=320, height=240)
+    scene = TrialScene(get_hand("gripper"), OBJECTS["banana"], yaw=0.6, camera=camera)
+    frame = start_frame(scene)
+    body = np.isin(frame["geom"], scene.object_geoms)
+    ys, xs = np.nonzero(body)
+    # the banana's left third 3 cm nearer the camera: its top lies at that end
+    depth = frame["depth"].copy()
+    depth[body & (np.arange(depth.shape[1])[None, :] < np.percentile(xs, 30))] -= 0.03
+    end = (int(xs[np.argmin(xs)]), int(ys[np.argmin(xs)]))  # Ω's point at that end
+    points = region_points(depth, body, camera)
+    assert points is not None
+    for middle in (False, True):
+        pre = shape(0.05, top_down=True, middle=middle)
+        grasp, point = pregrasp(depth, end, "power", camera, pre, region=body, part=body)
+        assert grasp.rotation[:, 2] == pytest.approx([0.0, 0.0, -1.0])
+        t = (points - point) @ grasp.rotation[:, 1]
+        # the middle of the extent along the palm's y, or the top far from it
+        assert bool(abs(t.min() + t.max()) < 0.004) is middle
 
 
 def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
