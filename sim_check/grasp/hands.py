@@ -79,9 +79,9 @@ class PreShape:
         top_down: the approach comes straight down onto the top of the whole part
             (`sim_check.vision.analysis.part_mask`, `region_top`) instead of along the normal at
             p': for fingers that hang below the palm, or jaws, that straddle a part from above.
-        middle: a wrap that takes its part at the middle: p' moves along the part's axis (the
-            palm's y) to the middle of the part (`sim_check.grasp.ours.pregrasp`); False:
-            p' as it is.
+        middle: a grasp that takes its part at the middle: p' (from above: the part's top) moves
+            along the palm's y (a wrap's: the part's axis) to the middle of the part
+            (`sim_check.grasp.ours.pregrasp`); False: p' as it is.
         slide: where the palm would reach into the table, the pre-grasp first moves straight up
             by up to this much (m) before it is tilted (`sim_check.grasp.ours.clear_pregrasp`;
             for a wrap along an upright part, which still lies in the hand a little higher up).

@@ -101,8 +101,8 @@ def pregrasp(
             `shift` and `side` (the spot of the palm that faces p'), `along_x` (the palm's x,
             not its y, follows the region's principal axis), `top_down` (the palm faces straight
             down onto the top of `part`, `region_top`, instead of along the normal at p': near a
-            rim the depth normal at p' mixes the lid's and the side's) and `middle` (p' moves
-            along the part's axis, the palm's y, to the middle of `part`).
+            rim the depth normal at p' mixes the lid's and the side's) and `middle` (p', or the
+            top, moves along the palm's y to the middle of `part`).
         region: (H, W) bool, pixels of the s* region (sets the palm's axes); optional.
         part: (H, W) bool, the whole part the region lies on (the ROI may cut the region to a
             strip of it); default `region`.
