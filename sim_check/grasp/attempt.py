@@ -54,6 +54,11 @@ class AttemptConfig:
         push_move: strict test: the object must stay within this distance (m) of where it was held
             (in the palm's frame).
         push_turn: strict test: and turn less than this (radians).
+        push_settle: strict test: a direction ends early once the object has come to rest in
+            the hand (`settled`): drifting on at twice the rate it drifted over the last
+            `SETTLE_WINDOW` steps through every step the test has left (this direction's and the
+            later ones'), it would still stay within the limits. The constant force then only
+            holds a grasp that no longer moves; False: every direction runs its whole `push_s`.
         early_exit: end a lift as soon as its outcome is decided: the object has lost every hand
             contact, or lags the hand by more than the held fraction allows plus `slip_margin`
             (it cannot then rise `held_fraction` x h any more); checked every `check_every`
@@ -80,6 +85,7 @@ class AttemptConfig:
     push_s: float = 1.0
     push_move: float = 0.02
     push_turn: float = math.radians(15)
+    push_settle: bool = True
     early_exit: bool = False
     slip_margin: float = 0.01
     check_every: int = 10
@@ -460,7 +466,30 @@ def push_test(
         max(1, int(cfg.push_s / m.opt.timestep)),
         move=cfg.push_move,
         turn=cfg.push_turn,
+        settle=cfg.push_settle,
     )
+
+
+SETTLE_WINDOW = 50
+"""Steps (0.1 s at the 2 ms step) over which `settled` measures the object's drift in the hand."""
+
+
+def settled(
+    drift: float,
+    drift_turn: float,
+    moved: float,
+    turned: float,
+    remaining: int,
+    *,
+    move: float,
+    turn: float,
+) -> bool:
+    """Whether a push direction can end early: the object, now `moved` (m) and `turned`
+    (radians) from its start, drifted `drift` and `drift_turn` over the last `SETTLE_WINDOW`
+    steps; going on at twice that rate for the `remaining` steps of the test it would still
+    stay below `move` and `turn`."""
+    k = 2.0 * remaining / SETTLE_WINDOW
+    return moved + k * drift < move and turned + k * drift_turn < turn
 
 
 def _push(
@@ -471,12 +500,14 @@ def _push(
     move: float,
     turn: float,
     restart: Callable[[], None] | None = None,
+    settle: bool = False,
 ) -> tuple[bool, float, float, int]:
     """Push the held object with `force` (N) along each of `PUSH_DIRECTIONS`, `n` steps each,
     one after the other, or each from the state `restart` restores; held while it stays within
     `move` (m) of its pose in the palm's frame at the start (of each direction, with `restart`)
     and turns less than `turn` (radians), checked every 10 steps and at the end. Stops at the
-    first violation and takes the force off.
+    first violation and takes the force off. With `settle` a direction ends early once the
+    object rests in the hand (`settled`, from the second `SETTLE_WINDOW` of the direction on).
 
     Returns:
         (held, largest displacement (m), largest rotation (radians), simulation steps used).
@@ -488,27 +519,52 @@ def _push(
         p, r = scene.palm_pose()
         return r.T @ (d.xpos[body] - p), r.T @ d.xmat[body].reshape(3, 3)
 
+    def angle(a: np.ndarray, b: np.ndarray) -> float:
+        return math.acos(float(np.clip((np.trace(a.T @ b) - 1) / 2, -1.0, 1.0)))
+
     pos0, rot0 = relative()
     moved = turned = 0.0
     steps = 0
     held = True
     try:
-        for direction in PUSH_DIRECTIONS:
+        for k, direction in enumerate(PUSH_DIRECTIONS):
+            # without a restart the directions add up: the drift may go on through them all
+            later = 0 if restart is not None else n * (len(PUSH_DIRECTIONS) - 1 - k)
             if restart is not None:
                 restart()
                 pos0, rot0 = relative()
             d.xfrc_applied[body, :3] = force * np.asarray(direction, dtype=np.float64)
+            past: dict[int, tuple[np.ndarray, np.ndarray]] = {}
             for i in range(n):
                 mujoco.mj_step(m, d)
                 steps += 1
                 if i % 10 and i != n - 1:
                     continue
                 pos, rot = relative()
-                moved = max(moved, float(np.linalg.norm(pos - pos0)))
-                cos = (np.trace(rot0.T @ rot) - 1) / 2
-                turned = max(turned, math.acos(float(np.clip(cos, -1.0, 1.0))))
+                now_moved = float(np.linalg.norm(pos - pos0))
+                now_turned = angle(rot0, rot)
+                moved = max(moved, now_moved)
+                turned = max(turned, now_turned)
                 if moved >= move or turned >= turn:
                     held = False
+                    break
+                if not settle:
+                    continue
+                past[i] = pos, rot
+                back = past.pop(i - SETTLE_WINDOW, None)
+                if (
+                    back is not None
+                    and i >= 2 * SETTLE_WINDOW
+                    and settled(
+                        float(np.linalg.norm(pos - back[0])),
+                        angle(back[1], rot),
+                        now_moved,
+                        now_turned,
+                        n - 1 - i + later,
+                        move=move,
+                        turn=turn,
+                    )
+                ):
                     break
             if not held:
                 break

@@ -89,8 +89,8 @@ class PreShape:
             clips it at the actuator's range), for pre-shapes whose open pose is already
             flexed, where a fraction of the closing range is little; None: the hand's
             `Hand.squeeze` fraction.
-        rule: "top" or "wrap": `offset`, `shift` and `side` are not this pre-shape's own but
-            follow from the measured part and the hand's forward kinematics at `ctrl`
+        rule: "top", "wrap" or "tips": `offset`, `shift` and `side` are not this pre-shape's
+            own but follow from the measured part and the hand's forward kinematics at `ctrl`
             (`sim_check.grasp.preshapes.fit_preshape`); None: as given.
     """
 
@@ -104,7 +104,7 @@ class PreShape:
     middle: bool = False
     slide: float = 0.0
     squeeze: float | None = None
-    rule: Literal["top", "wrap"] | None = None
+    rule: Literal["top", "wrap", "tips"] | None = None
 
 
 @dataclass(frozen=True)
@@ -319,7 +319,9 @@ def _shadow_preshapes() -> dict[str, PreShape]:
         ),
         "small_wrap": PreShape((), _RIM, 0.0, top_down=True, squeeze=1.2, rule="top"),
         "power": PreShape((), wrap, -0.01, up),
-        "pinch": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up),
+        "pinch": PreShape(
+            (), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up, rule="tips"
+        ),
         "precision": PreShape((), _RIM, 0.0, top_down=True, squeeze=1.2, rule="top"),
         "tripod": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, **tuck), 0.03, up),
     }

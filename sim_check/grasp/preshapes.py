@@ -17,16 +17,20 @@ The rules (`PreShape.rule`; pre-shapes without a rule keep their offsets):
   `side`) by half the part's visible depth (`offset`: the digits close at the part's half
   height), and the palm turned about the approach so that the line from the thumb to the
   fingers crosses the part's axis (`Fit.turn`). The fingertip grasps (precision, tripod) hold
-  the part between their tips: across its width where the width is at least the closest the
-  thumb and fingers come on that path (`Reach.min_gap`), else along its length (the closing
-  line along the axis) where that is, else the hand's pinch (thumb against the index, opposed)
-  takes it along the surface normal. A wrap from above curls the fingers under the part: the
+  the part between their tips: across its width where the tips meet a part that wide with a
+  quarter of their closing path still ahead to press it (`Reach.grip_gap`), else along its
+  length (the closing line along the axis) where that is, else the hand's pinch (thumb against
+  the index, opposed, ``"tips"``) takes it along the surface normal. A wrap from above curls the fingers under the part: the
   open pose's middle between thumb and fingers goes over the part's top, level with it, the part
   along the palm's y as in every wrap (no turn). A pinch of a part lower than half the palm's width (a side approach
   would put the palm in the table) is taken from above as a precision grasp, when one of its
   sizes fits between the tips. An upright part (its axis within 45
   degrees of vertical) is not taken from above: its top is too small for the grip and the fingers
   close past it. It is wrapped from the side as ``"wrap"`` does, with the hand's large wrap.
+- ``"tips"`` (a fingertip grasp along the surface normal, the pinch): as ``"top"`` does for
+  the fingertip grasps, the pose of the closing path at which the tips are the part's width
+  apart; their middle there goes half the part's width behind the surface point, the closing
+  line turned across the part's axis (`tips_fit`).
 - ``"wrap"`` (a wrap from the side): the part, of radius r = width / 2, lies against the palm
   tangent to the knuckle line, so that the proximal phalanges close on its far side
   (shift = knuckle x - r), but no nearer to the thumb than its radius plus the thumb's thickness
@@ -56,6 +60,11 @@ UPRIGHT = math.radians(45)
 
 CLOSING_STEPS = 21
 """Poses of the closing path (`reach`) that forward kinematics measures, open to closed."""
+PRESS_LEFT = 0.25
+"""A fingertip grasp holds a part between its tips only where they meet it with this fraction
+of the closing path still ahead (`Reach.grip_gap`): met at the path's end, the tips have no
+closure left to press it and the part slips (the tune object bunny, 5.1 cm wide, against the
+Shadow rim pose's closest 4.6 cm)."""
 
 
 @dataclass(frozen=True)
@@ -96,6 +105,14 @@ class Reach:
         narrower than this is not held between them."""
         gaps = np.linalg.norm(self.fingers - self.thumb, axis=1)
         return float(gaps.min()) - self.thumb_radius - self.tip_radius
+
+    @property
+    def grip_gap(self) -> float:
+        """The thumb-to-fingers gap, surface to surface, `PRESS_LEFT` of the closing path
+        before its end: the narrowest part the tips hold between them and still press."""
+        pose = round((1.0 - PRESS_LEFT) * (len(self.thumb) - 1))
+        gap = np.linalg.norm(self.fingers[pose] - self.thumb[pose])
+        return float(gap) - self.thumb_radius - self.tip_radius
 
     def centre(self, pose: int = 0) -> np.ndarray:
         """(3,) the middle between the thumb and the fingers at pose `pose`."""
@@ -196,6 +213,29 @@ def wrap_offsets(hand: Hand, grasp_type: str, radius: float) -> tuple[float, flo
     return shift, r.digits_y
 
 
+def tips_fit(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
+    """The ``"tips"`` rule (a fingertip grasp along the surface normal, the pinch): along the
+    pre-shape's closing path (`reach`), the pose at which the thumb's and the closing fingers'
+    distal phalanges are the part's width apart; the middle between them at that pose goes
+    where the part's middle is, half the part's width behind the surface point along the
+    approach, and the palm turns about the approach so that the line from the thumb to the
+    fingers crosses the part's axis. Without a measured part, the pre-shape as the hand has it."""
+    pre = hand.preshape(grasp_type)
+    if part is None:
+        return Fit(grasp_type, pre)
+    r = reach(hand, grasp_type)
+    pose = r.at_width(part.width)
+    c = r.centre(pose)
+    line = r.fingers[pose] - r.thumb[pose]
+    turn = -math.atan2(float(line[1]), float(line[0]))
+    grip = 0.5 * part.width if pose > 0 else 0.0
+    return Fit(
+        grasp_type,
+        dataclasses.replace(pre, offset=float(c[2]) - grip, shift=float(c[0]), side=float(c[1])),
+        turn,
+    )
+
+
 def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
     """The pre-shape of s* for the measured part (the module's rules; none: as the hand has it).
 
@@ -216,7 +256,7 @@ def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
         return fit_preshape(hand, "large_wrap", part)
     if (
         grasp_type == "pinch"
-        and pre.rule is None
+        and pre.rule in (None, "tips")
         and part is not None
         and part.height < hand.palm_width / 2
         and hand.preshape("precision").rule == "top"
@@ -234,11 +274,13 @@ def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
                 fits = [
                     (size, quarter)
                     for size, quarter in ((part.width, 0.0), (part.length, math.pi / 2))
-                    if size >= r.min_gap
+                    if size >= r.grip_gap
                 ]
                 if not fits:
                     if hand.preshape("pinch").rule is None:
                         return Fit("pinch", hand.preshape("pinch"))
+                    if hand.preshape("pinch").rule == "tips":
+                        return tips_fit(hand, "pinch", part)
                     fits = [(part.width, 0.0)]
                 across = fits[0]
             if across is not None:
@@ -254,6 +296,8 @@ def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
             ),
             turn,
         )
+    if pre.rule == "tips":
+        return tips_fit(hand, grasp_type, part)
     if pre.rule == "wrap":
         r = reach(hand, grasp_type)
         radius = (

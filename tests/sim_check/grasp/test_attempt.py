@@ -8,7 +8,15 @@ import numpy as np
 import pytest
 
 from gtd.objects import OBJECTS
-from sim_check.grasp.attempt import AttemptConfig, dgb_test, execute, push_test, strict_test
+from sim_check.grasp.attempt import (
+    SETTLE_WINDOW,
+    AttemptConfig,
+    dgb_test,
+    execute,
+    push_test,
+    settled,
+    strict_test,
+)
 from sim_check.grasp.baseline import OFFSET
 from sim_check.grasp.geometry import grasp_at, palm_frame
 from sim_check.grasp.hands import get_hand
@@ -65,6 +73,30 @@ def test_push_test_runs_every_direction_when_held_and_stops_at_the_first_slip():
     execute(scene, side_grasp("gripper"), strict=False)
     held, moved, _, steps = push_test(scene, config=AttemptConfig(push_k=2.0))
     assert not held and steps < 6 * 500 and moved >= 0.02
+
+
+def test_a_push_direction_ends_early_only_when_the_drift_cannot_reach_the_limits():
+    limits = {"move": 0.02, "turn": math.radians(15)}
+    # 0.1 mm per window, 1000 steps left: at twice the rate 4 mm more, 9 mm in all
+    assert settled(1e-4, 0.0, 0.005, 0.0, 1000, **limits)
+    assert not settled(1e-4, 0.0, 0.017, 0.0, 1000, **limits)  # 21 mm: it might slip
+    assert not settled(0.0, math.radians(0.5), 0.0, math.radians(5), 1000, **limits)
+    assert settled(0.0, 0.0, 0.019, math.radians(14), 10 * SETTLE_WINDOW, **limits)
+
+
+def test_the_settled_push_test_agrees_with_the_full_one_in_fewer_steps():
+    """The gripper's side grasp on the soup can: held against half its weight, both ways; slipped
+    under twice its weight, both ways."""
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    for k, held in ((0.5, True), (2.0, False)):
+        full = AttemptConfig(push_k=k, push_s=0.5, push_settle=False)
+        res = execute(scene, side_grasp("gripper"), config=full, strict=False)
+        a = strict_test(scene, res, config=full)
+        b = strict_test(scene, res, config=dataclasses.replace(full, push_settle=True))
+        assert a.strict == b.strict == held
+        assert b.phase_steps["push"] <= a.phase_steps["push"]
+        if held:
+            assert b.phase_steps["push"] < a.phase_steps["push"] == 6 * 250
 
 
 def test_the_barrett_precision_preshape_straddles_the_tuna_cans_rim_from_above():

@@ -9,7 +9,14 @@ import pytest
 from gtd.objects import OBJECTS
 from sim_check.grasp.geometry import PartGeometry, measure_part
 from sim_check.grasp.hands import get_hand
-from sim_check.grasp.preshapes import TOUCH, fit_preshape, reach, upright, wrap_offsets
+from sim_check.grasp.preshapes import (
+    TOUCH,
+    fit_preshape,
+    reach,
+    tips_fit,
+    upright,
+    wrap_offsets,
+)
 from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
 from tests.sim_check.grasp.grasps import HAS_SHADOW, SOUP_R
 
@@ -70,11 +77,12 @@ def test_a_grasp_from_above_centres_the_part_where_the_digits_are_its_width_apar
 def test_a_part_narrower_than_the_closed_digits_is_held_along_its_length_or_pinched():
     hand = get_hand("shadow")
     r = reach(hand, "precision")
-    narrow = r.min_gap - 0.005
+    narrow = r.grip_gap - 0.005
     fit = fit_preshape(hand, "precision", part((1, 0, 0), narrow, length=narrow))
-    assert fit.grasp_type == "pinch" and fit.preshape == hand.preshape("pinch")
-    long = fit_preshape(hand, "precision", part((1, 0, 0), narrow, length=0.05))
-    pose = r.at_width(0.05)
+    assert fit == tips_fit(hand, "pinch", part((1, 0, 0), narrow, length=narrow))
+    assert fit.grasp_type == "pinch"
+    long = fit_preshape(hand, "precision", part((1, 0, 0), narrow, length=0.07))
+    pose = r.at_width(0.07)
     line = r.fingers[pose] - r.thumb[pose]
     assert long.grasp_type == "precision"
     assert long.turn == pytest.approx(math.pi / 2 - math.atan2(line[1], line[0]))
@@ -82,12 +90,56 @@ def test_a_part_narrower_than_the_closed_digits_is_held_along_its_length_or_pinc
 
 @needs_shadow
 def test_a_pinch_lower_than_half_the_palm_comes_from_above_a_high_one_from_the_side():
-    """A 1 cm high domino: a side approach would put the palm in the table."""
+    """A 1 cm high bar: a side approach would put the palm in the table; too short for the
+    tips from above (a 5 cm domino), it stays a pinch."""
     hand = get_hand("shadow")
-    low = fit_preshape(hand, "pinch", part((1, 0, 0), 0.025, length=0.05, height=0.01))
+    low = fit_preshape(hand, "pinch", part((1, 0, 0), 0.025, length=0.07, height=0.01))
     assert low.grasp_type == "precision" and low.preshape.top_down
+    short = fit_preshape(hand, "pinch", part((1, 0, 0), 0.025, length=0.05, height=0.01))
+    assert short.grasp_type == "pinch"
     high = fit_preshape(hand, "pinch", part((1, 0, 0), 0.025, length=0.05, height=0.1))
-    assert high.grasp_type == "pinch" and high.preshape == hand.preshape("pinch")
+    assert high.grasp_type == "pinch" and not high.preshape.top_down
+
+
+@needs_shadow
+def test_the_tips_must_meet_a_part_with_closure_left_to_press_it():
+    """Between the closest the rim pose's tips come and the gap a quarter of the path before
+    that, a part is not held across its width (the tips would meet it at the path's end) but
+    along its length."""
+    hand = get_hand("shadow")
+    r = reach(hand, "precision")
+    assert r.min_gap < r.grip_gap
+    between = 0.5 * (r.min_gap + r.grip_gap)
+    fit = fit_preshape(hand, "precision", part((1, 0, 0), between, length=0.09))
+    pose = r.at_width(0.09)
+    line = r.fingers[pose] - r.thumb[pose]
+    assert fit.grasp_type == "precision"
+    assert fit.turn == pytest.approx(math.pi / 2 - math.atan2(line[1], line[0]))
+    wide = fit_preshape(hand, "precision", part((1, 0, 0), r.grip_gap + 0.002, length=0.09))
+    line = r.fingers[r.at_width(r.grip_gap + 0.002)] - r.thumb[r.at_width(r.grip_gap + 0.002)]
+    assert wide.turn == pytest.approx(-math.atan2(line[1], line[0]))
+
+
+@needs_shadow
+def test_a_pinch_puts_the_parts_middle_where_thumb_and_index_are_its_width_apart():
+    """The soda bottle's 2.4 cm cap: the pose of the pinch's closing path at which thumb and
+    index are 2.4 cm apart; their middle half the width behind the surface point, the closing
+    line across the part's axis."""
+    hand = get_hand("shadow")
+    r = reach(hand, "pinch")
+    cap = part((0, 1, 0), 0.024, length=0.028, height=0.2)
+    fit = fit_preshape(hand, "pinch", cap)
+    pose = r.at_width(0.024)
+    assert 0 < pose < len(r.thumb) - 1
+    c = r.centre(pose)
+    assert fit.grasp_type == "pinch" and not fit.preshape.top_down
+    assert (fit.preshape.shift, fit.preshape.side) == pytest.approx((c[0], c[1]))
+    assert fit.preshape.offset == pytest.approx(c[2] - 0.012)
+    line = r.fingers[pose] - r.thumb[pose]
+    turned = np.array([[math.cos(fit.turn), -math.sin(fit.turn)], [math.sin(fit.turn), math.cos(fit.turn)]]) @ line[:2]  # fmt: skip
+    assert abs(turned[1]) < 1e-9 and turned[0] > 0
+    # too little depth for a measure: the pinch as the hand has it
+    assert tips_fit(hand, "pinch", None).preshape == hand.preshape("pinch")
 
 
 @needs_shadow
