@@ -269,6 +269,7 @@ def run_trial(spec: TrialSpec) -> TrialResult:
     from sim_check.grasp.baseline import plan_baseline
     from sim_check.grasp.ours import plan
     from sim_check.grasp.scene import TrialRenderer
+    from sim_check.grasp.search import confirm_strict
     from sim_check.snapshots import failure_snapshot, snapshot
 
     # torch (with its own LLVM, via triton) must load before Mesa's EGL/llvmpipe or it crashes
@@ -296,7 +297,9 @@ def run_trial(spec: TrialSpec) -> TrialResult:
             config=spec.attempt,
             bodies=visible_bodies(frame, scene) if spec.target == "none" else None,
         )
-        # after both searches: the test moves the scene, and every attempt starts from a reset
+        # after both searches: the tests move the scene, and every attempt starts from a reset
+        ours = confirm_strict(scene, ours, config=spec.attempt)
+        theirs = confirm_strict(scene, theirs, config=spec.attempt)
         dgb = {r.method: r.best is not None and dgb_test(scene, r.best)[0] for r in (ours, theirs)}
         result = TrialResult(
             spec,

@@ -55,10 +55,12 @@ class AttemptConfig:
             (in the palm's frame).
         push_turn: strict test: and turn less than this (radians).
         push_settle: strict test: a direction ends early once the object has come to rest in
-            the hand (`settled`): drifting on at twice the rate it drifted over the last
-            `SETTLE_WINDOW` steps through every step the test has left (this direction's and the
-            later ones'), it would still stay within the limits. The constant force then only
+            the hand (`settled`): its drift does not grow, and drifting on at twice the rate it
+            drifted over the last `SETTLE_WINDOW` steps through every step the test has left
+            (this direction's and the later ones'), it would still stay within the limits. The constant force then only
             holds a grasp that no longer moves; False: every direction runs its whole `push_s`.
+            The search screens held grasps with it (planning); the executed grasp's reported
+            test runs in full afterwards (`sim_check.grasp.search.confirm_strict`).
         early_exit: end a lift as soon as its outcome is decided: the object has lost every hand
             contact, or lags the hand by more than the held fraction allows plus `slip_margin`
             (it cannot then rise `held_fraction` x h any more); checked every `check_every`
@@ -474,9 +476,14 @@ SETTLE_WINDOW = 50
 """Steps (0.1 s at the 2 ms step) over which `settled` measures the object's drift in the hand."""
 
 
+SETTLE_NOISE = (1e-5, 1e-4)
+"""Drift (m, radians) per window below which `settled` does not tell a growing drift from a
+steady one (the contact solver's jitter)."""
+
+
 def settled(
-    drift: float,
-    drift_turn: float,
+    drifts: tuple[float, float],
+    turns: tuple[float, float],
     moved: float,
     turned: float,
     remaining: int,
@@ -485,11 +492,14 @@ def settled(
     turn: float,
 ) -> bool:
     """Whether a push direction can end early: the object, now `moved` (m) and `turned`
-    (radians) from its start, drifted `drift` and `drift_turn` over the last `SETTLE_WINDOW`
-    steps; going on at twice that rate for the `remaining` steps of the test it would still
-    stay below `move` and `turn`."""
+    (radians) from its start, drifted `drifts` = (over the window before the last, over the
+    last `SETTLE_WINDOW` steps) and turned `turns` over the same windows. It rests when its
+    drift does not grow (a slip under the constant push speeds up; up to `SETTLE_NOISE`) and,
+    going on at twice the last rate for the `remaining` steps of the test, it would still stay
+    below `move` and `turn`."""
     k = 2.0 * remaining / SETTLE_WINDOW
-    return moved + k * drift < move and turned + k * drift_turn < turn
+    slowing = drifts[1] <= drifts[0] + SETTLE_NOISE[0] and turns[1] <= turns[0] + SETTLE_NOISE[1]
+    return slowing and moved + k * drifts[1] < move and turned + k * turns[1] < turn
 
 
 def _push(
@@ -507,7 +517,7 @@ def _push(
     `move` (m) of its pose in the palm's frame at the start (of each direction, with `restart`)
     and turns less than `turn` (radians), checked every 10 steps and at the end. Stops at the
     first violation and takes the force off. With `settle` a direction ends early once the
-    object rests in the hand (`settled`, from the second `SETTLE_WINDOW` of the direction on).
+    object rests in the hand (`settled`, from the third `SETTLE_WINDOW` of the direction on).
 
     Returns:
         (held, largest displacement (m), largest rotation (radians), simulation steps used).
@@ -551,13 +561,18 @@ def _push(
                 if not settle:
                     continue
                 past[i] = pos, rot
-                back = past.pop(i - SETTLE_WINDOW, None)
+                back = past.get(i - SETTLE_WINDOW)
+                back2 = past.pop(i - 2 * SETTLE_WINDOW, None)
                 if (
                     back is not None
-                    and i >= 2 * SETTLE_WINDOW
+                    and back2 is not None
+                    and i >= 3 * SETTLE_WINDOW
                     and settled(
-                        float(np.linalg.norm(pos - back[0])),
-                        angle(back[1], rot),
+                        (
+                            float(np.linalg.norm(back[0] - back2[0])),
+                            float(np.linalg.norm(pos - back[0])),
+                        ),
+                        (angle(back2[1], back[1]), angle(back[1], rot)),
                         now_moved,
                         now_turned,
                         n - 1 - i + later,

@@ -2,15 +2,18 @@
 
 `search` runs the candidates an iterator yields, skipping those the kinematic pre-filter
 (`TableFilter`) rejects without an attempt, until `Budget.n_feasible` grasps held (pushing each as
-it is found and stopping at the first that withstands the strict test) or `Budget.max_attempts`
+it is found, with the settling strict test, `AttemptConfig.push_settle`, and stopping at the
+first that withstands it) or `Budget.max_attempts`
 attempts are spent; `rank_held` orders the held grasps (those that withstood the push first, then
 by the force-closure LP margin and the Ferrari-Canny epsilon of their contacts) and the first is
-the grasp executed. `local_search_candidates` is our neighbourhood of a pre-grasp over
+the grasp executed; `confirm_strict` then runs its strict test in full, the one a trial reports.
+`local_search_candidates` is our neighbourhood of a pre-grasp over
 S = {d, alpha, beta, gamma}, nearest first.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Callable, Iterable, Iterator
@@ -166,6 +169,38 @@ def search(
         prefilter.checks if prefilter is not None else 0,
         prefilter.rejected if prefilter is not None else 0,
         seconds_first,
+    )
+
+
+def confirm_strict(
+    scene: TrialScene, plan: PlanResult, *, config: AttemptConfig | None = None
+) -> PlanResult:
+    """The plan with its executed grasp's strict test run in full, every direction its whole
+    `push_s` (`AttemptConfig.push_settle` off), from the grasp's kept held state.
+
+    The search screens held grasps with the settling test (a direction ends once the object
+    rests in the hand), which is planning; the `success_strict` a trial reports is this full
+    test of the grasp executed, run after planning as `success_dgb` is. The grasp is replaced in
+    `feasible` and `tried` alike (the first feasible grasp stays the same object).
+    """
+    cfg = config or AttemptConfig()
+    best = plan.best
+    if best is None or not best.tested or not cfg.push_settle:
+        return plan
+    full = strict_test(
+        scene,
+        dataclasses.replace(
+            best,
+            tested=False,
+            strict=False,
+            steps=best.steps - best.phase_steps.get("push", 0),
+        ),
+        config=dataclasses.replace(cfg, push_settle=False),
+    )
+    return dataclasses.replace(
+        plan,
+        feasible=(full, *plan.feasible[1:]),
+        tried=tuple(full if r is best else r for r in plan.tried),
     )
 
 

@@ -22,6 +22,7 @@ from sim_check.grasp.geometry import grasp_at, palm_frame
 from sim_check.grasp.hands import get_hand
 from sim_check.grasp.preshapes import TOUCH, wrap_offsets
 from sim_check.grasp.scene import TrialRenderer, TrialScene, trial_camera
+from sim_check.grasp.search import PlanResult, confirm_strict
 from tests.sim_check.grasp.grasps import HAS_SHADOW, SOUP_R, side_grasp
 
 
@@ -77,11 +78,14 @@ def test_push_test_runs_every_direction_when_held_and_stops_at_the_first_slip():
 
 def test_a_push_direction_ends_early_only_when_the_drift_cannot_reach_the_limits():
     limits = {"move": 0.02, "turn": math.radians(15)}
+    still = (0.0, 0.0)
     # 0.1 mm per window, 1000 steps left: at twice the rate 4 mm more, 9 mm in all
-    assert settled(1e-4, 0.0, 0.005, 0.0, 1000, **limits)
-    assert not settled(1e-4, 0.0, 0.017, 0.0, 1000, **limits)  # 21 mm: it might slip
-    assert not settled(0.0, math.radians(0.5), 0.0, math.radians(5), 1000, **limits)
-    assert settled(0.0, 0.0, 0.019, math.radians(14), 10 * SETTLE_WINDOW, **limits)
+    assert settled((1e-4, 1e-4), still, 0.005, 0.0, 1000, **limits)
+    assert not settled((1e-4, 1e-4), still, 0.017, 0.0, 1000, **limits)  # 21 mm: it might slip
+    assert not settled(still, (0.0, math.radians(0.5)), 0.0, math.radians(5), 1000, **limits)
+    assert settled(still, still, 0.019, math.radians(14), 10 * SETTLE_WINDOW, **limits)
+    # a drift that grows is a slip speeding up, however far from the limits
+    assert not settled((2e-5, 1e-4), still, 0.001, 0.0, SETTLE_WINDOW, **limits)
 
 
 def test_the_settled_push_test_agrees_with_the_full_one_in_fewer_steps():
@@ -92,11 +96,18 @@ def test_the_settled_push_test_agrees_with_the_full_one_in_fewer_steps():
         full = AttemptConfig(push_k=k, push_s=0.5, push_settle=False)
         res = execute(scene, side_grasp("gripper"), config=full, strict=False)
         a = strict_test(scene, res, config=full)
-        b = strict_test(scene, res, config=dataclasses.replace(full, push_settle=True))
+        settling = dataclasses.replace(full, push_settle=True)
+        b = strict_test(scene, res, config=settling)
         assert a.strict == b.strict == held
         assert b.phase_steps["push"] <= a.phase_steps["push"]
         if held:
             assert b.phase_steps["push"] < a.phase_steps["push"] == 6 * 250
+        # the executed grasp's reported test is the full one
+        plan = PlanResult("prior", True, 1, 0.0, (b,), (b,))
+        confirmed = confirm_strict(scene, plan, config=settling)
+        assert confirmed.best is confirmed.first
+        assert confirmed.best.phase_steps["push"] == a.phase_steps["push"]
+        assert confirmed.best.strict == a.strict and confirmed.best.moved == a.moved
 
 
 def test_the_barrett_precision_preshape_straddles_the_tuna_cans_rim_from_above():
