@@ -112,8 +112,9 @@ class AttemptResult:
         success: the object rose with the hand and is held without touching the table (and, in
             clutter, no other object rose with it).
         rise: how far the object rose (m).
-        fc_margin: force-closure LP margin of the contacts after the squeeze.
-        epsilon: Ferrari-Canny epsilon of those contacts.
+        fc_margin: force-closure LP margin of the contacts after the squeeze (NaN when the
+            grasp did not hold: only held grasps are ranked, `rank_held`).
+        epsilon: Ferrari-Canny epsilon of those contacts (NaN likewise).
         contacts: number of hand-object contacts after the squeeze.
         steps: simulation steps used.
         strict: the held object also withstood the strict test (`push_test`); False when not held
@@ -153,22 +154,28 @@ class AttemptResult:
     body: int = 0
 
 
-def _set_finger_ctrl(
-    scene: TrialScene,
-    closing: list[int],
-    s: np.ndarray,
-    open_ctrl: np.ndarray,
-    *,
-    beyond: float = 0.0,
-) -> None:
-    """Closing fingers at fraction `s` of the way from the open pose to closed, and `beyond`
-    further on in each actuator's own unit (radians for joints), towards closed (MuJoCo clips
-    the target at the actuator's ctrlrange)."""
-    for k, fi in enumerate(closing):
-        finger = scene.hand.fingers[fi]
-        ids = scene.finger_actuators[fi]
-        span = np.asarray(finger.closed) - open_ctrl[ids]
-        scene.data.ctrl[ids] = open_ctrl[ids] + s[k] * span + beyond * np.sign(span)
+class _FingerCtrl:
+    """Sets the closing fingers' actuators at fraction `s` (one per closing finger) of the way
+    from the open pose to closed, and `beyond` further on in each actuator's own unit (radians
+    for joints), towards closed (MuJoCo clips the target at the actuator's ctrlrange). The
+    actuator indices and spans are gathered once per attempt: the closing loop sets them every
+    step."""
+
+    def __init__(self, scene: TrialScene, closing: list[int], open_ctrl: np.ndarray) -> None:
+        fingers = [scene.hand.fingers[fi] for fi in closing]
+        ids = [np.asarray(scene.finger_actuators[fi]) for fi in closing]
+        self.data = scene.data
+        self.ids = np.concatenate(ids) if ids else np.zeros(0, dtype=np.int64)
+        self.finger = np.concatenate(
+            [np.full(len(i), k) for k, i in enumerate(ids)] or [np.zeros(0, dtype=np.int64)]
+        ).astype(np.int64)
+        closed = np.concatenate([np.asarray(f.closed, dtype=np.float64) for f in fingers] or [[]])
+        self.open = open_ctrl[self.ids]
+        self.span = closed - self.open
+        self.sign = np.sign(self.span)
+
+    def __call__(self, s: np.ndarray, *, beyond: float = 0.0) -> None:
+        self.data.ctrl[self.ids] = self.open + s[self.finger] * self.span + beyond * self.sign
 
 
 def _set_joints_to_ctrl(scene: TrialScene) -> None:
@@ -240,6 +247,7 @@ def execute(
     pre = hand.preshape(grasp.grasp_type)
     closing = [i for i, f in enumerate(hand.fingers) if f.name in pre.fingers]
     open_ctrl = d.ctrl.copy()
+    set_fingers = _FingerCtrl(scene, closing, open_ctrl)
     approach_dir = grasp.rotation[:, 2]
     start = grasp.position - cfg.approach * approach_dir
     travel = cfg.approach
@@ -282,31 +290,23 @@ def execute(
     rate = dt / cfg.close_s
     while moving.any():
         s = np.where(moving, np.minimum(s + rate, 1.0), s)
-        _set_finger_ctrl(scene, closing, s, open_ctrl)
+        set_fingers(s)
         step()
         force = scene.finger_forces()
         moving &= (s < 1.0) & (force[closing] < hand.force_threshold)
     # squeeze: a little more closure than where contact was made
     phase = "squeeze"
     if pre.squeeze is None:
-        _set_finger_ctrl(scene, closing, s + hand.squeeze, open_ctrl)
+        set_fingers(s + hand.squeeze)
     else:
-        _set_finger_ctrl(scene, closing, s, open_ctrl, beyond=pre.squeeze)
+        set_fingers(s, beyond=pre.squeeze)
     step(int(cfg.squeeze_s / dt))
     reached("squeezed")
     if scene.any_target:  # `--target none`: the attempt judges whichever object it holds
         scene.set_focus(scene.held_index())
     contacts = scene.contacts()
     pts, nrm = _merged_contacts(contacts)
-    fc, eps = (0.0, 0.0)
-    if len(pts) >= 2:
-        fc, eps = grasp_quality(
-            pts,
-            nrm,
-            friction=float(m.geom_friction[scene.object_geoms[0], 0]),
-            centre=d.xipos[scene.object_body],
-            torsion=0.005,
-        )
+    centre = d.xipos[scene.object_body].copy()  # the quality is computed once the grasp held
     # lift straight up by h from where the base is held, then hold
     z0 = scene.object_pos()[2]
     lifted = len(contacts["forces"]) > 0
@@ -374,8 +374,18 @@ def execute(
         else ("slipped" if lifted else "no_contact")
     )
     state = None
+    fc, eps = math.nan, math.nan  # only held grasps are ranked by their contacts' quality
     if success:
         state = before_last
+        fc, eps = 0.0, 0.0
+        if len(pts) >= 2:
+            fc, eps = grasp_quality(
+                pts,
+                nrm,
+                friction=float(m.geom_friction[scene.object_geoms[0], 0]),
+                centre=centre,
+                torsion=0.005,
+            )
     res = AttemptResult(
         grasp,
         success,
