@@ -17,11 +17,11 @@ The rules (`PreShape.rule`; pre-shapes without a rule keep their offsets):
   `side`) by half the part's visible depth (`offset`: the digits close at the part's half
   height), and the palm turned about the approach so that the line from the thumb to the
   fingers crosses the part's axis (`Fit.turn`). The fingertip grasps (precision, tripod) hold
-  the part between their tips: across its width where the tips meet a part that wide with a
-  quarter of their closing path still ahead to press it (`Reach.grip_gap`), else along its
-  length (the closing line along the axis) where that is, else the hand's pinch (thumb against
-  the index, opposed, ``"tips"``) takes it along the surface normal. A wrap from above curls the fingers under the part: the
-  open pose's middle between thumb and fingers goes over the part's top, level with it, the part
+  the part between their tips: across its width where the width is at least the closest the
+  thumb and fingers come on that path (`Reach.min_gap`), else along its length (the closing
+  line along the axis) where that is, else the hand's pinch (thumb against the index, opposed,
+  ``"tips"``) takes it along the surface normal. A wrap from above curls the fingers under the
+  part: the open pose's middle between thumb and fingers goes over the part's top, level with it, the part
   along the palm's y as in every wrap (no turn). A pinch of a part lower than half the palm's width (a side approach
   would put the palm in the table) is taken from above as a precision grasp, when one of its
   sizes fits between the tips. An upright part (its axis within 45
@@ -60,11 +60,6 @@ UPRIGHT = math.radians(45)
 
 CLOSING_STEPS = 21
 """Poses of the closing path (`reach`) that forward kinematics measures, open to closed."""
-PRESS_LEFT = 0.25
-"""A fingertip grasp holds a part between its tips only where they meet it with this fraction
-of the closing path still ahead (`Reach.grip_gap`): met at the path's end, the tips have no
-closure left to press it and the part slips (the tune object bunny, 5.1 cm wide, against the
-Shadow rim pose's closest 4.6 cm)."""
 
 
 @dataclass(frozen=True)
@@ -105,14 +100,6 @@ class Reach:
         narrower than this is not held between them."""
         gaps = np.linalg.norm(self.fingers - self.thumb, axis=1)
         return float(gaps.min()) - self.thumb_radius - self.tip_radius
-
-    @property
-    def grip_gap(self) -> float:
-        """The thumb-to-fingers gap, surface to surface, `PRESS_LEFT` of the closing path
-        before its end: the narrowest part the tips hold between them and still press."""
-        pose = round((1.0 - PRESS_LEFT) * (len(self.thumb) - 1))
-        gap = np.linalg.norm(self.fingers[pose] - self.thumb[pose])
-        return float(gap) - self.thumb_radius - self.tip_radius
 
     def centre(self, pose: int = 0) -> np.ndarray:
         """(3,) the middle between the thumb and the fingers at pose `pose`."""
@@ -274,7 +261,7 @@ def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
                 fits = [
                     (size, quarter)
                     for size, quarter in ((part.width, 0.0), (part.length, math.pi / 2))
-                    if size >= r.grip_gap
+                    if size >= r.min_gap
                 ]
                 if not fits:
                     if hand.preshape("pinch").rule is None:

@@ -77,7 +77,7 @@ def test_a_grasp_from_above_centres_the_part_where_the_digits_are_its_width_apar
 def test_a_part_narrower_than_the_closed_digits_is_held_along_its_length_or_pinched():
     hand = get_hand("shadow")
     r = reach(hand, "precision")
-    narrow = r.grip_gap - 0.005
+    narrow = r.min_gap - 0.005
     fit = fit_preshape(hand, "precision", part((1, 0, 0), narrow, length=narrow))
     assert fit == tips_fit(hand, "pinch", part((1, 0, 0), narrow, length=narrow))
     assert fit.grasp_type == "pinch"
@@ -90,34 +90,12 @@ def test_a_part_narrower_than_the_closed_digits_is_held_along_its_length_or_pinc
 
 @needs_shadow
 def test_a_pinch_lower_than_half_the_palm_comes_from_above_a_high_one_from_the_side():
-    """A 1 cm high bar: a side approach would put the palm in the table; too short for the
-    tips from above (a 5 cm domino), it stays a pinch."""
+    """A 1 cm high domino: a side approach would put the palm in the table."""
     hand = get_hand("shadow")
-    low = fit_preshape(hand, "pinch", part((1, 0, 0), 0.025, length=0.07, height=0.01))
+    low = fit_preshape(hand, "pinch", part((1, 0, 0), 0.025, length=0.05, height=0.01))
     assert low.grasp_type == "precision" and low.preshape.top_down
-    short = fit_preshape(hand, "pinch", part((1, 0, 0), 0.025, length=0.05, height=0.01))
-    assert short.grasp_type == "pinch"
     high = fit_preshape(hand, "pinch", part((1, 0, 0), 0.025, length=0.05, height=0.1))
     assert high.grasp_type == "pinch" and not high.preshape.top_down
-
-
-@needs_shadow
-def test_the_tips_must_meet_a_part_with_closure_left_to_press_it():
-    """Between the closest the rim pose's tips come and the gap a quarter of the path before
-    that, a part is not held across its width (the tips would meet it at the path's end) but
-    along its length."""
-    hand = get_hand("shadow")
-    r = reach(hand, "precision")
-    assert r.min_gap < r.grip_gap
-    between = 0.5 * (r.min_gap + r.grip_gap)
-    fit = fit_preshape(hand, "precision", part((1, 0, 0), between, length=0.09))
-    pose = r.at_width(0.09)
-    line = r.fingers[pose] - r.thumb[pose]
-    assert fit.grasp_type == "precision"
-    assert fit.turn == pytest.approx(math.pi / 2 - math.atan2(line[1], line[0]))
-    wide = fit_preshape(hand, "precision", part((1, 0, 0), r.grip_gap + 0.002, length=0.09))
-    line = r.fingers[r.at_width(r.grip_gap + 0.002)] - r.thumb[r.at_width(r.grip_gap + 0.002)]
-    assert wide.turn == pytest.approx(-math.atan2(line[1], line[0]))
 
 
 @needs_shadow
