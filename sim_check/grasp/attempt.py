@@ -112,8 +112,9 @@ class AttemptResult:
         success: the object rose with the hand and is held without touching the table (and, in
             clutter, no other object rose with it).
         rise: how far the object rose (m).
-        fc_margin: force-closure LP margin of the contacts after the squeeze (NaN when the
-            grasp did not hold: only held grasps are ranked, `rank_held`).
+        fc_margin: force-closure LP margin of the contacts after the squeeze (NaN until
+            `with_quality` computes it: for held grasps where the ranking or the report needs
+            it).
         epsilon: Ferrari-Canny epsilon of those contacts (NaN likewise).
         contacts: number of hand-object contacts after the squeeze.
         steps: simulation steps used.
@@ -134,6 +135,8 @@ class AttemptResult:
         body: the index in `TrialScene.bodies` of the object the attempt held and was judged
             on: 0 the target; with `--target none` whichever object the hand pressed hardest
             after the squeeze (`TrialScene.held_index`).
+        grip: a held grasp's contacts after the squeeze (`Grip`, for `with_quality`); None
+            when not held.
     """
 
     grasp: Grasp
@@ -152,6 +155,35 @@ class AttemptResult:
     state: np.ndarray | None = field(default=None, compare=False, repr=False)
     phase_states: dict[str, np.ndarray] = field(default_factory=dict, compare=False, repr=False)
     body: int = 0
+    grip: Grip | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class Grip:
+    """A held grasp's contacts after the squeeze, what its quality is computed from
+    (`with_quality`): merged points (N, 3), normals (N, 3) into the object, the object's
+    friction and its centre of mass (3,)."""
+
+    points: np.ndarray
+    normals: np.ndarray
+    friction: float
+    centre: np.ndarray
+
+
+def with_quality(result: AttemptResult) -> AttemptResult:
+    """The attempt with `fc_margin` and `epsilon` of its contacts after the squeeze
+    (`grasp_quality`, a linear program and a 6-D convex hull: the costliest part of an attempt
+    on a box's many contacts, so it runs only where a ranking or a report needs it); 0 for
+    fewer than two contacts; unchanged when not held or already computed."""
+    if result.grip is None or not math.isnan(result.fc_margin):
+        return result
+    g = result.grip
+    fc, eps = 0.0, 0.0
+    if len(g.points) >= 2:
+        fc, eps = grasp_quality(
+            g.points, g.normals, friction=g.friction, centre=g.centre, torsion=0.005
+        )
+    return dataclasses.replace(result, fc_margin=fc, epsilon=eps)
 
 
 class _FingerCtrl:
@@ -374,24 +406,17 @@ def execute(
         else ("slipped" if lifted else "no_contact")
     )
     state = None
-    fc, eps = math.nan, math.nan  # only held grasps are ranked by their contacts' quality
+    grip = None
     if success:
         state = before_last
-        fc, eps = 0.0, 0.0
-        if len(pts) >= 2:
-            fc, eps = grasp_quality(
-                pts,
-                nrm,
-                friction=float(m.geom_friction[scene.object_geoms[0], 0]),
-                centre=centre,
-                torsion=0.005,
-            )
+        friction = float(m.geom_friction[scene.object_geoms[0], 0])
+        grip = Grip(pts, nrm, friction, centre)
     res = AttemptResult(
         grasp,
         success,
         rise,
-        fc,
-        eps,
+        math.nan,  # the quality of a held grasp's contacts: `with_quality`, when it is needed
+        math.nan,
         len(pts),
         sum(phases.values()),
         cause=cause,
@@ -399,6 +424,7 @@ def execute(
         state=state,
         phase_states=states,
         body=scene.focus,
+        grip=grip,
     )
     if not (success and strict):
         return res

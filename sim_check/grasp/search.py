@@ -16,6 +16,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import time
+from collections import Counter
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 
@@ -27,6 +28,7 @@ from sim_check.grasp.attempt import (
     execute,
     strict_test,
     table_clearance,
+    with_quality,
 )
 from sim_check.grasp.geometry import Grasp, perturb
 from sim_check.grasp.scene import TrialScene
@@ -91,8 +93,35 @@ class PlanResult:
 
 def rank_held(feasible: list[AttemptResult]) -> tuple[AttemptResult, ...]:
     """Held grasps best first: those that passed the strict test (when it ran), then by the
-    force-closure margin and the Ferrari-Canny epsilon of their contacts."""
-    return tuple(sorted(feasible, key=lambda r: (r.strict, r.fc_margin, r.epsilon), reverse=True))
+    force-closure margin and the Ferrari-Canny epsilon of their contacts.
+
+    The contacts' quality (`with_quality`) is computed only where it decides the order: for the
+    grasps of a strict result that more than one grasp shares. A lone grasp, or the one that
+    passed among those that failed, comes first without it."""
+    groups = Counter(r.strict for r in feasible)
+    rated = [with_quality(r) if groups[r.strict] > 1 else r for r in feasible]
+    return tuple(
+        sorted(
+            rated,
+            key=lambda r: (r.strict, _or_low(r.fc_margin), _or_low(r.epsilon)),
+            reverse=True,
+        )
+    )
+
+
+def _or_low(value: float) -> float:
+    """A quality not computed (NaN) sorts as the lowest: it is never compared with one that is."""
+    return -math.inf if math.isnan(value) else value
+
+
+def _replaced(plan: PlanResult, old: AttemptResult, new: AttemptResult) -> PlanResult:
+    """The plan with attempt `old` replaced by `new` in `feasible` and `tried` alike (so that
+    the first feasible grasp and the executed one stay the same object where they were)."""
+    return dataclasses.replace(
+        plan,
+        feasible=tuple(new if r is old else r for r in plan.feasible),
+        tried=tuple(new if r is old else r for r in plan.tried),
+    )
 
 
 def search(
@@ -159,6 +188,8 @@ def search(
         if len(feasible) >= n_feasible or (feasible and feasible[-1].strict):
             break
     ranked = rank_held(feasible)
+    rated = {id(r.grip): r for r in ranked if r.grip is not None}
+    tried = [rated.get(id(r.grip), r) if r.grip is not None else r for r in tried]
     return PlanResult(
         method,
         bool(feasible),
@@ -175,33 +206,33 @@ def search(
 def confirm_strict(
     scene: TrialScene, plan: PlanResult, *, config: AttemptConfig | None = None
 ) -> PlanResult:
-    """The plan with its executed grasp's strict test run in full, every direction its whole
-    `push_s` (`AttemptConfig.push_settle` off), from the grasp's kept held state.
+    """The plan with what a trial reports of its executed grasp: the strict test run in full,
+    every direction its whole `push_s` (`AttemptConfig.push_settle` off), from the grasp's kept
+    held state, and the quality of its contacts (`with_quality`).
 
     The search screens held grasps with the settling test (a direction ends once the object
-    rests in the hand), which is planning; the `success_strict` a trial reports is this full
-    test of the grasp executed, run after planning as `success_dgb` is. The grasp is replaced in
-    `feasible` and `tried` alike (the first feasible grasp stays the same object).
+    rests in the hand) and rates their contacts only where the ranking needs it, which is
+    planning; the `success_strict`, `fc_margin` and `epsilon` a trial reports come from here,
+    run after planning as `success_dgb` is. The grasp is replaced in `feasible` and `tried`
+    alike (the first feasible grasp stays the same object).
     """
     cfg = config or AttemptConfig()
     best = plan.best
-    if best is None or not best.tested or not cfg.push_settle:
+    if best is None:
         return plan
-    full = strict_test(
-        scene,
-        dataclasses.replace(
-            best,
-            tested=False,
-            strict=False,
-            steps=best.steps - best.phase_steps.get("push", 0),
-        ),
-        config=dataclasses.replace(cfg, push_settle=False),
-    )
-    return dataclasses.replace(
-        plan,
-        feasible=(full, *plan.feasible[1:]),
-        tried=tuple(full if r is best else r for r in plan.tried),
-    )
+    full = with_quality(best)
+    if best.tested and cfg.push_settle:
+        full = strict_test(
+            scene,
+            dataclasses.replace(
+                full,
+                tested=False,
+                strict=False,
+                steps=best.steps - best.phase_steps.get("push", 0),
+            ),
+            config=dataclasses.replace(cfg, push_settle=False),
+        )
+    return _replaced(plan, best, full)
 
 
 class TableFilter:

@@ -17,6 +17,7 @@ from sim_check.grasp.attempt import (
     CAUSES,
     AttemptConfig,
     AttemptResult,
+    Grip,
     execute,
     push_test,
     strict_test,
@@ -209,3 +210,17 @@ def test_cli_clutter_on_household_objects_writes_causes_roi_and_failure_snapshot
     assert '"clutter": 2' in (out / "config.json").read_text()
     assert main([*args[:3], "teapot", *args[4:]]) == 2  # unknown names still refused
     assert main([*args[:7], "0", *args[8:]]) == 2  # --clutter 0
+
+
+def test_ranking_rates_contacts_only_where_they_decide_the_order():
+    """A lone grasp, or the one that passed among those that failed, needs no quality; two that
+    failed alike are rated (`with_quality`) and ordered by it."""
+    g = side_grasp()
+    grip = Grip(np.eye(3), -np.eye(3), 0.8, np.zeros(3))
+    nan = float("nan")
+    lone = AttemptResult(g, True, 0.1, nan, nan, 3, 10, strict=True, tested=True, grip=grip)
+    assert rank_held([lone]) == (lone,)
+    failed = dataclasses.replace(lone, strict=False)
+    other = dataclasses.replace(failed, grip=Grip(np.eye(3), -np.eye(3), 0.8, np.zeros(3)))
+    ranked = rank_held([failed, lone, other])
+    assert ranked[0] is lone and all(not np.isnan(r.fc_margin) for r in ranked[1:])

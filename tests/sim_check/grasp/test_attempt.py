@@ -16,6 +16,7 @@ from sim_check.grasp.attempt import (
     push_test,
     settled,
     strict_test,
+    with_quality,
 )
 from sim_check.grasp.baseline import OFFSET
 from sim_check.grasp.geometry import grasp_at, palm_frame
@@ -41,12 +42,16 @@ def test_known_good_grasp_lifts_the_soup_can_and_the_same_grasp_in_the_air_fails
     assert good.success
     assert good.rise > 0.08
     assert good.contacts >= 2
-    assert good.fc_margin > 0 and good.epsilon > 0
+    assert math.isnan(good.fc_margin)  # rated where a ranking or the report needs it
+    rated = with_quality(good)
+    assert rated.fc_margin > 0 and rated.epsilon > 0
+    assert with_quality(rated) is rated
     assert np.all(scene.data.warning.number == 0)
     # 12 cm higher the hand closes on nothing above the 10 cm can
     air = execute(scene, side_grasp(hand_name, shift=(0.0, 0.0, 0.12)))
     assert not air.success
     assert air.contacts == 0 and air.rise < 0.01
+    assert air.grip is None and math.isnan(with_quality(air).fc_margin)
 
 
 def test_the_strict_push_test_separates_a_firm_grasp_from_one_that_slips():
