@@ -4,6 +4,7 @@ trials: 2
 seed: 1
 clutter: 3
 placement: table
+occlusion: false
 target: given
 max_attempts: 8
 n_feasible: 3
@@ -25,6 +26,7 @@ attempt:
   push_s: 1.0
   push_move: 0.02
   push_turn: 0.2617993877991494
+  push_settle: true
   early_exit: false
   slip_margin: 0.01
   check_every: 10
