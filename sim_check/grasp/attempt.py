@@ -194,16 +194,15 @@ class _FingerCtrl:
     step."""
 
     def __init__(self, scene: TrialScene, closing: list[int], open_ctrl: np.ndarray) -> None:
-        fingers = [scene.hand.fingers[fi] for fi in closing]
-        ids = [np.asarray(scene.finger_actuators[fi]) for fi in closing]
+        ids = [np.asarray(scene.finger_actuators[fi], dtype=np.int64) for fi in closing]
+        closed = [np.asarray(scene.hand.fingers[fi].closed, dtype=np.float64) for fi in closing]
         self.data = scene.data
-        self.ids = np.concatenate(ids) if ids else np.zeros(0, dtype=np.int64)
+        self.ids = np.concatenate([np.zeros(0, dtype=np.int64), *ids])
         self.finger = np.concatenate(
-            [np.full(len(i), k) for k, i in enumerate(ids)] or [np.zeros(0, dtype=np.int64)]
-        ).astype(np.int64)
-        closed = np.concatenate([np.asarray(f.closed, dtype=np.float64) for f in fingers] or [[]])
+            [np.zeros(0, dtype=np.int64), *(np.full(len(i), k) for k, i in enumerate(ids))]
+        )
         self.open = open_ctrl[self.ids]
-        self.span = closed - self.open
+        self.span = np.concatenate([np.zeros(0), *closed]) - self.open
         self.sign = np.sign(self.span)
 
     def __call__(self, s: np.ndarray, *, beyond: float = 0.0) -> None:

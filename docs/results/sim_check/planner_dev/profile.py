@@ -1,31 +1,66 @@
-"""Profile ours' plan on one trial: total, mj_step, strict test, attempts (cProfile)."""
-import sys, cProfile, pstats, io, time
+"""Ours' plan of single trials under cProfile: wall time, attempts, simulation steps and where
+the time goes (seed 1, tune objects).
+
+usage: PYTHONPATH=CODE python profile.py OBJECT:TRIAL [OBJECT:TRIAL ...]
+"""
+
+import cProfile
+import pstats
+import sys
+
 import numpy as np
+
+from sim_check.grasp.ours import plan
+from sim_check.grasp.scene import TrialRenderer
+from sim_check.grasp.search import Budget
 from sim_check.spec import TrialSpec, object_names
-object_names("tune")
+from sim_check.trial import frame_omega, trial_scene
+
 try:
     from sim_check.spec import object_index
-except ImportError:  # older code: the same rule inline
+except ImportError:  # older code (planner-v1): the same rule inline
     from gtd.objects import OBJECTS
-    def object_index(name): return sorted(OBJECTS).index(name)
-from sim_check.grasp.search import Budget
-from sim_check.trial import trial_scene, frame_omega
-from sim_check.grasp.scene import TrialRenderer
-from sim_check.grasp.ours import plan
+
+    def object_index(name: str) -> int:
+        return sorted(OBJECTS).index(name)
+
+
+def seconds_in(stats: pstats.Stats, name: str) -> tuple[float, int]:
+    """Cumulative seconds and calls of the functions called `name` (also MuJoCo's built-ins)."""
+    rows = [
+        v
+        for k, v in stats.stats.items()  # type: ignore[attr-defined]
+        if k[2] == name or k[2].endswith(f"._functions.{name}>")
+    ]
+    return sum(v[3] for v in rows), sum(v[1] for v in rows)
+
+
+object_names("tune")
+SEED = 1
 for arg in sys.argv[1:]:
-    obj, trial = arg.split(":"); trial = int(trial); seed = 1
-    spec = TrialSpec(hand="shadow", object=obj, trial=trial, seed=seed, oracle=True, checkpoint=None, budget=Budget(40, 3), snapshot_dir=None)
-    scene = trial_scene(spec); r = TrialRenderer(scene); scene.reset(); frame = r.frame()
-    om = frame_omega(frame, scene, None).omega
-    pr = cProfile.Profile(); pr.enable()
-    res = plan(scene, frame, om, rng=np.random.default_rng([seed, object_index(obj), trial, 1]), budget=Budget(40, 3))
-    pr.disable(); r.close()
-    st = pstats.Stats(pr); st.calc_callees()
-    def cum(name):
-        return sum(v[3] for k, v in st.stats.items() if k[2] == name or k[2].endswith(f"._functions.{name}>"))
-    def calls(name):
-        return sum(v[1] for k, v in st.stats.items() if k[2] == name or k[2].endswith(f"._functions.{name}>"))
-    steps = sum(a.steps for a in res.tried)
-    print(f"{obj} t{trial}: plan {res.seconds:.2f} s, attempts {len(res.tried)}, held {len(res.feasible)}, sim steps {steps}, "
-          f"mj_step {cum('mj_step'):.2f} s ({calls('mj_step')} calls), execute {cum('execute'):.2f} s, strict_test {cum('strict_test'):.2f} s, "
-          f"grasp_quality {cum('grasp_quality'):.2f} s, prior_pregrasp {cum('prior_pregrasp'):.2f} s, checks {res.checks}")
+    obj, trial = arg.split(":")[0], int(arg.split(":")[1])
+    spec = TrialSpec(
+        hand="shadow", object=obj, trial=trial, seed=SEED, oracle=True, checkpoint=None,
+        budget=Budget(40, 3), snapshot_dir=None,
+    )  # fmt: skip
+    scene = trial_scene(spec)
+    renderer = TrialRenderer(scene)
+    scene.reset()
+    frame = renderer.frame()
+    omega = frame_omega(frame, scene, None).omega
+    profile = cProfile.Profile()
+    profile.enable()
+    rng = np.random.default_rng([SEED, object_index(obj), trial, 1])
+    res = plan(scene, frame, omega, rng=rng, budget=Budget(40, 3))
+    profile.disable()
+    renderer.close()
+    stats = pstats.Stats(profile)
+    parts = {n: seconds_in(stats, n) for n in ("mj_step", "execute", "strict_test", "grasp_quality", "prior_pregrasp")}  # fmt: skip
+    print(
+        f"{obj} t{trial}: plan {res.seconds:.2f} s, attempts {len(res.tried)}, held"
+        f" {len(res.feasible)}, sim steps {sum(a.steps for a in res.tried)}, mj_step"
+        f" {parts['mj_step'][0]:.2f} s ({parts['mj_step'][1]} calls), execute"
+        f" {parts['execute'][0]:.2f} s, strict_test {parts['strict_test'][0]:.2f} s, grasp_quality"
+        f" {parts['grasp_quality'][0]:.2f} s, prior_pregrasp {parts['prior_pregrasp'][0]:.2f} s,"
+        f" checks {res.checks}"
+    )
