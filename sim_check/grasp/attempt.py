@@ -54,6 +54,13 @@ class AttemptConfig:
         push_move: strict test: the object must stay within this distance (m) of where it was held
             (in the palm's frame).
         push_turn: strict test: and turn less than this (radians).
+        push_settle: strict test: a direction ends early once the object has come to rest in
+            the hand (`settled`): its drift does not grow, and drifting on at twice the rate it
+            drifted over the last `SETTLE_WINDOW` steps through every step the test has left
+            (this direction's and the later ones'), it would still stay within the limits. The constant force then only
+            holds a grasp that no longer moves; False: every direction runs its whole `push_s`.
+            The search screens held grasps with it (planning); the executed grasp's reported
+            test runs in full afterwards (`sim_check.grasp.search.confirm_strict`).
         early_exit: end a lift as soon as its outcome is decided: the object has lost every hand
             contact, or lags the hand by more than the held fraction allows plus `slip_margin`
             (it cannot then rise `held_fraction` x h any more); checked every `check_every`
@@ -80,6 +87,7 @@ class AttemptConfig:
     push_s: float = 1.0
     push_move: float = 0.02
     push_turn: float = math.radians(15)
+    push_settle: bool = True
     early_exit: bool = False
     slip_margin: float = 0.01
     check_every: int = 10
@@ -104,8 +112,10 @@ class AttemptResult:
         success: the object rose with the hand and is held without touching the table (and, in
             clutter, no other object rose with it).
         rise: how far the object rose (m).
-        fc_margin: force-closure LP margin of the contacts after the squeeze.
-        epsilon: Ferrari-Canny epsilon of those contacts.
+        fc_margin: force-closure LP margin of the contacts after the squeeze (NaN until
+            `with_quality` computes it: for held grasps where the ranking or the report needs
+            it).
+        epsilon: Ferrari-Canny epsilon of those contacts (NaN likewise).
         contacts: number of hand-object contacts after the squeeze.
         steps: simulation steps used.
         strict: the held object also withstood the strict test (`push_test`); False when not held
@@ -125,6 +135,8 @@ class AttemptResult:
         body: the index in `TrialScene.bodies` of the object the attempt held and was judged
             on: 0 the target; with `--target none` whichever object the hand pressed hardest
             after the squeeze (`TrialScene.held_index`).
+        grip: a held grasp's contacts after the squeeze (`Grip`, for `with_quality`); None
+            when not held.
     """
 
     grasp: Grasp
@@ -143,24 +155,58 @@ class AttemptResult:
     state: np.ndarray | None = field(default=None, compare=False, repr=False)
     phase_states: dict[str, np.ndarray] = field(default_factory=dict, compare=False, repr=False)
     body: int = 0
+    grip: Grip | None = field(default=None, compare=False, repr=False)
 
 
-def _set_finger_ctrl(
-    scene: TrialScene,
-    closing: list[int],
-    s: np.ndarray,
-    open_ctrl: np.ndarray,
-    *,
-    beyond: float = 0.0,
-) -> None:
-    """Closing fingers at fraction `s` of the way from the open pose to closed, and `beyond`
-    further on in each actuator's own unit (radians for joints), towards closed (MuJoCo clips
-    the target at the actuator's ctrlrange)."""
-    for k, fi in enumerate(closing):
-        finger = scene.hand.fingers[fi]
-        ids = scene.finger_actuators[fi]
-        span = np.asarray(finger.closed) - open_ctrl[ids]
-        scene.data.ctrl[ids] = open_ctrl[ids] + s[k] * span + beyond * np.sign(span)
+@dataclass(frozen=True)
+class Grip:
+    """A held grasp's contacts after the squeeze, what its quality is computed from
+    (`with_quality`): merged points (N, 3), normals (N, 3) into the object, the object's
+    friction and its centre of mass (3,)."""
+
+    points: np.ndarray
+    normals: np.ndarray
+    friction: float
+    centre: np.ndarray
+
+
+def with_quality(result: AttemptResult) -> AttemptResult:
+    """The attempt with `fc_margin` and `epsilon` of its contacts after the squeeze
+    (`grasp_quality`, a linear program and a 6-D convex hull: the costliest part of an attempt
+    on a box's many contacts, so it runs only where a ranking or a report needs it); 0 for
+    fewer than two contacts; unchanged when not held or already computed."""
+    if result.grip is None or not math.isnan(result.fc_margin):
+        return result
+    g = result.grip
+    fc, eps = 0.0, 0.0
+    if len(g.points) >= 2:
+        fc, eps = grasp_quality(
+            g.points, g.normals, friction=g.friction, centre=g.centre, torsion=0.005
+        )
+    return dataclasses.replace(result, fc_margin=fc, epsilon=eps)
+
+
+class _FingerCtrl:
+    """Sets the closing fingers' actuators at fraction `s` (one per closing finger) of the way
+    from the open pose to closed, and `beyond` further on in each actuator's own unit (radians
+    for joints), towards closed (MuJoCo clips the target at the actuator's ctrlrange). The
+    actuator indices and spans are gathered once per attempt: the closing loop sets them every
+    step."""
+
+    def __init__(self, scene: TrialScene, closing: list[int], open_ctrl: np.ndarray) -> None:
+        ids = [np.asarray(scene.finger_actuators[fi], dtype=np.int64) for fi in closing]
+        closed = [np.asarray(scene.hand.fingers[fi].closed, dtype=np.float64) for fi in closing]
+        self.data = scene.data
+        self.ids = np.concatenate([np.zeros(0, dtype=np.int64), *ids])
+        self.finger = np.concatenate(
+            [np.zeros(0, dtype=np.int64), *(np.full(len(i), k) for k, i in enumerate(ids))]
+        )
+        self.open = open_ctrl[self.ids]
+        self.span = np.concatenate([np.zeros(0), *closed]) - self.open
+        self.sign = np.sign(self.span)
+
+    def __call__(self, s: np.ndarray, *, beyond: float = 0.0) -> None:
+        self.data.ctrl[self.ids] = self.open + s[self.finger] * self.span + beyond * self.sign
 
 
 def _set_joints_to_ctrl(scene: TrialScene) -> None:
@@ -232,6 +278,7 @@ def execute(
     pre = hand.preshape(grasp.grasp_type)
     closing = [i for i, f in enumerate(hand.fingers) if f.name in pre.fingers]
     open_ctrl = d.ctrl.copy()
+    set_fingers = _FingerCtrl(scene, closing, open_ctrl)
     approach_dir = grasp.rotation[:, 2]
     start = grasp.position - cfg.approach * approach_dir
     travel = cfg.approach
@@ -274,31 +321,23 @@ def execute(
     rate = dt / cfg.close_s
     while moving.any():
         s = np.where(moving, np.minimum(s + rate, 1.0), s)
-        _set_finger_ctrl(scene, closing, s, open_ctrl)
+        set_fingers(s)
         step()
         force = scene.finger_forces()
         moving &= (s < 1.0) & (force[closing] < hand.force_threshold)
     # squeeze: a little more closure than where contact was made
     phase = "squeeze"
     if pre.squeeze is None:
-        _set_finger_ctrl(scene, closing, s + hand.squeeze, open_ctrl)
+        set_fingers(s + hand.squeeze)
     else:
-        _set_finger_ctrl(scene, closing, s, open_ctrl, beyond=pre.squeeze)
+        set_fingers(s, beyond=pre.squeeze)
     step(int(cfg.squeeze_s / dt))
     reached("squeezed")
     if scene.any_target:  # `--target none`: the attempt judges whichever object it holds
         scene.set_focus(scene.held_index())
     contacts = scene.contacts()
     pts, nrm = _merged_contacts(contacts)
-    fc, eps = (0.0, 0.0)
-    if len(pts) >= 2:
-        fc, eps = grasp_quality(
-            pts,
-            nrm,
-            friction=float(m.geom_friction[scene.object_geoms[0], 0]),
-            centre=d.xipos[scene.object_body],
-            torsion=0.005,
-        )
+    centre = d.xipos[scene.object_body].copy()  # the quality is computed once the grasp held
     # lift straight up by h from where the base is held, then hold
     z0 = scene.object_pos()[2]
     lifted = len(contacts["forces"]) > 0
@@ -366,14 +405,17 @@ def execute(
         else ("slipped" if lifted else "no_contact")
     )
     state = None
+    grip = None
     if success:
         state = before_last
+        friction = float(m.geom_friction[scene.object_geoms[0], 0])
+        grip = Grip(pts, nrm, friction, centre)
     res = AttemptResult(
         grasp,
         success,
         rise,
-        fc,
-        eps,
+        math.nan,  # the quality of a held grasp's contacts: `with_quality`, when it is needed
+        math.nan,
         len(pts),
         sum(phases.values()),
         cause=cause,
@@ -381,6 +423,7 @@ def execute(
         state=state,
         phase_states=states,
         body=scene.focus,
+        grip=grip,
     )
     if not (success and strict):
         return res
@@ -460,7 +503,38 @@ def push_test(
         max(1, int(cfg.push_s / m.opt.timestep)),
         move=cfg.push_move,
         turn=cfg.push_turn,
+        settle=cfg.push_settle,
     )
+
+
+SETTLE_WINDOW = 50
+"""Steps (0.1 s at the 2 ms step) over which `settled` measures the object's drift in the hand."""
+
+
+SETTLE_NOISE = (1e-5, 1e-4)
+"""Drift (m, radians) per window below which `settled` does not tell a growing drift from a
+steady one (the contact solver's jitter)."""
+
+
+def settled(
+    drifts: tuple[float, float],
+    turns: tuple[float, float],
+    moved: float,
+    turned: float,
+    remaining: int,
+    *,
+    move: float,
+    turn: float,
+) -> bool:
+    """Whether a push direction can end early: the object, now `moved` (m) and `turned`
+    (radians) from its start, drifted `drifts` = (over the window before the last, over the
+    last `SETTLE_WINDOW` steps) and turned `turns` over the same windows. It rests when its
+    drift does not grow (a slip under the constant push speeds up; up to `SETTLE_NOISE`) and,
+    going on at twice the last rate for the `remaining` steps of the test, it would still stay
+    below `move` and `turn`."""
+    k = 2.0 * remaining / SETTLE_WINDOW
+    slowing = drifts[1] <= drifts[0] + SETTLE_NOISE[0] and turns[1] <= turns[0] + SETTLE_NOISE[1]
+    return slowing and moved + k * drifts[1] < move and turned + k * turns[1] < turn
 
 
 def _push(
@@ -471,12 +545,14 @@ def _push(
     move: float,
     turn: float,
     restart: Callable[[], None] | None = None,
+    settle: bool = False,
 ) -> tuple[bool, float, float, int]:
     """Push the held object with `force` (N) along each of `PUSH_DIRECTIONS`, `n` steps each,
     one after the other, or each from the state `restart` restores; held while it stays within
     `move` (m) of its pose in the palm's frame at the start (of each direction, with `restart`)
     and turns less than `turn` (radians), checked every 10 steps and at the end. Stops at the
-    first violation and takes the force off.
+    first violation and takes the force off. With `settle` a direction ends early once the
+    object rests in the hand (`settled`, from the third `SETTLE_WINDOW` of the direction on).
 
     Returns:
         (held, largest displacement (m), largest rotation (radians), simulation steps used).
@@ -488,27 +564,57 @@ def _push(
         p, r = scene.palm_pose()
         return r.T @ (d.xpos[body] - p), r.T @ d.xmat[body].reshape(3, 3)
 
+    def angle(a: np.ndarray, b: np.ndarray) -> float:
+        return math.acos(float(np.clip((np.trace(a.T @ b) - 1) / 2, -1.0, 1.0)))
+
     pos0, rot0 = relative()
     moved = turned = 0.0
     steps = 0
     held = True
     try:
-        for direction in PUSH_DIRECTIONS:
+        for k, direction in enumerate(PUSH_DIRECTIONS):
+            # without a restart the directions add up: the drift may go on through them all
+            later = 0 if restart is not None else n * (len(PUSH_DIRECTIONS) - 1 - k)
             if restart is not None:
                 restart()
                 pos0, rot0 = relative()
             d.xfrc_applied[body, :3] = force * np.asarray(direction, dtype=np.float64)
+            past: dict[int, tuple[np.ndarray, np.ndarray]] = {}
             for i in range(n):
                 mujoco.mj_step(m, d)
                 steps += 1
                 if i % 10 and i != n - 1:
                     continue
                 pos, rot = relative()
-                moved = max(moved, float(np.linalg.norm(pos - pos0)))
-                cos = (np.trace(rot0.T @ rot) - 1) / 2
-                turned = max(turned, math.acos(float(np.clip(cos, -1.0, 1.0))))
+                now_moved = float(np.linalg.norm(pos - pos0))
+                now_turned = angle(rot0, rot)
+                moved = max(moved, now_moved)
+                turned = max(turned, now_turned)
                 if moved >= move or turned >= turn:
                     held = False
+                    break
+                if not settle:
+                    continue
+                past[i] = pos, rot
+                back = past.get(i - SETTLE_WINDOW)
+                back2 = past.pop(i - 2 * SETTLE_WINDOW, None)
+                if (
+                    back is not None
+                    and back2 is not None
+                    and i >= 3 * SETTLE_WINDOW
+                    and settled(
+                        (
+                            float(np.linalg.norm(back[0] - back2[0])),
+                            float(np.linalg.norm(pos - back[0])),
+                        ),
+                        (angle(back2[1], back[1]), angle(back[1], rot)),
+                        now_moved,
+                        now_turned,
+                        n - 1 - i + later,
+                        move=move,
+                        turn=turn,
+                    )
+                ):
                     break
             if not held:
                 break

@@ -89,10 +89,11 @@ class PreShape:
             clips it at the actuator's range), for pre-shapes whose open pose is already
             flexed, where a fraction of the closing range is little; None: the hand's
             `Hand.squeeze` fraction.
-        rule: "top", "wrap", "jaw", "tips" or "palm": `offset`, `shift` and `side` are not this
-            pre-shape's own but follow from the measured part and the hand's forward kinematics
-            at `ctrl` (`sim_check.grasp.preshapes.fit_preshape`; "jaw", "tips", "palm": the jaw
-            hands' rules, `sim_check.grasp.jaw_rules`); None: as given.
+        rule: "top", "wrap", "tips" (the Shadow hand's rules, `sim_check.grasp.preshapes`) or
+            "jaw", "jaw_tips", "jaw_palm" (the jaw hands' rules, `sim_check.grasp.jaw_rules`):
+            `offset`, `shift` and `side` are not this pre-shape's own but follow from the
+            measured part and the hand's forward kinematics at `ctrl`
+            (`sim_check.grasp.preshapes.fit_preshape`); None: as given.
     """
 
     fingers: tuple[str, ...]
@@ -105,7 +106,7 @@ class PreShape:
     middle: bool = False
     slide: float = 0.0
     squeeze: float | None = None
-    rule: Literal["top", "wrap", "jaw", "tips", "palm"] | None = None
+    rule: Literal["top", "wrap", "tips", "jaw", "jaw_tips", "jaw_palm"] | None = None
 
 
 @dataclass(frozen=True)
@@ -320,7 +321,9 @@ def _shadow_preshapes() -> dict[str, PreShape]:
         ),
         "small_wrap": PreShape((), _RIM, 0.0, top_down=True, squeeze=1.2, rule="top"),
         "power": PreShape((), wrap, -0.01, up),
-        "pinch": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up),
+        "pinch": PreShape(
+            (), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up, rule="tips"
+        ),
         "precision": PreShape((), _RIM, 0.0, top_down=True, squeeze=1.2, rule="top"),
         "tripod": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, **tuck), 0.03, up),
     }
@@ -364,20 +367,22 @@ def _barrett_ctrl(spread: float, j1: float = 0.0, j2: float = 0.3) -> tuple[tupl
 def _barrett_preshapes() -> dict[str, PreShape]:
     # wraps and power open the fingers as far as their joints allow (j1 = -0.2 rad): the 12.5 cm
     # fingers point along the approach and must straddle the object, not stub into it; the palm
-    # goes onto the part (`rule` "palm"). Precision types: fingertips first, opened as wide as
+    # goes onto the part (`rule` "jaw_palm"). Precision types: fingertips first, opened as wide as
     # the wraps and straight (j2 = 0), so that the tips straddle a part as wide as the palm,
-    # coming straight down onto the part's top (`rule` "tips"); f1 and f2 spread a little
+    # coming straight down onto the part's top (`rule` "jaw_tips"); f1 and f2 spread a little
     # (pinch: f3 against f1) or to a three-way star (tripod: 60 degrees each). Where the palm
     # goes follows from the measured part and the hand's own kinematics
     # (`sim_check.grasp.jaw_rules`).
     wide = _barrett_ctrl(0.0, -0.2)
     pre = {
-        "large_wrap": PreShape((), wide, 0.0, rule="palm"),
-        "small_wrap": PreShape((), wide, 0.0, along_x=True, rule="palm"),
-        "power": PreShape((), wide, 0.0, rule="palm"),
-        "pinch": PreShape((), _barrett_ctrl(0.5, -0.2, 0.0), 0.0, top_down=True, rule="tips"),
-        "precision": PreShape((), _barrett_ctrl(0.5, -0.2, 0.0), 0.0, top_down=True, rule="tips"),
-        "tripod": PreShape((), _barrett_ctrl(1.05, -0.2, 0.0), 0.0, top_down=True, rule="tips"),
+        "large_wrap": PreShape((), wide, 0.0, rule="jaw_palm"),
+        "small_wrap": PreShape((), wide, 0.0, along_x=True, rule="jaw_palm"),
+        "power": PreShape((), wide, 0.0, rule="jaw_palm"),
+        "pinch": PreShape((), _barrett_ctrl(0.5, -0.2, 0.0), 0.0, top_down=True, rule="jaw_tips"),
+        "precision": PreShape(
+            (), _barrett_ctrl(0.5, -0.2, 0.0), 0.0, top_down=True, rule="jaw_tips"
+        ),
+        "tripod": PreShape((), _barrett_ctrl(1.05, -0.2, 0.0), 0.0, top_down=True, rule="jaw_tips"),
     }
     return _with_fingers(pre, _BARRETT_MAP, _BARRETT_FINGERS)
 

@@ -30,10 +30,10 @@ The rules (`PreShape.rule`):
     to the middle of the part along it (the jaws close at its half height), the part's axis as
     deep between the jaws as the middle of their distal links, the palm at least `TOUCH` before
     the surface.
-- ``"tips"`` (the Barrett-like hand's precision types): from above as ``"jaw"``, the fingertips
+- ``"jaw_tips"`` (the Barrett-like hand's precision types): from above as ``"jaw"``, the fingertips
   straddling the chosen size; a part that ``"jaw"`` would take from the side is wrapped from the
   side by the hand's large wrap.
-- ``"palm"`` (the Barrett-like hand's wraps and power): along the surface normal at p', the
+- ``"jaw_palm"`` (the Barrett-like hand's wraps and power): along the surface normal at p', the
   part facing the middle between the jaws, the palm `TOUCH` before the surface so that the
   fingers close around the part pressed on the palm. The small wrap (the part along the palm's x)
   of an upright part is the large wrap (its axis along the palm's y).
@@ -187,21 +187,21 @@ def choose(jaw: Jaws, part: PartGeometry) -> JawFit:
 
 def fit_jaws(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
     """The pre-shape of s* for the measured part by the jaw hands' rules (`PreShape.rule`
-    "jaw", "tips" or "palm"; see the module). Without a part (depth shows too little of it):
+    "jaw", "jaw_tips" or "jaw_palm"; see the module). Without a part (depth shows too little of it):
     along the normal at p', the palm `TOUCH` before the surface."""
     pre = hand.preshape(grasp_type)
     jaw = jaws(hand, grasp_type)
     shift, side = jaw.centre
-    wrap = hand.preshape("large_wrap").rule == "palm" and grasp_type != "large_wrap"
-    if pre.rule == "palm" and part is not None and pre.along_x and upright(part) and wrap:
+    wrap = hand.preshape("large_wrap").rule == "jaw_palm" and grasp_type != "large_wrap"
+    if pre.rule == "jaw_palm" and part is not None and pre.along_x and upright(part) and wrap:
         return fit_jaws(hand, "large_wrap", part)
-    if pre.rule == "palm" or part is None:
+    if pre.rule == "jaw_palm" or part is None:
         return Fit(
             grasp_type,
             dataclasses.replace(pre, offset=TOUCH, shift=shift, side=side, top_down=False),
         )
     chosen = choose(jaw, part)
-    if pre.rule == "tips" and not chosen.above and wrap:
+    if pre.rule == "jaw_tips" and not chosen.above and wrap:
         return fit_jaws(hand, "large_wrap", part)
     if chosen.above:
         offset = max(jaw.tip + TIP_CLEARANCE - float(part.top[2]), TOUCH)
