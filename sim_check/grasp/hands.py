@@ -79,9 +79,9 @@ class PreShape:
         top_down: the approach comes straight down onto the top of the whole part
             (`sim_check.vision.analysis.part_mask`, `region_top`) instead of along the normal at
             p': for fingers that hang below the palm, or jaws, that straddle a part from above.
-        middle: a wrap that takes its part at the middle: p' moves along the part's axis (the
-            palm's y) to the middle of the part (`sim_check.grasp.ours.pregrasp`); False:
-            p' as it is.
+        middle: a grasp that takes its part at the middle: p' (from above: the part's top) moves
+            along the palm's y (a wrap's: the part's axis) to the middle of the part
+            (`sim_check.grasp.ours.pregrasp`); False: p' as it is.
         slide: where the palm would reach into the table, the pre-grasp first moves straight up
             by up to this much (m) before it is tilted (`sim_check.grasp.ours.clear_pregrasp`;
             for a wrap along an upright part, which still lies in the hand a little higher up).
@@ -89,8 +89,10 @@ class PreShape:
             clips it at the actuator's range), for pre-shapes whose open pose is already
             flexed, where a fraction of the closing range is little; None: the hand's
             `Hand.squeeze` fraction.
-        rule: "top" or "wrap": `offset`, `shift` and `side` are not this pre-shape's own but
-            follow from the measured part and the hand's forward kinematics at `ctrl`
+        rule: "top", "wrap", "tips" (the Shadow hand's rules, `sim_check.grasp.preshapes`) or
+            "jaw", "jaw_tips", "jaw_palm" (the jaw hands' rules, `sim_check.grasp.jaw_rules`):
+            `offset`, `shift` and `side` are not this pre-shape's own but follow from the
+            measured part and the hand's forward kinematics at `ctrl`
             (`sim_check.grasp.preshapes.fit_preshape`); None: as given.
     """
 
@@ -104,7 +106,7 @@ class PreShape:
     middle: bool = False
     slide: float = 0.0
     squeeze: float | None = None
-    rule: Literal["top", "wrap"] | None = None
+    rule: Literal["top", "wrap", "tips", "jaw", "jaw_tips", "jaw_palm"] | None = None
 
 
 @dataclass(frozen=True)
@@ -319,7 +321,9 @@ def _shadow_preshapes() -> dict[str, PreShape]:
         ),
         "small_wrap": PreShape((), _RIM, 0.0, top_down=True, squeeze=1.2, rule="top"),
         "power": PreShape((), wrap, -0.01, up),
-        "pinch": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up),
+        "pinch": PreShape(
+            (), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up, rule="tips"
+        ),
         "precision": PreShape((), _RIM, 0.0, top_down=True, squeeze=1.2, rule="top"),
         "tripod": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, **tuck), 0.03, up),
     }
@@ -362,20 +366,23 @@ def _barrett_ctrl(spread: float, j1: float = 0.0, j2: float = 0.3) -> tuple[tupl
 
 def _barrett_preshapes() -> dict[str, PreShape]:
     # wraps and power open the fingers as far as their joints allow (j1 = -0.2 rad): the 12.5 cm
-    # fingers point along the approach and must straddle the object, not stub into it
+    # fingers point along the approach and must straddle the object, not stub into it; the palm
+    # goes onto the part (`rule` "jaw_palm"). Precision types: fingertips first, opened as wide as
+    # the wraps and straight (j2 = 0), so that the tips straddle a part as wide as the palm,
+    # coming straight down onto the part's top (`rule` "jaw_tips"); f1 and f2 spread a little
+    # (pinch: f3 against f1) or to a three-way star (tripod: 60 degrees each). Where the palm
+    # goes follows from the measured part and the hand's own kinematics
+    # (`sim_check.grasp.jaw_rules`).
     wide = _barrett_ctrl(0.0, -0.2)
     pre = {
-        "large_wrap": PreShape((), wide, 0.005),
-        "small_wrap": PreShape((), wide, 0.005, along_x=True),
-        "power": PreShape((), wide, 0.005),
-        # precision types: fingertips first, opened as wide as the wraps and straight (j2 = 0), so
-        # that the tips straddle a part as wide as the palm (the 8.5 cm tuna can's rim: curled,
-        # they landed on its lid), coming straight down onto the part's top (`top_down`: at a
-        # rim, the normal at p' points halfway off the lid); f1 and f2 spread a little (pinch:
-        # f3 against f1) or to a three-way star (tripod: 60 degrees each)
-        "pinch": PreShape((), _barrett_ctrl(0.5, -0.2, 0.0), 0.05, top_down=True),
-        "precision": PreShape((), _barrett_ctrl(0.5, -0.2, 0.0), 0.05, top_down=True),
-        "tripod": PreShape((), _barrett_ctrl(1.05, -0.2, 0.0), 0.05, top_down=True),
+        "large_wrap": PreShape((), wide, 0.0, rule="jaw_palm"),
+        "small_wrap": PreShape((), wide, 0.0, along_x=True, rule="jaw_palm"),
+        "power": PreShape((), wide, 0.0, rule="jaw_palm"),
+        "pinch": PreShape((), _barrett_ctrl(0.5, -0.2, 0.0), 0.0, top_down=True, rule="jaw_tips"),
+        "precision": PreShape(
+            (), _barrett_ctrl(0.5, -0.2, 0.0), 0.0, top_down=True, rule="jaw_tips"
+        ),
+        "tripod": PreShape((), _barrett_ctrl(1.05, -0.2, 0.0), 0.0, top_down=True, rule="jaw_tips"),
     }
     return _with_fingers(pre, _BARRETT_MAP, _BARRETT_FINGERS)
 
@@ -396,12 +403,10 @@ _GRIPPER_MAP = {
 
 
 def _gripper_preshapes() -> dict[str, PreShape]:
+    # every grasp type opens the jaws fully; where they go follows from the measured part and
+    # the jaws' own kinematics (`rule`, `sim_check.grasp.jaw_rules`), the same rule whatever s*
     open_ = (("left", 0.0), ("right", 0.0))
-    # the precision types come straight down onto the part's top (`top_down`), jaws either side
-    offsets = {"large_wrap": 0.03, "small_wrap": 0.06, "power": 0.03}
-    pre = {
-        t: PreShape((), open_, offsets.get(t, 0.05), top_down=t not in offsets) for t in GRASP_TYPES
-    }
+    pre = {t: PreShape((), open_, 0.0, rule="jaw") for t in GRASP_TYPES}
     return _with_fingers(pre, _GRIPPER_MAP, _GRIPPER_FINGERS)
 
 

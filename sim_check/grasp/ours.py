@@ -101,8 +101,8 @@ def pregrasp(
             `shift` and `side` (the spot of the palm that faces p'), `along_x` (the palm's x,
             not its y, follows the region's principal axis), `top_down` (the palm faces straight
             down onto the top of `part`, `region_top`, instead of along the normal at p': near a
-            rim the depth normal at p' mixes the lid's and the side's) and `middle` (p' moves
-            along the part's axis, the palm's y, to the middle of `part`).
+            rim the depth normal at p' mixes the lid's and the side's) and `middle` (p', or the
+            top, moves along the palm's y to the middle of `part`).
         region: (H, W) bool, pixels of the s* region (sets the palm's axes); optional.
         part: (H, W) bool, the whole part the region lies on (the ROI may cut the region to a
             strip of it); default `region`.
@@ -121,7 +121,7 @@ def pregrasp(
     if axis is not None and preshape.along_x:
         axis = np.cross(normal, axis)  # the palm's y across the part: its x along it
     rot = palm_frame(-normal, axis) @ rotation_about(2, turn)
-    if preshape.middle and axis is not None and part is not None and top is None:
+    if preshape.middle and axis is not None and part is not None:
         point = point + middle_move(region_points(depth, part, camera), point, rot[:, 1])
     return grasp_at(grasp_type, point, rot, preshape.offset, preshape.shift, preshape.side), point
 
