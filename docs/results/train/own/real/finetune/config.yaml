@@ -21,7 +21,7 @@ data:
   - 320
   synth_scene: {}
   synth_workers: 2
-  fingerprint: 4cc6a0f1795b72fd7fb6f48c6c75d59c4553349e210f39123a0dd9759fadb4fb
+  fingerprint: 994192a733447e8d455787939af1f1d0d8e28d94e6653d993657887cde4b933e
 model:
   name: lraspp_mobilenet_v2
   options: {}
