@@ -162,7 +162,9 @@ def surface_normal(
     """Surface point and normal at a pixel from depth.
 
     Fits a plane (PCA) to the back-projected pixels within `radius` of `xy`, keeping those within
-    1.5 cm of the centre point so that a neighbouring surface does not tilt the fit.
+    1.5 cm of the centre point so that a neighbouring surface does not tilt the fit. Where fewer
+    than 3 such points lie in the window (a sliver of the object at the frame's edge or behind a
+    depth edge), the window grows to 2 and 4 times `radius` before giving up.
 
     Args:
         depth: (H, W) float32 metres, 0 unknown.
@@ -174,8 +176,19 @@ def surface_normal(
         point (3,) and unit normal (3,) in world, the normal facing the camera.
 
     Raises:
-        ValueError: if there is no valid depth near the pixel.
+        ValueError: fewer than 3 depth points near the pixel in the largest window.
     """
+    for r in (radius, 2 * radius, 4 * radius):
+        fit = _plane_at(depth, xy, camera, radius=r)
+        if fit is not None:
+            return fit
+    raise ValueError(f"too few depth points within {4 * radius} px of pixel {xy} for a normal")
+
+
+def _plane_at(
+    depth: np.ndarray, xy: tuple[float, float], camera: Camera, *, radius: int
+) -> tuple[np.ndarray, np.ndarray] | None:
+    """`surface_normal` in one window; None where it holds fewer than 3 points near the centre."""
     h, w = depth.shape
     x0, y0 = round(float(xy[0])), round(float(xy[1]))
     ys, xs = np.mgrid[
@@ -184,13 +197,13 @@ def surface_normal(
     pts = camera.backproject(depth, np.stack([xs.ravel(), ys.ravel()], axis=1))
     valid = np.isfinite(pts).all(axis=1)
     if not valid.any():
-        raise ValueError(f"no valid depth within {radius} px of pixel {xy}")
+        return None
     pts = pts[valid]
     d2 = ((xs.ravel()[valid] - x0) ** 2 + (ys.ravel()[valid] - y0) ** 2).astype(np.float64)
     centre = pts[np.argmin(d2)]
     pts = pts[np.linalg.norm(pts - centre, axis=1) < 0.015]
     if len(pts) < 3:
-        raise ValueError(f"too few depth points near pixel {xy} for a normal")
+        return None
     _, _, vt = np.linalg.svd(pts - pts.mean(axis=0), full_matrices=False)
     normal = vt[2]
     cam_pos, _ = camera.pose()

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from typing import Protocol
 
 import numpy as np
@@ -257,10 +257,19 @@ def plan(
     """
     t0 = time.perf_counter()
     prefilter = TableFilter(scene, clearance=clearance)
-    base, pivot = prior_pregrasp(scene, frame.depth, omega, clearance=clearance, gap=prefilter.gap)
+    try:
+        base, pivot = prior_pregrasp(
+            scene, frame.depth, omega, clearance=clearance, gap=prefilter.gap
+        )
+    except ValueError:
+        # depth shows too little around p' for a surface normal (p' on a sliver of the object
+        # at the frame's edge): no pre-grasp, so the plan fails, its whole budget counted
+        candidates: Iterable[Grasp] = ()
+    else:
+        candidates = local_search_candidates(base, pivot, rng=rng)
     return search(
         scene,
-        local_search_candidates(base, pivot, rng=rng),
+        candidates,
         method="prior",
         budget=budget,
         config=config,

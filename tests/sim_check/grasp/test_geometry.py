@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from gtd.camera import Camera
 from sim_check.grasp.baseline import OFFSET
 from sim_check.grasp.geometry import (
     grasp_at,
@@ -12,6 +13,7 @@ from sim_check.grasp.geometry import (
     palm_offsets,
     perturb,
     rotation_about,
+    surface_normal,
 )
 from tests.sim_check.grasp.grasps import SOUP_R, side_grasp
 
@@ -55,3 +57,18 @@ def test_a_preshape_side_moves_the_palm_along_its_y_and_the_search_keeps_it():
     np.testing.assert_allclose(spot, pivot, atol=1e-12)
     # the baseline's grasps have none
     assert palm_offsets(grasp_at("power", pivot, rot, OFFSET), pivot)[2] == 0.0
+
+
+def test_surface_normal_widens_its_window_where_depth_is_sparse():
+    # A plane facing the camera 10 cm away, seen only at every 7th pixel (1.2 cm apart): the
+    # default 6-pixel window holds the centre point alone, the 12-pixel window its 4 neighbours.
+    camera = Camera.look_at((0.0, 0.0, 0.1), (0.0, 0.001, 0.0), width=64, height=48)
+    depth = np.zeros((48, 64), np.float32)
+    depth[3::7, 4::7] = 0.1
+    point, normal = surface_normal(depth, (32, 24), camera)
+    assert abs(normal @ np.array([0.0, 0.0, 1.0])) > 0.99
+    assert point[2] == pytest.approx(0.0, abs=0.002)
+    lone = np.zeros_like(depth)
+    lone[24, 32] = 0.1
+    with pytest.raises(ValueError, match="too few depth points within 24 px"):
+        surface_normal(lone, (32, 24), camera)

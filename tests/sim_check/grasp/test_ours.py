@@ -178,3 +178,22 @@ def test_a_side_pregrasp_on_a_low_can_is_tilted_until_the_palm_clears_the_table(
     )
     same, _ = clear_pregrasp(scene, high, np.array([0.0, 0.0, 0.033]))
     assert np.allclose(same.position, high.position) and np.allclose(same.rotation, high.rotation)
+
+
+def test_a_plan_without_depth_at_p_fails_with_its_whole_budget():
+    """p' where depth shows nothing to fit a normal to (a sliver at the frame's edge): no
+    pre-grasp, so no attempt; the trial counts a failure, never a crash."""
+    from types import SimpleNamespace
+
+    from sim_check.grasp.ours import plan
+    from sim_check.grasp.scene import Frame
+    from sim_check.grasp.search import Budget
+
+    camera = trial_camera(width=64, height=48)
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
+    empty = Frame(
+        np.zeros((48, 64, 3), np.uint8), np.zeros((48, 64), np.float32), np.full((48, 64), -1)
+    )
+    omega = SimpleNamespace(grasp_type="power", point=(32, 2), region=None, part=None)
+    result = plan(scene, empty, omega, rng=np.random.default_rng(0), budget=Budget(max_attempts=5))
+    assert not result.success and result.attempts == 5 and result.tried == ()
