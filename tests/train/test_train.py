@@ -56,7 +56,8 @@ def _meter_on(root: Path, split: str, model: torch.nn.Module) -> dict:
 
     model.eval()
     meter = MultiLabelMeter(6, thresholds=0.5)
-    for item in GTDSegmentation(root, split=split, transforms=eval_transforms((48, 64))):
+    data = GTDSegmentation(root, split=split, transforms=eval_transforms((48, 64)))
+    for item in (data[i] for i in range(len(data))):
         with torch.no_grad():
             probs = torch.sigmoid(model(item["image"][None]))
         meter.update(probs, item["masks"][None] > 0.5, item["ignore"][None])

@@ -8,6 +8,8 @@ set -e
 tag=$1 ck=$2
 here=$(dirname "$(realpath "$0")")
 run() { bash "$here/run.sh" "$tag" "$here/$1" "${@:2}"; }
+tree=/tmp/gtd-test-objects-$tag  # made once here, before runs start side by side
+[ -d "$tree" ] || git -C "$here" worktree add --detach "$tree" "$tag"
 common="--placement table --seed 100 --workers 1"
 run shadow_seed100 --hand shadow --oracle-prior --trials 5 $common &
 run barrett_seed100 --hand barrett --oracle-prior --trials 3 $common

@@ -1,8 +1,10 @@
 hand: shadow
 objects: test
-trials: 2
+trials: 5
 seed: 100
 clutter: 1
+placement: table
+occlusion: false
 target: saliency
 max_attempts: 40
 n_feasible: 3
@@ -24,6 +26,7 @@ attempt:
   push_s: 1.0
   push_move: 0.02
   push_turn: 0.2617993877991494
+  push_settle: true
   early_exit: false
   slip_margin: 0.01
   check_every: 10
