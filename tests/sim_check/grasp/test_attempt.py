@@ -8,12 +8,22 @@ import numpy as np
 import pytest
 
 from gtd.objects import OBJECTS
-from sim_check.grasp.attempt import AttemptConfig, dgb_test, execute, push_test, strict_test
+from sim_check.grasp.attempt import (
+    SETTLE_WINDOW,
+    AttemptConfig,
+    dgb_test,
+    execute,
+    push_test,
+    settled,
+    strict_test,
+    with_quality,
+)
 from sim_check.grasp.baseline import OFFSET
 from sim_check.grasp.geometry import grasp_at, palm_frame
 from sim_check.grasp.hands import get_hand
 from sim_check.grasp.preshapes import TOUCH, wrap_offsets
 from sim_check.grasp.scene import TrialRenderer, TrialScene, trial_camera
+from sim_check.grasp.search import PlanResult, confirm_strict
 from tests.sim_check.grasp.grasps import HAS_SHADOW, SOUP_R, side_grasp
 
 
@@ -32,12 +42,16 @@ def test_known_good_grasp_lifts_the_soup_can_and_the_same_grasp_in_the_air_fails
     assert good.success
     assert good.rise > 0.08
     assert good.contacts >= 2
-    assert good.fc_margin > 0 and good.epsilon > 0
+    assert math.isnan(good.fc_margin)  # rated where a ranking or the report needs it
+    rated = with_quality(good)
+    assert rated.fc_margin > 0 and rated.epsilon > 0
+    assert with_quality(rated) is rated
     assert np.all(scene.data.warning.number == 0)
     # 12 cm higher the hand closes on nothing above the 10 cm can
     air = execute(scene, side_grasp(hand_name, shift=(0.0, 0.0, 0.12)))
     assert not air.success
     assert air.contacts == 0 and air.rise < 0.01
+    assert air.grip is None and math.isnan(with_quality(air).fc_margin)
 
 
 def test_the_strict_push_test_separates_a_firm_grasp_from_one_that_slips():
@@ -65,6 +79,40 @@ def test_push_test_runs_every_direction_when_held_and_stops_at_the_first_slip():
     execute(scene, side_grasp("gripper"), strict=False)
     held, moved, _, steps = push_test(scene, config=AttemptConfig(push_k=2.0))
     assert not held and steps < 6 * 500 and moved >= 0.02
+
+
+def test_a_push_direction_ends_early_only_when_the_drift_cannot_reach_the_limits():
+    limits = {"move": 0.02, "turn": math.radians(15)}
+    still = (0.0, 0.0)
+    # 0.1 mm per window, 1000 steps left: at twice the rate 4 mm more, 9 mm in all
+    assert settled((1e-4, 1e-4), still, 0.005, 0.0, 1000, **limits)
+    assert not settled((1e-4, 1e-4), still, 0.017, 0.0, 1000, **limits)  # 21 mm: it might slip
+    assert not settled(still, (0.0, math.radians(0.5)), 0.0, math.radians(5), 1000, **limits)
+    assert settled(still, still, 0.019, math.radians(14), 10 * SETTLE_WINDOW, **limits)
+    # a drift that grows is a slip speeding up, however far from the limits
+    assert not settled((2e-5, 1e-4), still, 0.001, 0.0, SETTLE_WINDOW, **limits)
+
+
+def test_the_settled_push_test_agrees_with_the_full_one_in_fewer_steps():
+    """The gripper's side grasp on the soup can: held against half its weight, both ways; slipped
+    under twice its weight, both ways."""
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    for k, held in ((0.5, True), (2.0, False)):
+        full = AttemptConfig(push_k=k, push_s=0.5, push_settle=False)
+        res = execute(scene, side_grasp("gripper"), config=full, strict=False)
+        a = strict_test(scene, res, config=full)
+        settling = dataclasses.replace(full, push_settle=True)
+        b = strict_test(scene, res, config=settling)
+        assert a.strict == b.strict == held
+        assert b.phase_steps["push"] <= a.phase_steps["push"]
+        if held:
+            assert b.phase_steps["push"] < a.phase_steps["push"] == 6 * 250
+        # the executed grasp's reported test is the full one
+        plan = PlanResult("prior", True, 1, 0.0, (b,), (b,))
+        confirmed = confirm_strict(scene, plan, config=settling)
+        assert confirmed.best is confirmed.first
+        assert confirmed.best.phase_steps["push"] == a.phase_steps["push"]
+        assert confirmed.best.strict == a.strict and confirmed.best.moved == a.moved
 
 
 def test_the_barrett_precision_preshape_straddles_the_tuna_cans_rim_from_above():
