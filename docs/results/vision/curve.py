@@ -85,7 +85,7 @@ def table(points: list[dict[str, Any]]) -> str:
     rows.append(
         f"\ntargets: val mean IoU 0.5 (the issue's is on the test split), s* accepted 85 %, "
         f"p' on the object 90 % (the issue's are on the test objects; tune objects here), "
-        f"photos {PHOTO_TARGET} of 10 preferred; the best constant answer gets "
+        f"real photos {10 * PHOTO_TARGET} % preferred; the best constant answer gets "
         f"{c['preferred']} / {c['accepted']} of {p0['photos_n']} on the test split "
         f"({c['grasp_type']}) and {a['preferred']} of {p0['photos_all_n']} preferred on all "
         f"photos ({a['grasp_type']})"
