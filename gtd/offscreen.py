@@ -14,6 +14,8 @@ loaded); `MUJOCO_GL=egl|osmesa` puts that one first.
 from __future__ import annotations
 
 import functools
+import importlib
+import importlib.util
 import os
 import subprocess
 import sys
@@ -131,8 +133,19 @@ def _export_backend(backend: str) -> str:
     return backend
 
 
+@functools.cache
+def _load_triton_first() -> None:
+    """Import triton (torch's compiler, which bundles its own LLVM) before the first GL context:
+    Mesa's software drivers load their LLVM with the context, and libtriton loaded after it
+    crashes the process (a segfault the first time torch builds a model after a render). In
+    this order both load; 0.2 s, once per process, where triton is installed."""
+    if importlib.util.find_spec("triton") is not None:
+        importlib.import_module("triton")
+
+
 def _gl_context(width: int, height: int) -> Any:
     backend = gl_backend()
+    _load_triton_first()
     try:
         if backend == "egl":
             from mujoco.egl import GLContext
