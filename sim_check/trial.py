@@ -272,7 +272,6 @@ def run_trial(spec: TrialSpec) -> TrialResult:
     from sim_check.grasp.search import confirm_strict
     from sim_check.snapshots import failure_snapshot, snapshot
 
-    # torch (with its own LLVM, via triton) must load before Mesa's EGL/llvmpipe or it crashes
     network = None if spec.oracle else load_model(str(spec.checkpoint))
     scene = trial_scene(spec)
     renderer = TrialRenderer(scene)

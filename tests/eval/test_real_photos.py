@@ -15,9 +15,6 @@ import yaml
 
 from gtd.errors import ConfigError
 from gtd.io import load_json, write_png
-
-# torchvision (through models) is imported at collection, before any test opens an EGL context:
-# importing it after one crashed in triton's import on this machine
 from models import load_predictor
 from sim_check.vision.analysis import grasp_type_scores
 from tests.tiny_data import make_checkpoint

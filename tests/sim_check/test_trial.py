@@ -6,9 +6,6 @@ import numpy as np
 import sim_check.grasp.baseline as baseline
 import sim_check.grasp.ours as ours
 import sim_check.vision.analysis as analysis
-
-# torchvision (and triton with it) must load before any Mesa EGL context exists, or it crashes:
-# importing it here, at collection, keeps it ahead of the rendering tests
 from models import build_model, save_checkpoint
 from sim_check.grasp.search import Budget, TableFilter
 from sim_check.results import EXTRA_FIELDS, FIELDS
