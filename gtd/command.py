@@ -225,32 +225,30 @@ def threshold_type(text: str) -> float:
 threshold_type.__name__ = "threshold"
 
 
-def positive_int(text: str) -> int:
-    """argparse `type=` for counts that must be >= 1 (`--workers`, `--n`, `--max-pixels`)."""
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text!r}")
-    return value
+def _int_at_least(low: int, name: str, doc: str) -> Callable[[str], int]:
+    """An argparse `type=` for integers >= `low`; `name` is what argparse calls it in errors."""
+
+    def parse(text: str) -> int:
+        try:
+            value: int | None = int(text)
+        except ValueError:
+            value = None
+        if value is None or value < low:
+            raise argparse.ArgumentTypeError(f"must be an integer >= {low}, got {text!r}")
+        return value
+
+    parse.__name__, parse.__doc__ = name, doc
+    return parse
 
 
-positive_int.__name__ = "count"
-
-
-def non_negative_int(text: str) -> int:
-    """argparse `type=` for integers that must be >= 0 (seeds, `--workers 0`)."""
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be an integer >= 0, got {text!r}") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"must be an integer >= 0, got {text!r}")
-    return value
-
-
-non_negative_int.__name__ = "integer"
+positive_int = _int_at_least(
+    1,
+    "count",
+    "argparse `type=` for counts that must be >= 1 (`--workers`, `--n`, `--max-pixels`).",
+)
+non_negative_int = _int_at_least(
+    0, "integer", "argparse `type=` for integers that must be >= 0 (seeds, `--workers 0`)."
+)
 
 
 def add_max_pixels_option(parser: argparse.ArgumentParser) -> None:
