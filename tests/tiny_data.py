@@ -6,6 +6,7 @@
   odd-sized test image (evaluation).
 - `make_image_dataset`: unlabelled images, as `gtd-annotate` starts from (annotation).
 - `make_checkpoint`: the one checkpoint factory (a tiny network saved as gtd-train saves it).
+- `load_bench`: a `bench/` script imported as a module, for the tests of the bench scripts.
 
 `tests/conftest.py` turns them into fixtures: `tiny_dataset`, `labelled_dataset` (fresh copies of
 datasets built once per session) and `checkpoint_factory`.
@@ -198,3 +199,19 @@ def make_checkpoint(
         path, model=model.eval(), model_name=name, model_kwargs=model_kwargs, **save_kwargs
     )
     return model
+
+
+BENCH = Path(__file__).resolve().parents[1] / "bench"
+
+
+def load_bench(name: str) -> Any:
+    """The script `bench/NAME.py` imported as module NAME (bench/ is scripts, not a package)."""
+    import importlib.util
+    import sys
+
+    spec = importlib.util.spec_from_file_location(name, BENCH / f"{name}.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module  # dataclasses look their module up
+    spec.loader.exec_module(module)
+    return module

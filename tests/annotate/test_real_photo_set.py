@@ -3,9 +3,7 @@ the annotation server, the line for a missing package."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -16,13 +14,9 @@ from gtd.dataset import read_masks, read_split, validate_dataset
 from gtd.io import load_json, write_png
 from gtd.labelme import parse_labelme
 from gtd.taxonomy import class_index
+from tests.tiny_data import load_bench
 
-BENCH = Path(__file__).resolve().parents[2] / "bench" / "real_photo_set.py"
-spec = importlib.util.spec_from_file_location("real_photo_set", BENCH)
-assert spec is not None and spec.loader is not None
-real_photo_set = importlib.util.module_from_spec(spec)
-sys.modules["real_photo_set"] = real_photo_set  # dataclasses look their module up
-spec.loader.exec_module(real_photo_set)
+real_photo_set = load_bench("real_photo_set")
 
 INDEX = real_photo_set.DEFAULT_INDEX
 
@@ -129,12 +123,7 @@ def test_assist_on_real_photos_mode(tmp_path: Path) -> None:
     hand polygons, a tiny checkpoint's maps; every method gets a row, the scribble finds both."""
     from tests.tiny_data import make_checkpoint
 
-    bench = BENCH.with_name("assist_priors.py")
-    spec = importlib.util.spec_from_file_location("assist_priors", bench)
-    assert spec is not None and spec.loader is not None
-    assist_priors = importlib.util.module_from_spec(spec)
-    sys.modules["assist_priors"] = assist_priors
-    spec.loader.exec_module(assist_priors)
+    assist_priors = load_bench("assist_priors")
 
     rng = np.random.default_rng(0)
     image = rng.normal(120, 6, (120, 160, 3))

@@ -4,9 +4,7 @@ and the scoring of boxes through analyze_image with a split chosen."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -17,14 +15,9 @@ from gtd.errors import ConfigError
 from gtd.io import load_json, write_png
 from models import load_predictor
 from sim_check.vision.analysis import grasp_type_scores
-from tests.tiny_data import make_checkpoint
+from tests.tiny_data import load_bench, make_checkpoint
 
-BENCH = Path(__file__).resolve().parents[2] / "bench" / "real_photos.py"
-spec = importlib.util.spec_from_file_location("real_photos", BENCH)
-assert spec is not None and spec.loader is not None
-real_photos = importlib.util.module_from_spec(spec)
-sys.modules["real_photos"] = real_photos  # dataclasses look their module up
-spec.loader.exec_module(real_photos)
+real_photos = load_bench("real_photos")
 
 
 def _shape(label: str, box: tuple[int, int, int, int], group: int, name: str) -> dict:
