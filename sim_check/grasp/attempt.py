@@ -57,8 +57,9 @@ class AttemptConfig:
         push_settle: strict test: a direction ends early once the object has come to rest in
             the hand (`settled`): its drift does not grow, and drifting on at twice the rate it
             drifted over the last `SETTLE_WINDOW` steps through every step the test has left
-            (this direction's and the later ones'), it would still stay within the limits. The constant force then only
-            holds a grasp that no longer moves; False: every direction runs its whole `push_s`.
+            (this direction's and the later ones'), it would still stay within the limits. The
+            constant force then only holds a grasp that no longer moves; False: every direction
+            runs its whole `push_s`.
             The search screens held grasps with it (planning); the executed grasp's reported
             test runs in full afterwards (`sim_check.grasp.search.confirm_strict`).
         early_exit: end a lift as soon as its outcome is decided: the object has lost every hand

@@ -21,12 +21,13 @@ The rules (`PreShape.rule`; pre-shapes without a rule keep their offsets):
   thumb and fingers come on that path (`Reach.min_gap`), else along its length (the closing
   line along the axis) where that is, else the hand's pinch (thumb against the index, opposed,
   ``"tips"``) takes it along the surface normal. A wrap from above curls the fingers under the
-  part: the open pose's middle between thumb and fingers goes over the part's top, level with it, the part
-  along the palm's y as in every wrap (no turn). A pinch of a part lower than half the palm's width (a side approach
-  would put the palm in the table) is taken from above as a precision grasp, when one of its
-  sizes fits between the tips. An upright part (its axis within 45
-  degrees of vertical) is not taken from above: its top is too small for the grip and the fingers
-  close past it. It is wrapped from the side as ``"wrap"`` does, with the hand's large wrap.
+  part: the open pose's middle between thumb and fingers goes over the part's top, level with
+  it, the part along the palm's y as in every wrap (no turn). A pinch of a part lower than half
+  the palm's width (a side approach would put the palm in the table) is taken from above as a
+  precision grasp, when one of its sizes fits between the tips. An upright part (its axis within
+  45 degrees of vertical) is not taken from above: its top is too small for the grip and the
+  fingers close past it. It is wrapped from the side as ``"wrap"`` does, with the hand's large
+  wrap.
 - ``"tips"`` (a fingertip grasp along the surface normal, the pinch): as ``"top"`` does for
   the fingertip grasps, the pose of the closing path at which the tips are the part's width
   apart; their middle there goes half the part's width behind the surface point, the closing
