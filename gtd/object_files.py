@@ -81,10 +81,11 @@ if TYPE_CHECKING:
 SETS_DIR = Path(__file__).parent / "object_sets"
 """Where the built-in object files live (package data)."""
 
-BUILTIN_SETS: tuple[str, ...] = ("household", "ycb6", "train", "tune", "test")
+BUILTIN_SETS: tuple[str, ...] = ("household", "ycb6", "train", "train_shapes", "tune", "test")
 """Names of the shipped object files `SETS_DIR/NAME.yaml`: the household set and the six YCB
 objects (the planner was tuned on these), and the object-level split (train: what vision models
-render; tune: what planner development may look at; test: reported, run once per frozen version)."""
+render, with train_shapes: generated primitive objects that vision models render beside it; tune:
+what planner development may look at; test: reported, run once per frozen version)."""
 
 HAND_SPAN = 0.11
 """The widest part (m) the `auto` rule lets a hand wrap or hold in its palm."""

@@ -101,12 +101,19 @@ def test_builtin_sets_give_the_reference_objects_and_scenes():
 def test_shipped_sets_load_and_split_is_disjoint():
     for name in BUILTIN_SETS:
         assert (object_files.SETS_DIR / f"{name}.yaml").is_file()
-    names = {s: {o.name for o in load_set(s)} for s in ("train", "tune", "test")}
-    assert not names["train"] & names["tune"] and not names["train"] & names["test"]
+    split = ("train", "train_shapes", "tune", "test")
+    names = {s: {o.name for o in load_set(s)} for s in split}
+    for trained in ("train", "train_shapes"):
+        assert not names[trained] & (names["tune"] | names["test"])
+    assert not names["train"] & names["train_shapes"]
     assert not names["tune"] & names["test"]
     builtin = set(HOUSEHOLD) | set(YCB6)
-    assert not builtin & (names["train"] | names["tune"] | names["test"])
-    for s in ("train", "tune", "test"):
+    assert not builtin & set().union(*names.values())
+    # the generated shapes are labelled by the geometry rule only, and there are many
+    assert len(names["train_shapes"]) >= 100
+    assert "grasp_types: auto" in (object_files.SETS_DIR / "train_shapes.yaml").read_text()
+    assert "grasp_types: [" not in (object_files.SETS_DIR / "train_shapes.yaml").read_text()
+    for s in split:
         for o in load_set(s):
             assert object_bounds(o)[0][2] == pytest.approx(0.0, abs=1e-6)
 
