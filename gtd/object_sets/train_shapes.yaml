@@ -124,7 +124,7 @@ objects:
   - name: handle
     geom: capsule
     size: [0.0075, 0.1037]
-    pos: [0.0, 0.0, 0.0272]
+    pos: [0.0, 0.0, 0.0075]
     quat: [0.707107, 0.0, 0.707107, 0.0]
     rgba: [0.446, 0.909, 0.5, 1]
     grasp_types: auto
@@ -349,7 +349,7 @@ objects:
   - name: handle
     geom: capsule
     size: [0.0112, 0.0403]
-    pos: [0.0, 0.0, 0.0392]
+    pos: [0.0, 0.0, 0.0112]
     quat: [0.707107, 0.0, 0.707107, 0.0]
     rgba: [0.338, 0.219, 0.655, 1]
     grasp_types: auto
@@ -580,7 +580,7 @@ objects:
   - name: head
     geom: ellipsoid
     size: [0.0322, 0.017, 0.0064]
-    pos: [0.1251, 0.0, 0.0102]
+    pos: [0.1251, 0.0, 0.0064]
     rgba: [0.657, 0.377, 0.347, 1]
     grasp_types: auto
 - name: shape_039_pan
@@ -798,7 +798,7 @@ objects:
   - name: handle
     geom: capsule
     size: [0.0131, 0.094]
-    pos: [0.0, 0.0, 0.0168]
+    pos: [0.0, 0.0, 0.0131]
     quat: [0.707107, 0.0, 0.707107, 0.0]
     rgba: [0.893, 0.399, 0.198, 1]
     grasp_types: auto
@@ -1023,7 +1023,7 @@ objects:
   - name: handle
     geom: capsule
     size: [0.0092, 0.0742]
-    pos: [0.0, 0.0, 0.0287]
+    pos: [0.0, 0.0, 0.0092]
     quat: [0.707107, 0.0, 0.707107, 0.0]
     rgba: [0.574, 0.712, 0.766, 1]
     grasp_types: auto
@@ -1247,7 +1247,7 @@ objects:
   - name: handle
     geom: capsule
     size: [0.0104, 0.0489]
-    pos: [0.0, 0.0, 0.0114]
+    pos: [0.0, 0.0, 0.0104]
     quat: [0.707107, 0.0, 0.707107, 0.0]
     rgba: [0.823, 0.47, 0.797, 1]
     grasp_types: auto
@@ -1472,7 +1472,7 @@ objects:
   - name: handle
     geom: capsule
     size: [0.0077, 0.0413]
-    pos: [0.0, 0.0, 0.0169]
+    pos: [0.0, 0.0, 0.0077]
     quat: [0.707107, 0.0, 0.707107, 0.0]
     rgba: [0.222, 0.74, 0.481, 1]
     grasp_types: auto
@@ -1704,7 +1704,7 @@ objects:
   - name: head
     geom: ellipsoid
     size: [0.0172, 0.0239, 0.0064]
-    pos: [0.1055, 0.0, 0.0108]
+    pos: [0.1055, 0.0, 0.0064]
     rgba: [0.791, 0.663, 0.896, 1]
     grasp_types: auto
 - name: shape_114_pan
@@ -1920,7 +1920,7 @@ objects:
   - name: handle
     geom: capsule
     size: [0.0099, 0.1044]
-    pos: [0.0, 0.0, 0.0145]
+    pos: [0.0, 0.0, 0.0099]
     quat: [0.707107, 0.0, 0.707107, 0.0]
     rgba: [0.066, 0.167, 0.283, 1]
     grasp_types: auto
@@ -2143,7 +2143,7 @@ objects:
   - name: handle
     geom: capsule
     size: [0.0086, 0.0568]
-    pos: [0.0, 0.0, 0.0176]
+    pos: [0.0, 0.0, 0.0086]
     quat: [0.707107, 0.0, 0.707107, 0.0]
     rgba: [0.325, 0.628, 0.293, 1]
     grasp_types: auto
@@ -2376,7 +2376,7 @@ objects:
   - name: head
     geom: ellipsoid
     size: [0.0364, 0.0171, 0.0109]
-    pos: [0.0697, 0.0, 0.0126]
+    pos: [0.0697, 0.0, 0.0109]
     rgba: [0.1, 0.546, 0.075, 1]
     grasp_types: auto
 - name: shape_159_pan
@@ -2601,7 +2601,7 @@ objects:
   - name: head
     geom: ellipsoid
     size: [0.0409, 0.0286, 0.0056]
-    pos: [0.0914, 0.0, 0.0074]
+    pos: [0.0914, 0.0, 0.0056]
     rgba: [0.828, 0.762, 0.474, 1]
     grasp_types: auto
 - name: shape_174_pan
@@ -2817,7 +2817,7 @@ objects:
   - name: handle
     geom: capsule
     size: [0.0075, 0.0733]
-    pos: [0.0, 0.0, 0.0141]
+    pos: [0.0, 0.0, 0.0075]
     quat: [0.707107, 0.0, 0.707107, 0.0]
     rgba: [0.459, 0.62, 0.056, 1]
     grasp_types: auto
@@ -3047,7 +3047,7 @@ objects:
   - name: head
     geom: ellipsoid
     size: [0.0217, 0.0283, 0.0059]
-    pos: [0.124, 0.0, 0.0066]
+    pos: [0.124, 0.0, 0.0059]
     rgba: [0.386, 0.634, 0.348, 1]
     grasp_types: auto
 - name: shape_204_pan
@@ -3263,7 +3263,7 @@ objects:
   - name: handle
     geom: capsule
     size: [0.0117, 0.0683]
-    pos: [0.0, 0.0, 0.0118]
+    pos: [0.0, 0.0, 0.0117]
     quat: [0.707107, 0.0, 0.707107, 0.0]
     rgba: [0.323, 0.462, 0.314, 1]
     grasp_types: auto
@@ -3486,7 +3486,7 @@ objects:
   - name: handle
     geom: capsule
     size: [0.0112, 0.0706]
-    pos: [0.0, 0.0, 0.0261]
+    pos: [0.0, 0.0, 0.0112]
     quat: [0.707107, 0.0, 0.707107, 0.0]
     rgba: [0.301, 0.516, 0.16, 1]
     grasp_types: auto
@@ -3712,7 +3712,7 @@ objects:
   - name: handle
     geom: capsule
     size: [0.0077, 0.0821]
-    pos: [0.0, 0.0, 0.0135]
+    pos: [0.0, 0.0, 0.0077]
     quat: [0.707107, 0.0, 0.707107, 0.0]
     rgba: [0.119, 0.896, 0.404, 1]
     grasp_types: auto
@@ -3937,7 +3937,7 @@ objects:
   - name: handle
     geom: capsule
     size: [0.0138, 0.0683]
-    pos: [0.0, 0.0, 0.0224]
+    pos: [0.0, 0.0, 0.0138]
     quat: [0.707107, 0.0, 0.707107, 0.0]
     rgba: [0.586, 0.805, 0.719, 1]
     grasp_types: auto
@@ -4168,7 +4168,7 @@ objects:
   - name: head
     geom: ellipsoid
     size: [0.0413, 0.0132, 0.0083]
-    pos: [0.0738, 0.0, 0.0126]
+    pos: [0.0738, 0.0, 0.0083]
     rgba: [0.867, 0.303, 0.752, 1]
     grasp_types: auto
 - name: shape_279_pan
@@ -4384,7 +4384,7 @@ objects:
   - name: handle
     geom: capsule
     size: [0.0067, 0.0579]
-    pos: [0.0, 0.0, 0.0094]
+    pos: [0.0, 0.0, 0.0067]
     quat: [0.707107, 0.0, 0.707107, 0.0]
     rgba: [0.72, 0.524, 0.131, 1]
     grasp_types: auto

@@ -118,9 +118,9 @@ def tool(rng):
         size = [lu(rng, 0.015, 0.045), lu(rng, 0.012, 0.035), lu(rng, 0.005, 0.02)]
         head = part("head", "ellipsoid", size)
         hz = size[2]
-    z = max(rh, hz)
-    head["pos"] = [round(lh + head["size"][0] * 0.8, 4), 0.0, round(z, 4)]
-    return [part("handle", "capsule", [rh, lh], (0, 0, z), LYING), head]
+    # both rest on the table (a thin handle under a tall head would tip the object over)
+    head["pos"] = [round(lh + head["size"][0] * 0.8, 4), 0.0, round(hz, 4)]
+    return [part("handle", "capsule", [rh, lh], (0, 0, rh), LYING), head]
 
 
 def pan(rng):
