@@ -1,11 +1,12 @@
 """Render the data of the train-shapes comparison: the `sim` recipe's 1200 frames with its
 current train objects (`data/synth-sim-objects`, as docs/results/vision/render.py) or with the
 generated shapes beside them (`data/synth-sim-shapes`, the same seed and scene options, objects
-`train` and `train_shapes`), each with the split `train360` (the first 360 frames of its
-train split), and the tune-object frames `data/synth-tune-eval` (150 frames, seed 1000, the
+`train` and `train_shapes`), each with the split `train360` (the first 360 frames of its train
+split); `shapes2400`: 2400 such frames (`data/synth-sim-shapes-2400`, splits `train2160` and
+`val120` too); and the tune-object frames `data/synth-tune-eval` (150 frames, seed 1000, the
 recipe's scene options, tune objects only; split `all`). Never the test objects.
 
-    python docs/results/vision/shapes/render.py current|shapes|tune [--workers N]
+    python docs/results/vision/shapes/render.py current|shapes|shapes2400|tune [--workers N]
 """
 
 import argparse
@@ -20,9 +21,10 @@ from gtd.dataset import read_split, write_splits
 from gtd.synth import ensure_synthetic
 from train.config import NAMED_CONFIGS, TrainConfig
 
-TARGETS = {
-    "current": ("data/synth-sim-objects", ["train"]),
-    "shapes": ("data/synth-sim-shapes", ["train", "train_shapes"]),
+TARGETS = {  # name: (root, objects, frames)
+    "current": ("data/synth-sim-objects", ["train"], 1200),
+    "shapes": ("data/synth-sim-shapes", ["train", "train_shapes"], 1200),
+    "shapes2400": ("data/synth-sim-shapes-2400", ["train", "train_shapes"], 2400),
 }
 
 
@@ -43,13 +45,13 @@ def main() -> None:
         write_splits(root, {"all": sorted(ids)})
         print(f"{root}: 150 frames in {time.time() - t:.0f} s", flush=True)
         return
-    path, objects = TARGETS[args.what]
+    path, objects, n = TARGETS[args.what]
     scene = {**cfg.data.synth_scene, "objects": objects}
-    root = ensure_synthetic(
-        path, n=cfg.data.synth_n, seed=cfg.seed, size=size, scene=scene, workers=args.workers
-    )
-    write_splits(root, {"train360": read_split(root, "train")[:360]})
-    print(f"{root}: {cfg.data.synth_n} frames in {time.time() - t:.0f} s", flush=True)
+    root = ensure_synthetic(path, n=n, seed=cfg.seed, size=size, scene=scene, workers=args.workers)
+    train = read_split(root, "train")
+    write_splits(root, {"train360": train[:360], "train2160": train[:2160]})
+    write_splits(root, {"val120": read_split(root, "val")[:120]})
+    print(f"{root}: {n} frames in {time.time() - t:.0f} s", flush=True)
 
 
 if __name__ == "__main__":
