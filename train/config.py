@@ -54,6 +54,7 @@ class OptimConfig:
     momentum: float = 0.9  # SGD only
     nesterov: bool = False
     weight_decay: float = 1e-4
+    backbone_lr: float = 1.0  # the backbone's lr as a fraction of lr (fine-tuning); 0 freezes it
 
 
 @dataclass

@@ -115,16 +115,38 @@ def multilabel_loss(
 
 
 def build_optimizer(cfg: TrainConfig, model: nn.Module) -> torch.optim.Optimizer:
-    """SGD or AdamW over the model's parameters; no weight decay on norms and biases."""
-    decay: list[nn.Parameter] = []
-    no_decay: list[nn.Parameter] = []
-    for p in model.parameters():
-        if p.requires_grad:
-            (no_decay if p.ndim <= 1 else decay).append(p)
-    groups = [
-        {"params": decay, "weight_decay": cfg.optim.weight_decay},
-        {"params": no_decay, "weight_decay": 0.0},
-    ]
+    """SGD or AdamW over the model's parameters; no weight decay on norms and biases.
+
+    With `optim.backbone_lr` below 1 the backbone's parameters (names under `backbone.`) learn at
+    that fraction of the learning rate; at 0 they are frozen (their norm layers still track the
+    new data's statistics).
+
+    Raises:
+        ConfigError: `optim.backbone_lr` is set for a network without a `backbone`.
+    """
+    named = [(name, p) for name, p in model.named_parameters() if p.requires_grad]
+    parts: list[tuple[list[nn.Parameter], float]] = [([p for _, p in named], 1.0)]
+    if cfg.optim.backbone_lr != 1:
+        backbone = [p for name, p in named if name.startswith("backbone.")]
+        if not backbone:
+            raise ConfigError(f"optim.backbone_lr: {cfg.model.name} has no backbone to set apart")
+        parts = [
+            ([p for name, p in named if not name.startswith("backbone.")], 1.0),
+            (backbone, cfg.optim.backbone_lr),
+        ]
+        if cfg.optim.backbone_lr == 0:
+            for p in backbone:
+                p.requires_grad_(False)
+    groups: list[dict[str, Any]] = []
+    for params, scale in parts:
+        if scale == 0:
+            continue
+        groups += [
+            {"params": [p for p in params if p.ndim > 1], "weight_decay": cfg.optim.weight_decay},
+            {"params": [p for p in params if p.ndim <= 1], "weight_decay": 0.0},
+        ]
+        for group in groups[-2:]:
+            group["lr"] = cfg.optim.lr * scale
     if cfg.optim.name == "sgd":
         return torch.optim.SGD(
             groups, lr=cfg.optim.lr, momentum=cfg.optim.momentum, nesterov=cfg.optim.nesterov
@@ -322,6 +344,8 @@ def _check_config(cfg: TrainConfig) -> None:
             raise ConfigError(f"{key} must be >= 1, got {value}")
     if cfg.optim.lr <= 0:
         raise ConfigError(f"optim.lr must be > 0, got {cfg.optim.lr}")
+    if not 0 <= cfg.optim.backbone_lr <= 1:
+        raise ConfigError(f"optim.backbone_lr must be in [0, 1], got {cfg.optim.backbone_lr}")
     if cfg.data.resize not in ("stretch", "letterbox"):
         raise ConfigError(f"data.resize must be stretch or letterbox, got {cfg.data.resize!r}")
     if min(cfg.data.size) < 16:

@@ -19,6 +19,7 @@ from gtd.dataset import list_ids, random_split, read_split, write_splits
 from train.config import NAMED_CONFIGS, TrainConfig
 from train.train import (
     TrainingError,
+    build_optimizer,
     lr_factor,
     main,
     multilabel_loss,
@@ -178,6 +179,7 @@ def test_ddp_two_processes_on_cpu(tiny_root: Path, tmp_path: Path) -> None:
     ("args", "message"),
     [
         (["optim.lrr=0.1"], "unknown key 'optim.lrr'"),
+        (["optim.backbone_lr=2"], "optim.backbone_lr must be in [0, 1]"),
         (["epochs=two"], "epochs must be int"),
         (["--data", "/nonexistent/gtd", "data.synth_n=0"], "/nonexistent/gtd"),
         (["--model", "resnet9000"], "resnet9000"),
@@ -299,6 +301,40 @@ def test_the_logged_prediction_grid_takes_validation_photos_of_different_sizes()
     assert grid.shape == (11, 24, 3) and grid.dtype == np.uint8
     assert not grid[6:, 12:].any()  # the narrower row padded with black
     assert grid[6:, :12].any()
+
+
+def test_backbone_lr_sets_the_backbone_apart_and_zero_freezes_it() -> None:
+    from models import build_model
+
+    def optimizer(*overrides: str, name: str = "lraspp_mobilenet_v2") -> tuple:
+        cfg = load_config(
+            TrainConfig, None, overrides=["optim.lr=0.01", f"model.name={name}", *overrides]
+        )
+        model = build_model(name, num_classes=6)
+        return model, build_optimizer(cfg, model)
+
+    model, opt = optimizer()
+    assert {g["lr"] for g in opt.param_groups} == {0.01}
+    assert sum(len(g["params"]) for g in opt.param_groups) == len(list(model.parameters()))
+
+    model, opt = optimizer("optim.backbone_lr=0.1")
+    backbone = {id(p) for p in model.backbone.parameters()}
+    for group in opt.param_groups:
+        in_backbone = {id(p) in backbone for p in group["params"]}
+        assert len(in_backbone) == 1  # a group is all backbone or all head
+        assert group["lr"] == pytest.approx(0.001 if in_backbone == {True} else 0.01)
+
+    model, opt = optimizer("optim.backbone_lr=0")
+    assert not any(p.requires_grad for p in model.backbone.parameters())
+    assert all(p.requires_grad for p in model.classifier.parameters())
+    assert not {id(p) for g in opt.param_groups for p in g["params"]} & backbone
+    before = [p.detach().clone() for p in model.backbone.parameters()]
+    model(torch.rand(2, 3, 48, 64)).sum().backward()
+    opt.step()
+    assert all(torch.equal(a, b) for a, b in zip(before, model.backbone.parameters(), strict=True))
+
+    with pytest.raises(ConfigError, match="segnet_vgg16 has no backbone"):
+        optimizer("optim.backbone_lr=0.5", name="segnet_vgg16")
 
 
 def test_lr_schedules() -> None:

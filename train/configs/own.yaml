@@ -7,7 +7,7 @@
 # The starting weights are evaluated on val first and printed beside the result.
 data:
   root: data/own
-  size: [120, 160]
+  size: [240, 320]  # chosen by cross-validation on real photos (docs/results/train/own/real_cv.sh)
   resize: letterbox
   scale: [0.8, 1.25]
   jitter: 0.2

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# Choosing the own-data recipe on real photos without its test photos: 3-fold cross-validation
+# over the real-photo set's 9 train and val photos (bench/real_photo_set/index.yaml). Run from the
+# repository root after run.sh (it reuses run.sh's start weights):
+#   bash docs/results/train/own/real_cv.sh /tmp/own_exp
+# Needs apt-get install -y opencv-doc labelme-examples and pip install scikit-image (the photos).
+#
+# Protocol (written before this script's first run):
+# - Photos: the 9 of the set's train and val splits; its 4 test photos are never read here.
+# - Folds (held out / val / train), fixed by hand before any run so that each held-out group mixes
+#   a many-part photo with a one- or two-part one:
+#     fold 1: held out orange, coins, box_in_scene; val blox, smarties; train the other 4
+#     fold 2: held out blox, apple, apc2016_obj3;   val orange, smarties; train the other 4
+#     fold 3: held out smarties, rubberwhale1, pca_test1; val orange, blox; train the other 4
+# - Start weights: run.sh's (the quickstart recipe on 200 synthetic household images). Per fold:
+#   the start weights, --config finetune, and four variants of --config own, all from the same
+#   start, training seed 0, best.pt chosen on the fold's 2 val photos:
+#     own          the recipe as it stands
+#     own_bb01     optim.backbone_lr=0.1 (the backbone at a tenth of the head's learning rate)
+#     own_frozen   optim.backbone_lr=0 (only the head learns; norm statistics follow the photos)
+#     own_320      data.size=[240,320] (twice the side)
+# - Measure: mean IoU on the fold's 3 held-out photos (pooled pixels), then its mean over the folds.
+# - Decision: the variant with the highest mean over the folds becomes the recipe if it is above
+#   the start weights and finetune in that mean and in at least 2 of the 3 folds; otherwise the
+#   recipe stays. Then real.sh runs once on the test photos with the recipe so chosen.
+set -euo pipefail
+WORK=${1:-/tmp/own_exp}
+HERE=docs/results/train/own/real_cv
+export PYTHONPATH=$PWD OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=${OMP_NUM_THREADS:-2} MUJOCO_GL=egl MPLBACKEND=Agg
+R="$WORK/real_cv"
+mkdir -p "$R"
+[ -d "$R/data" ] || python bench/real_photo_set.py --out "$R/data"
+S="$R/data/splits"
+fold() {  # fold number, held-out photos, val photos; train = the other train/val photos
+  local k=$1 held=$2 val=$3
+  printf '%s\n' $held > "$S/cv${k}_held.txt"
+  printf '%s\n' $val > "$S/cv${k}_val.txt"
+  cat "$S/train.txt" "$S/val.txt" | grep -vxF -f "$S/cv${k}_held.txt" | grep -vxF -f "$S/cv${k}_val.txt" > "$S/cv${k}_train.txt"
+}
+fold 1 "orange coins box_in_scene" "blox smarties"
+fold 2 "blox apple apc2016_obj3" "orange smarties"
+fold 3 "smarties rubberwhale1 pca_test1" "orange blox"
+declare -A VARIANT=(
+  [own]=""
+  [own_bb01]="optim.backbone_lr=0.1"
+  [own_frozen]="optim.backbone_lr=0"
+  [own_320]="data.size=[240,320]"
+)
+splits() { echo "data.train_split=cv$1_train data.val_split=cv$1_val data.test_split=null data.workers=1"; }
+for k in 1 2 3; do
+  F="$R/fold$k"
+  mkdir -p "$F"
+  [ -f "$F/finetune/best.pt" ] || python -m train.train --config finetune --data "$R/data" --out "$F/finetune" --weights "$WORK/start/best.pt" data.synth_n=0 $(splits $k)
+  for v in own own_bb01 own_frozen own_320; do
+    # shellcheck disable=SC2086
+    [ -f "$F/$v/best.pt" ] || python -m train.train --config own --data "$R/data" --out "$F/$v" --weights "$WORK/start/best.pt" $(splits $k) ${VARIANT[$v]}
+  done
+  for run in start finetune own own_bb01 own_frozen own_320; do
+    ck="$F/$run/best.pt"
+    [ "$run" = start ] && ck="$WORK/start/best.pt"
+    [ -f "$F/eval_$run/metrics.json" ] || python -m eval.cli --checkpoint "$ck" --data "$R/data" --split "cv${k}_held" --out "$F/eval_$run" --no-progress --name "$run" --workers 1 > /dev/null
+  done
+done
+rm -rf "$HERE"
+mkdir -p "$HERE"
+cp "$S"/cv*.txt "$HERE/"
+python - "$R" "$HERE" <<'PY' | tee "$HERE/summary.md"
+"""Held-out mean IoU per fold and run, the mean over the folds, and the protocol's decision."""
+import json, sys
+from pathlib import Path
+
+work, here = Path(sys.argv[1]), Path(sys.argv[2])
+runs = ("start", "finetune", "own", "own_bb01", "own_frozen", "own_320")
+folds = (1, 2, 3)
+iou = {r: [json.loads((work / f"fold{k}" / f"eval_{r}" / "metrics.json").read_text())["mean_iou"] for k in folds] for r in runs}
+mean = {r: sum(v) / len(v) for r, v in iou.items()}
+print("| held-out mean IoU | " + " | ".join(runs) + " |")
+print("|---|" + "---:|" * len(runs))
+for i, k in enumerate(folds):
+    print(f"| fold {k} | " + " | ".join(f"{iou[r][i]:.3f}" for r in runs) + " |")
+print("| **mean of 3 folds** | " + " | ".join(f"{mean[r]:.3f}" for r in runs) + " |")
+best = max(runs[2:], key=mean.get)
+wins = {b: sum(iou[best][i] > iou[b][i] for i in range(len(folds))) for b in ("start", "finetune")}
+ok = all(mean[best] > mean[b] and wins[b] >= 2 for b in wins)
+print(f"\nhighest mean: {best}; above start in {wins['start']}/3 folds, above finetune in {wins['finetune']}/3; "
+      + ("it becomes the recipe" if ok else "the recipe stays as it is"))
+(here / "summary.json").write_text(json.dumps({"iou": iou, "mean": mean, "best": best, "adopted": ok}, indent=1) + "\n")
+PY
