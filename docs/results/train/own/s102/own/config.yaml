@@ -1,8 +1,8 @@
 data:
-  root: /work/runs/own_exp/s102/target
+  root: /work/runs/own_exp2/s102/target
   size:
-  - 120
-  - 160
+  - 240
+  - 320
   crop: null
   resize: letterbox
   train_split: train
@@ -26,7 +26,7 @@ model:
   name: lraspp_mobilenet_v2
   options: {}
   weights: null
-  init: /work/runs/own_exp/start/best.pt
+  init: /work/runs/own_exp2/start/best.pt
   init_sha256: 5b92639ae71ea25fbda8979151dd2126d2371206a4eee41dfcec81ff8b5b4216
 optim:
   name: adamw
@@ -34,6 +34,7 @@ optim:
   momentum: 0.9
   nesterov: false
   weight_decay: 0.0001
+  backbone_lr: 1.0
 schedule:
   name: cosine
   step_epochs: 10
@@ -57,4 +58,4 @@ device: auto
 early_stopping: 3
 threshold: 0.5
 log_images: 4
-out: /work/runs/own_exp/s102/own
+out: /work/runs/own_exp2/s102/own
