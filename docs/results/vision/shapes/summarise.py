@@ -16,6 +16,12 @@ RUNS = {  # name: (objects, train frames, epochs, history.json)
     "sim-idle": ("current (11)", 960, 8, ROOT / "docs/results/train/sim-idle/history.json"),
     "shapes-960": ("shapes (311)", 960, 8, HERE / "shapes-960/train/history.json"),
     "shapes-2160": ("shapes (311)", 2160, 4, HERE / "shapes-2160/train/history.json"),
+    "current-960-rgbd": (
+        "current (11), RGB-D",
+        960,
+        8,
+        HERE / "current-960-rgbd/train/history.json",
+    ),
     "shapes-960-rgbd": ("shapes (311), RGB-D", 960, 8, HERE / "shapes-960-rgbd/train/history.json"),
 }
 
