@@ -21,6 +21,7 @@ table-top height with any rotation about z stands on the table.
 
 from __future__ import annotations
 
+import hashlib
 import math
 from collections.abc import Iterable
 from dataclasses import dataclass, field
@@ -241,6 +242,25 @@ def part_masses(spec: ObjectSpec) -> dict[str, float]:
     volumes = {p.name: part_volume(p) for p in spec.parts}
     total = sum(volumes.values())
     return {name: spec.mass * v / total for name, v in volumes.items()}
+
+
+def objects_digest(specs: Iterable[ObjectSpec]) -> str:
+    """sha256 of what the given objects are (sizes, poses, masses, colours, labels; a mesh by its
+    arrays' key and its texture file's bytes): two object files that differ in any of these give
+    different digests, the same objects the same one."""
+    h = hashlib.sha256()
+    for spec in specs:
+        h.update(repr((spec.name, spec.mass, spec.friction, spec.category, spec.rgba)).encode())
+        for part in spec.parts:
+            labels = sorted(part.grasp_types)
+            h.update(repr((part.name, part.geom, part.size, part.pos, part.quat, labels)).encode())
+            h.update(repr(part.rgba).encode())
+            if part.mesh is not None:
+                h.update(part.mesh.key.encode())
+                if part.mesh.texture is not None:
+                    with open(part.mesh.texture, "rb") as f:
+                        h.update(hashlib.sha256(f.read()).digest())
+    return h.hexdigest()
 
 
 def _fmt(values: tuple[float, ...] | np.ndarray) -> str:

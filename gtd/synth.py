@@ -61,7 +61,7 @@ from gtd.io import (
 from gtd.labelme import labelme_from_masks
 from gtd.masks import overlay_masks
 from gtd.object_files import register_objects, registered_objects, resolve_objects
-from gtd.objects import HOUSEHOLD, OBJECTS, YCB6, ObjectSpec
+from gtd.objects import HOUSEHOLD, OBJECTS, YCB6, ObjectSpec, objects_digest
 from gtd.offscreen import gl_backend
 from gtd.shard import (
     Shard,
@@ -112,7 +112,13 @@ class SynthStats:
 
 
 def _synth_record(seed: int, config: SceneConfig) -> dict[str, Any]:
-    return {"generator_version": SYNTH_VERSION, "seed": seed, "config": config.to_dict()}
+    return {
+        "generator_version": SYNTH_VERSION,
+        "seed": seed,
+        "config": config.to_dict(),
+        # the objects' geometry, not only their names: an edited object file is another dataset
+        "objects_sha256": objects_digest(OBJECTS[name] for name in config.objects),
+    }
 
 
 def prepare_dataset(root: str | os.PathLike[str], *, seed: int, config: SceneConfig) -> Path:
@@ -127,6 +133,8 @@ def prepare_dataset(root: str | os.PathLike[str], *, seed: int, config: SceneCon
     if (root / "dataset.yaml").exists():
         info = read_info(root)
         found = info.extra.get("synth")
+        if isinstance(found, dict) and "objects_sha256" not in found:
+            record.pop("objects_sha256")  # made before the digest was recorded: names only
         if found != record:
             raise DatasetError(
                 root / "dataset.yaml",
@@ -151,9 +159,11 @@ def _describe(record: Any) -> str:
     if not isinstance(record, dict):
         return "not by gtd-synth"
     cfg = record.get("config", {})
+    digest = str(record.get("objects_sha256", "not recorded"))[:12]
     return (
         f"seed {record.get('seed')}, {cfg.get('width')}x{cfg.get('height')}, "
-        f"{len(cfg.get('objects', []))} objects, version {record.get('generator_version')}"
+        f"{len(cfg.get('objects', []))} objects (geometry {digest}), "
+        f"version {record.get('generator_version')}"
     )
 
 

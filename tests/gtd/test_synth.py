@@ -151,6 +151,33 @@ def test_other_settings_are_refused(made, capsys):
     assert "error:" in capsys.readouterr().err
 
 
+def test_the_objects_geometry_is_part_of_the_settings(tmp_path):
+    import dataclasses
+
+    from gtd.objects import OBJECTS, objects_digest
+
+    spec = OBJECTS[TINY.objects[0]]
+    wider = dataclasses.replace(
+        spec, parts=(dataclasses.replace(spec.parts[0], size=(9.0, *spec.parts[0].size[1:])),)
+    )
+    assert objects_digest([spec]) == objects_digest([dataclasses.replace(spec)])
+    assert objects_digest([spec]) != objects_digest([wider])
+
+    root = tmp_path / "ds"
+    synthesize(root, n=1, seed=0, config=TINY, progress=False)
+    info = yaml.safe_load((root / "dataset.yaml").read_text())
+    assert info["synth"]["objects_sha256"] == objects_digest(OBJECTS[n] for n in TINY.objects)
+    # an object file edited since: the same names, other geometry
+    info["synth"]["objects_sha256"] = "0" * 64
+    (root / "dataset.yaml").write_text(yaml.safe_dump(info))
+    with pytest.raises(DatasetError, match="geometry 000000000000"):
+        synthesize(root, n=2, seed=0, config=TINY, progress=False)
+    # a dataset made before the digest was recorded resumes as before
+    del info["synth"]["objects_sha256"]
+    (root / "dataset.yaml").write_text(yaml.safe_dump(info))
+    assert synthesize(root, n=2, seed=0, config=TINY, progress=False).rendered == 1
+
+
 def test_ensure_synthetic_renders_only_when_missing(tmp_path):
     root = ensure_synthetic(tmp_path / "auto", n=2, seed=0, size=(48, 64))
     assert validate_dataset(root) == []
