@@ -23,6 +23,13 @@ RUNS = {  # name: (objects, train frames, epochs, history.json)
         HERE / "current-960-rgbd/train/history.json",
     ),
     "shapes-960-rgbd": ("shapes (311), RGB-D", 960, 8, HERE / "shapes-960-rgbd/train/history.json"),
+    "current-960-s1": ("current (11), seed 1", 960, 8, HERE / "current-960-s1/train/history.json"),
+    "current-960-rgbd-s1": (
+        "current (11), RGB-D, seed 1",
+        960,
+        8,
+        HERE / "current-960-rgbd-s1/train/history.json",
+    ),
 }
 
 
