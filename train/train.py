@@ -390,6 +390,7 @@ RESUME_KEYS = (
     "model.options",
     "data.use_depth",
     "optim.name",
+    "optim.backbone_lr",  # the parameter groups the optimiser state was saved with
     "eval_every",
     "batch_size",
     "accumulate",

@@ -111,7 +111,13 @@ def test_epoch_recipes_warn_about_few_steps(
 
 
 @pytest.mark.parametrize(
-    "change", ["data.use_depth=true", "model.name=lraspp_mobilenet_v2", "optim.name=sgd"]
+    "change",
+    [
+        "data.use_depth=true",
+        "model.name=lraspp_mobilenet_v2",
+        "optim.name=sgd",
+        "optim.backbone_lr=0.5",
+    ],
 )
 def test_resume_with_a_changed_config_is_a_named_error(
     tiny_root: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], change: str
