@@ -6,6 +6,7 @@ import math
 import numpy as np
 import pytest
 
+from gtd.camera import Camera
 from gtd.objects import OBJECTS
 from sim_check.grasp.attempt import table_clearance
 from sim_check.grasp.geometry import (
@@ -27,10 +28,17 @@ def shape(offset: float, **flags: bool) -> PreShape:
     return PreShape(fingers=(), ctrl=(), offset=offset, **flags)
 
 
-def test_along_x_lays_the_lying_banana_along_the_palms_x_otherwise_along_its_y():
+def gripper_frame(
+    name: str, *, yaw: float = 0.0
+) -> tuple[Camera, TrialScene, dict[str, np.ndarray]]:
+    """The gripper's trial scene of one object at 320x240: (camera, scene, start frame)."""
     camera = trial_camera(width=320, height=240)
-    scene = TrialScene(get_hand("gripper"), OBJECTS["banana"], yaw=0.6, camera=camera)
-    frame = start_frame(scene)
+    scene = TrialScene(get_hand("gripper"), OBJECTS[name], yaw=yaw, camera=camera)
+    return camera, scene, start_frame(scene)
+
+
+def test_along_x_lays_the_lying_banana_along_the_palms_x_otherwise_along_its_y():
+    camera, scene, frame = gripper_frame("banana", yaw=0.6)
     body = np.isin(frame["geom"], scene.object_geoms)
     ys, xs = np.nonzero(body)
     centre = (int(np.median(xs)), int(np.median(ys)))
@@ -67,9 +75,7 @@ def test_every_hand_takes_a_precision_grasp_from_above_and_wraps_along_the_norma
 def test_a_top_down_pregrasp_faces_down_onto_the_parts_top_not_the_rim_normal():
     """Ω's point on the tuna can's front rim has a depth normal halfway between lid and side;
     `top_down` faces the palm straight down at the centre of the part's top instead."""
-    camera = trial_camera(width=320, height=240)
-    scene = TrialScene(get_hand("gripper"), OBJECTS["tuna_fish_can"], camera=camera)
-    frame = start_frame(scene)
+    camera, scene, frame = gripper_frame("tuna_fish_can")
     can = np.isin(frame["geom"], scene.object_geoms)
     ys, xs = np.nonzero(can)
     rim = (int(np.median(xs)), int(ys.max()) - 3)  # on the side, just below the front rim
@@ -86,9 +92,7 @@ def test_a_top_down_pregrasp_faces_down_onto_the_parts_top_not_the_rim_normal():
 
 
 def test_a_middle_grasp_from_above_moves_the_top_to_the_parts_middle_along_the_palms_y():
-    camera = trial_camera(width=320, height=240)
-    scene = TrialScene(get_hand("gripper"), OBJECTS["banana"], yaw=0.6, camera=camera)
-    frame = start_frame(scene)
+    camera, scene, frame = gripper_frame("banana", yaw=0.6)
     body = np.isin(frame["geom"], scene.object_geoms)
     ys, xs = np.nonzero(body)
     # the banana's left third 3 cm nearer the camera: its top lies at that end
@@ -107,9 +111,7 @@ def test_a_middle_grasp_from_above_moves_the_top_to_the_parts_middle_along_the_p
 
 
 def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
-    camera = trial_camera(width=320, height=240)
-    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
-    frame = start_frame(scene)
+    camera, scene, frame = gripper_frame("tomato_soup_can")
     body = frame["geom"] == scene.object_geoms[0]
     ys, xs = np.nonzero(body)
     centre = (int(np.median(xs)), int(np.median(ys)))
@@ -124,9 +126,7 @@ def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
 def test_a_middle_wrap_moves_p_to_the_parts_middle():
     """Ω's point near the soup can's top: `middle` puts the palm at the middle of the can, and
     the move goes along the part's axis to the middle of its extent from wherever the point is."""
-    camera = trial_camera(width=320, height=240)
-    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"], camera=camera)
-    frame = start_frame(scene)
+    camera, scene, frame = gripper_frame("tomato_soup_can")
     body = frame["geom"] == scene.object_geoms[0]
     # on the mantle facing the camera (at +x), 8.5 cm up the 10.1 cm can
     high = tuple(float(v) for v in camera.project(np.array([[SOUP_R, 0.0, 0.085]]))[0])
