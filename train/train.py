@@ -130,23 +130,23 @@ def build_optimizer(cfg: TrainConfig, model: nn.Module) -> torch.optim.Optimizer
         backbone = [p for name, p in named if name.startswith("backbone.")]
         if not backbone:
             raise ConfigError(f"optim.backbone_lr: {cfg.model.name} has no backbone to set apart")
-        parts = [
-            ([p for name, p in named if not name.startswith("backbone.")], 1.0),
-            (backbone, cfg.optim.backbone_lr),
-        ]
-        if cfg.optim.backbone_lr == 0:
+        parts = [([p for name, p in named if not name.startswith("backbone.")], 1.0)]
+        if cfg.optim.backbone_lr > 0:
+            parts.append((backbone, cfg.optim.backbone_lr))
+        else:
             for p in backbone:
                 p.requires_grad_(False)
     groups: list[dict[str, Any]] = []
     for params, scale in parts:
-        if scale == 0:
-            continue
+        lr = cfg.optim.lr * scale
         groups += [
-            {"params": [p for p in params if p.ndim > 1], "weight_decay": cfg.optim.weight_decay},
-            {"params": [p for p in params if p.ndim <= 1], "weight_decay": 0.0},
+            {
+                "params": [p for p in params if p.ndim > 1],
+                "weight_decay": cfg.optim.weight_decay,
+                "lr": lr,
+            },
+            {"params": [p for p in params if p.ndim <= 1], "weight_decay": 0.0, "lr": lr},
         ]
-        for group in groups[-2:]:
-            group["lr"] = cfg.optim.lr * scale
     if cfg.optim.name == "sgd":
         return torch.optim.SGD(
             groups, lr=cfg.optim.lr, momentum=cfg.optim.momentum, nesterov=cfg.optim.nesterov
