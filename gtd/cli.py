@@ -1,4 +1,4 @@
-"""`gtd-data`: validate, import, export, split, re-derive masks and summarise gtd-v1 datasets; check object files."""
+"""`gtd-data`: validate, import, export, split, re-derive masks and summarise gtd-v1 datasets; check object files and make them from mesh folders."""
 
 from __future__ import annotations
 
@@ -285,7 +285,121 @@ def build_parser() -> argparse.ArgumentParser:
         "--settle", type=float, default=1.5, help="simulated seconds after letting go (default 1.5)"
     )
     p.set_defaults(func=_objects)
+    _add_import_meshes(sub)
     return parser
+
+
+def _positive(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"needs a number, got {text!r}") from None
+    if not value > 0 or value == float("inf"):
+        raise argparse.ArgumentTypeError(f"needs a positive number, got {text!r}")
+    return value
+
+
+def _scale(text: str) -> float | None:
+    return None if text == "auto" else _positive(text)
+
+
+def _add_import_meshes(sub: argparse._SubParsersAction) -> None:
+    from gtd.mesh_import import DEFAULT_DENSITY
+
+    p = sub.add_parser(
+        "import-meshes",
+        help="make an object file from folders of mesh files (OBJ, STL, PLY; recursive): units, "
+        "resting pose, mass, texture, names; checked with the object-file loader",
+    )
+    p.add_argument("dirs", nargs="+", type=Path, metavar="DIR")
+    p.add_argument("--out", required=True, type=Path, metavar="FILE.yaml")
+    p.add_argument(
+        "--scale",
+        type=_scale,
+        default=None,
+        metavar="auto|FLOAT",
+        help="file units to metres: auto (default) takes a URDF's scale that names the mesh, else "
+        "reads a mesh larger than 1.0 as millimetres; a number applies to every mesh",
+    )
+    p.add_argument(
+        "--size-range",
+        type=_positive,
+        nargs=2,
+        default=None,
+        metavar=("MIN", "MAX"),
+        help="rescale an object whose largest extent (m) is outside [MIN, MAX] onto the nearer bound",
+    )
+    p.add_argument(
+        "--upright",
+        choices=("stable", "as-is"),
+        default="stable",
+        help="stable (default): the most probable resting pose; as-is: the file's own axes",
+    )
+    p.add_argument(
+        "--density",
+        type=_positive,
+        default=DEFAULT_DENSITY,
+        metavar="KG_M3",
+        help=f"mass = density x the mesh's volume (default {DEFAULT_DENSITY:g} kg/m^3)",
+    )
+    p.add_argument("--mass", type=_positive, default=None, metavar="KG", help="one mass for all")
+    p.add_argument("--prefix", default="", help="put in front of every object name")
+    p.add_argument(
+        "--absolute", action="store_true", help="absolute paths (default: relative to FILE.yaml)"
+    )
+    p.add_argument("--force", action="store_true", help="overwrite an existing FILE.yaml")
+    p.set_defaults(func=_import_meshes)
+
+
+def _import_meshes(args: argparse.Namespace) -> int:
+    from gtd.mesh_import import ImportOptions, import_meshes, summary_line, write_object_file
+
+    start = time.perf_counter()
+    options = ImportOptions(
+        scale=args.scale,
+        size_range=tuple(args.size_range) if args.size_range else None,
+        upright=args.upright,
+        density=args.density,
+        mass=args.mass,
+        prefix=args.prefix,
+    )
+    if args.out.exists() and not args.force:
+        raise DatasetError(args.out, "exists; pass --force to overwrite it")
+    result = import_meshes(args.dirs, options=options)
+    for path, reason in result.skipped:
+        print(f"warning: {path}: {reason}; skipped", file=sys.stderr)
+    if not result.objects:
+        raise DatasetError(args.dirs[0], "no mesh could be imported")
+    decided = time.perf_counter()
+    header = [
+        "Written by gtd-data import-meshes "
+        + " ".join(str(d) for d in args.dirs)
+        + f" (--scale {args.scale or 'auto'}, --upright {args.upright}"
+        + (
+            f", --size-range {args.size_range[0]:g} {args.size_range[1]:g}"
+            if args.size_range
+            else ""
+        )
+        + (f", --mass {args.mass:g}" if args.mass else f", --density {args.density:g}")
+        + ").",
+        "Metres, kilograms, quaternions (w, x, y, z); object z up, z = 0 its lowest point.",
+    ]
+    written, refused = write_object_file(
+        result.objects, args.out, absolute=args.absolute, force=args.force, header=header
+    )
+    for name, reason in refused:
+        print(f"warning: object {name}: the loader refuses it: {reason}; skipped", file=sys.stderr)
+    for o in written:
+        print(summary_line(o))
+    skipped = len(result.skipped) + len(refused)
+    print(
+        f"{len(written)} objects written to {args.out}"
+        + (f", {skipped} file(s) skipped" if skipped else "")
+        + f"; {sum(o.mass for o in written) * 1000:.1f} g in all; decided in "
+        f"{decided - start:.1f} s, loaded (the check, with CoACD where concave) in "
+        f"{time.perf_counter() - decided:.1f} s"
+    )
+    return 1 if skipped else 0
 
 
 def _objects(args: argparse.Namespace) -> int:
