@@ -43,6 +43,7 @@ file has loaded with `gtd.object_files.load_object_file`).
 from __future__ import annotations
 
 import contextlib
+import functools
 import math
 import os
 import re
@@ -459,39 +460,49 @@ def urdf_uses(mesh: Path, root: Path) -> list[UrdfMesh]:
 
 
 def _urdf_mesh(urdf: Path, mesh: Path) -> list[UrdfMesh]:
+    """A URDF's uses of one mesh file (visual ones first)."""
+    out = []
+    for name, use in _urdf_entries(urdf):
+        if name.startswith("package://"):  # a ROS package path: match by file name
+            same = Path(name).name == mesh.name
+        else:
+            same = (urdf.parent / name).resolve() == mesh
+        if same:
+            out.append(use)
+    return out
+
+
+@functools.lru_cache(maxsize=4096)
+def _urdf_entries(urdf: Path) -> tuple[tuple[str, UrdfMesh], ...]:
+    """(mesh filename, its use) of every mesh element of a URDF, visual ones first; parsed once."""
     text = _read_small(urdf)
     if text is None:
-        return []
+        return ()
     try:
         tree = ET.fromstring(text)
     except ET.ParseError:
-        return []
-    found: list[tuple[int, UrdfMesh]] = []
-    for kind, rank in (("visual", 0), ("collision", 1)):
+        return ()
+    found: list[tuple[str, UrdfMesh]] = []
+    for kind in ("visual", "collision"):
         for element in tree.iter(kind):
             m = element.find("geometry/mesh")
             if m is None:
                 continue
-            name = m.get("filename", "").removeprefix("file://")
-            if name.startswith("package://"):
-                same = Path(name).name == mesh.name
-            else:
-                same = (urdf.parent / name).resolve() == mesh
-            if not same:
-                continue
             try:
                 values = [float(v) for v in m.get("scale", "1 1 1").split()]
-                scale = (values * 3)[:3] if len(values) == 1 else values
                 colour = element.find("material/color")
-                rgba = None
-                if colour is not None and colour.get("rgba"):
-                    rgba = tuple(float(v) for v in colour.get("rgba", "").split())
+                rgba = [
+                    float(v) for v in (colour.get("rgba", "") if colour is not None else "").split()
+                ]
             except ValueError:
                 continue
-            if len(scale) == 3 and all(s > 0 and math.isfinite(s) for s in scale):
-                ok = rgba is not None and len(rgba) == 4 and all(0 <= v <= 1 for v in rgba)
-                found.append((rank, UrdfMesh(urdf, tuple(scale), rgba if ok else None)))  # type: ignore[arg-type]
-    return [u for _, u in sorted(found, key=lambda t: t[0])]
+            scale = values * 3 if len(values) == 1 else values
+            if len(scale) != 3 or not all(v > 0 and math.isfinite(v) for v in scale):
+                continue
+            ok = len(rgba) == 4 and all(0 <= v <= 1 for v in rgba)
+            use = UrdfMesh(urdf, (scale[0], scale[1], scale[2]), tuple(rgba) if ok else None)  # type: ignore[arg-type]
+            found.append((m.get("filename", "").removeprefix("file://"), use))
+    return tuple(found)
 
 
 # ---------------------------------------------------------------------------------------------

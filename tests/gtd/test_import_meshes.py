@@ -273,3 +273,16 @@ def test_an_open_mesh_is_closed_beside_the_output(tmp_path, capsys):
     assert s.parts[0].mesh.source == str(tmp_path / "o_assets" / "cup.obj")
     assert s.parts[0].mesh.volume == pytest.approx(can.volume, rel=1e-6)
     assert sorted(p.name for p in src.iterdir()) == ["cup.obj"]
+
+
+def test_a_flat_mesh_is_skipped(tmp_path, capsys):
+    src = tmp_path / "src"
+    src.mkdir()
+    square = trimesh.Trimesh(
+        [[0, 0, 0], [0.1, 0, 0], [0.1, 0.1, 0], [0, 0.1, 0]], [[0, 1, 2], [0, 2, 3]]
+    )
+    square.export(src / "sheet.stl")
+    assert main(["import-meshes", str(src), "--out", str(tmp_path / "o.yaml")]) == 2
+    err = capsys.readouterr().err
+    assert f"warning: {src / 'sheet.stl'}: " in err and "; skipped" in err
+    assert not (tmp_path / "o.yaml").exists()

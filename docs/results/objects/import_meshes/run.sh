@@ -28,8 +28,10 @@ run import python -m gtd.cli import-meshes "$data/pybullet_data" --prefix pb_ --
   --out "$data/pybullet.yaml"
 cp "$data/pybullet.yaml" "$out/pybullet.yaml"
 run objects python -m gtd.cli objects "$data/pybullet.yaml" --out "$data/check"
-size=$(stat -c %s "$data/check/objects.png" 2>/dev/null || echo 0)
-if [ "$size" -lt 300000 ]; then cp "$data/check/objects.png" "$out/objects.png"; fi
+# the contact sheet, at half size (the full one is about 1 MB)
+python -c "import cv2, sys; im = cv2.imread(sys.argv[1]); h, w = im.shape[:2]
+cv2.imwrite(sys.argv[2], cv2.resize(im, (w // 2, h // 2), interpolation=cv2.INTER_AREA), [cv2.IMWRITE_PNG_COMPRESSION, 9])" \
+  "$data/check/objects.png" "$out/objects.png"
 run synth python -m gtd.synth --objects "$data/pybullet.yaml" --n 8 --size 160x120 --out "$data/synth"
 # a handful for the grasping check: jenga and four blobs (their CoACD caches are there already)
 run import_handful python -m gtd.cli import-meshes "$data/pybullet_data/jenga" \
