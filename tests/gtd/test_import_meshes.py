@@ -286,3 +286,21 @@ def test_a_flat_mesh_is_skipped(tmp_path, capsys):
     err = capsys.readouterr().err
     assert f"warning: {src / 'sheet.stl'}: " in err and "; skipped" in err
     assert not (tmp_path / "o.yaml").exists()
+
+
+@pytest.mark.parametrize(
+    ("name", "data"),
+    [
+        ("a.stl", b"\x00" * 80 + b"\xff\xff\xff\x7f"),  # a binary STL declaring 2^31 triangles
+        ("b.obj", b"v 1 2\nf 1 2 3 4 five\nvt x\n"),
+        ("c.ply", b"ply\nformat binary_little_endian 1.0\nelement vertex 99999999\nend_header\n"),
+        ("d.obj", b"\x89PNG\r\n\x1a\n" + bytes(range(256))),
+    ],
+)
+def test_garbage_files_are_named_not_raised(tmp_path, capsys, name, data):
+    src = tmp_path / "src"
+    src.mkdir()
+    (src / name).write_bytes(data)
+    assert main(["import-meshes", str(src), "--out", str(tmp_path / "o.yaml")]) == 2
+    err = capsys.readouterr().err
+    assert f"warning: {src / name}: " in err and "Traceback" not in err

@@ -2,6 +2,7 @@
 # gtd-data import-meshes on pybullet_data meshes (zlib licence), then the checks that use its file:
 # gtd-data objects (stands? contact sheet), gtd-synth, and a short gtd-sim-check on a handful.
 #   bash docs/results/objects/import_meshes/run.sh /tmp/pb/pybullet-3.2.7-*.whl
+#   UNCACHED=1 bash docs/results/objects/import_meshes/run.sh ...   # also time CoACD from scratch
 # Meshes go to /tmp/pbdata_import (never into the repository); CoACD caches are written beside them.
 set -u
 wheel=${1:?usage: run.sh PYBULLET_WHEEL}
@@ -12,8 +13,9 @@ export PYTHONPATH=$PWD OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 MUJOCO_GL=egl
 # 40 random_urdfs blobs spread over the 1,000 (010, 035, ..., 985): none is one of the split's
 # (000, 001, 002, 009, 014, 016, 023), plus the duck, the teddy, lego, jenga, the torus and the mug
 blobs=$(for i in $(seq 10 25 985); do printf 'pybullet_data/random_urdfs/%03d/* ' "$i"; done)
-mkdir -p "$data"  # a fresh copy of the meshes; CoACD caches (MESH.obj.coacd.npz) of an earlier run are kept
-find "$data" -type f ! -name '*.coacd.npz' -delete
+mkdir -p "$data"  # a fresh copy of the meshes; CoACD caches (MESH.obj.coacd.npz) of an earlier run are kept,
+# unless UNCACHED=1: then they are removed and the first import (computing them) is import_uncached.txt
+if [ "${UNCACHED:-0}" = 1 ]; then find "$data" -type f -delete; else find "$data" -type f ! -name '*.coacd.npz' -delete; fi
 # shellcheck disable=SC2086
 unzip -q -o "$wheel" $blobs 'pybullet_data/duck*' 'pybullet_data/teddy*' 'pybullet_data/lego/*' \
   'pybullet_data/jenga/*' 'pybullet_data/torus/*' 'pybullet_data/cube.png' 'pybullet_data/urdf/mug*' -d "$data"
@@ -24,8 +26,12 @@ run() {  # run NAME COMMAND...: the command, its output and its wall time into $
 }
 { echo "# bash docs/results/objects/import_meshes/run.sh PYBULLET_WHEEL, $(date -u +%F) on $(nproc --all) CPU cores (shared)"
   echo "# code: $(git describe --tags --always --dirty), pybullet wheel $(basename "$wheel")"; } > "$out/command.txt"
+if [ "${UNCACHED:-0}" = 1 ]; then
+  run import_uncached python -m gtd.cli import-meshes "$data/pybullet_data" --prefix pb_ --size-range 0.03 0.3 \
+    --out "$data/pybullet.yaml"
+fi
 run import python -m gtd.cli import-meshes "$data/pybullet_data" --prefix pb_ --size-range 0.03 0.3 \
-  --out "$data/pybullet.yaml"
+  --out "$data/pybullet.yaml" --force
 cp "$data/pybullet.yaml" "$out/pybullet.yaml"
 run objects python -m gtd.cli objects "$data/pybullet.yaml" --out "$data/check"
 # the contact sheet, at half size (the full one is about 1 MB)
