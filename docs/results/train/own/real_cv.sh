@@ -23,6 +23,21 @@
 # - Decision: the variant with the highest mean over the folds becomes the recipe if it is above
 #   the start weights and finetune in that mean and in at least 2 of the 3 folds; otherwise the
 #   recipe stays. Then real.sh runs once on the test photos with the recipe so chosen.
+#
+# Second stage (written after the first stage's results and the test run of its winner, own_320,
+# before this stage's first run; the test photos are still never read here):
+# - The first stage's winner lost on the test photos (0.026 against the start's 0.082): fine-tuning
+#   on 4-7 photos forgets what the start weights knew about the photos it does not see. The
+#   standard remedy for that is weight-space ensembling of the start and the fine-tuned weights
+#   (WiSE-FT, Wortsman et al., CVPR 2022): own_320_wise = (1 - a) * start + a * own_320's best.pt,
+#   every floating-point tensor of the state dict, a = 0.5 fixed in advance (the paper's default;
+#   no value of a is chosen on these folds), computed by models.checkpoint.blend_weights from the
+#   first stage's own_320 checkpoints (the same weights the recipe's blend would start from).
+# - Decision: own_320_wise becomes the recipe (own.yaml's wise_alpha: 0.5) if its mean over the
+#   folds is above the start weights', finetune's and own_320's, and it is above the start
+#   weights and finetune in at least 2 of the 3 folds; otherwise the recipe stays. If it is
+#   adopted, real.sh runs once on the test photos at a new git tag, and its result is reported
+#   beside the two earlier test runs of the same 4 photos (a third look at them).
 set -euo pipefail
 WORK=${1:-/tmp/own_exp}
 HERE=docs/results/train/own/real_cv
