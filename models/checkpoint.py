@@ -271,6 +271,39 @@ def model_from_checkpoint(ckpt: Mapping[str, Any], *, source: str = "checkpoint"
     return model.eval()
 
 
+def blend_weights(
+    start: Mapping[str, torch.Tensor], tuned: Mapping[str, torch.Tensor], *, alpha: float
+) -> dict[str, torch.Tensor]:
+    """Weight-space ensembling of a start and a fine-tuned state dict (WiSE-FT, Wortsman et al.
+    2022): every floating-point tensor becomes (1 - alpha) * start + alpha * tuned; other tensors
+    (BatchNorm's step counters) are the tuned ones. Fine-tuning on a few photos forgets what the
+    start knew about the photos it does not see; the blend keeps part of it at no cost.
+
+    Args:
+        start: the state dict training started from.
+        tuned: the fine-tuned state dict of the same network.
+        alpha: the tuned weights' share in [0, 1] (1: the tuned weights as they are).
+
+    Returns:
+        A new state dict (the inputs are not modified).
+
+    Raises:
+        ValueError: alpha outside [0, 1], or state dicts whose keys or shapes differ.
+    """
+    if not 0.0 <= alpha <= 1.0:
+        raise ValueError(f"alpha must be in [0, 1], got {alpha!r}")
+    if start.keys() != tuned.keys():
+        extra = sorted(set(start) ^ set(tuned))
+        raise ValueError(f"state dicts of different networks (keys {extra[:3]} differ)")
+    out: dict[str, torch.Tensor] = {}
+    for key, t in tuned.items():
+        s = start[key]
+        if s.shape != t.shape:
+            raise ValueError(f"{key}: shape {tuple(s.shape)} against {tuple(t.shape)}")
+        out[key] = torch.lerp(s.to(t), t, alpha) if t.is_floating_point() else t.clone()
+    return out
+
+
 def _unwrap(model: nn.Module) -> nn.Module:
     """The module under DistributedDataParallel (`.module`) or torch.compile (`._orig_mod`)."""
     for attr in ("_orig_mod", "module"):

@@ -38,6 +38,19 @@
 #   weights and finetune in at least 2 of the 3 folds; otherwise the recipe stays. If it is
 #   adopted, real.sh runs once on the test photos at a new git tag, and its result is reported
 #   beside the two earlier test runs of the same 4 photos (a third look at them).
+#
+# Third stage (written after the second stage's result, before this stage's first run; the test
+# photos are still never read here): a stronger start. The start weights so far (4 epochs on 200
+# synthetic household renders) score near 0 on real photos. This stage starts from the `sim`
+# recipe's checkpoint instead (docs/results/train/sim-idle: 960 renders of the train objects with
+# the recipe's texture, light and camera randomisation, 8 epochs; pass it as the second argument,
+# sha256 561251e9...), and runs per fold, as the first stage did: its own score (start_sim),
+# --config finetune from it (finetune_sim) and --config own as it stands (320x240, own_sim).
+# - Decision: if own_sim's mean over the folds is above start_sim's and finetune_sim's, and it is
+#   above both in at least 2 of the 3 folds, real.sh runs once on the test photos from this start
+#   (a third look at them, reported beside the earlier two) and the own-data docs recommend a
+#   `sim`-recipe checkpoint as the start; own.yaml does not change. Otherwise nothing runs on the
+#   test photos.
 set -euo pipefail
 WORK=${1:-/tmp/own_exp}
 HERE=docs/results/train/own/real_cv
@@ -70,7 +83,20 @@ for k in 1 2 3; do
     # shellcheck disable=SC2086
     [ -f "$F/$v/best.pt" ] || python -m train.train --config own --data "$R/data" --out "$F/$v" --weights "$WORK/start/best.pt" $(splits $k) ${VARIANT[$v]}
   done
-  for run in start finetune own own_bb01 own_frozen own_320; do
+  # second stage: own_320's best.pt blended with the start weights (a = 0.5)
+  if [ ! -f "$F/own_320_wise/best.pt" ]; then
+    mkdir -p "$F/own_320_wise"
+    python - "$WORK/start/best.pt" "$F/own_320/best.pt" "$F/own_320_wise/best.pt" <<'PY'
+import sys, torch
+from models.checkpoint import blend_weights, read_checkpoint
+from gtd.io import atomic_open
+start, tuned = (read_checkpoint(p) for p in sys.argv[1:3])
+tuned["state_dict"] = blend_weights(start["state_dict"], tuned["state_dict"], alpha=0.5)
+with atomic_open(sys.argv[3]) as f:
+    torch.save(tuned, f)
+PY
+  fi
+  for run in start finetune own own_bb01 own_frozen own_320 own_320_wise; do
     ck="$F/$run/best.pt"
     [ "$run" = start ] && ck="$WORK/start/best.pt"
     [ -f "$F/eval_$run/metrics.json" ] || python -m eval.cli --checkpoint "$ck" --data "$R/data" --split "cv${k}_held" --out "$F/eval_$run" --no-progress --name "$run" --workers 1 > /dev/null
@@ -99,5 +125,17 @@ wins = {b: sum(iou[best][i] > iou[b][i] for i in range(len(folds))) for b in ("s
 ok = all(mean[best] > mean[b] and wins[b] >= 2 for b in wins)
 print(f"\nhighest mean: {best}; above start in {wins['start']}/3 folds, above finetune in {wins['finetune']}/3; "
       + ("it becomes the recipe" if ok else "the recipe stays as it is"))
-(here / "summary.json").write_text(json.dumps({"iou": iou, "mean": mean, "best": best, "adopted": ok}, indent=1) + "\n")
+# second stage: own_320_wise against start, finetune and own_320 (its protocol in the header)
+w = [json.loads((work / f"fold{k}" / "eval_own_320_wise" / "metrics.json").read_text())["mean_iou"] for k in folds]
+mw = sum(w) / len(w)
+print("\n| held-out mean IoU | start | finetune | own_320 | own_320_wise |")
+print("|---|---:|---:|---:|---:|")
+for i, k in enumerate(folds):
+    print(f"| fold {k} | {iou['start'][i]:.3f} | {iou['finetune'][i]:.3f} | {iou['own_320'][i]:.3f} | {w[i]:.3f} |")
+print(f"| **mean of 3 folds** | {mean['start']:.3f} | {mean['finetune']:.3f} | {mean['own_320']:.3f} | {mw:.3f} |")
+wins2 = {b: sum(w[i] > iou[b][i] for i in range(len(folds))) for b in ("start", "finetune")}
+ok2 = all(mw > mean[b] for b in ("start", "finetune", "own_320")) and all(v >= 2 for v in wins2.values())
+print(f"\nown_320_wise: above start in {wins2['start']}/3 folds, above finetune in {wins2['finetune']}/3; "
+      + ("it becomes the recipe (wise_alpha 0.5)" if ok2 else "the recipe stays as it is"))
+(here / "summary.json").write_text(json.dumps({"iou": iou | {"own_320_wise": w}, "mean": mean | {"own_320_wise": mw}, "best": best, "adopted": ok, "wise_adopted": ok2}, indent=1) + "\n")
 PY
