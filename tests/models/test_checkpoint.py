@@ -13,7 +13,7 @@ from torch import nn
 
 from gtd.taxonomy import GRASP_TYPES
 from models import CheckpointError, build_model, load_checkpoint, save_checkpoint
-from models.checkpoint import read_checkpoint
+from models.checkpoint import blend_weights, read_checkpoint
 
 
 def _model(name: str = "lraspp_mobilenet_v3", **kwargs) -> nn.Module:
@@ -250,3 +250,28 @@ def test_a_checkpoint_cannot_point_the_loader_at_a_weights_file(tmp_path, monkey
     torch.save({**good, "model_kwargs": {"weights": str(secret)}}, path)
     model, _ = load_checkpoint(path)  # builds from the state dict alone
     assert opened == [] and isinstance(model, nn.Module)
+
+
+def test_blend_weights_mixes_floats_keeps_counters_and_leaves_inputs_alone():
+    a = nn.Sequential(nn.Conv2d(3, 4, 3), nn.BatchNorm2d(4))
+    b = nn.Sequential(nn.Conv2d(3, 4, 3), nn.BatchNorm2d(4))
+    b[1].num_batches_tracked.fill_(7)
+    sa, sb = a.state_dict(), b.state_dict()
+    before = {k: v.clone() for k, v in sa.items()}
+    mixed = blend_weights(sa, sb, alpha=0.25)
+    w = mixed["0.weight"]
+    assert torch.allclose(w, 0.75 * sa["0.weight"] + 0.25 * sb["0.weight"])
+    assert int(mixed["1.num_batches_tracked"]) == 7
+    assert all(torch.equal(sa[k], before[k]) for k in sa)
+    assert torch.equal(blend_weights(sa, sb, alpha=1.0)["0.weight"], sb["0.weight"])
+    nn.Sequential(nn.Conv2d(3, 4, 3), nn.BatchNorm2d(4)).load_state_dict(mixed)
+
+
+def test_blend_weights_refuses_other_networks_and_bad_alpha():
+    sa = nn.Conv2d(3, 4, 3).state_dict()
+    with pytest.raises(ValueError, match="shape"):
+        blend_weights(sa, nn.Conv2d(3, 5, 3).state_dict(), alpha=0.5)
+    with pytest.raises(ValueError, match="keys"):
+        blend_weights(sa, nn.Conv2d(3, 4, 3, bias=False).state_dict(), alpha=0.5)
+    with pytest.raises(ValueError, match="alpha"):
+        blend_weights(sa, sa, alpha=1.5)

@@ -2,7 +2,7 @@
 # Choosing the own-data recipe on real photos without its test photos: 3-fold cross-validation
 # over the real-photo set's 9 train and val photos (bench/real_photo_set/index.yaml). Run from the
 # repository root after run.sh (it reuses run.sh's start weights):
-#   bash docs/results/train/own/real_cv.sh /tmp/own_exp
+#   bash docs/results/train/own/real_cv.sh /tmp/own_exp [SIM_CHECKPOINT]
 # Needs apt-get install -y opencv-doc labelme-examples and pip install scikit-image (the photos).
 #
 # Protocol (written before this script's first run):
@@ -102,6 +102,20 @@ PY
     [ -f "$F/eval_$run/metrics.json" ] || python -m eval.cli --checkpoint "$ck" --data "$R/data" --split "cv${k}_held" --out "$F/eval_$run" --no-progress --name "$run" --workers 1 > /dev/null
   done
 done
+# third stage: the sim recipe's checkpoint as the start (second argument)
+SIM=${2:-}
+if [ -n "$SIM" ]; then
+  for k in 1 2 3; do
+    F="$R/fold$k"
+    [ -f "$F/finetune_sim/best.pt" ] || python -m train.train --config finetune --data "$R/data" --out "$F/finetune_sim" --weights "$SIM" data.synth_n=0 $(splits $k)
+    [ -f "$F/own_sim/best.pt" ] || python -m train.train --config own --data "$R/data" --out "$F/own_sim" --weights "$SIM" $(splits $k)
+    for run in start_sim finetune_sim own_sim; do
+      ck="$F/$run/best.pt"
+      [ "$run" = start_sim ] && ck="$SIM"
+      [ -f "$F/eval_$run/metrics.json" ] || python -m eval.cli --checkpoint "$ck" --data "$R/data" --split "cv${k}_held" --out "$F/eval_$run" --no-progress --name "$run" --workers 1 > /dev/null
+    done
+  done
+fi
 rm -rf "$HERE"
 mkdir -p "$HERE"
 cp "$S"/cv*.txt "$HERE/"
@@ -137,5 +151,21 @@ wins2 = {b: sum(w[i] > iou[b][i] for i in range(len(folds))) for b in ("start", 
 ok2 = all(mw > mean[b] for b in ("start", "finetune", "own_320")) and all(v >= 2 for v in wins2.values())
 print(f"\nown_320_wise: above start in {wins2['start']}/3 folds, above finetune in {wins2['finetune']}/3; "
       + ("it becomes the recipe (wise_alpha 0.5)" if ok2 else "the recipe stays as it is"))
-(here / "summary.json").write_text(json.dumps({"iou": iou | {"own_320_wise": w}, "mean": mean | {"own_320_wise": mw}, "best": best, "adopted": ok, "wise_adopted": ok2}, indent=1) + "\n")
+doc = {"iou": iou | {"own_320_wise": w}, "mean": mean | {"own_320_wise": mw}, "best": best, "adopted": ok, "wise_adopted": ok2}
+# third stage: from the sim recipe's checkpoint (its protocol in the header)
+if (work / "fold1" / "eval_own_sim" / "metrics.json").is_file():
+    sim_runs = ("start_sim", "finetune_sim", "own_sim")
+    s3 = {r: [json.loads((work / f"fold{k}" / f"eval_{r}" / "metrics.json").read_text())["mean_iou"] for k in folds] for r in sim_runs}
+    m3 = {r: sum(v) / len(v) for r, v in s3.items()}
+    print("\n| held-out mean IoU, from the sim checkpoint | " + " | ".join(sim_runs) + " |")
+    print("|---|" + "---:|" * len(sim_runs))
+    for i, k in enumerate(folds):
+        print(f"| fold {k} | " + " | ".join(f"{s3[r][i]:.3f}" for r in sim_runs) + " |")
+    print("| **mean of 3 folds** | " + " | ".join(f"{m3[r]:.3f}" for r in sim_runs) + " |")
+    wins3 = {b: sum(s3["own_sim"][i] > s3[b][i] for i in range(len(folds))) for b in sim_runs[:2]}
+    ok3 = all(m3["own_sim"] > m3[b] and wins3[b] >= 2 for b in wins3)
+    print(f"\nown_sim: above start_sim in {wins3['start_sim']}/3 folds, above finetune_sim in {wins3['finetune_sim']}/3; "
+          + ("real.sh runs once from the sim checkpoint" if ok3 else "nothing runs on the test photos"))
+    doc |= {"sim_iou": s3, "sim_mean": m3, "sim_adopted": ok3}
+(here / "summary.json").write_text(json.dumps(doc, indent=1) + "\n")
 PY
