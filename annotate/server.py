@@ -32,14 +32,19 @@ from uvicorn.protocols.http.h11_impl import H11Protocol
 
 from annotate.app import REQUEST_STARTED, create_app, error_body
 from annotate.store import (
-    DEFAULT_MAX_PIXELS,
     AnnotationStore,
     Preannotation,
     prepare_root,
 )
-from gtd.command import add_device_option, parse_threshold, resolve_device
+from gtd.command import (
+    add_device_option,
+    add_max_pixels_option,
+    apply_limits,
+    parse_threshold,
+    resolve_device,
+)
 from gtd.errors import GtdError, report_error
-from gtd.io import DatasetError
+from gtd.io import DatasetError, max_pixels, set_max_pixels
 from gtd.taxonomy import TAXONOMY
 
 DEFAULT_PORT = 8765
@@ -213,7 +218,7 @@ def make_server(
     port: int = DEFAULT_PORT,
     preannotation: Preannotation | None = None,
     max_body: int = DEFAULT_MAX_BODY,
-    max_pixels: int = DEFAULT_MAX_PIXELS,
+    max_pixels: int | None = None,
     timeout: float | None = DEFAULT_TIMEOUT,
     allow_origins: Sequence[str] = (),
     quiet: bool = True,
@@ -223,7 +228,8 @@ def make_server(
     Args:
         port: TCP port; 0 picks a free one (read it from `server.server_address`).
         max_body: largest accepted request body in bytes.
-        max_pixels: largest image, embedded mask or imageData, in pixels.
+        max_pixels: largest image, embedded mask or imageData, in pixels (default: the
+            toolkit's limit, `gtd.io.max_pixels`, which the image readers also apply).
         timeout: seconds a request may take to arrive whole, and a connection may idle.
         allow_origins: other `http://HOST:PORT` names the page may be opened under (the Host and
             Origin checks stay on for every listen address).
@@ -328,12 +334,7 @@ def build_parser() -> argparse.ArgumentParser:
         default=DEFAULT_MAX_BODY / 2**20,
         help="largest accepted save in MiB (default 8)",
     )
-    parser.add_argument(
-        "--max-pixels",
-        type=int,
-        default=DEFAULT_MAX_PIXELS,
-        help=f"largest image, labelme mask or imageData in pixels (default {DEFAULT_MAX_PIXELS})",
-    )
+    add_max_pixels_option(parser)
     parser.add_argument(
         "--timeout",
         type=float,
@@ -349,10 +350,16 @@ def main(argv: list[str] | None = None) -> int:
     """Run `gtd-annotate`; returns the exit status (2 for bad input)."""
     args = build_parser().parse_args(argv)
     try:
-        if args.max_pixels < 1 or args.timeout <= 0 or args.max_body_mb <= 0:
-            raise DatasetError(
-                args.root, "--max-pixels, --timeout and --max-body-mb must be positive"
-            )
+        return _serve(args)
+    finally:
+        set_max_pixels(None)  # --max-pixels holds for this call only, as in the other commands
+
+
+def _serve(args: argparse.Namespace) -> int:
+    try:
+        if args.timeout <= 0 or args.max_body_mb <= 0:
+            raise DatasetError(args.root, "--timeout and --max-body-mb must be positive")
+        apply_limits(args)  # the store and gtd.io's image readers share one limit
         allowed = [origin_netloc(o) for o in args.allow_origin]
         root, notes = prepare_root(args.root)
         for note in notes:
@@ -381,7 +388,7 @@ def main(argv: list[str] | None = None) -> int:
             port=args.port,
             preannotation=preannotation,
             max_body=int(args.max_body_mb * 2**20),
-            max_pixels=args.max_pixels,
+            max_pixels=max_pixels(),
             timeout=args.timeout,
             allow_origins=allowed,
             quiet=not args.verbose,

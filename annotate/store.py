@@ -47,6 +47,7 @@ from gtd.io import (
     load_json,
     read_raw,
 )
+from gtd.io import max_pixels as gtd_max_pixels
 from gtd.masks import masks_to_polygons, pack_masks
 from gtd.roi import positive
 from gtd.taxonomy import GRASP_TYPES, IGNORE_BIT, TAXONOMY
@@ -95,8 +96,6 @@ class ModelFailed(StoreError):
     """The pre-annotation model answered something other than (6, H, W) probabilities."""
 
 
-DEFAULT_MAX_PIXELS = 40_000_000
-"""Largest image, embedded mask or imageData accepted, in pixels (declared size, checked first)."""
 MAX_LABEL_FILE = 64 * 1024 * 1024
 """Label files larger than this many bytes are not read."""
 MAX_CLICKS = 200
@@ -313,19 +312,22 @@ def prepare_root(root: str | os.PathLike[str]) -> tuple[Path, list[str]]:
 
 # ---------------------------------------------------------------------- embedded images
 def check_embedded_images(
-    obj: Any, *, height: int, width: int, max_pixels: int = DEFAULT_MAX_PIXELS
+    obj: Any, *, height: int, width: int, max_pixels: int | None = None
 ) -> None:
     """Refuse labelme `mask` shapes and `imageData` whose images are too large, before decoding.
 
     A `mask` shape's PNG may be at most its box (spanned by its two points, plus one pixel for
     either corner convention) and never larger than the image; `imageData` may be at most the
-    image. Both are also held to `max_pixels`. Malformed entries are left to the labelme reader.
+    image. Both are also held to `max_pixels` (default: the toolkit's limit, `gtd.io.max_pixels`).
+    Malformed entries are left to the labelme reader.
 
     Raises:
         TooLarge: naming the shape or `imageData` and both sizes.
     """
     if not isinstance(obj, dict):
         return
+    if max_pixels is None:
+        max_pixels = gtd_max_pixels()
     data = obj.get("imageData")
     if isinstance(data, str) and data:
         h, w = _declared_b64(data, "imageData")
@@ -395,11 +397,12 @@ class AnnotationStore:
         root: Path,
         *,
         preannotation: Preannotation | None = None,
-        max_pixels: int = DEFAULT_MAX_PIXELS,
+        max_pixels: int | None = None,
     ) -> None:
         self.root = root.resolve()
         self.preannotation = preannotation
-        self.max_pixels = max_pixels
+        # the readers of gtd.io check the same limit: one number governs both
+        self.max_pixels = gtd_max_pixels() if max_pixels is None else max_pixels
         self._locks: dict[str, threading.Lock] = {}
         self._locks_guard = threading.Lock()
         self._predict_lock = threading.Lock()

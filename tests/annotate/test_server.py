@@ -101,6 +101,48 @@ def test_main_reports_errors_without_traceback(
     assert not (tmp_path / "data").exists()  # a typo creates nothing
 
 
+@pytest.mark.parametrize(
+    ("option", "env", "fits"),
+    [
+        (["--max-pixels", str(WIDTH * HEIGHT)], "100", True),  # raises gtd.io's limit too
+        ([], str(WIDTH * HEIGHT - 1), False),  # the default is GTD_MAX_PIXELS, as everywhere
+        (["--max-pixels", str(WIDTH * HEIGHT - 1)], "", False),
+    ],
+)
+def test_max_pixels_is_the_one_limit_of_store_and_readers(
+    dataset: Path, monkeypatch: pytest.MonkeyPatch, option: list[str], env: str, fits: bool
+) -> None:
+    import annotate.server
+    from annotate.store import AnnotationStore, StoreError
+    from gtd.io import max_pixels
+
+    sizes: list[object] = []
+
+    class Server:
+        server_address = ("127.0.0.1", 1)
+
+        def __init__(self, root: Path, **kwargs: Any) -> None:
+            self.store = AnnotationStore(root, max_pixels=kwargs["max_pixels"])
+
+        def serve_forever(self) -> None:  # what a request for the image reads
+            try:
+                sizes.append(self.store.read_image("img_a").shape[:2])
+            except StoreError as e:
+                sizes.append(e.message)
+
+        def server_close(self) -> None:
+            pass
+
+    monkeypatch.setattr(annotate.server, "make_server", Server)
+    monkeypatch.setenv("GTD_MAX_PIXELS", env)
+    assert main([str(dataset), *option]) == 0
+    if fits:
+        assert sizes == [(HEIGHT, WIDTH)]
+    else:
+        assert "limit" in str(sizes[0]) and "--max-pixels" in str(sizes[0])
+    assert max_pixels() == int(env or 1 << 25)  # the option held for that call only
+
+
 def test_cli_warns_when_listening_beyond_loopback(dataset: Path) -> None:
     env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[2]))
     proc = subprocess.Popen(
