@@ -579,8 +579,12 @@ def export_checkpoint(
             size_note=note,
         )
         atomic_write_text(tmp / CARD_NAME, json.dumps(card, indent=2, allow_nan=False) + "\n")
-        for name in [*files.values(), CARD_NAME]:  # the card last: it describes the files
+        for name in files.values():
             os.replace(tmp / name, out / name)
+        # a format this export did not write is an earlier export's: the card would not describe it
+        for name in set(FILENAMES.values()) - set(files.values()):
+            (out / name).unlink(missing_ok=True)
+        os.replace(tmp / CARD_NAME, out / CARD_NAME)  # the card last: it describes the files
         return card
     finally:
         shutil.rmtree(tmp, ignore_errors=True)

@@ -258,6 +258,17 @@ def test_other_sizes_say_what_they_change(exported_rgb, tmp_path, capsys):
     assert "dynamic" in note and "64x48" in note
 
 
+def test_an_export_into_an_export_folder_replaces_it_whole(tmp_path):
+    _checkpoint(tmp_path / "best.pt")
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "model.onnx").write_bytes(b"an earlier export's graph")
+    (out / "notes.txt").write_text("the user's")
+    card = ex.export_checkpoint(tmp_path / "best.pt", out, formats=["torchscript"], size=(48, 64))
+    assert card["files"] == {"torchscript": "model.ts"}
+    assert sorted(p.name for p in out.iterdir()) == ["model.json", "model.ts", "notes.txt"]
+
+
 @pytest.mark.parametrize(
     ("flag", "value"),
     [
