@@ -520,8 +520,11 @@ def _ensure_data(cfg: TrainConfig, *, is_main: bool) -> None:
     # rendered on first use
     recipe_roots = recipe_data_roots()
     if cfg.data.synth_n <= 0 or root.resolve() not in {r.resolve() for r in recipe_roots}:
+        found = (
+            "is an empty folder, not a gtd-v1 dataset" if root.is_dir() else "data root not found"
+        )
         raise ConfigError(
-            f"{root}: data root not found (only a recipe's own root, "
+            f"{root}: {found} (only a recipe's own root, "
             f"{', '.join(map(str, recipe_roots))}, is rendered on first use; make this one with "
             f"`gtd-synth --out {root}` or `gtd-data import-labelme SRC {root}`)"
         )

@@ -377,6 +377,11 @@ def test_a_mistyped_data_root_is_an_error_and_nothing_is_rendered(
     err = capsys.readouterr().err
     assert err.startswith(f"error: {typo}: data root not found") and "data/synth" in err
     assert not typo.exists() and not (tmp_path / "run").exists() and rendered == []
+    typo.mkdir(parents=True)  # an empty folder is named as one
+    assert main(["--data", str(typo), "--out", str(tmp_path / "run")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: {typo}: is an empty folder, not a gtd-v1 dataset")
+    assert list(typo.iterdir()) == [] and rendered == []
     # the recipe's own root is rendered on first use (rendering stubbed out here)
     from train.train import _ensure_data
 
