@@ -614,7 +614,7 @@ def resolve_objects(
         elif item in catalogue.OBJECTS:
             found = (item,)
         else:
-            choices = ", ".join([*groups, *BUILTIN_SETS])
+            choices = ", ".join(dict.fromkeys([*groups, *BUILTIN_SETS]))  # a group may be a set
             raise ConfigError(
                 f"unknown object {item!r}; use an object file (.yaml), a set ({choices}) or object names from {', '.join(catalogue.OBJECTS)}"
             )

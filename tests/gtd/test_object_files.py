@@ -384,6 +384,10 @@ def test_resolve_registers_file_objects_and_refuses_clashes(tmp_path):
             resolve_objects([str(clash)])
         with pytest.raises(GtdError, match="unknown object 'nothing'"):
             resolve_objects("apple,nothing")
+        with pytest.raises(GtdError, match="unknown object") as caught:
+            resolve_objects("nothing", groups={"ycb6": YCB6, "all": ["apple"]})
+        sets = caught.value.reason.split("a set (")[1].split(")")[0].split(", ")
+        assert sets[:2] == ["ycb6", "all"] and len(sets) == len(set(sets))  # each named once
         assert resolve_objects("ycb6") == YCB6
     finally:
         OBJECTS.pop("pebble_t", None)
