@@ -22,7 +22,7 @@ from gtd.dataset import (
     validate_dataset,
     write_splits,
 )
-from gtd.errors import DatasetError
+from gtd.errors import ConfigError, DatasetError
 from gtd.label_map import LabelMap, label_table, read_label_map, write_starting_map
 from gtd.review import REVIEW_STATES, filter_by_status, read_status
 from gtd.stats import dataset_stats, pos_weight
@@ -111,12 +111,15 @@ def _split(args: argparse.Namespace) -> int:
     seed = split_seed(info) if args.seed is None else args.seed
     all_ids = list_ids(args.root)
     ids = filter_by_status(args.root, all_ids, args.status) if args.status else all_ids
-    splits = random_split(
-        ids,
-        test_fraction=args.test_fraction,
-        val_fraction=args.val_fraction,
-        seed=seed,
-    )
+    try:
+        splits = random_split(
+            ids,
+            test_fraction=args.test_fraction,
+            val_fraction=args.val_fraction,
+            seed=seed,
+        )
+    except ConfigError as e:  # the library names its arguments; the user gave options
+        raise ConfigError(f"--test-fraction/--val-fraction: {e}") from None
     write_splits(args.root, splits)
     counts = ", ".join(f"{name} {len(members)}" for name, members in splits.items())
     print(f"{args.root}: {counts} (seed {seed})")

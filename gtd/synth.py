@@ -16,6 +16,7 @@ one-process run.
 from __future__ import annotations
 
 import argparse
+import math
 import multiprocessing
 import os
 import sys
@@ -503,6 +504,20 @@ def parse_objects(names: Sequence[str]) -> tuple[str, ...]:
     return resolve_objects(names, groups=OBJECT_GROUPS)
 
 
+def _share(text: str) -> float:
+    """argparse `type=` for a share of images in [0, 1] (`--shadows`)."""
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not 0.0 <= value <= 1.0:  # NaN fails too
+        raise argparse.ArgumentTypeError(f"must be a number in [0, 1], got {text!r}")
+    return value
+
+
+_share.__name__ = "share"
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="gtd-synth",
@@ -530,13 +545,21 @@ def build_parser() -> argparse.ArgumentParser:
         help="object names, groups or object files: all (default), household, ycb, ycb6, train, "
         "tune, test, names such as mug banana, or FILE.yaml (docs/synthetic.md, Object files)",
     )
-    p.add_argument("--max-objects", type=int, default=6, help="labelled objects per image, at most")
     p.add_argument(
-        "--max-distractors", type=int, default=4, help="unlabelled clutter per image, at most"
+        "--max-objects",
+        type=positive_int,
+        default=6,
+        help="labelled objects per image, at most (default 6)",
+    )
+    p.add_argument(
+        "--max-distractors",
+        type=non_negative_int,
+        default=4,
+        help="unlabelled clutter per image, at most (default 4)",
     )
     p.add_argument(
         "--shadows",
-        type=float,
+        type=_share,
         default=0.5,
         metavar="P",
         help="share of images with cast shadows (default 0.5; each costs an extra render pass)",

@@ -69,7 +69,7 @@ def test_split(tiny, capsys):
     assert code == 0 and out.splitlines()[0] == f"{tiny}: train 3, val 2, test 1 (seed 0)"
     assert main(["validate", str(tiny)]) == 0
     code, _, err = _run(capsys, "split", tiny, "--test-fraction", "1.5")
-    assert code == 2 and err.startswith("error: test_fraction must be in [0, 1)")
+    assert code == 2 and err.startswith("error: --test-fraction/--val-fraction: test_fraction")
     code, _, err = _run(capsys, "split", tiny, "--val-fraction", "0.95")
     assert code == 2 and "must leave images for train" in err
 

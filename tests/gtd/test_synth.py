@@ -271,6 +271,10 @@ def test_object_files_render_in_worker_processes(tmp_path):
         ("--size", "30000x30000", "--size 30000x30000"),
         ("--size", "20000x8", "--size 20000x8"),
         ("--test-fraction", "1.5", "--test-fraction"),
+        ("--max-objects", "0", "argument --max-objects"),
+        ("--max-distractors", "-1", "argument --max-distractors"),
+        ("--shadows", "2", "argument --shadows"),
+        ("--shadows", "nan", "argument --shadows"),
     ],
 )
 def test_options_are_checked_before_anything_is_written(tmp_path, capsys, option, value, named):
