@@ -510,7 +510,9 @@ def export_checkpoint(
     check_pixels(size[0], size[1], source=checkpoint, what="export size")
     if dynamic_size and min(size) < DYNAMIC_MIN:
         raise ConfigError(
-            f"dynamic sizes start at {DYNAMIC_MIN} pixels; use --size {DYNAMIC_MIN}x{DYNAMIC_MIN} or more"
+            "--dynamic",
+            f"checked at {size[1]}x{size[0]}, but dynamic sizes start at {DYNAMIC_MIN} pixels a "
+            f"side; add --size {DYNAMIC_MIN}x{DYNAMIC_MIN} or more",
         )
     run_size = (trained or size) if dynamic_size else size
     note = size_change_note(trained, size=size, dynamic_size=dynamic_size)

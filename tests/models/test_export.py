@@ -354,5 +354,7 @@ def test_bad_input_gives_an_error_not_a_traceback(tmp_path, capsys):
         )
         == 2
     )
-    assert "dynamic sizes start at 64" in capsys.readouterr().err
+    assert capsys.readouterr().err.startswith(
+        "error: --dynamic: checked at 48x48, but dynamic sizes start at 64 pixels a side"
+    )
     assert ex.main([str(tmp_path / "best.pt"), "--out", str(tmp_path / "o"), "--size", "640"]) == 2
