@@ -39,6 +39,7 @@ from gtd.command import (
     add_device_option,
     add_max_pixels_option,
     add_network_size_option,
+    add_progress_option,
     apply_limits,
     command,
     resolve_device,
@@ -230,7 +231,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--no-paper", action="store_true", help="leave the paper's published numbers out"
     )
-    p.add_argument("--no-progress", action="store_true", help="no progress bars")
+    add_progress_option(p)
     return p
 
 

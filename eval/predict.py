@@ -32,6 +32,7 @@ from tqdm import tqdm
 from gtd.command import (
     add_device_option,
     add_max_pixels_option,
+    add_progress_option,
     apply_limits,
     command,
     resolve_device,
@@ -136,7 +137,8 @@ def predict_files(
 ) -> Iterator[tuple[Path, GtdError | None]]:
     """Predict every image into `out/<stem>/`; yields (image, None) when written or skipped, or
     (image, error) when it could not be read (and goes on with the next)."""
-    for path in tqdm(images, desc="gtd-predict", disable=not show_progress, dynamic_ncols=True):
+    shown = None if show_progress else True  # None: on a terminal only
+    for path in tqdm(images, desc="gtd-predict", disable=shown, dynamic_ncols=True):
         folder = out / path.stem
         if skip_existing and all((folder / name).is_file() for name in OUTPUT_FILES):
             yield path, None
@@ -169,6 +171,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--skip-existing", action="store_true", help="skip images whose outputs all exist"
     )
+    add_progress_option(p)
     return p
 
 
@@ -186,7 +189,13 @@ def main(argv: Sequence[str] | None = None) -> int:
             "(score it on a dataset with depth with gtd-eval)",
         )
     failed = 0
-    for _, error in predict_files(predictor, images, args.out, skip_existing=args.skip_existing):
+    for _, error in predict_files(
+        predictor,
+        images,
+        args.out,
+        skip_existing=args.skip_existing,
+        show_progress=not args.no_progress,
+    ):
         if error is not None:
             failed += 1
             report_error(error)  # named; the other images are still predicted

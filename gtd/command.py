@@ -15,8 +15,9 @@ wrapped by the command into one that names the file or option.
 
 Shared options, each parsed once: `--device` (`add_device_option`, `resolve_device`), the
 network input `--size` (`add_network_size_option`: WIDTHxHEIGHT, `trained` or `native`),
-`--shard I/N` (`add_shard_option`), `--threshold` (`threshold_type`) and `--max-pixels`
-(`add_max_pixels_option`, applied by `@command` for the call's duration).
+`--shard I/N` (`add_shard_option`), `--threshold` (`threshold_type`), `--no-progress`
+(`add_progress_option`) and `--max-pixels` (`add_max_pixels_option`, applied by `@command` for
+the call's duration).
 """
 
 from __future__ import annotations
@@ -264,6 +265,17 @@ def add_max_pixels_option(parser: argparse.ArgumentParser) -> None:
     )
 
 
+def add_progress_option(parser: argparse.ArgumentParser, *aliases: str) -> None:
+    """`--no-progress` (args.no_progress): no progress bars; `aliases` are older names of it."""
+    parser.add_argument(
+        "--no-progress",
+        *aliases,
+        dest="no_progress",
+        action="store_true",
+        help="no progress bars (they are shown on a terminal only)",
+    )
+
+
 def apply_limits(args: argparse.Namespace) -> None:
     """Set this process's pixel limit from `--max-pixels` (reset by `@command` on return)."""
     value = getattr(args, "max_pixels", None)
@@ -278,6 +290,7 @@ __all__ = [
     "add_device_option",
     "add_max_pixels_option",
     "add_network_size_option",
+    "add_progress_option",
     "add_shard_option",
     "apply_limits",
     "command",

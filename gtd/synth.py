@@ -31,6 +31,7 @@ import numpy as np
 
 from gtd.command import (
     add_max_pixels_option,
+    add_progress_option,
     add_shard_option,
     apply_limits,
     command,
@@ -304,7 +305,10 @@ def _synthesize(
     totals = np.zeros(3)
     start = time.perf_counter()
     bar = tqdm(
-        total=len(todo), desc=f"gtd-synth {root}", unit="img", disable=not progress or not todo
+        total=len(todo),
+        desc=f"gtd-synth {root}",
+        unit="img",
+        disable=True if not progress or not todo else None,  # None: on a terminal only
     )
     if todo and workers == 1:
         with SyntheticRenderer(config) as renderer:
@@ -590,7 +594,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     add_max_pixels_option(p)
     p.add_argument("--preview", action="store_true", help="write ROOT/preview.png, a contact sheet")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    add_progress_option(p, "--quiet")
     add_executor_arguments(p)
     return p
 
@@ -641,7 +645,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         seed=args.seed,
         config=config,
         workers=args.workers,
-        progress=not args.quiet,
+        progress=not args.no_progress,
         preview=args.preview,
         test_fraction=args.test_fraction,
         val_fraction=args.val_fraction,

@@ -31,6 +31,7 @@ from gtd.command import (
     add_device_option,
     add_max_pixels_option,
     add_network_size_option,
+    add_progress_option,
     apply_limits,
     command,
     resolve_device,
@@ -157,6 +158,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--threads", type=int, help="CPU threads of the network (default: its runtime's)"
     )
+    add_progress_option(p)
     p.add_argument(
         "--out",
         required=True,
@@ -370,7 +372,8 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     if batch:
         from tqdm import tqdm
 
-        bar = tqdm(total=len(files), desc="gtd-analyze", unit="image", disable=None)
+        shown = True if args.no_progress else None  # None: on a terminal only
+        bar = tqdm(total=len(files), desc="gtd-analyze", unit="image", disable=shown)
     for path in files:
         depth_path = _depth_for(args, path, batch)
         try:

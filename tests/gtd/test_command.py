@@ -15,6 +15,7 @@ from gtd.command import (
     add_device_option,
     add_max_pixels_option,
     add_network_size_option,
+    add_progress_option,
     add_shard_option,
     apply_limits,
     command,
@@ -112,6 +113,20 @@ def test_shard_option():
     add_shard_option(p)
     assert p.parse_args([]).shard == Shard()
     assert p.parse_args(["--shard", "1/4"]).shard == Shard(1, 4)
+
+
+@pytest.mark.parametrize(
+    "module", ["gtd.synth", "eval.cli", "eval.predict", "sim_check.vision.analyze"]
+)
+def test_every_command_with_a_progress_bar_takes_no_progress(module):
+    import importlib
+
+    parser = importlib.import_module(module).build_parser()
+    flags = {a.dest: a.option_strings for a in parser._actions}
+    assert flags["no_progress"][0] == "--no-progress"
+    p = argparse.ArgumentParser()
+    add_progress_option(p, "--quiet")  # gtd-synth's older name still works
+    assert p.parse_args(["--quiet"]).no_progress and not p.parse_args([]).no_progress
 
 
 @pytest.mark.parametrize("bad", ["nan", "inf", "-1", "0", "1", "x", "1e400"])
