@@ -221,7 +221,12 @@ def build_parser() -> argparse.ArgumentParser:
         help="value of a class absent from both ground truth and prediction: nan (default: "
         "left out of the average), zero (torchmetrics) or one",
     )
-    p.add_argument("--batch-size", type=int, default=4)
+    p.add_argument(
+        "--batch-size",
+        type=int,
+        default=4,
+        help="images per network batch (default: 4; only same-size images share one)",
+    )
     p.add_argument(
         "--workers", type=int, default=2, help="DataLoader worker processes (default: 2)"
     )

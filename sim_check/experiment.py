@@ -102,12 +102,15 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="gtd-sim-check",
         description=(__doc__ or "").split("\n")[0],
-        epilog="settings: --config FILE (YAML, the fields of config.yaml) and key=value "
-        "arguments (e.g. n_feasible=1 attempt.lift=0.12), after the options below",
+        epilog="settings, each overriding the one before: --config FILE (YAML, the fields of "
+        "config.yaml), then the options above, then key=value arguments (e.g. n_feasible=1 "
+        "attempt.lift=0.12)",
     )
     p.add_argument("--config", help="YAML file of settings (as a results folder's config.yaml)")
     p.add_argument("overrides", nargs="*", metavar="key=value", help="setting overrides")
-    p.add_argument("--hand", choices=("shadow", "barrett", "gripper"), help=f"(default {d.hand})")
+    p.add_argument(
+        "--hand", choices=("shadow", "barrett", "gripper"), help=f"hand model (default {d.hand})"
+    )
     p.add_argument(
         "--objects",
         help="ycb6 (default), household (the 12 household objects, unseen by the YCB tuning), "
@@ -158,7 +161,10 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--out", help="output folder (resumes what is there)")
     p.add_argument(
-        "--workers", type=positive_int, default=1, help="worker processes (one trial each)"
+        "--workers",
+        type=positive_int,
+        default=1,
+        help="worker processes (one trial each; default 1)",
     )
     p.add_argument(
         "--seed",
