@@ -127,6 +127,11 @@ def write_outputs(
     atomic_write_text(folder / "result.json", json.dumps(doc, indent=2) + "\n")
 
 
+def outputs_exist(folder: Path) -> bool:
+    """Whether an image's output folder holds all its files (what `--skip-existing` skips)."""
+    return all((folder / name).is_file() for name in OUTPUT_FILES)
+
+
 def predict_files(
     predictor: Predictor,
     images: Sequence[Path],
@@ -135,12 +140,12 @@ def predict_files(
     skip_existing: bool = False,
     show_progress: bool = True,
 ) -> Iterator[tuple[Path, GtdError | None]]:
-    """Predict every image into `out/<stem>/`; yields (image, None) when written or skipped, or
-    (image, error) when it could not be read (and goes on with the next)."""
+    """Predict every image into `out/<stem>/`; yields (image, None) when written or skipped
+    (`outputs_exist`), or (image, error) when it could not be read (and goes on with the next)."""
     shown = None if show_progress else True  # None: on a terminal only
     for path in tqdm(images, desc="gtd-predict", disable=shown, dynamic_ncols=True):
         folder = out / path.stem
-        if skip_existing and all((folder / name).is_file() for name in OUTPUT_FILES):
+        if skip_existing and outputs_exist(folder):
             yield path, None
             continue
         try:
@@ -188,6 +193,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             "this model takes RGB-D input; gtd-predict reads photos only "
             "(score it on a dataset with depth with gtd-eval)",
         )
+    skipped = sum(args.skip_existing and outputs_exist(args.out / p.stem) for p in images)
     failed = 0
     for _, error in predict_files(
         predictor,
@@ -199,7 +205,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         if error is not None:
             failed += 1
             report_error(error)  # named; the other images are still predicted
-    print(f"{args.out}: {len(images) - failed} of {len(images)} image(s) predicted")
+    done = len(images) - failed - skipped
+    note = f", {skipped} skipped (their outputs are there)" if skipped else ""
+    print(f"{args.out}: {done} of {len(images)} image(s) predicted{note}")
     return 2 if failed else 0
 
 

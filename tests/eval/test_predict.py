@@ -119,3 +119,21 @@ def test_bad_inputs(checkpoint: Path, tmp_path: Path, capsys) -> None:
         == 2
     )
     assert "missing.pt" in capsys.readouterr().err
+
+
+def test_skip_existing_says_what_it_skipped(checkpoint: Path, tmp_path: Path, capsys) -> None:
+    _photos(tmp_path / "photos")
+    out = tmp_path / "out"
+    args = [str(tmp_path / "photos"), "--checkpoint", str(checkpoint), "--out", str(out)]
+    assert main([*args, "--no-progress"]) == 0
+    (out / "b" / "overlay.png").unlink()  # an interrupted image: predicted again
+    kept = (out / "a" / "probs.npy").stat().st_mtime_ns
+    capsys.readouterr()
+    assert main([*args, "--skip-existing", "--no-progress"]) == 0
+    captured = capsys.readouterr()
+    assert (
+        captured.out == f"{out}: 1 of 2 image(s) predicted, 1 skipped (their outputs are there)\n"
+    )
+    assert captured.err == ""  # no progress bar either
+    assert (out / "b" / "overlay.png").is_file()
+    assert (out / "a" / "probs.npy").stat().st_mtime_ns == kept
