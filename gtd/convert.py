@@ -64,7 +64,8 @@ def import_labelme(
     `dataset.yaml`'s `label_maps`.
 
     Raises:
-        DatasetError: `src` is not a folder, or `root` has an invalid dataset.yaml.
+        DatasetError: `src` is not a folder or holds no labelme files, or `root` has an invalid
+            dataset.yaml.
     """
     src, root = Path(src), Path(root)
     if not src.is_dir():
@@ -75,7 +76,11 @@ def import_labelme(
     seen: dict[str, Path] = {}
     n = 0
     inside_root = root.resolve()
-    files = sorted(p for p in src.rglob("*.json") if not p.resolve().is_relative_to(inside_root))
+    found = sorted(src.rglob("*.json"))
+    files = [p for p in found if not p.resolve().is_relative_to(inside_root)]
+    if not files:  # a wrong folder must not leave an empty dataset behind
+        where = f" outside {root} (its own labels are not imported again)" if found else ""
+        raise DatasetError(src, f"no labelme .json files in this folder or below{where}")
     source = f"labelme import of {src}"
     info = DatasetInfo(name=root.name, source=source)
     with staged_dataset(root, info=info) as stage:

@@ -150,6 +150,19 @@ def test_import_into_an_existing_dataset_keeps_its_yaml(labelme_folder, tmp_path
 def test_import_from_a_missing_folder(tmp_path):
     with pytest.raises(DatasetError, match="nowhere: source folder not found"):
         import_labelme(tmp_path / "nowhere", tmp_path / "ds")
+    (tmp_path / "empty").mkdir()  # a wrong folder: refused, and no empty dataset is made
+    with pytest.raises(DatasetError, match=r"empty: no labelme \.json files in this folder"):
+        import_labelme(tmp_path / "empty", tmp_path / "ds")
+    assert not (tmp_path / "ds").exists()
+
+
+def test_import_of_a_datasets_own_labels_is_refused(labelme_folder, tmp_path):
+    root = tmp_path / "ds"
+    import_labelme(labelme_folder, root)
+    before = sorted(p.name for p in (root / "labels").iterdir())
+    with pytest.raises(DatasetError, match=r"outside .*ds \(its own labels are not imported again"):
+        import_labelme(root / "labels", root)
+    assert sorted(p.name for p in (root / "labels").iterdir()) == before
 
 
 def test_rebuild_masks(labelme_folder, tmp_path):
