@@ -42,6 +42,7 @@ from gtd.command import (
     add_progress_option,
     apply_limits,
     command,
+    non_negative_int,
     resolve_device,
 )
 from gtd.dataset import MIN_SPLIT_IMAGES
@@ -228,7 +229,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="images per network batch (default: 4; only same-size images share one)",
     )
     p.add_argument(
-        "--workers", type=int, default=2, help="DataLoader worker processes (default: 2)"
+        "--workers",
+        type=non_negative_int,
+        default=2,
+        help="DataLoader worker processes (default: 2; 0: in this process)",
     )
     add_device_option(p)
     add_network_size_option(p)

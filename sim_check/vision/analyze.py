@@ -34,6 +34,7 @@ from gtd.command import (
     add_progress_option,
     apply_limits,
     command,
+    positive_int,
     resolve_device,
 )
 from gtd.config import read_yaml
@@ -156,7 +157,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     add_device_option(p)
     p.add_argument(
-        "--threads", type=int, help="CPU threads of the network (default: its runtime's)"
+        "--threads", type=positive_int, help="CPU threads of the network (default: its runtime's)"
     )
     add_progress_option(p)
     p.add_argument(
@@ -356,6 +357,8 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     t_start = time.perf_counter()
     if args.rois < 1:
         raise AnalyzeError(f"--rois must be >= 1, got {args.rois}")
+    if args.bandwidth is not None and not (args.bandwidth > 0 and math.isfinite(args.bandwidth)):
+        raise AnalyzeError(f"--bandwidth must be a positive number of pixels, got {args.bandwidth}")
     if not (args.depth_scale > 0 and math.isfinite(args.depth_scale)):
         raise AnalyzeError(f"--depth-scale must be a positive number, got {args.depth_scale}")
     config = _saliency_config(args)

@@ -99,6 +99,11 @@ def test_main_reports_errors_without_traceback(
     err = capsys.readouterr().err
     assert err == f"error: {missing}: does not exist\n"
     assert not (tmp_path / "data").exists()  # a typo creates nothing
+    for port in ("99999", "-1", "http"):  # a usage error, not bind()'s OverflowError
+        with pytest.raises(SystemExit) as stopped:
+            main([str(tmp_path), "--port", port])
+        assert stopped.value.code == 2
+        assert "argument --port: must be a TCP port from 0 to 65535" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize(

@@ -365,6 +365,10 @@ def test_usage_errors(tiny_dataset, tmp_path, capsys):
     assert "not 'checkpoint', 'auto'" in _error(capsys)
     assert _run("--predictions", str(tmp_path), "--data", str(tiny_dataset), "--size", "big") == 2
     assert "WIDTHxHEIGHT" in capsys.readouterr().err
+    assert (
+        main(["--predictions", str(tmp_path), "--data", str(tiny_dataset), "--workers", "-1"]) == 2
+    )
+    assert "argument --workers: must be an integer >= 0" in capsys.readouterr().err
     assert _run("--predictions", str(tmp_path), "--data", str(tmp_path / "none")) == 2
     assert "dataset.yaml" in _error(capsys)
 

@@ -130,6 +130,9 @@ def test_fast_mode_and_preset_and_config_file(image_path: Path, tmp_path: Path) 
     [
         (["missing.png"], "file not found"),
         (["{img}", "--rois", "0"], "--rois"),
+        (["{img}", "--bandwidth", "-1"], "--bandwidth must be a positive number"),
+        (["{img}", "--bandwidth", "nan"], "--bandwidth must be a positive number"),
+        (["{img}", "--threads", "0"], None),
         (["{img}", "--saliency-config", "{tmp}/bad.yaml"], "unknown key"),
         (["{img}", "--saliency-config", "{tmp}/none.yaml"], "not found"),
         (["{img}", "--checkpoint", "{tmp}/none.pt"], "none.pt: checkpoint file not found"),
