@@ -40,6 +40,7 @@ from gtd.io import atomic_open
 from gtd.normalization import check_normalization, default_normalization
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 from models.factory import build_model, list_models
+from models.predictor import run_folder_hint
 from models.thresholds import resolve_thresholds
 
 FORMAT_VERSION = 1
@@ -145,7 +146,9 @@ def read_checkpoint(path: str | os.PathLike[str], *, map_location: Any = "cpu") 
     """
     path = Path(path)
     if path.is_dir():
-        raise CheckpointError(path, "is a folder, expected a checkpoint file")
+        raise CheckpointError(
+            path, f"is a folder, expected a checkpoint file{run_folder_hint(path)}"
+        )
     if not path.is_file():
         raise CheckpointError(f"{path}: checkpoint file not found")
     if path.stat().st_size == 0:

@@ -46,6 +46,7 @@ __all__ = [
     "load_predictor",
     "predictor_from_model",
     "resize_of",
+    "run_folder_hint",
 ]
 
 Size = Literal["trained", "native"] | tuple[int, int]
@@ -576,12 +577,20 @@ def _load_torch(path: Path, *, device: str) -> Predictor:
     )
 
 
+def run_folder_hint(folder: str | os.PathLike[str]) -> str:
+    """ "; pass RUN/best.pt" where `folder` is a gtd-train run folder given for its checkpoint, else ""."""
+    best = Path(folder) / "best.pt"
+    return f"; it is a gtd-train run folder: pass {best}" if best.is_file() else ""
+
+
 def _load_onnx(path: Path, *, device: str, threads: int | None) -> Predictor:
     folder = path if path.is_dir() else path.parent
     card_path = folder / "model.json"
     if not card_path.is_file():
         raise PredictorError(
-            folder, "no model.json (a gtd-export folder holds model.onnx + model.json)"
+            folder,
+            "no model.json (a gtd-export folder holds model.onnx + model.json)"
+            + run_folder_hint(folder),
         )
     try:
         card = read_json(card_path, what="model card")

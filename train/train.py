@@ -46,6 +46,7 @@ from gtd.stats import dataset_stats, pos_weight
 from gtd.taxonomy import GRASP_TYPES, NUM_CLASSES
 from gtd.transforms import default_normalization, eval_transforms, train_transforms
 from models import Predictor, build_model, list_models, predictor_from_model, save_checkpoint
+from models.predictor import run_folder_hint
 from train.config import NAMED_CONFIGS, DataConfig, TrainConfig
 
 
@@ -467,7 +468,8 @@ def with_provenance(cfg: TrainConfig, initial_weights: Path | None) -> TrainConf
     if model_cfg.init is not None:
         init = Path(model_cfg.init)
         if not init.is_file():
-            raise ConfigError(init, "model.init: checkpoint not found")
+            found = "is a folder, not a checkpoint" if init.is_dir() else "checkpoint not found"
+            raise ConfigError(init, f"model.init: {found}{run_folder_hint(init)}")
         digest = _sha256_file(init)
         if model_cfg.init_sha256 is not None and model_cfg.init_sha256 != digest:
             raise ConfigError(
@@ -1222,6 +1224,12 @@ def resolve_config(args: argparse.Namespace) -> tuple[TrainConfig, str]:
         if args.config is not None:
             raise ConfigError(
                 "--resume takes the run's own config.yaml; pass changes as overrides (e.g. epochs=20)"
+            )
+        if args.resume.is_file():  # best.pt or last.pt given for the folder holding them
+            raise ConfigError(
+                args.resume,
+                f"is a file; --resume takes the run folder ({args.resume.parent}, holding "
+                "config.yaml and state.pt); --weights FILE starts a new run from a checkpoint",
             )
         return load_config(
             TrainConfig, args.resume / "config.yaml", overrides=[*overrides, f"out={args.resume}"]

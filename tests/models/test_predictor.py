@@ -174,8 +174,15 @@ def test_load_errors_name_the_file(tmp_path: Path) -> None:
     torch.save(ckpt, path)
     with pytest.raises(PredictorError, match=r"classes.pt: thresholds must be .* \[0, 1\]"):
         load_predictor(path)
-    with pytest.raises(PredictorError, match=r"no model.json"):
+    with pytest.raises(PredictorError, match=r"no model.json \(a gtd-export folder[^;]*$"):
         load_predictor(tmp_path)
+    run = tmp_path / "run"  # a gtd-train run folder given for its checkpoint
+    run.mkdir()
+    _save(run / "best.pt")
+    with pytest.raises(PredictorError, match=r"no model.json .*run folder: pass .*run/best.pt$"):
+        load_predictor(run)
+    with pytest.raises(ValueError, match=r"is a folder, .*run folder: pass .*run/best.pt$"):
+        models.read_checkpoint(run)
 
 
 def test_bad_sizes_and_images_are_errors(checkpoint: Path) -> None:

@@ -195,6 +195,25 @@ def test_bad_configs_fail_before_any_work(
     assert not out.exists()
 
 
+def test_a_checkpoint_for_a_run_folder_is_named(
+    tiny_root: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    run = tmp_path / "run"
+    run.mkdir()
+    (run / "best.pt").write_bytes(b"")
+    assert main(["--resume", str(run / "best.pt")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: {run / 'best.pt'}: is a file; --resume takes the run folder")
+    out = tmp_path / "never"
+    assert main(["--data", str(tiny_root), "--out", str(out), "--weights", str(run)]) == 2
+    err = capsys.readouterr().err
+    assert (
+        f"model.init: is a folder, not a checkpoint; it is a gtd-train run folder: pass {run}"
+        in err
+    )
+    assert not out.exists()
+
+
 def test_config_file_errors_name_the_file(tmp_path: Path) -> None:
     bad = tmp_path / "bad.yaml"
     bad.write_text("optim:\n  lr: fast\n")
