@@ -102,6 +102,8 @@ def error_line(exc: BaseException) -> str:
     if isinstance(exc, OSError) and not isinstance(exc, GtdError):
         name = exc.filename2 if exc.filename2 is not None else exc.filename
         reason = exc.strerror or str(exc) or type(exc).__name__
+        if isinstance(exc, FileExistsError) and exc.filename2 is None and os.path.isfile(name):
+            reason = "exists and is a file, not a folder"  # mkdir of an --out that is a file
         return f"error: {os.fsdecode(name)}: {reason}" if name is not None else f"error: {reason}"
     text = str(exc).strip() or type(exc).__name__
     return "error: " + " ".join(text.splitlines())

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import errno
 import pickle
+from pathlib import Path
 
 import pytest
 
@@ -43,6 +44,16 @@ def test_exit_codes_and_one_line(capsys):
     err = PermissionError(errno.EACCES, "Permission denied", ".tmp123", None, "dest.json")
     assert error_line(err) == "error: dest.json: Permission denied"
     assert error_line(GtdError("two\nlines")) == "error: two lines"
+
+
+def test_an_output_folder_that_is_a_file_is_named_as_one(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    Path("out").write_text("a file, given as --out")
+    with pytest.raises(FileExistsError) as caught:
+        Path("out").mkdir(parents=True, exist_ok=True)
+    assert error_line(caught.value) == "error: out: exists and is a file, not a folder"
+    exists = FileExistsError(errno.EEXIST, "File exists", "src.png", None, "out")  # os.link
+    assert error_line(exists) == "error: out: File exists"
 
 
 def test_size_is_width_by_height_and_python_gets_h_w():
