@@ -252,8 +252,14 @@ def atomic_open(path: str | os.PathLike[str]) -> Iterator[BinaryIO]:
             f.flush()
             os.fsync(f.fileno())
             os.replace(tmp, path)  # while still locked
-    except BaseException:
+    except BaseException as exc:
         Path(tmp).unlink(missing_ok=True)
+        if not isinstance(exc, KeyboardInterrupt) and isinstance(
+            exc.__context__, KeyboardInterrupt
+        ):
+            # the writer failed while unwinding from Ctrl+C (torch.save's zip writer raises
+            # RuntimeError from its cleanup): Ctrl+C is what happened, and the command says so
+            raise exc.__context__ from None
         raise
 
 

@@ -8,6 +8,7 @@ import pytest
 
 from gtd.io import (
     DatasetError,
+    atomic_open,
     atomic_write_bytes,
     atomic_write_text,
     decode_image,
@@ -51,6 +52,26 @@ def test_failed_atomic_write_keeps_the_old_file(tmp_path, monkeypatch):
     monkeypatch.undo()
     assert target.read_bytes() == b"old"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["f.bin"]
+
+
+def test_ctrl_c_inside_a_writer_stays_an_interrupt(tmp_path):
+    target = tmp_path / "state.pt"
+    target.write_bytes(b"old")
+
+    class ZipWriter:  # as torch.save's: its cleanup fails when Ctrl+C stops it mid-record
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc):
+            raise RuntimeError("[enforce fail at inline_container.cc:672] . unexpected pos")
+
+    with pytest.raises(KeyboardInterrupt), atomic_open(target) as f, ZipWriter():
+        f.write(b"half a checkpoint")
+        raise KeyboardInterrupt
+    assert target.read_bytes() == b"old"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["state.pt"]
+    with pytest.raises(RuntimeError, match="unexpected pos"), atomic_open(target), ZipWriter():
+        pass  # the same failure without Ctrl+C is still the writer's error
 
 
 def test_png_round_trip_keeps_rgb_order(tmp_path):
