@@ -331,7 +331,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--checkpoint",
         type=Path,
-        help="model (gtd-train checkpoint) for the pre-annotate button and assist by grasp type",
+        help="a gtd-train checkpoint or a gtd-export folder for the pre-annotate button and "
+        "assist by grasp type",
     )
     parser.add_argument(
         "--threshold",

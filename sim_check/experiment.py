@@ -155,7 +155,10 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--trials", type=int, help=f"trials per object (default {d.trials})")
     src = p.add_mutually_exclusive_group()
-    src.add_argument("--checkpoint", help="model checkpoint giving the grasp-type maps")
+    src.add_argument(
+        "--checkpoint",
+        help="a gtd-train checkpoint or a gtd-export folder giving the grasp-type maps",
+    )
     src.add_argument(
         "--oracle-prior", action="store_true", help="ground-truth masks instead of a model"
     )
