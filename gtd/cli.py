@@ -191,15 +191,15 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser(
         "validate", parents=[limits], help="list every problem with file and reason; exit 1 if any"
     )
-    p.add_argument("root", type=Path)
+    p.add_argument("root", type=Path, help="gtd-v1 dataset folder")
     p.set_defaults(func=_validate)
     p = sub.add_parser(
         "import-labelme",
         parents=[limits, mapping],
         help="import a folder of labelme JSON files (+ images); bad files are named and skipped",
     )
-    p.add_argument("src", type=Path)
-    p.add_argument("root", type=Path)
+    p.add_argument("src", type=Path, help="folder of labelme JSON files (searched recursively)")
+    p.add_argument("root", type=Path, help="dataset folder to create, or an existing one to add to")
     p.set_defaults(func=_import_labelme)
     p = sub.add_parser(
         "import-coco",
@@ -207,8 +207,8 @@ def build_parser() -> argparse.ArgumentParser:
         help="import COCO JSON (CVAT, Label Studio, labelme exports); categories through --map "
         "(all or nothing)",
     )
-    p.add_argument("json", type=Path)
-    p.add_argument("root", type=Path)
+    p.add_argument("json", type=Path, help="COCO JSON file")
+    p.add_argument("root", type=Path, help="dataset folder to create, or an existing one to add to")
     p.add_argument(
         "--images",
         type=Path,
@@ -235,8 +235,8 @@ def build_parser() -> argparse.ArgumentParser:
         parents=[limits],
         help="write COCO JSON: polygons along the pixel edges, one per image, type and region",
     )
-    p.add_argument("root", type=Path)
-    p.add_argument("out", type=Path)
+    p.add_argument("root", type=Path, help="gtd-v1 dataset folder")
+    p.add_argument("out", type=Path, help="COCO JSON file to write")
     p.add_argument(
         "--rle",
         action="store_true",
@@ -247,7 +247,7 @@ def build_parser() -> argparse.ArgumentParser:
         "split",
         help="seeded random train/val/test split (rewrites splits/*.txt; after gtd-synth --shard)",
     )
-    p.add_argument("root", type=Path)
+    p.add_argument("root", type=Path, help="gtd-v1 dataset folder")
     p.add_argument(
         "--test-fraction", type=float, default=0.1, help="share of images in test (default 0.1)"
     )
@@ -265,14 +265,14 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser(
         "masks", parents=[limits], help="re-derive mask PNGs from the labelme labels"
     )
-    p.add_argument("root", type=Path)
+    p.add_argument("root", type=Path, help="gtd-v1 dataset folder")
     p.set_defaults(func=_masks)
     p = sub.add_parser(
         "stats",
         parents=[limits],
         help="images, per-type pixel frequencies, polygon counts, pos_weight",
     )
-    p.add_argument("root", type=Path)
+    p.add_argument("root", type=Path, help="gtd-v1 dataset folder")
     p.add_argument("--split", default=None)
     _add_status_option(p)
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
