@@ -35,7 +35,10 @@ def _print_problems(problems: list[Problem]) -> None:
 
 def _validate(args: argparse.Namespace) -> int:
     if not Path(args.root).is_dir():  # nothing to check: bad input (2), not a finding (1)
-        raise DatasetError(args.root, "folder not found")
+        found = (
+            "is a file, not a dataset folder" if Path(args.root).exists() else "folder not found"
+        )
+        raise DatasetError(args.root, found)
     problems = validate_dataset(args.root)
     _print_problems(problems)
     if problems:

@@ -53,6 +53,11 @@ def test_validate_a_folder_that_is_not_a_dataset(tmp_path, capsys):
     code, _, err = _run(capsys, "validate", tmp_path)
     assert code == 1
     assert f"{tmp_path / 'dataset.yaml'}: not found" in err
+    (tmp_path / "ds.zip").write_bytes(b"PK")  # a file: bad input (2), named as a file
+    code, _, err = _run(capsys, "validate", tmp_path / "ds.zip")
+    assert code == 2 and err == f"error: {tmp_path / 'ds.zip'}: is a file, not a dataset folder\n"
+    code, _, err = _run(capsys, "validate", tmp_path / "nope")
+    assert code == 2 and err == f"error: {tmp_path / 'nope'}: folder not found\n"
 
 
 def test_split(tiny, capsys):
