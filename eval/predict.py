@@ -69,8 +69,11 @@ def find_images(inputs: Sequence[str | Path]) -> list[Path]:
                 and not p.name.startswith(".")
             )
             if not images:
+                hint = ""
+                if (item / "images").is_dir():  # a dataset root: where its images lie
+                    hint = f"; {item / 'images'} holds the dataset's images: pass that folder"
                 raise PredictError(
-                    item, f"no images ({', '.join(IMAGE_EXTENSIONS)}) in this folder"
+                    item, f"no images ({', '.join(IMAGE_EXTENSIONS)}) in this folder{hint}"
                 )
             found += images
         elif item.exists():

@@ -102,6 +102,9 @@ def test_bad_inputs(checkpoint: Path, tmp_path: Path, capsys) -> None:
         == 2
     )
     assert "no images" in capsys.readouterr().err
+    _photos(tmp_path / "root" / "images")  # a dataset root given for its images/
+    with pytest.raises(Exception, match=r"root/images holds the dataset's images: pass that"):
+        find_images([tmp_path / "root"])
     _photos(tmp_path / "p1")
     _photos(tmp_path / "p2")
     with pytest.raises(Exception, match="same name"):
