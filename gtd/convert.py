@@ -76,10 +76,10 @@ def import_labelme(
     seen: dict[str, Path] = {}
     n = 0
     inside_root = root.resolve()
-    found = sorted(src.rglob("*.json"))
-    files = [p for p in found if not p.resolve().is_relative_to(inside_root)]
+    every_json = sorted(src.rglob("*.json"))
+    files = [p for p in every_json if not p.resolve().is_relative_to(inside_root)]
     if not files:  # a wrong folder must not leave an empty dataset behind
-        where = f" outside {root} (its own labels are not imported again)" if found else ""
+        where = f" outside {root} (its own labels are not imported again)" if every_json else ""
         raise DatasetError(src, f"no labelme .json files in this folder or below{where}")
     source = f"labelme import of {src}"
     info = DatasetInfo(name=root.name, source=source)
