@@ -39,8 +39,10 @@ from gtd.command import (
     add_device_option,
     add_max_pixels_option,
     add_network_size_option,
+    add_progress_option,
     apply_limits,
     command,
+    non_negative_int,
     resolve_device,
 )
 from gtd.dataset import MIN_SPLIT_IMAGES
@@ -220,9 +222,17 @@ def build_parser() -> argparse.ArgumentParser:
         help="value of a class absent from both ground truth and prediction: nan (default: "
         "left out of the average), zero (torchmetrics) or one",
     )
-    p.add_argument("--batch-size", type=int, default=4)
     p.add_argument(
-        "--workers", type=int, default=2, help="DataLoader worker processes (default: 2)"
+        "--batch-size",
+        type=int,
+        default=4,
+        help="images per network batch (default: 4; only same-size images share one)",
+    )
+    p.add_argument(
+        "--workers",
+        type=non_negative_int,
+        default=2,
+        help="DataLoader worker processes (default: 2; 0: in this process)",
     )
     add_device_option(p)
     add_network_size_option(p)
@@ -230,7 +240,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--no-paper", action="store_true", help="leave the paper's published numbers out"
     )
-    p.add_argument("--no-progress", action="store_true", help="no progress bars")
+    add_progress_option(p)
     return p
 
 

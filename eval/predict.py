@@ -32,6 +32,7 @@ from tqdm import tqdm
 from gtd.command import (
     add_device_option,
     add_max_pixels_option,
+    add_progress_option,
     apply_limits,
     command,
     resolve_device,
@@ -68,8 +69,11 @@ def find_images(inputs: Sequence[str | Path]) -> list[Path]:
                 and not p.name.startswith(".")
             )
             if not images:
+                hint = ""
+                if (item / "images").is_dir():  # a dataset root: where its images lie
+                    hint = f"; {item / 'images'} holds the dataset's images: pass that folder"
                 raise PredictError(
-                    item, f"no images ({', '.join(IMAGE_EXTENSIONS)}) in this folder"
+                    item, f"no images ({', '.join(IMAGE_EXTENSIONS)}) in this folder{hint}"
                 )
             found += images
         elif item.exists():
@@ -126,6 +130,11 @@ def write_outputs(
     atomic_write_text(folder / "result.json", json.dumps(doc, indent=2) + "\n")
 
 
+def outputs_exist(folder: Path) -> bool:
+    """Whether an image's output folder holds all its files (what `--skip-existing` skips)."""
+    return all((folder / name).is_file() for name in OUTPUT_FILES)
+
+
 def predict_files(
     predictor: Predictor,
     images: Sequence[Path],
@@ -134,11 +143,12 @@ def predict_files(
     skip_existing: bool = False,
     show_progress: bool = True,
 ) -> Iterator[tuple[Path, GtdError | None]]:
-    """Predict every image into `out/<stem>/`; yields (image, None) when written or skipped, or
-    (image, error) when it could not be read (and goes on with the next)."""
-    for path in tqdm(images, desc="gtd-predict", disable=not show_progress, dynamic_ncols=True):
+    """Predict every image into `out/<stem>/`; yields (image, None) when written or skipped
+    (`outputs_exist`), or (image, error) when it could not be read (and goes on with the next)."""
+    shown = None if show_progress else True  # None: on a terminal only
+    for path in tqdm(images, desc="gtd-predict", disable=shown, dynamic_ncols=True):
         folder = out / path.stem
-        if skip_existing and all((folder / name).is_file() for name in OUTPUT_FILES):
+        if skip_existing and outputs_exist(folder):
             yield path, None
             continue
         try:
@@ -169,6 +179,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--skip-existing", action="store_true", help="skip images whose outputs all exist"
     )
+    add_progress_option(p)
     return p
 
 
@@ -185,12 +196,21 @@ def main(argv: Sequence[str] | None = None) -> int:
             "this model takes RGB-D input; gtd-predict reads photos only "
             "(score it on a dataset with depth with gtd-eval)",
         )
+    skipped = sum(args.skip_existing and outputs_exist(args.out / p.stem) for p in images)
     failed = 0
-    for _, error in predict_files(predictor, images, args.out, skip_existing=args.skip_existing):
+    for _, error in predict_files(
+        predictor,
+        images,
+        args.out,
+        skip_existing=args.skip_existing,
+        show_progress=not args.no_progress,
+    ):
         if error is not None:
             failed += 1
             report_error(error)  # named; the other images are still predicted
-    print(f"{args.out}: {len(images) - failed} of {len(images)} image(s) predicted")
+    done = len(images) - failed - skipped
+    note = f", {skipped} skipped (their outputs are there)" if skipped else ""
+    print(f"{args.out}: {done} of {len(images)} image(s) predicted{note}")
     return 2 if failed else 0
 
 

@@ -22,7 +22,7 @@ from gtd.dataset import (
     validate_dataset,
     write_splits,
 )
-from gtd.errors import DatasetError
+from gtd.errors import ConfigError, DatasetError
 from gtd.label_map import LabelMap, label_table, read_label_map, write_starting_map
 from gtd.review import REVIEW_STATES, filter_by_status, read_status
 from gtd.stats import dataset_stats, pos_weight
@@ -35,7 +35,10 @@ def _print_problems(problems: list[Problem]) -> None:
 
 def _validate(args: argparse.Namespace) -> int:
     if not Path(args.root).is_dir():  # nothing to check: bad input (2), not a finding (1)
-        raise DatasetError(args.root, "folder not found")
+        found = (
+            "is a file, not a dataset folder" if Path(args.root).exists() else "folder not found"
+        )
+        raise DatasetError(args.root, found)
     problems = validate_dataset(args.root)
     _print_problems(problems)
     if problems:
@@ -111,12 +114,15 @@ def _split(args: argparse.Namespace) -> int:
     seed = split_seed(info) if args.seed is None else args.seed
     all_ids = list_ids(args.root)
     ids = filter_by_status(args.root, all_ids, args.status) if args.status else all_ids
-    splits = random_split(
-        ids,
-        test_fraction=args.test_fraction,
-        val_fraction=args.val_fraction,
-        seed=seed,
-    )
+    try:
+        splits = random_split(
+            ids,
+            test_fraction=args.test_fraction,
+            val_fraction=args.val_fraction,
+            seed=seed,
+        )
+    except ConfigError as e:  # the library names its arguments; the user gave options
+        raise ConfigError(f"--test-fraction/--val-fraction: {e}") from None
     write_splits(args.root, splits)
     counts = ", ".join(f"{name} {len(members)}" for name, members in splits.items())
     print(f"{args.root}: {counts} (seed {seed})")
@@ -188,15 +194,15 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser(
         "validate", parents=[limits], help="list every problem with file and reason; exit 1 if any"
     )
-    p.add_argument("root", type=Path)
+    p.add_argument("root", type=Path, help="gtd-v1 dataset folder")
     p.set_defaults(func=_validate)
     p = sub.add_parser(
         "import-labelme",
         parents=[limits, mapping],
         help="import a folder of labelme JSON files (+ images); bad files are named and skipped",
     )
-    p.add_argument("src", type=Path)
-    p.add_argument("root", type=Path)
+    p.add_argument("src", type=Path, help="folder of labelme JSON files (searched recursively)")
+    p.add_argument("root", type=Path, help="dataset folder to create, or an existing one to add to")
     p.set_defaults(func=_import_labelme)
     p = sub.add_parser(
         "import-coco",
@@ -204,8 +210,8 @@ def build_parser() -> argparse.ArgumentParser:
         help="import COCO JSON (CVAT, Label Studio, labelme exports); categories through --map "
         "(all or nothing)",
     )
-    p.add_argument("json", type=Path)
-    p.add_argument("root", type=Path)
+    p.add_argument("json", type=Path, help="COCO JSON file")
+    p.add_argument("root", type=Path, help="dataset folder to create, or an existing one to add to")
     p.add_argument(
         "--images",
         type=Path,
@@ -232,8 +238,8 @@ def build_parser() -> argparse.ArgumentParser:
         parents=[limits],
         help="write COCO JSON: polygons along the pixel edges, one per image, type and region",
     )
-    p.add_argument("root", type=Path)
-    p.add_argument("out", type=Path)
+    p.add_argument("root", type=Path, help="gtd-v1 dataset folder")
+    p.add_argument("out", type=Path, help="COCO JSON file to write")
     p.add_argument(
         "--rle",
         action="store_true",
@@ -244,7 +250,7 @@ def build_parser() -> argparse.ArgumentParser:
         "split",
         help="seeded random train/val/test split (rewrites splits/*.txt; after gtd-synth --shard)",
     )
-    p.add_argument("root", type=Path)
+    p.add_argument("root", type=Path, help="gtd-v1 dataset folder")
     p.add_argument(
         "--test-fraction", type=float, default=0.1, help="share of images in test (default 0.1)"
     )
@@ -262,14 +268,14 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser(
         "masks", parents=[limits], help="re-derive mask PNGs from the labelme labels"
     )
-    p.add_argument("root", type=Path)
+    p.add_argument("root", type=Path, help="gtd-v1 dataset folder")
     p.set_defaults(func=_masks)
     p = sub.add_parser(
         "stats",
         parents=[limits],
         help="images, per-type pixel frequencies, polygon counts, pos_weight",
     )
-    p.add_argument("root", type=Path)
+    p.add_argument("root", type=Path, help="gtd-v1 dataset folder")
     p.add_argument("--split", default=None)
     _add_status_option(p)
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")

@@ -510,7 +510,9 @@ def export_checkpoint(
     check_pixels(size[0], size[1], source=checkpoint, what="export size")
     if dynamic_size and min(size) < DYNAMIC_MIN:
         raise ConfigError(
-            f"dynamic sizes start at {DYNAMIC_MIN} pixels; use --size {DYNAMIC_MIN}x{DYNAMIC_MIN} or more"
+            "--dynamic",
+            f"checked at {size[1]}x{size[0]}, but dynamic sizes start at {DYNAMIC_MIN} pixels a "
+            f"side; add --size {DYNAMIC_MIN}x{DYNAMIC_MIN} or more",
         )
     run_size = (trained or size) if dynamic_size else size
     note = size_change_note(trained, size=size, dynamic_size=dynamic_size)
@@ -579,8 +581,12 @@ def export_checkpoint(
             size_note=note,
         )
         atomic_write_text(tmp / CARD_NAME, json.dumps(card, indent=2, allow_nan=False) + "\n")
-        for name in [*files.values(), CARD_NAME]:  # the card last: it describes the files
+        for name in files.values():
             os.replace(tmp / name, out / name)
+        # a format this export did not write is an earlier export's: the card would not describe it
+        for name in set(FILENAMES.values()) - set(files.values()):
+            (out / name).unlink(missing_ok=True)
+        os.replace(tmp / CARD_NAME, out / CARD_NAME)  # the card last: it describes the files
         return card
     finally:
         shutil.rmtree(tmp, ignore_errors=True)

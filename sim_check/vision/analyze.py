@@ -31,8 +31,10 @@ from gtd.command import (
     add_device_option,
     add_max_pixels_option,
     add_network_size_option,
+    add_progress_option,
     apply_limits,
     command,
+    positive_int,
     resolve_device,
 )
 from gtd.config import read_yaml
@@ -155,8 +157,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     add_device_option(p)
     p.add_argument(
-        "--threads", type=int, help="CPU threads of the network (default: its runtime's)"
+        "--threads", type=positive_int, help="CPU threads of the network (default: its runtime's)"
     )
+    add_progress_option(p)
     p.add_argument(
         "--out",
         required=True,
@@ -354,6 +357,8 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     t_start = time.perf_counter()
     if args.rois < 1:
         raise AnalyzeError(f"--rois must be >= 1, got {args.rois}")
+    if args.bandwidth is not None and not (args.bandwidth > 0 and math.isfinite(args.bandwidth)):
+        raise AnalyzeError(f"--bandwidth must be a positive number of pixels, got {args.bandwidth}")
     if not (args.depth_scale > 0 and math.isfinite(args.depth_scale)):
         raise AnalyzeError(f"--depth-scale must be a positive number, got {args.depth_scale}")
     config = _saliency_config(args)
@@ -370,7 +375,8 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     if batch:
         from tqdm import tqdm
 
-        bar = tqdm(total=len(files), desc="gtd-analyze", unit="image", disable=None)
+        shown = True if args.no_progress else None  # None: on a terminal only
+        bar = tqdm(total=len(files), desc="gtd-analyze", unit="image", disable=shown)
     for path in files:
         depth_path = _depth_for(args, path, batch)
         try:

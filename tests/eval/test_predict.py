@@ -102,6 +102,9 @@ def test_bad_inputs(checkpoint: Path, tmp_path: Path, capsys) -> None:
         == 2
     )
     assert "no images" in capsys.readouterr().err
+    _photos(tmp_path / "root" / "images")  # a dataset root given for its images/
+    with pytest.raises(Exception, match=r"root/images holds the dataset's images: pass that"):
+        find_images([tmp_path / "root"])
     _photos(tmp_path / "p1")
     _photos(tmp_path / "p2")
     with pytest.raises(Exception, match="same name"):
@@ -119,3 +122,21 @@ def test_bad_inputs(checkpoint: Path, tmp_path: Path, capsys) -> None:
         == 2
     )
     assert "missing.pt" in capsys.readouterr().err
+
+
+def test_skip_existing_says_what_it_skipped(checkpoint: Path, tmp_path: Path, capsys) -> None:
+    _photos(tmp_path / "photos")
+    out = tmp_path / "out"
+    args = [str(tmp_path / "photos"), "--checkpoint", str(checkpoint), "--out", str(out)]
+    assert main([*args, "--no-progress"]) == 0
+    (out / "b" / "overlay.png").unlink()  # an interrupted image: predicted again
+    kept = (out / "a" / "probs.npy").stat().st_mtime_ns
+    capsys.readouterr()
+    assert main([*args, "--skip-existing", "--no-progress"]) == 0
+    captured = capsys.readouterr()
+    assert (
+        captured.out == f"{out}: 1 of 2 image(s) predicted, 1 skipped (their outputs are there)\n"
+    )
+    assert captured.err == ""  # no progress bar either
+    assert (out / "b" / "overlay.png").is_file()
+    assert (out / "a" / "probs.npy").stat().st_mtime_ns == kept
