@@ -29,5 +29,7 @@ out=$here/$name
 start=$(date +%s)
 python -m sim_check.experiment --objects "$data/pybullet_dev.yaml" --oracle-prior --placement table \
   --trials 2 --seed 5 --workers "${WORKERS:-2}" --snapshots 0 --failure-snapshots 1 --out "$out"
+# failure snapshots are for looking at, not for the repository
+rm -rf "/tmp/pybullet_dev_snapshots_$name" && mv "$out/snapshots" "/tmp/pybullet_dev_snapshots_$name" 2>/dev/null || true
 { echo "# bash $here/run.sh PYBULLET_WHEEL $name (WORKERS=${WORKERS:-2}), $(date -u +%F) on $(nproc --all) CPU cores"
   echo "# code: $(git describe --tags --always --dirty); wall $(( $(date +%s) - start )) s"; } > "$out/command.txt"
