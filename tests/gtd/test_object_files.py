@@ -1,5 +1,6 @@
 """Tests for gtd.object_files: the format, its errors, meshes, contact geometry, auto labels, sets."""
 
+import dataclasses
 import hashlib
 import json
 import math
@@ -72,8 +73,28 @@ def _sha(text: str) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
+def _scene_leaves(value: object) -> list[object]:
+    """A scene draw as a flat list of field names, strings and numbers (the reference's form);
+    fields left out of the repr (rendering options added later) are left out here too."""
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return [type(value).__name__] + [
+            x
+            for f in dataclasses.fields(value)
+            if f.repr
+            for x in [f.name, *_scene_leaves(getattr(value, f.name))]
+        ]
+    if isinstance(value, dict):
+        return [x for k, v in value.items() for x in [str(k), *_scene_leaves(v)]]
+    if isinstance(value, list | tuple):
+        return [x for v in value for x in _scene_leaves(v)]
+    if isinstance(value, bool | str | int) or value is None:
+        return [value]
+    return [float(value)]  # type: ignore[arg-type]
+
+
 def test_builtin_sets_give_the_reference_objects_and_scenes():
-    """XML of every object, the template, scene draws: hashes taken from the code-built set."""
+    """XML of every object and the template (hashes) and the scene draws (values, to 1e-9),
+    taken from the code-built set (the commit before object files)."""
     ref = json.loads((DATA / "builtin_objects_reference.json").read_text())
     assert list(HOUSEHOLD) == ref["household"] and list(YCB6) == ref["ycb6"]
     assert [n for n in OBJECTS if n in ref["objects"]] == ref["objects"]
@@ -89,8 +110,14 @@ def test_builtin_sets_give_the_reference_objects_and_scenes():
     masks = np.load(DATA / "builtin_objects_masks.npz")
     for label, cfg in configs.items():
         assert _sha(template_xml(cfg)) == ref["template_xml"][label]
-        draws = [_sha(repr(sample_scene(sample_rng(3, i), cfg))) for i in range(6)]
-        assert draws == ref["scenes"][label]
+        for i, want in enumerate(ref["scenes"][label]):
+            got_leaves = _scene_leaves(sample_scene(sample_rng(3, i), cfg))
+            assert len(got_leaves) == len(want), (label, i)
+            for g, w in zip(got_leaves, want, strict=True):
+                # the last bits of numpy's trigonometry differ between CPUs and releases
+                assert g == w or (
+                    isinstance(w, float) and math.isclose(g, w, rel_tol=1e-9, abs_tol=1e-12)
+                ), (label, i, g, w)
         with SyntheticRenderer(cfg) as r:
             got = np.stack(
                 [np.packbits(r.render(seed=3, index=i).masks, axis=-1) for i in range(3)]
