@@ -13,8 +13,9 @@ note() {  # note OUT START: the command's provenance into OUT/command.txt
     echo "# code: $(git describe --tags --always --dirty); wall $(( $(date +%s) - $2 )) s"; } > "$1/command.txt"
 }
 start=$(date +%s)
+# --vision-only takes the centre placement only (the loop below runs on the table placements)
 python -m sim_check.experiment --vision-only --checkpoint "$ck" --objects "$objects" \
-  --placement table --trials 2 --seed 5 --workers "${WORKERS:-2}" --out "$here/vision_sim_s5"
+  --trials 2 --seed 5 --workers "${WORKERS:-2}" --out "$here/vision_sim_s5"
 note "$here/vision_sim_s5" "$start"
 start=$(date +%s)
 python -m sim_check.experiment --objects "$objects" --checkpoint "$ck" --placement table \
