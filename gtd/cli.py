@@ -317,8 +317,16 @@ def _add_import_meshes(sub: argparse._SubParsersAction) -> None:
         help="make an object file from folders of mesh files (OBJ, STL, PLY; recursive): units, "
         "resting pose, mass, texture, names; checked with the object-file loader",
     )
-    p.add_argument("dirs", nargs="+", type=Path, metavar="DIR")
-    p.add_argument("--out", required=True, type=Path, metavar="FILE.yaml")
+    p.add_argument(
+        "dirs",
+        nargs="+",
+        type=Path,
+        metavar="DIR",
+        help="folders searched recursively for OBJ, STL and PLY meshes (one object per mesh)",
+    )
+    p.add_argument(
+        "--out", required=True, type=Path, metavar="FILE.yaml", help="the object file to write"
+    )
     p.add_argument(
         "--scale",
         type=_scale,
