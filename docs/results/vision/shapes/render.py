@@ -3,10 +3,11 @@ current train objects (`data/synth-sim-objects`, as docs/results/vision/render.p
 generated shapes beside them (`data/synth-sim-shapes`, the same seed and scene options, objects
 `train` and `train_shapes`), each with the split `train360` (the first 360 frames of its train
 split); `shapes2400`: 2400 such frames (`data/synth-sim-shapes-2400`, splits `train2160` and
-`val120` too); and the tune-object frames `data/synth-tune-eval` (150 frames, seed 1000, the
+`val120` too); `meshes`: the fifth stage's (`data/synth-sim-meshes`, objects `train` and
+meshes.sh's pybullet_data blobs); and the tune-object frames `data/synth-tune-eval` (150 frames, seed 1000, the
 recipe's scene options, tune objects only; split `all`). Never the test objects.
 
-    python docs/results/vision/shapes/render.py current|shapes|shapes2400|tune [--workers N]
+    python docs/results/vision/shapes/render.py current|shapes|shapes2400|meshes|tune [--workers N]
 """
 
 import argparse
@@ -25,6 +26,8 @@ TARGETS = {  # name: (root, objects, frames)
     "current": ("data/synth-sim-objects", ["train"], 1200),
     "shapes": ("data/synth-sim-shapes", ["train", "train_shapes"], 1200),
     "shapes2400": ("data/synth-sim-shapes-2400", ["train", "train_shapes"], 2400),
+    # the fifth stage's pybullet_data blobs, as meshes.sh writes their object file
+    "meshes": ("data/synth-sim-meshes", ["train", "/tmp/pbdata_train/pybullet_train.yaml"], 1200),
 }
 
 
