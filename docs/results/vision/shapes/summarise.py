@@ -30,6 +30,10 @@ RUNS = {  # name: (objects, train frames, epochs, history.json)
         8,
         HERE / "current-960-rgbd-s1/train/history.json",
     ),
+    # the fifth stage (README.md): this machine's build of the recipe, and the recipe's objects
+    # with 39 pybullet_data blobs
+    "sim-here": ("current (11), another build", 960, 8, HERE / "sim-here/train/history.json"),
+    "meshes-960": ("current (11) + 39 blobs", 960, 8, HERE / "meshes-960/train/history.json"),
 }
 
 
