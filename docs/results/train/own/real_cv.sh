@@ -125,29 +125,41 @@ import json, sys
 from pathlib import Path
 
 work, here = Path(sys.argv[1]), Path(sys.argv[2])
-runs = ("start", "finetune", "own", "own_bb01", "own_frozen", "own_320")
 folds = (1, 2, 3)
-iou = {r: [json.loads((work / f"fold{k}" / f"eval_{r}" / "metrics.json").read_text())["mean_iou"] for k in folds] for r in runs}
-mean = {r: sum(v) / len(v) for r, v in iou.items()}
-print("| held-out mean IoU | " + " | ".join(runs) + " |")
-print("|---|" + "---:|" * len(runs))
-for i, k in enumerate(folds):
-    print(f"| fold {k} | " + " | ".join(f"{iou[r][i]:.3f}" for r in runs) + " |")
-print("| **mean of 3 folds** | " + " | ".join(f"{mean[r]:.3f}" for r in runs) + " |")
+
+
+def held_out(run):
+    return [json.loads((work / f"fold{k}" / f"eval_{run}" / "metrics.json").read_text())["mean_iou"] for k in folds]
+
+
+def table(title, cols):
+    """Print one Markdown table: a column per run, a row per fold, then the mean; return the means."""
+    mean = {r: sum(v) / len(v) for r, v in cols.items()}
+    print(f"| {title} | " + " | ".join(cols) + " |")
+    print("|---|" + "---:|" * len(cols))
+    for i, k in enumerate(folds):
+        print(f"| fold {k} | " + " | ".join(f"{v[i]:.3f}" for v in cols.values()) + " |")
+    print("| **mean of 3 folds** | " + " | ".join(f"{m:.3f}" for m in mean.values()) + " |")
+    return mean
+
+
+def wins(a, b):
+    return sum(x > y for x, y in zip(a, b))
+
+
+runs = ("start", "finetune", "own", "own_bb01", "own_frozen", "own_320")
+iou = {r: held_out(r) for r in runs}
+mean = table("held-out mean IoU", iou)
 best = max(runs[2:], key=mean.get)
-wins = {b: sum(iou[best][i] > iou[b][i] for i in range(len(folds))) for b in ("start", "finetune")}
-ok = all(mean[best] > mean[b] and wins[b] >= 2 for b in wins)
-print(f"\nhighest mean: {best}; above start in {wins['start']}/3 folds, above finetune in {wins['finetune']}/3; "
+w1 = {b: wins(iou[best], iou[b]) for b in ("start", "finetune")}
+ok = all(mean[best] > mean[b] and w1[b] >= 2 for b in w1)
+print(f"\nhighest mean: {best}; above start in {w1['start']}/3 folds, above finetune in {w1['finetune']}/3; "
       + ("it becomes the recipe" if ok else "the recipe stays as it is"))
 # second stage: own_320_wise against start, finetune and own_320 (its protocol in the header)
-w = [json.loads((work / f"fold{k}" / "eval_own_320_wise" / "metrics.json").read_text())["mean_iou"] for k in folds]
-mw = sum(w) / len(w)
-print("\n| held-out mean IoU | start | finetune | own_320 | own_320_wise |")
-print("|---|---:|---:|---:|---:|")
-for i, k in enumerate(folds):
-    print(f"| fold {k} | {iou['start'][i]:.3f} | {iou['finetune'][i]:.3f} | {iou['own_320'][i]:.3f} | {w[i]:.3f} |")
-print(f"| **mean of 3 folds** | {mean['start']:.3f} | {mean['finetune']:.3f} | {mean['own_320']:.3f} | {mw:.3f} |")
-wins2 = {b: sum(w[i] > iou[b][i] for i in range(len(folds))) for b in ("start", "finetune")}
+w = held_out("own_320_wise")
+print()
+mw = table("held-out mean IoU", {r: iou[r] for r in ("start", "finetune", "own_320")} | {"own_320_wise": w})["own_320_wise"]
+wins2 = {b: wins(w, iou[b]) for b in ("start", "finetune")}
 ok2 = all(mw > mean[b] for b in ("start", "finetune", "own_320")) and all(v >= 2 for v in wins2.values())
 print(f"\nown_320_wise: above start in {wins2['start']}/3 folds, above finetune in {wins2['finetune']}/3; "
       + ("it becomes the recipe (wise_alpha 0.5)" if ok2 else "the recipe stays as it is"))
@@ -155,14 +167,10 @@ doc = {"iou": iou | {"own_320_wise": w}, "mean": mean | {"own_320_wise": mw}, "b
 # third stage: from the sim recipe's checkpoint (its protocol in the header)
 if (work / "fold1" / "eval_own_sim" / "metrics.json").is_file():
     sim_runs = ("start_sim", "finetune_sim", "own_sim")
-    s3 = {r: [json.loads((work / f"fold{k}" / f"eval_{r}" / "metrics.json").read_text())["mean_iou"] for k in folds] for r in sim_runs}
-    m3 = {r: sum(v) / len(v) for r, v in s3.items()}
-    print("\n| held-out mean IoU, from the sim checkpoint | " + " | ".join(sim_runs) + " |")
-    print("|---|" + "---:|" * len(sim_runs))
-    for i, k in enumerate(folds):
-        print(f"| fold {k} | " + " | ".join(f"{s3[r][i]:.3f}" for r in sim_runs) + " |")
-    print("| **mean of 3 folds** | " + " | ".join(f"{m3[r]:.3f}" for r in sim_runs) + " |")
-    wins3 = {b: sum(s3["own_sim"][i] > s3[b][i] for i in range(len(folds))) for b in sim_runs[:2]}
+    s3 = {r: held_out(r) for r in sim_runs}
+    print()
+    m3 = table("held-out mean IoU, from the sim checkpoint", s3)
+    wins3 = {b: wins(s3["own_sim"], s3[b]) for b in sim_runs[:2]}
     ok3 = all(m3["own_sim"] > m3[b] and wins3[b] >= 2 for b in wins3)
     print(f"\nown_sim: above start_sim in {wins3['start_sim']}/3 folds, above finetune_sim in {wins3['finetune_sim']}/3; "
           + ("real.sh runs once from the sim checkpoint" if ok3 else "nothing runs on the test photos"))
