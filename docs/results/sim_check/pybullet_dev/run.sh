@@ -8,14 +8,8 @@ cd "$(dirname "$0")/../../../.."
 here=docs/results/sim_check/pybullet_dev
 data=/tmp/pbdata_import
 export PYTHONPATH=$PWD OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 MUJOCO_GL=egl
-if [ ! -f "$data/pybullet.yaml" ]; then  # the meshes and their object file, as import_meshes/run.sh makes them
-  blobs=$(for i in $(seq 10 25 985); do printf 'pybullet_data/random_urdfs/%03d/* ' "$i"; done)
-  # shellcheck disable=SC2086
-  unzip -q -o "$wheel" $blobs 'pybullet_data/duck*' 'pybullet_data/teddy*' 'pybullet_data/lego/*' \
-    'pybullet_data/jenga/*' 'pybullet_data/torus/*' 'pybullet_data/cube.png' 'pybullet_data/urdf/mug*' -d "$data"
-  python -m gtd.cli import-meshes "$data/pybullet_data" --prefix pb_ --size-range 0.03 0.3 \
-    --out "$data/pybullet.yaml" || true  # exit 1: two files skipped, as import_meshes/import.txt
-fi
+# the meshes and their object file come from import_meshes/run.sh (it also refreshes its stored outputs)
+[ -f "$data/pybullet.yaml" ] || bash docs/results/objects/import_meshes/run.sh "$wheel"
 cmp "$data/pybullet.yaml" docs/results/objects/import_meshes/pybullet.yaml
 # the objects that stand (gtd-data objects: pb_685 does not)
 python - "$data/pybullet.yaml" "$data/pybullet_dev.yaml" <<'PY'
