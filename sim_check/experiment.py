@@ -86,6 +86,7 @@ CONFIG_FLAGS = {
     "occlusion": "occlusion",
     "max_attempts": "max_attempts",
     "n_feasible": "n_feasible",
+    "switch_after": "switch_after",
     "push_k": "attempt.push_k",
     "width": "width",
     "height": "height",
@@ -187,6 +188,13 @@ def build_parser() -> argparse.ArgumentParser:
         f"first that passes the strict test, and execute the best-ranked (default {d.n_feasible})",
     )
     p.add_argument(
+        "--switch-after",
+        type=int,
+        metavar="N",
+        help="ours gives s* and then each other grasp type the maps predict in the ROI (up to "
+        f"two, by score) N attempts in turn; 0: s* alone, as the paper (default {d.switch_after})",
+    )
+    p.add_argument(
         "--push-k", type=float, help=f"strict test force, times the weight (default {PUSH_K:g})"
     )
     p.add_argument("--snapshots", type=int, help="trials per object with PNG snapshots (default 1)")
@@ -285,6 +293,8 @@ def experiment_config(cfg: SimCheckConfig, prior: str) -> dict[str, Any]:
         config["placement"] = cfg.placement
     if cfg.occlusion:
         config["occlusion"] = True
+    if cfg.switch_after:
+        config["switch_after"] = cfg.switch_after
     default = asdict(AttemptConfig())
     changed = {k: v for k, v in asdict(cfg.attempt).items() if k != "push_k" and v != default[k]}
     if changed:
@@ -375,6 +385,7 @@ def run_experiment(
             target=cfg.target,
             placement=cfg.placement,
             occlusion=cfg.occlusion,
+            switch_after=cfg.switch_after,
         )
         for obj, t in shard_trials(objects, cfg.trials, shard)
         if (obj, t) not in done

@@ -56,6 +56,7 @@ EXTRA_FIELDS = (
     "phase_steps",
     "seconds_first",
     "success_dgb",
+    "executed_type",
 )
 """Columns added later, optional when reading (older folders resume without them):
 `cause` of the trial (`sim_check.grasp.attempt.CAUSES`: the executed grasp's, or for a trial
@@ -65,7 +66,8 @@ without a held grasp the best attempt's), `causes` (every attempt's cause, `name
 `seconds_first` (planning seconds until the first feasible grasp, vision apart, see
 `vision_seconds`: what a search that stops there, `--n-feasible 1`, would take; blank when none
 was found) and `success_dgb` (the executed grasp passed DexGraspBench's published test,
-`sim_check.grasp.attempt.dgb_test`, beside `success_strict`)."""
+`sim_check.grasp.attempt.dgb_test`, beside `success_strict`) and `executed_type` (the grasp
+type of the executed grasp: s* or a type ours turned to; blank without a held grasp)."""
 
 
 Row = dict[str, Any]

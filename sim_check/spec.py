@@ -22,6 +22,7 @@ from gtd.errors import GtdError
 from gtd.object_files import BUILTIN_SETS, resolve_objects
 from gtd.objects import HOUSEHOLD, OBJECTS, YCB6, footprint_radius, object_bounds
 from sim_check.grasp.attempt import AttemptConfig
+from sim_check.grasp.ours import SWITCH_AFTER
 from sim_check.grasp.search import Budget
 
 OBJECT_SETS = {"ycb6": YCB6, "household": HOUSEHOLD}
@@ -82,6 +83,8 @@ class SimCheckConfig:
         max_attempts: attempt budget of both methods.
         n_feasible: both methods search on to this many held grasps, or to the first that
             passes the strict test, and execute the best-ranked.
+        switch_after: ours gives each of Ω's predicted grasp types, s* first, this many
+            attempts in turn (`sim_check.grasp.ours.plan`); 0: s* alone, as the paper.
         width: frame width (pixels).
         height: frame height (pixels).
         snapshots: trials per object with PNG snapshots.
@@ -100,6 +103,7 @@ class SimCheckConfig:
     target: str = "saliency"
     max_attempts: int = 40
     n_feasible: int = 3
+    switch_after: int = SWITCH_AFTER
     width: int = 640
     height: int = 480
     snapshots: int = 1
@@ -151,6 +155,8 @@ def check_sim_config(cfg: SimCheckConfig) -> None:
         raise ExperimentError("--occlusion needs --clutter 2 or more")
     if cfg.seed < 0:
         raise ExperimentError(f"--seed must be >= 0, got {cfg.seed}")
+    if cfg.switch_after < 0:
+        raise ExperimentError(f"--switch-after must be >= 0, got {cfg.switch_after}")
     if cfg.snapshots < 0:
         raise ExperimentError("--snapshots must be >= 0")
     if cfg.failure_snapshots not in (0, 1, 2):
@@ -207,6 +213,7 @@ class TrialSpec:
             (neither method is told the target; any one object lifted alone succeeds).
         placement: "centre" or "table" (`PLACEMENTS`).
         occlusion: the tallest clutter object hides part of the target (`sim_check.occlusion`).
+        switch_after: ours' attempts per grasp type in turn (`SimCheckConfig.switch_after`).
     """
 
     hand: str
@@ -227,6 +234,7 @@ class TrialSpec:
     target: str = "saliency"
     placement: str = "centre"
     occlusion: bool = False
+    switch_after: int = SWITCH_AFTER
 
 
 TABLE_AREA = ((-0.14, 0.10), (-0.14, 0.14))

@@ -61,12 +61,15 @@ class Perception:
         oracle: the oracle's Ω in the same ROI (`omega` itself when the prior is the oracle).
         seconds: wall time of the maps and the analysis.
         saliency: (H, W) the VOCUS2 map both Ω share; None when the ROI was given.
+        alternatives: Ω of the grasp types after s* in the same ROI that the maps predict there
+            (`sim_check.vision.analysis.alternatives`), the types ours turns to.
     """
 
     omega: Omega
     oracle: Omega
     seconds: float
     saliency: np.ndarray | None
+    alternatives: tuple[Omega, ...] = ()
 
 
 def target_box(frame: Frame, scene: TrialScene) -> tuple[int, int, int, int] | None:
@@ -87,8 +90,8 @@ def frame_omega(
 ) -> Perception:
     """Ω of a trial's frame: VOCUS2's ROI (fast mode) or the given `roi`, the maps
     (`frame_probs`) and the visual analysis, whose threshold rule also makes Ω's region and part
-    masks; the oracle's Ω in the same ROI."""
-    from sim_check.vision.analysis import analyze_image, visual_analysis
+    masks, and the Ω of the next-ranked types (`alternatives`); the oracle's Ω in the same ROI."""
+    from sim_check.vision.analysis import alternatives, analyze_image, visual_analysis
     from sim_check.vision_check import oracle_omega
 
     t0 = time.perf_counter()
@@ -102,15 +105,16 @@ def frame_omega(
         omegas = list(
             analyze_image(frame.image, probs=probs, rois=[roi], thresholds=thresholds).omegas
         )
-    seconds = time.perf_counter() - t0
     omega = omegas[0]
+    others = alternatives(probs, omega, thresholds=thresholds)
+    seconds = time.perf_counter() - t0
     frame_dict = {"image": frame.image, "depth": frame.depth, "geom": frame.geom}
     oracle = (
         omega
         if predictor is None
         else oracle_omega(frame_dict, scene, saliency=sal, rois=None if roi is None else [roi])
     )
-    return Perception(omega, oracle, seconds, sal)
+    return Perception(omega, oracle, seconds, sal, others)
 
 
 @dataclass(frozen=True)
@@ -180,6 +184,7 @@ class TrialResult:
                     if math.isnan(res.seconds_first)
                     else round(res.seconds_first, 4),
                     "success_dgb": int(self.dgb.get(res.method, False)),
+                    "executed_type": best.grasp.grasp_type if best else "",
                 }
             )
             if self.occluded is not None:
@@ -288,6 +293,8 @@ def run_trial(spec: TrialSpec) -> TrialResult:
             rng=np.random.default_rng([*base, 1]),
             budget=spec.budget,
             config=spec.attempt,
+            alternatives=seen.alternatives,
+            switch_after=spec.switch_after,
         )
         theirs = plan_baseline(
             scene,

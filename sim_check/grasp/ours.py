@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterator, Sequence
 from typing import Protocol
 
 import numpy as np
@@ -228,6 +228,33 @@ def prior_pregrasp(
     )
 
 
+SWITCH_AFTER = 4
+"""Attempts the search gives one grasp type's neighbourhood before it turns to the next of Ω's
+ranked types (`plan`'s `alternatives`), and back."""
+
+
+def take_turns(
+    streams: Sequence[Iterator[Grasp]], *, accept: Callable[[Grasp], bool], turn: int
+) -> Iterator[Grasp]:
+    """The candidates of `streams` in turn, `turn` accepted ones from each before the next (a
+    stream that runs out leaves the rotation); rejected candidates are skipped here, so every
+    one yielded is an attempt."""
+    if turn < 1:
+        raise ValueError(f"turn must be >= 1, got {turn}")
+    live = list(streams)
+    while live:
+        for stream in list(live):
+            taken = 0
+            for grasp in stream:
+                if accept(grasp):
+                    yield grasp
+                    taken += 1
+                    if taken == turn:
+                        break
+            else:
+                live.remove(stream)
+
+
 def plan(
     scene: TrialScene,
     frame: Frame,
@@ -237,6 +264,8 @@ def plan(
     budget: Budget = PAPER_BUDGET,
     config: AttemptConfig | None = None,
     clearance: float = 0.005,
+    alternatives: Sequence[Prior] = (),
+    switch_after: int = SWITCH_AFTER,
 ) -> PlanResult:
     """Ours: the pre-grasp of Ω, then the local search over (d, alpha, beta, gamma).
 
@@ -244,7 +273,11 @@ def plan(
     table; it is then tilted towards a top-down approach (`clear_pregrasp`). The local search
     tries the neighbours of the pre-grasp nearest first and skips poses whose hand would touch
     the table (`TableFilter`, the baseline's filter too: a kinematic check, not an attempt; the
-    tilt's checks are counted in `checks` as well).
+    tilt's checks are counted in `checks` as well). With `alternatives` (Ω of the next grasp
+    types in Ω's ranking, `sim_check.vision.analysis.alternatives`) the search takes turns:
+    `switch_after` attempts around s*'s pre-grasp, then as many around the next type's own
+    pre-grasp (its p, its part, its pre-shape), and so on round; a type's pre-grasp is made
+    only when its turn comes.
 
     Args:
         scene: the trial scene (its camera took `frame`).
@@ -254,22 +287,27 @@ def plan(
         budget: attempts and held grasps (`Budget`, the baseline's too).
         config: attempt settings.
         clearance: hand-table distance (m) a candidate must keep at its pre-grasp.
+        alternatives: Ω of the grasp types to turn to, in order.
+        switch_after: attempts per turn; 0: s* alone (the paper's search).
     """
     t0 = time.perf_counter()
     prefilter = TableFilter(scene, clearance=clearance)
-    try:
-        base, pivot = prior_pregrasp(
-            scene, frame.depth, omega, clearance=clearance, gap=prefilter.gap
-        )
-    except ValueError:
-        # depth shows too little around p' for a surface normal (p' on a sliver of the object
-        # at the frame's edge): no pre-grasp, so the plan fails, its whole budget counted
-        candidates: Iterable[Grasp] = ()
-    else:
-        candidates = local_search_candidates(base, pivot, rng=rng)
+
+    def around(prior: Prior) -> Iterator[Grasp]:
+        try:
+            base, pivot = prior_pregrasp(
+                scene, frame.depth, prior, clearance=clearance, gap=prefilter.gap
+            )
+        except ValueError:
+            # depth shows too little around p' for a surface normal (p' on a sliver of the
+            # object at the frame's edge): no pre-grasp of this type
+            return
+        yield from local_search_candidates(base, pivot, rng=rng)
+
+    priors = (omega, *alternatives) if switch_after > 0 else (omega,)
     return search(
         scene,
-        candidates,
+        take_turns([around(p) for p in priors], accept=prefilter, turn=max(1, switch_after)),
         method="prior",
         budget=budget,
         config=config,

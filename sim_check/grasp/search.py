@@ -248,6 +248,7 @@ class TableFilter:
         self.clearance = clearance
         self.checks = 0
         self.rejected = 0
+        self._last: tuple[Grasp, bool] | None = None
 
     def gap(self, grasp: Grasp) -> float:
         """The palm-table distance of a grasp (`table_clearance`), counted as a check."""
@@ -255,9 +256,14 @@ class TableFilter:
         return table_clearance(self.scene, grasp)
 
     def __call__(self, grasp: Grasp) -> bool:
-        """True if the grasp clears the table (an attempt may run)."""
+        """True if the grasp clears the table (an attempt may run); the grasp just checked is
+        answered again without a second check (a candidate stream that filters before
+        `search` does)."""
+        if self._last is not None and self._last[0] is grasp:
+            return self._last[1]
         ok = self.gap(grasp) >= self.clearance
         self.rejected += not ok
+        self._last = (grasp, ok)
         return ok
 
 

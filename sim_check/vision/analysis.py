@@ -486,6 +486,7 @@ def analyse_roi(
     bandwidth: float | None = None,
     method: MeanShiftMethod = "weighted",
     all_types: bool = False,
+    grasp_type: str | None = None,
 ) -> Omega:
     """Ω for one ROI: s* by Eq. 1, p from the heaviest Mean Shift cluster of probs[s*].
 
@@ -496,6 +497,7 @@ def analyse_roi(
         bandwidth: Mean Shift radius in pixels (None: estimated per map).
         method: Mean Shift implementation ("weighted" or "sklearn").
         all_types: also cluster the other five maps (for the overlay's candidate points).
+        grasp_type: Ω of this grasp type instead of Eq. 1's (`alternatives`).
 
     Returns:
         the analysis.
@@ -507,7 +509,9 @@ def analyse_roi(
     roi = clip_roi(roi, probs.shape[1:])
     thr = resolve_thresholds(thresholds).tolist()
     scores = grasp_type_scores(probs, roi)
-    best = int(np.argmax(scores))
+    if grasp_type is not None and grasp_type not in GRASP_TYPES:
+        raise ValueError(f"unknown grasp type {grasp_type!r}")
+    best = int(np.argmax(scores)) if grasp_type is None else GRASP_TYPES.index(grasp_type)
     types = range(NUM_CLASSES) if all_types else [best]
     clusters = {
         GRASP_TYPES[k]: tuple(
@@ -534,6 +538,47 @@ def analyse_roi(
         clusters=clusters,
         region=region,
         part=part,
+    )
+
+
+def alternatives(
+    probs: np.ndarray,
+    omega: Omega,
+    *,
+    thresholds: float | Sequence[float] | None = None,
+    bandwidth: float | None = None,
+    method: MeanShiftMethod = "weighted",
+    limit: int = 2,
+) -> tuple[Omega, ...]:
+    """Ω of the grasp types after s* in Eq. 1's ranking (the ROI scores), each with its own p and
+    masks, for those the maps predict inside the ROI (some pixel above the type's threshold):
+    what a planner tries next when s*'s grasps fail. At most `limit`, best first.
+
+    Args:
+        probs: (6, H, W) the maps `omega` came from.
+        omega: Ω of s* (`analyse_roi`).
+        thresholds, bandwidth, method: as `analyse_roi`, the same as for `omega`.
+        limit: at most this many.
+    """
+    probs = check_probs(probs)
+    thr = resolve_thresholds(thresholds)
+    x, y, w, h = omega.roi
+    order = np.argsort(-np.asarray(omega.scores), kind="stable")
+    predicted = [
+        int(k)
+        for k in order
+        if k != omega.grasp_index and (probs[k, y : y + h, x : x + w] > thr[k]).any()
+    ]
+    return tuple(
+        analyse_roi(
+            probs,
+            omega.roi,
+            thresholds=thresholds,
+            bandwidth=bandwidth,
+            method=method,
+            grasp_type=GRASP_TYPES[k],
+        )
+        for k in predicted[:limit]
     )
 
 
