@@ -234,11 +234,12 @@ ranked types (`plan`'s `alternatives`), and back."""
 
 
 def take_turns(
-    streams: Sequence[Iterator[Grasp]], *, accept: Callable[[Grasp], bool], turn: int
+    streams: Sequence[Iterator[Grasp]], *, attempted: Callable[[Grasp], bool], turn: int
 ) -> Iterator[Grasp]:
-    """The candidates of `streams` in turn, `turn` accepted ones from each before the next (a
-    stream that runs out leaves the rotation); rejected candidates are skipped here, so every
-    one yielded is an attempt."""
+    """The candidates of `streams` in turn, each stream's until `turn` of them were attempted
+    (`attempted(grasp)`, asked when the consumer takes the next: `TableFilter.passed` for
+    `search`, whose pre-filter skips the others), then the next stream's; a stream that runs out
+    leaves the rotation."""
     if turn < 1:
         raise ValueError(f"turn must be >= 1, got {turn}")
     live = list(streams)
@@ -246,11 +247,10 @@ def take_turns(
         for stream in list(live):
             taken = 0
             for grasp in stream:
-                if accept(grasp):
-                    yield grasp
-                    taken += 1
-                    if taken == turn:
-                        break
+                yield grasp
+                taken += attempted(grasp)
+                if taken == turn:
+                    break
             else:
                 live.remove(stream)
 
@@ -307,7 +307,9 @@ def plan(
     priors = (omega, *alternatives) if switch_after > 0 else (omega,)
     return search(
         scene,
-        take_turns([around(p) for p in priors], accept=prefilter, turn=max(1, switch_after)),
+        take_turns(
+            [around(p) for p in priors], attempted=prefilter.passed, turn=max(1, switch_after)
+        ),
         method="prior",
         budget=budget,
         config=config,

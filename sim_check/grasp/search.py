@@ -256,15 +256,15 @@ class TableFilter:
         return table_clearance(self.scene, grasp)
 
     def __call__(self, grasp: Grasp) -> bool:
-        """True if the grasp clears the table (an attempt may run); the grasp just checked is
-        answered again without a second check (a candidate stream that filters before
-        `search` does)."""
-        if self._last is not None and self._last[0] is grasp:
-            return self._last[1]
+        """True if the grasp clears the table (an attempt may run)."""
         ok = self.gap(grasp) >= self.clearance
         self.rejected += not ok
         self._last = (grasp, ok)
         return ok
+
+    def passed(self, grasp: Grasp) -> bool:
+        """Whether the last check was of `grasp` and passed it (`search` then attempted it)."""
+        return self._last is not None and self._last[0] is grasp and self._last[1]
 
 
 SEARCH_STEPS = (0.01, math.radians(15), math.radians(15), math.radians(45))
