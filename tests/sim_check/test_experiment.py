@@ -166,6 +166,18 @@ def test_target_given_is_recorded_and_named_in_the_table(tmp_path, capsys):
     assert "choose from centre, table" in capsys.readouterr().err
 
 
+def test_switch_after_is_checked_and_recorded_so_a_run_of_the_paper_search_does_not_resume_as_ours(
+    tmp_path, capsys
+):
+    assert main([*TINY, "--switch-after", "-1", "--out", str(tmp_path / "bad")]) == 2
+    assert "--switch-after must be >= 0" in capsys.readouterr().err
+    out = tmp_path / "paper"
+    assert main([*TINY, "--switch-after", "0", "--out", str(out)]) == 0
+    assert "switch_after" not in json.loads((out / "config.json").read_text())
+    assert main([*TINY, "--switch-after", "2", "--out", str(out)]) == 2  # another experiment
+    assert "switch_after" in capsys.readouterr().err
+
+
 @pytest.mark.slow
 def test_cli_runs_objects_from_a_file_in_worker_processes(tmp_path):
     """`--objects FILE.yaml`: a mesh object from a file is planned on in spawned workers."""

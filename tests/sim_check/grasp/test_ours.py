@@ -197,3 +197,75 @@ def test_a_plan_without_depth_at_p_fails_with_its_whole_budget():
     omega = SimpleNamespace(grasp_type="power", point=(32, 2), region=None, part=None)
     result = plan(scene, empty, omega, rng=np.random.default_rng(0), budget=Budget(max_attempts=5))
     assert not result.success and result.attempts == 5 and result.tried == ()
+
+
+def test_take_turns_gives_each_stream_its_attempts_in_turn_and_drops_empty_streams():
+    """Each stream yields until `turn` of its candidates were attempted (rejected ones do not
+    count), then the next; a stream that runs out leaves the rotation."""
+    from sim_check.grasp.ours import take_turns
+
+    rejected = {"a2"}
+    streams = [iter(["a1", "a2", "a3", "a4", "a5"]), iter([]), iter(["b1", "b2", "b3"])]
+    out = list(take_turns(streams, attempted=lambda g: g not in rejected, turn=2))  # type: ignore[arg-type]
+    assert out == ["a1", "a2", "a3", "b1", "b2", "a4", "a5", "b3"]
+    with pytest.raises(ValueError, match="turn"):
+        next(take_turns([iter(["a1"])], attempted=bool, turn=0))  # type: ignore[arg-type]
+
+
+def test_plan_turns_to_the_next_types_after_switch_after_attempts(monkeypatch):
+    """The search's candidates: `switch_after` around s*'s pre-grasp, then as many around each
+    alternative's own (made only when its turn comes), round; 0 keeps s* alone."""
+    from types import SimpleNamespace
+
+    from sim_check.grasp import ours
+
+    made: list[str] = []
+
+    def fake_pregrasp(scene, depth, prior, **kwargs):
+        made.append(prior.grasp_type)
+        return grasp_at(prior.grasp_type, np.zeros(3), np.eye(3), 0.05), np.zeros(3)
+
+    def fake_candidates(base, pivot, *, rng):
+        for i in range(3):
+            yield grasp_at(base.grasp_type, np.full(3, float(i)), np.eye(3), 0.05)
+
+    class Open:  # every pose clears the table
+        def __init__(self, scene, *, clearance):
+            self.last = None
+
+        def gap(self, grasp):
+            return 1.0
+
+        def __call__(self, grasp):
+            self.last = grasp
+            return True
+
+        def passed(self, grasp):
+            return grasp is self.last
+
+    monkeypatch.setattr(ours, "prior_pregrasp", fake_pregrasp)
+    monkeypatch.setattr(ours, "local_search_candidates", fake_candidates)
+    monkeypatch.setattr(ours, "TableFilter", Open)
+
+    def search(scene, candidates, *, prefilter, **kwargs):  # attempts whatever clears
+        return [g.grasp_type for g in candidates if prefilter(g)]
+
+    monkeypatch.setattr(ours, "search", search)
+
+    def consumed(**kwargs):
+        made.clear()
+        omega, power, tripod = (
+            SimpleNamespace(grasp_type=t) for t in ("precision", "power", "tripod")
+        )
+        frame = SimpleNamespace(depth=None)
+        return ours.plan(
+            None, frame, omega, rng=np.random.default_rng(0), alternatives=(power, tripod), **kwargs
+        )
+
+    assert consumed(switch_after=2) == [
+        "precision", "precision", "power", "power", "tripod", "tripod",
+        "precision", "power", "tripod",
+    ]  # fmt: skip
+    assert made == ["precision", "power", "tripod"]
+    assert consumed(switch_after=0) == ["precision"] * 3
+    assert made == ["precision"]

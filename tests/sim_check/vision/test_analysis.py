@@ -247,3 +247,32 @@ def test_omegas_region_follows_the_rule_its_point_was_clustered_by():
     empty = analysis.analyse_roi(np.zeros_like(probs), (0, 0, 15, 20))
     assert empty.point_source == "roi_centre"
     assert empty.region is not None and not empty.region.any() and not empty.part.any()
+
+
+def test_alternatives_are_the_next_types_predicted_in_the_roi_best_first() -> None:
+    """After s*: the types with some ROI pixel above their threshold, in Eq. 1's order, each
+    with its own p on its own region; a type high only outside the ROI, or weak inside it, is
+    not one; `limit` caps them."""
+    from sim_check.vision.analysis import alternatives
+
+    probs = np.zeros((6, H, W), np.float32)
+    probs[0, 10:40, 10:40] = 0.9  # s*: the most probability in the ROI
+    probs[3, 10:20, 30:40] = 0.8  # second
+    probs[5, 35:40, 12:17] = 0.9  # third
+    probs[1, 10:40, 60:75] = 0.9  # high, but outside the ROI
+    probs[2, 10:40, 10:40] = 0.3  # inside, below its threshold
+    roi = (5, 5, 45, 45)
+    omega = analyse_roi(probs, roi)
+    assert omega.grasp_type == GRASP_TYPES[0]
+    alts = alternatives(probs, omega)
+    assert [a.grasp_type for a in alts] == [GRASP_TYPES[3], GRASP_TYPES[5]]
+    for a in alts:
+        assert a.roi == omega.roi and a.region is not None
+        assert a.region[a.point[1], a.point[0]]
+        assert a.scores == omega.scores
+    assert [a.grasp_type for a in alternatives(probs, omega, limit=1)] == [GRASP_TYPES[3]]
+    # a lower threshold for the weak type makes it predicted; it ranks by its score
+    low = alternatives(probs, omega, thresholds=[0.5, 0.5, 0.2, 0.5, 0.5, 0.5], limit=3)
+    assert [a.grasp_type for a in low] == [GRASP_TYPES[2], GRASP_TYPES[3], GRASP_TYPES[5]]
+    with pytest.raises(ValueError, match="unknown grasp type"):
+        analyse_roi(probs, roi, grasp_type="fist")
