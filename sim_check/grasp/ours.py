@@ -27,7 +27,7 @@ from typing import Protocol
 import numpy as np
 
 from gtd.camera import Camera
-from sim_check.grasp.attempt import AttemptConfig, AttemptResult, table_clearance
+from sim_check.grasp.attempt import AttemptConfig, table_clearance
 from sim_check.grasp.geometry import (
     Grasp,
     grasp_at,
@@ -228,22 +228,20 @@ def prior_pregrasp(
     )
 
 
-SWITCH_AFTER = 4
+SWITCH_AFTER = 0
 """Attempts the search gives one grasp type's neighbourhood before it turns to the next of Ω's
-ranked types (`plan`'s `alternatives`), and back."""
+ranked types (`plan`'s `alternatives`), and back; 0: s* alone (the paper's search, and the
+default: turns changed no trial's outcome in development, docs/grasping.md "Turns between grasp
+types")."""
 
 
 def take_turns(
-    streams: Sequence[Iterator[Grasp]],
-    *,
-    outcome: Callable[[Grasp], str | None],
-    turn: int,
+    streams: Sequence[Iterator[Grasp]], *, attempted: Callable[[Grasp], bool], turn: int
 ) -> Iterator[Grasp]:
-    """The candidates of `streams` in turn, each stream's until `turn` of them were attempted or
-    one held but failed the strict test, then the next stream's; a stream that runs out leaves
-    the rotation. `outcome(grasp)`, asked when the consumer takes the next candidate, says what
-    became of the one before: None (skipped by the pre-filter), "tried", or "weak" (held, failed
-    the strict test: its neighbours are grasps of the same kind)."""
+    """The candidates of `streams` in turn, each stream's until `turn` of them were attempted
+    (`attempted(grasp)`, asked when the consumer takes the next: `TableFilter.passed` for
+    `search`, whose pre-filter skips the others), then the next stream's; a stream that runs out
+    leaves the rotation."""
     if turn < 1:
         raise ValueError(f"turn must be >= 1, got {turn}")
     live = list(streams)
@@ -252,9 +250,8 @@ def take_turns(
             taken = 0
             for grasp in stream:
                 yield grasp
-                result = outcome(grasp)
-                taken += result is not None
-                if taken == turn or result == "weak":
+                taken += attempted(grasp)
+                if taken == turn:
                     break
             else:
                 live.remove(stream)
@@ -281,9 +278,8 @@ def plan(
     tilt's checks are counted in `checks` as well). With `alternatives` (Ω of the next grasp
     types in Ω's ranking, `sim_check.vision.analysis.alternatives`) the search takes turns:
     `switch_after` attempts around s*'s pre-grasp, then as many around the next type's own
-    pre-grasp (its p, its part, its pre-shape), and so on round; a held grasp that fails the
-    strict test ends its type's turn at once (`take_turns`). A type's pre-grasp is made only
-    when its turn comes.
+    pre-grasp (its p, its part, its pre-shape), and so on round; a type's pre-grasp is made
+    only when its turn comes.
 
     Args:
         scene: the trial scene (its camera took `frame`).
@@ -298,13 +294,6 @@ def plan(
     """
     t0 = time.perf_counter()
     prefilter = TableFilter(scene, clearance=clearance)
-    last: list[AttemptResult] = []
-
-    def outcome(grasp: Grasp) -> str | None:
-        if not prefilter.passed(grasp):
-            return None
-        held = last and last[-1].grasp is grasp and last[-1].success
-        return "weak" if held and not last[-1].strict else "tried"
 
     def around(prior: Prior) -> Iterator[Grasp]:
         try:
@@ -320,11 +309,12 @@ def plan(
     priors = (omega, *alternatives) if switch_after > 0 else (omega,)
     return search(
         scene,
-        take_turns([around(p) for p in priors], outcome=outcome, turn=max(1, switch_after)),
+        take_turns(
+            [around(p) for p in priors], attempted=prefilter.passed, turn=max(1, switch_after)
+        ),
         method="prior",
         budget=budget,
         config=config,
         started=t0,
         prefilter=prefilter,
-        on_attempt=last.append,
     )

@@ -201,21 +201,15 @@ def test_a_plan_without_depth_at_p_fails_with_its_whole_budget():
 
 def test_take_turns_gives_each_stream_its_attempts_in_turn_and_drops_empty_streams():
     """Each stream yields until `turn` of its candidates were attempted (rejected ones do not
-    count) or one was a weak held grasp, then the next; a stream that runs out leaves the
-    rotation."""
+    count), then the next; a stream that runs out leaves the rotation."""
     from sim_check.grasp.ours import take_turns
 
-    outcomes = {"a2": None, "c1": "weak"}
-    streams = [
-        iter(["a1", "a2", "a3", "a4", "a5"]),
-        iter([]),
-        iter(["b1", "b2", "b3"]),
-        iter(["c1", "c2"]),
-    ]
-    out = list(take_turns(streams, outcome=lambda g: outcomes.get(g, "tried"), turn=2))  # type: ignore[arg-type]
-    assert out == ["a1", "a2", "a3", "b1", "b2", "c1", "a4", "a5", "b3", "c2"]
+    rejected = {"a2"}
+    streams = [iter(["a1", "a2", "a3", "a4", "a5"]), iter([]), iter(["b1", "b2", "b3"])]
+    out = list(take_turns(streams, attempted=lambda g: g not in rejected, turn=2))  # type: ignore[arg-type]
+    assert out == ["a1", "a2", "a3", "b1", "b2", "a4", "a5", "b3"]
     with pytest.raises(ValueError, match="turn"):
-        next(take_turns([iter(["a1"])], outcome=str, turn=0))  # type: ignore[arg-type]
+        next(take_turns([iter(["a1"])], attempted=bool, turn=0))  # type: ignore[arg-type]
 
 
 def test_plan_turns_to_the_next_types_after_switch_after_attempts(monkeypatch):
@@ -253,16 +247,8 @@ def test_plan_turns_to_the_next_types_after_switch_after_attempts(monkeypatch):
     monkeypatch.setattr(ours, "local_search_candidates", fake_candidates)
     monkeypatch.setattr(ours, "TableFilter", Open)
 
-    weak: set[str] = set()  # the types whose first attempt holds but fails the strict test
-
-    def search(scene, candidates, *, prefilter, on_attempt, **kwargs):  # attempts what clears
-        tried = []
-        for g in candidates:
-            if prefilter(g):
-                held = g.grasp_type in weak and g.grasp_type not in tried
-                on_attempt(SimpleNamespace(grasp=g, success=held, strict=False))
-                tried.append(g.grasp_type)
-        return tried
+    def search(scene, candidates, *, prefilter, **kwargs):  # attempts whatever clears
+        return [g.grasp_type for g in candidates if prefilter(g)]
 
     monkeypatch.setattr(ours, "search", search)
 
@@ -283,8 +269,3 @@ def test_plan_turns_to_the_next_types_after_switch_after_attempts(monkeypatch):
     assert made == ["precision", "power", "tripod"]
     assert consumed(switch_after=0) == ["precision"] * 3
     assert made == ["precision"]
-    weak.add("precision")  # a weak held grasp ends its type's turn at once
-    assert consumed(switch_after=2) == [
-        "precision", "power", "power", "tripod", "tripod",
-        "precision", "precision", "power", "tripod",
-    ]  # fmt: skip
