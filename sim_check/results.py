@@ -67,7 +67,8 @@ without a held grasp the best attempt's), `causes` (every attempt's cause, `name
 `vision_seconds`: what a search that stops there, `--n-feasible 1`, would take; blank when none
 was found) and `success_dgb` (the executed grasp passed DexGraspBench's published test,
 `sim_check.grasp.attempt.dgb_test`, beside `success_strict`) and `executed_type` (the grasp
-type of the executed grasp: s* or a type ours turned to; blank without a held grasp)."""
+type the executed grasp closed with: s*, a pre-shape rule's type in its place, or a type ours
+turned to; blank without a held grasp)."""
 
 
 Row = dict[str, Any]
