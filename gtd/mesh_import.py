@@ -48,7 +48,6 @@ import math
 import os
 import re
 import tempfile
-import warnings
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
@@ -288,54 +287,23 @@ def unique_names(bases: Iterable[str], *, prefix: str = "", taken: Iterable[str]
 
 
 def read_mesh(path: Path) -> Any:
-    """A mesh file as one trimesh.Trimesh, as the loader reads it (no processing).
-
-    Raises:
-        GtdError: trimesh cannot read it, or it holds no triangles.
-    """
-    import trimesh
+    """`gtd.object_files.read_mesh`, its problem as `path`'s `GtdError`."""
+    from gtd.object_files import MeshError, read_mesh
 
     try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            loaded = trimesh.load(path, force="mesh", process=False)
-    except Exception as e:  # trimesh raises many types on broken files
-        reason = " ".join(str(e).split()) or type(e).__name__
-        raise GtdError(path, f"cannot read it: {reason}") from None
-    if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
-        raise GtdError(path, "holds no triangles")
-    return loaded
+        return read_mesh(path)
+    except MeshError as e:
+        raise GtdError(path, str(e)) from None
 
 
 def closed_solid(mesh: Any, path: Path) -> Any:
-    """The mesh merged by position (texture seams closed), checked closed with a volume.
+    """`gtd.object_files.closed_solid`, its problem as `path`'s `GtdError`."""
+    from gtd.object_files import MeshError, closed_solid
 
-    Raises:
-        GtdError: it is flat, open, inconsistently wound or has no volume.
-    """
-    import trimesh
-
-    solid = trimesh.Trimesh(mesh.vertices.copy(), mesh.faces.copy(), process=True)
-    solid.merge_vertices(merge_tex=True, merge_norm=True)
-    solid.remove_unreferenced_vertices()
-    if len(solid.faces) < 4 or float(solid.area) <= 0:
-        raise GtdError(path, "degenerate: no area")
-    if not solid.is_watertight:
-        edges = trimesh.grouping.group_rows(solid.edges_sorted, require_count=2)
-        bad = len(solid.edges_unique) - len(edges)
-        raise GtdError(
-            path,
-            f"not watertight ({bad} edges not shared by exactly two faces); object files need "
-            "closed meshes: close it (e.g. a remesher) or give a closed collision mesh",
-        )
-    if not solid.is_winding_consistent:
-        raise GtdError(path, "faces not consistently oriented")
-    with np.errstate(all="ignore"):
-        if solid.volume < 0:
-            solid.invert()
-        if not solid.volume > 0:
-            raise GtdError(path, "degenerate: no volume")
-    return solid
+    try:
+        return closed_solid(mesh)
+    except MeshError as e:
+        raise GtdError(path, str(e)) from None
 
 
 STRAY_SHARE = 0.01

@@ -61,6 +61,7 @@ import io
 import math
 import os
 import re
+import warnings
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -242,40 +243,75 @@ def _resolve(base: Path, value: Any, key: str) -> Path:
     return path
 
 
-def _read_mesh(path: Path, key: str) -> Any:
-    """A trimesh.Trimesh from an OBJ or STL file (a file of several meshes concatenated)."""
+class MeshError(ValueError):
+    """Why a mesh cannot be an object's solid (the reason only; callers name the file)."""
+
+
+def read_mesh(path: Path) -> Any:
+    """A mesh file as one trimesh.Trimesh (a file of several meshes concatenated), unprocessed.
+
+    Raises:
+        MeshError: trimesh cannot read it, or it holds no triangles.
+    """
     import trimesh
 
-    if path.suffix.lower() not in (".obj", ".stl"):
-        raise _Bad(key, f"needs an .obj or .stl file, got {path.name}")
     try:
-        loaded = trimesh.load(path, force="mesh", process=False)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            loaded = trimesh.load(path, force="mesh", process=False)
     except Exception as e:  # trimesh raises many types on broken files
-        raise _Bad(key, f"cannot read {path}: {e}") from None
+        raise MeshError(f"cannot read it: {' '.join(str(e).split()) or type(e).__name__}") from None
     if not isinstance(loaded, trimesh.Trimesh) or len(loaded.faces) == 0:
-        raise _Bad(key, f"{path} holds no triangles")
+        raise MeshError("holds no triangles")
     return loaded
 
 
-def _solid(mesh: Any, path: Path, key: str) -> Any:
-    """The mesh merged by position (texture seams closed), checked watertight with a volume."""
+def closed_solid(mesh: Any) -> Any:
+    """The mesh merged by position (texture seams closed), checked closed with a volume.
+
+    Raises:
+        MeshError: it is flat, open, inconsistently wound or has no volume.
+    """
     import trimesh
 
     solid = trimesh.Trimesh(mesh.vertices.copy(), mesh.faces.copy(), process=True)
     solid.merge_vertices(merge_tex=True, merge_norm=True)
     solid.remove_unreferenced_vertices()
     if len(solid.faces) < 4 or float(solid.area) <= 0:
-        raise _Bad(key, f"{path} is degenerate (no area)")
+        raise MeshError("degenerate: no area")
     if not solid.is_watertight:
-        raise _Bad(key, f"{path} is not watertight (it must enclose a volume)")
+        edges = trimesh.grouping.group_rows(solid.edges_sorted, require_count=2)
+        bad = len(solid.edges_unique) - len(edges)
+        raise MeshError(
+            f"not watertight ({bad} edges not shared by exactly two faces); object files need "
+            "closed meshes: close it (e.g. a remesher) or give a closed collision mesh"
+        )
     if not solid.is_winding_consistent:
-        raise _Bad(key, f"{path} has faces that are not consistently oriented")
+        raise MeshError("faces not consistently oriented")
     with np.errstate(all="ignore"):  # trimesh divides by a zero volume
         if solid.volume < 0:
             solid.invert()
         if not solid.volume > 1e-12:
-            raise _Bad(key, f"{path} is degenerate (no volume)")
+            raise MeshError("degenerate: no volume")
     return solid
+
+
+def _read_mesh(path: Path, key: str) -> Any:
+    """`read_mesh` of an OBJ or STL file, its problems as `key`'s."""
+    if path.suffix.lower() not in (".obj", ".stl"):
+        raise _Bad(key, f"needs an .obj or .stl file, got {path.name}")
+    try:
+        return read_mesh(path)
+    except MeshError as e:
+        raise _Bad(key, f"{path}: {e}") from None
+
+
+def _solid(mesh: Any, path: Path, key: str) -> Any:
+    """`closed_solid` of a mesh read from `path`, its problems as `key`'s."""
+    try:
+        return closed_solid(mesh)
+    except MeshError as e:
+        raise _Bad(key, f"{path}: {e}") from None
 
 
 def _decompose(path: Path, solid: Any) -> list[np.ndarray] | None:
