@@ -87,6 +87,7 @@ CONFIG_FLAGS = {
     "max_attempts": "max_attempts",
     "n_feasible": "n_feasible",
     "switch_after": "switch_after",
+    "fallback": "fallback",
     "push_k": "attempt.push_k",
     "width": "width",
     "height": "height",
@@ -195,6 +196,12 @@ def build_parser() -> argparse.ArgumentParser:
         f"two, by score) N attempts in turn; 0: s* alone, as the paper (default {d.switch_after})",
     )
     p.add_argument(
+        "--fallback",
+        choices=("none", "power"),
+        help="power: once a held grasp of ours fails the strict test, the search alternates "
+        f"power grasps around the same point and part with the rest (default {d.fallback})",
+    )
+    p.add_argument(
         "--push-k", type=float, help=f"strict test force, times the weight (default {PUSH_K:g})"
     )
     p.add_argument("--snapshots", type=int, help="trials per object with PNG snapshots (default 1)")
@@ -295,6 +302,8 @@ def experiment_config(cfg: SimCheckConfig, prior: str) -> dict[str, Any]:
         config["occlusion"] = True
     if cfg.switch_after:
         config["switch_after"] = cfg.switch_after
+    if cfg.fallback != "none":
+        config["fallback"] = cfg.fallback
     default = asdict(AttemptConfig())
     changed = {k: v for k, v in asdict(cfg.attempt).items() if k != "push_k" and v != default[k]}
     if changed:
@@ -386,6 +395,7 @@ def run_experiment(
             placement=cfg.placement,
             occlusion=cfg.occlusion,
             switch_after=cfg.switch_after,
+            fallback=None if cfg.fallback == "none" else cfg.fallback,
         )
         for obj, t in shard_trials(objects, cfg.trials, shard)
         if (obj, t) not in done

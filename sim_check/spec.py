@@ -85,6 +85,8 @@ class SimCheckConfig:
             passes the strict test, and execute the best-ranked.
         switch_after: ours gives each of Ω's predicted grasp types, s* first, this many
             attempts in turn (`sim_check.grasp.ours.plan`); 0: s* alone, as the paper.
+        fallback: "power": once a held grasp of ours fails the strict test, its search
+            alternates power grasps around Ω with the rest; "none": no fallback.
         width: frame width (pixels).
         height: frame height (pixels).
         snapshots: trials per object with PNG snapshots.
@@ -104,6 +106,7 @@ class SimCheckConfig:
     max_attempts: int = 40
     n_feasible: int = 3
     switch_after: int = SWITCH_AFTER
+    fallback: str = "none"
     width: int = 640
     height: int = 480
     snapshots: int = 1
@@ -157,6 +160,8 @@ def check_sim_config(cfg: SimCheckConfig) -> None:
         raise ExperimentError(f"--seed must be >= 0, got {cfg.seed}")
     if cfg.switch_after < 0:
         raise ExperimentError(f"--switch-after must be >= 0, got {cfg.switch_after}")
+    if cfg.fallback not in FALLBACKS:
+        raise ExperimentError(f"--fallback {cfg.fallback!r}: choose from {', '.join(FALLBACKS)}")
     if cfg.snapshots < 0:
         raise ExperimentError("--snapshots must be >= 0")
     if cfg.failure_snapshots not in (0, 1, 2):
@@ -214,6 +219,7 @@ class TrialSpec:
         placement: "centre" or "table" (`PLACEMENTS`).
         occlusion: the tallest clutter object hides part of the target (`sim_check.occlusion`).
         switch_after: ours' attempts per grasp type in turn (`SimCheckConfig.switch_after`).
+        fallback: ours' grasp type after a weak held grasp, or None (`SimCheckConfig.fallback`).
     """
 
     hand: str
@@ -235,7 +241,11 @@ class TrialSpec:
     placement: str = "centre"
     occlusion: bool = False
     switch_after: int = SWITCH_AFTER
+    fallback: str | None = None
 
+
+FALLBACKS = ("none", "power")
+"""`--fallback` choices."""
 
 TABLE_AREA = ((-0.14, 0.10), (-0.14, 0.14))
 """`--placement table`: the (x, y) ranges (m) the object's centre is drawn from, a 24 x 28 cm

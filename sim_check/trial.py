@@ -295,6 +295,7 @@ def run_trial(spec: TrialSpec) -> TrialResult:
             config=spec.attempt,
             alternatives=seen.alternatives,
             switch_after=spec.switch_after,
+            fallback=spec.fallback,
         )
         theirs = plan_baseline(
             scene,

@@ -22,12 +22,13 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
 
 from gtd.camera import Camera
-from sim_check.grasp.attempt import AttemptConfig, table_clearance
+from sim_check.grasp.attempt import AttemptConfig, AttemptResult, table_clearance
 from sim_check.grasp.geometry import (
     Grasp,
     grasp_at,
@@ -257,6 +258,38 @@ def take_turns(
                 live.remove(stream)
 
 
+@dataclass(frozen=True)
+class Typed:
+    """Ω's point, region and part under another grasp type (`plan`'s fallback)."""
+
+    grasp_type: str
+    point: tuple[int, int]
+    region: np.ndarray | None
+    part: np.ndarray | None
+
+
+def after_weak(
+    primary: Iterator[Grasp], fallback: Iterator[Grasp], *, weak: Callable[[Grasp], bool]
+) -> Iterator[Grasp]:
+    """`primary`'s candidates until one held but failed the strict test (`weak(grasp)`, asked
+    when the consumer takes the next), then `fallback`'s and the rest of `primary`'s in
+    alternation, `fallback` first; a stream that runs out leaves the alternation."""
+    for grasp in primary:
+        yield grasp
+        if weak(grasp):
+            break
+    else:
+        return
+    live = [fallback, primary]
+    while live:
+        for stream in list(live):
+            nxt = next(stream, None)
+            if nxt is None:
+                live.remove(stream)
+            else:
+                yield nxt
+
+
 def plan(
     scene: TrialScene,
     frame: Frame,
@@ -268,6 +301,7 @@ def plan(
     clearance: float = 0.005,
     alternatives: Sequence[Prior] = (),
     switch_after: int = SWITCH_AFTER,
+    fallback: str | None = None,
 ) -> PlanResult:
     """Ours: the pre-grasp of Ω, then the local search over (d, alpha, beta, gamma).
 
@@ -291,6 +325,9 @@ def plan(
         clearance: hand-table distance (m) a candidate must keep at its pre-grasp.
         alternatives: Ω of the grasp types to turn to, in order.
         switch_after: attempts per turn; 0: s* alone (the paper's search).
+        fallback: a grasp type (e.g. "power") whose pre-grasp around Ω's point and part the
+            search alternates with the rest once a held grasp fails the strict test
+            (`after_weak`); None, or s* itself: no fallback.
     """
     t0 = time.perf_counter()
     prefilter = TableFilter(scene, clearance=clearance)
@@ -307,14 +344,25 @@ def plan(
         yield from local_search_candidates(base, pivot, rng=rng)
 
     priors = (omega, *alternatives) if switch_after > 0 else (omega,)
+    candidates = take_turns(
+        [around(p) for p in priors], attempted=prefilter.passed, turn=max(1, switch_after)
+    )
+    last: list[AttemptResult] = []
+    if fallback is not None and fallback != omega.grasp_type:
+
+        def weak(grasp: Grasp) -> bool:
+            res = last[-1] if last else None
+            return res is not None and res.grasp is grasp and res.success and not res.strict
+
+        other = Typed(fallback, omega.point, omega.region, omega.part)
+        candidates = after_weak(candidates, around(other), weak=weak)
     return search(
         scene,
-        take_turns(
-            [around(p) for p in priors], attempted=prefilter.passed, turn=max(1, switch_after)
-        ),
+        candidates,
         method="prior",
         budget=budget,
         config=config,
         started=t0,
         prefilter=prefilter,
+        on_attempt=last.append,
     )

@@ -135,6 +135,7 @@ def search(
     prefilter: TableFilter | None = None,
     max_rejected: int = 2000,
     strict: bool = True,
+    on_attempt: Callable[[AttemptResult], None] | None = None,
 ) -> PlanResult:
     """Try grasps from an iterator until `n_feasible` are feasible or the budget is spent.
 
@@ -155,6 +156,8 @@ def search(
         strict: run the strict test on every held grasp as it is found, from its kept held
             state, stop at the first that passes, and rank those that passed first
             (`rank_held`).
+        on_attempt: called with every attempt's result (after its strict test), before the
+            next candidate is taken.
 
     Returns:
         The plan result; `attempts` counts attempts up to the first feasible grasp.
@@ -185,6 +188,8 @@ def search(
                 res = strict_test(scene, res, config=config)
             feasible.append(res)
         tried.append(res)
+        if on_attempt is not None:
+            on_attempt(res)
         if len(feasible) >= n_feasible or (feasible and feasible[-1].strict):
             break
     ranked = rank_held(feasible)
