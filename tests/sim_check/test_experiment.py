@@ -166,7 +166,7 @@ def test_target_given_is_recorded_and_named_in_the_table(tmp_path, capsys):
     assert "choose from centre, table" in capsys.readouterr().err
 
 
-def test_switch_after_is_checked_and_recorded_so_a_run_of_the_paper_search_does_not_resume_as_ours(
+def test_switch_after_and_fallback_are_checked_and_recorded_so_a_run_does_not_resume_as_another(
     tmp_path, capsys
 ):
     assert main([*TINY, "--switch-after", "-1", "--out", str(tmp_path / "bad")]) == 2
@@ -176,6 +176,10 @@ def test_switch_after_is_checked_and_recorded_so_a_run_of_the_paper_search_does_
     assert "switch_after" not in json.loads((out / "config.json").read_text())
     assert main([*TINY, "--switch-after", "2", "--out", str(out)]) == 2  # another experiment
     assert "switch_after" in capsys.readouterr().err
+    assert main([*TINY, "fallback=grip", "--out", str(tmp_path / "bad2")]) == 2
+    assert "choose from none, power" in capsys.readouterr().err
+    assert main([*TINY, "--fallback", "power", "--out", str(out)]) == 2  # another experiment
+    assert "fallback" in capsys.readouterr().err
 
 
 @pytest.mark.slow

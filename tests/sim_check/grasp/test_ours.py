@@ -269,3 +269,77 @@ def test_plan_turns_to_the_next_types_after_switch_after_attempts(monkeypatch):
     assert made == ["precision", "power", "tripod"]
     assert consumed(switch_after=0) == ["precision"] * 3
     assert made == ["precision"]
+
+
+def test_after_weak_alternates_the_fallback_with_the_rest_once_a_grasp_was_weak():
+    from sim_check.grasp.ours import after_weak
+
+    weak = {"a2"}
+    out = list(
+        after_weak(iter(["a1", "a2", "a3", "a4"]), iter(["f1", "f2"]), weak=weak.__contains__)
+    )  # type: ignore[arg-type]
+    assert out == ["a1", "a2", "f1", "a3", "f2", "a4"]
+    fallback = iter(["f1"])
+    assert list(after_weak(iter(["a1", "a3"]), fallback, weak=weak.__contains__)) == ["a1", "a3"]  # type: ignore[arg-type]
+    assert next(fallback) == "f1"  # never taken
+
+
+def test_plan_falls_back_to_power_around_the_same_point_after_a_weak_held_grasp(monkeypatch):
+    """--fallback power: the power pre-grasp is made from Ω's point and part only after a held
+    grasp of s* failed the strict test; then both alternate."""
+    from types import SimpleNamespace
+
+    from sim_check.grasp import ours
+
+    made: list[tuple[str, tuple[int, int]]] = []
+
+    def fake_pregrasp(scene, depth, prior, **kwargs):
+        made.append((prior.grasp_type, prior.point))
+        return grasp_at(prior.grasp_type, np.zeros(3), np.eye(3), 0.05), np.zeros(3)
+
+    def fake_candidates(base, pivot, *, rng):
+        for i in range(3):
+            yield grasp_at(base.grasp_type, np.full(3, float(i)), np.eye(3), 0.05)
+
+    class Open:
+        def __init__(self, scene, *, clearance):
+            self.last = None
+
+        def gap(self, grasp):
+            return 1.0
+
+        def __call__(self, grasp):
+            self.last = grasp
+            return True
+
+        def passed(self, grasp):
+            return grasp is self.last
+
+    def search(scene, candidates, *, prefilter, on_attempt, **kwargs):
+        tried: list[str] = []
+        for g in candidates:
+            if prefilter(g):
+                held = len(tried) == 1  # the second attempt holds but fails the strict test
+                on_attempt(SimpleNamespace(grasp=g, success=held, strict=False))
+                tried.append(g.grasp_type)
+        return tried
+
+    for name, value in (
+        ("prior_pregrasp", fake_pregrasp),
+        ("local_search_candidates", fake_candidates),
+        ("TableFilter", Open),
+        ("search", search),
+    ):
+        monkeypatch.setattr(ours, name, value)
+    omega = SimpleNamespace(grasp_type="precision", point=(3, 4), region=None, part=None)
+    frame = SimpleNamespace(depth=None)
+    out = ours.plan(None, frame, omega, rng=np.random.default_rng(0), fallback="power")
+    assert out == ["precision", "precision", "power", "precision", "power", "power"]
+    assert made == [("precision", (3, 4)), ("power", (3, 4))]
+    made.clear()
+    power = SimpleNamespace(grasp_type="power", point=(3, 4), region=None, part=None)
+    assert (
+        ours.plan(None, frame, power, rng=np.random.default_rng(0), fallback="power")
+        == ["power"] * 3
+    )
+    assert ours.plan(None, frame, omega, rng=np.random.default_rng(0)) == ["precision"] * 3
