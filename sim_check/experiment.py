@@ -352,7 +352,15 @@ def run_experiment(
         diff.update(
             {
                 k: (old[k], None)
-                for k in ("clutter", "target", "placement", "occlusion", "attempt")
+                for k in (
+                    "clutter",
+                    "target",
+                    "placement",
+                    "occlusion",
+                    "attempt",
+                    "switch_after",
+                    "fallback",
+                )
                 if k in old and k not in config
             }
         )

@@ -22,7 +22,7 @@ from gtd.errors import GtdError
 from gtd.object_files import BUILTIN_SETS, resolve_objects
 from gtd.objects import HOUSEHOLD, OBJECTS, YCB6, footprint_radius, object_bounds
 from sim_check.grasp.attempt import AttemptConfig
-from sim_check.grasp.ours import SWITCH_AFTER
+from sim_check.grasp.ours import FALLBACK, SWITCH_AFTER
 from sim_check.grasp.search import Budget
 
 OBJECT_SETS = {"ycb6": YCB6, "household": HOUSEHOLD}
@@ -106,7 +106,7 @@ class SimCheckConfig:
     max_attempts: int = 40
     n_feasible: int = 3
     switch_after: int = SWITCH_AFTER
-    fallback: str = "none"
+    fallback: str = FALLBACK
     width: int = 640
     height: int = 480
     snapshots: int = 1
@@ -241,7 +241,7 @@ class TrialSpec:
     placement: str = "centre"
     occlusion: bool = False
     switch_after: int = SWITCH_AFTER
-    fallback: str | None = None
+    fallback: str | None = FALLBACK
 
 
 FALLBACKS = ("none", "power")

@@ -258,6 +258,11 @@ def take_turns(
                 live.remove(stream)
 
 
+FALLBACK = "power"
+"""The grasp type ours alternates with the rest once a held grasp fails the strict test (`plan`'s
+`fallback`; docs/grasping.md "The power fallback": it passed its development rule)."""
+
+
 @dataclass(frozen=True)
 class Typed:
     """Ω's point, region and part under another grasp type (`plan`'s fallback)."""
@@ -301,7 +306,7 @@ def plan(
     clearance: float = 0.005,
     alternatives: Sequence[Prior] = (),
     switch_after: int = SWITCH_AFTER,
-    fallback: str | None = None,
+    fallback: str | None = FALLBACK,
 ) -> PlanResult:
     """Ours: the pre-grasp of Ω, then the local search over (d, alpha, beta, gamma).
 

@@ -178,7 +178,7 @@ def test_switch_after_and_fallback_are_checked_and_recorded_so_a_run_does_not_re
     assert "switch_after" in capsys.readouterr().err
     assert main([*TINY, "fallback=grip", "--out", str(tmp_path / "bad2")]) == 2
     assert "choose from none, power" in capsys.readouterr().err
-    assert main([*TINY, "--fallback", "power", "--out", str(out)]) == 2  # another experiment
+    assert main([*TINY, "--fallback", "none", "--out", str(out)]) == 2  # another experiment
     assert "fallback" in capsys.readouterr().err
 
 

@@ -259,7 +259,13 @@ def test_plan_turns_to_the_next_types_after_switch_after_attempts(monkeypatch):
         )
         frame = SimpleNamespace(depth=None)
         return ours.plan(
-            None, frame, omega, rng=np.random.default_rng(0), alternatives=(power, tripod), **kwargs
+            None,
+            frame,
+            omega,
+            rng=np.random.default_rng(0),
+            alternatives=(power, tripod),
+            fallback=None,
+            **kwargs,
         )
 
     assert consumed(switch_after=2) == [
@@ -342,4 +348,7 @@ def test_plan_falls_back_to_power_around_the_same_point_after_a_weak_held_grasp(
         ours.plan(None, frame, power, rng=np.random.default_rng(0), fallback="power")
         == ["power"] * 3
     )
-    assert ours.plan(None, frame, omega, rng=np.random.default_rng(0)) == ["precision"] * 3
+    assert (
+        ours.plan(None, frame, omega, rng=np.random.default_rng(0), fallback=None)
+        == ["precision"] * 3
+    )

@@ -16,6 +16,11 @@ STAGES = {
         "shadow_weak_k4_s2",
         "pybullet_weak_k4_s5",
     ],
+    "oracle, K = 0, the power fallback (stage 4)": [
+        "shadow_fb_s1",
+        "shadow_fb_s2",
+        "pybullet_fb_s5",
+    ],
     "`sim` model, K = 0": ["model_k0_s1", "model_k0_s2", MESHES / "shadow_sim_s5"],
     "`sim` model, K = 4 (stage 3)": ["model_k4_s1", "model_k4_s2", "pybullet_model_k4_s5"],
 }
@@ -34,7 +39,9 @@ def counts(rows: list[dict[str, str]]) -> str:
     return f"{held} | {strict} | {dgb} | {attempts:.2f}"
 
 
-print("Ours, Shadow hand: trials held / strict / DexGraspBench (counts) and mean attempts (all trials)")
+print(
+    "Ours, Shadow hand: trials held / strict / DexGraspBench (counts) and mean attempts (all trials)"
+)
 print()
 print("| run | tune, seed 1 (18) | tune, seed 2 (18) | 43 meshes, seed 5 (86) | all 122 trials |")
 print("|---|---|---|---|---|")
