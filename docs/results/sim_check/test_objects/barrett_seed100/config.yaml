@@ -8,6 +8,8 @@ occlusion: false
 target: saliency
 max_attempts: 40
 n_feasible: 3
+switch_after: 0
+fallback: power
 width: 640
 height: 480
 snapshots: 0
