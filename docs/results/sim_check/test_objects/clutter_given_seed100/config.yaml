@@ -1,15 +1,17 @@
 hand: shadow
 objects: test
-trials: 5
+trials: 2
 seed: 100
-clutter: 1
+clutter: 3
 placement: table
 occlusion: false
-target: saliency
-max_attempts: 40
+target: given
+max_attempts: 8
 n_feasible: 3
-width: 640
-height: 480
+switch_after: 0
+fallback: power
+width: 320
+height: 240
 snapshots: 0
 failure_snapshots: 0
 attempt:
