@@ -11,7 +11,10 @@ down onto the top of Ω's whole part instead (`region_top`); those with `middle`
 part's axis to the part's middle. When the palm would reach into the table (a low side face), a
 pre-shape with `slide` first slides up, then the approach is tilted towards top-down and aimed at
 the top of the region (`clear_pregrasp`). The local search (`sim_check.grasp.search`) then tries
-the pre-grasp's neighbours nearest first under the baseline's budget and pre-filter.
+the pre-grasp's neighbours nearest first under the baseline's budget and pre-filter; once a held
+grasp fails the strict test, it alternates them with power grasps around the same Ω (the power
+fallback, `after_weak`), and with `switch_after` it takes turns between Ω's predicted grasp types
+(`take_turns`).
 
 `plan` takes Ω as it comes from the analysis (`Prior`: s*, p, and the region and part masks made
 with the analysis's one threshold rule, so p lies in the region the planner reads).
