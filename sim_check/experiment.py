@@ -65,6 +65,7 @@ from sim_check.shards import (
     shard_trials,
 )
 from sim_check.spec import (
+    FALLBACKS,
     PUSH_K,
     ExperimentError,
     SimCheckConfig,
@@ -197,7 +198,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--fallback",
-        choices=("none", "power"),
+        choices=FALLBACKS,
         help="power: once a held grasp of ours fails the strict test, the search alternates "
         f"power grasps around the same point and part with the rest (default {d.fallback})",
     )

@@ -87,10 +87,12 @@ def frame_omega(
     predictor: Predictor | None,
     *,
     roi: tuple[int, int, int, int] | None = None,
+    with_alternatives: bool = False,
 ) -> Perception:
     """Ω of a trial's frame: VOCUS2's ROI (fast mode) or the given `roi`, the maps
     (`frame_probs`) and the visual analysis, whose threshold rule also makes Ω's region and part
-    masks, and the Ω of the next-ranked types (`alternatives`); the oracle's Ω in the same ROI."""
+    masks, with `with_alternatives` also the Ω of the next-ranked types (only the turns of
+    `--switch-after` read them); the oracle's Ω in the same ROI."""
     from sim_check.vision.analysis import alternatives, analyze_image, visual_analysis
     from sim_check.vision_check import oracle_omega
 
@@ -106,7 +108,7 @@ def frame_omega(
             analyze_image(frame.image, probs=probs, rois=[roi], thresholds=thresholds).omegas
         )
     omega = omegas[0]
-    others = alternatives(probs, omega, thresholds=thresholds)
+    others = alternatives(probs, omega, thresholds=thresholds) if with_alternatives else ()
     seconds = time.perf_counter() - t0
     frame_dict = {"image": frame.image, "depth": frame.depth, "geom": frame.geom}
     oracle = (
@@ -284,7 +286,7 @@ def run_trial(spec: TrialSpec) -> TrialResult:
         scene.reset()
         frame = renderer.frame()
         roi = target_box(frame, scene) if spec.target == "given" else None
-        seen = frame_omega(frame, scene, network, roi=roi)
+        seen = frame_omega(frame, scene, network, roi=roi, with_alternatives=spec.switch_after > 0)
         base = [spec.seed, object_index(spec.object), spec.trial]
         ours = plan(
             scene,

@@ -10,7 +10,7 @@ from models import build_model, save_checkpoint
 from sim_check.grasp.search import Budget, TableFilter
 from sim_check.results import EXTRA_FIELDS, FIELDS
 from sim_check.spec import TrialSpec
-from sim_check.trial import run_trial
+from sim_check.trial import frame_omega, run_trial, trial_scene
 
 
 def test_baseline_and_ours_share_the_scene_budget_prefilter_and_ranking(monkeypatch):
@@ -50,6 +50,11 @@ def test_baseline_and_ours_share_the_scene_budget_prefilter_and_ranking(monkeypa
         assert r["attempts_total"] <= 2 and r["feasible"] <= 2
         assert r["success_strict"] <= r["success"]
     assert rows[0]["grasp_type"] == "large_wrap"  # the can's mantle dominates the oracle ROI
+    # the next-ranked types are analysed only for the turns of --switch-after (off here)
+    assert result.perception.alternatives == ()
+    seen = frame_omega(result.frame, trial_scene(spec), None, with_alternatives=True)
+    assert seen.omega == omega and seen.alternatives
+    assert omega.grasp_type not in [a.grasp_type for a in seen.alternatives]
 
 
 def test_a_checkpoint_gives_the_prior_through_the_network(tmp_path, monkeypatch):

@@ -199,6 +199,44 @@ def test_a_plan_without_depth_at_p_fails_with_its_whole_budget():
     assert not result.success and result.attempts == 5 and result.tried == ()
 
 
+class _Open:
+    """A pre-filter every pose clears (`TableFilter`'s interface)."""
+
+    def __init__(self, scene, *, clearance):
+        self.last = None
+
+    def gap(self, grasp):
+        return 1.0
+
+    def __call__(self, grasp):
+        self.last = grasp
+        return True
+
+    def passed(self, grasp):
+        return grasp is self.last
+
+
+def _fake_planning(monkeypatch) -> list:
+    """`ours.plan` without physics: each prior's pre-grasp (recorded in the returned list, as
+    the prior) gives three candidates of its type, and every pose clears the table."""
+    from sim_check.grasp import ours
+
+    made: list = []
+
+    def fake_pregrasp(scene, depth, prior, **kwargs):
+        made.append(prior)
+        return grasp_at(prior.grasp_type, np.zeros(3), np.eye(3), 0.05), np.zeros(3)
+
+    def fake_candidates(base, pivot, *, rng):
+        for i in range(3):
+            yield grasp_at(base.grasp_type, np.full(3, float(i)), np.eye(3), 0.05)
+
+    monkeypatch.setattr(ours, "prior_pregrasp", fake_pregrasp)
+    monkeypatch.setattr(ours, "local_search_candidates", fake_candidates)
+    monkeypatch.setattr(ours, "TableFilter", _Open)
+    return made
+
+
 def test_take_turns_gives_each_stream_its_attempts_in_turn_and_drops_empty_streams():
     """Each stream yields until `turn` of its candidates were attempted (rejected ones do not
     count), then the next; a stream that runs out leaves the rotation."""
@@ -219,33 +257,7 @@ def test_plan_turns_to_the_next_types_after_switch_after_attempts(monkeypatch):
 
     from sim_check.grasp import ours
 
-    made: list[str] = []
-
-    def fake_pregrasp(scene, depth, prior, **kwargs):
-        made.append(prior.grasp_type)
-        return grasp_at(prior.grasp_type, np.zeros(3), np.eye(3), 0.05), np.zeros(3)
-
-    def fake_candidates(base, pivot, *, rng):
-        for i in range(3):
-            yield grasp_at(base.grasp_type, np.full(3, float(i)), np.eye(3), 0.05)
-
-    class Open:  # every pose clears the table
-        def __init__(self, scene, *, clearance):
-            self.last = None
-
-        def gap(self, grasp):
-            return 1.0
-
-        def __call__(self, grasp):
-            self.last = grasp
-            return True
-
-        def passed(self, grasp):
-            return grasp is self.last
-
-    monkeypatch.setattr(ours, "prior_pregrasp", fake_pregrasp)
-    monkeypatch.setattr(ours, "local_search_candidates", fake_candidates)
-    monkeypatch.setattr(ours, "TableFilter", Open)
+    made = _fake_planning(monkeypatch)
 
     def search(scene, candidates, *, prefilter, **kwargs):  # attempts whatever clears
         return [g.grasp_type for g in candidates if prefilter(g)]
@@ -272,9 +284,9 @@ def test_plan_turns_to_the_next_types_after_switch_after_attempts(monkeypatch):
         "precision", "precision", "power", "power", "tripod", "tripod",
         "precision", "power", "tripod",
     ]  # fmt: skip
-    assert made == ["precision", "power", "tripod"]
+    assert [p.grasp_type for p in made] == ["precision", "power", "tripod"]
     assert consumed(switch_after=0) == ["precision"] * 3
-    assert made == ["precision"]
+    assert [p.grasp_type for p in made] == ["precision"]
 
 
 def test_after_weak_alternates_the_fallback_with_the_rest_once_a_grasp_was_weak():
@@ -297,29 +309,7 @@ def test_plan_falls_back_to_power_around_the_same_point_after_a_weak_held_grasp(
 
     from sim_check.grasp import ours
 
-    made: list[tuple[str, tuple[int, int]]] = []
-
-    def fake_pregrasp(scene, depth, prior, **kwargs):
-        made.append((prior.grasp_type, prior.point))
-        return grasp_at(prior.grasp_type, np.zeros(3), np.eye(3), 0.05), np.zeros(3)
-
-    def fake_candidates(base, pivot, *, rng):
-        for i in range(3):
-            yield grasp_at(base.grasp_type, np.full(3, float(i)), np.eye(3), 0.05)
-
-    class Open:
-        def __init__(self, scene, *, clearance):
-            self.last = None
-
-        def gap(self, grasp):
-            return 1.0
-
-        def __call__(self, grasp):
-            self.last = grasp
-            return True
-
-        def passed(self, grasp):
-            return grasp is self.last
+    made = _fake_planning(monkeypatch)
 
     def search(scene, candidates, *, prefilter, on_attempt, **kwargs):
         tried: list[str] = []
@@ -330,18 +320,12 @@ def test_plan_falls_back_to_power_around_the_same_point_after_a_weak_held_grasp(
                 tried.append(g.grasp_type)
         return tried
 
-    for name, value in (
-        ("prior_pregrasp", fake_pregrasp),
-        ("local_search_candidates", fake_candidates),
-        ("TableFilter", Open),
-        ("search", search),
-    ):
-        monkeypatch.setattr(ours, name, value)
+    monkeypatch.setattr(ours, "search", search)
     omega = SimpleNamespace(grasp_type="precision", point=(3, 4), region=None, part=None)
     frame = SimpleNamespace(depth=None)
     out = ours.plan(None, frame, omega, rng=np.random.default_rng(0), fallback="power")
     assert out == ["precision", "precision", "power", "precision", "power", "power"]
-    assert made == [("precision", (3, 4)), ("power", (3, 4))]
+    assert [(p.grasp_type, p.point) for p in made] == [("precision", (3, 4)), ("power", (3, 4))]
     made.clear()
     power = SimpleNamespace(grasp_type="power", point=(3, 4), region=None, part=None)
     assert (
