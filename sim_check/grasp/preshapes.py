@@ -24,9 +24,10 @@ The rules (`PreShape.rule`; pre-shapes without a rule keep their offsets):
   part: the open pose's middle between thumb and fingers goes over the part's top, level with
   it, the part along the palm's y as in every wrap (no turn). A pinch of a part lower than half
   the palm's width (a side approach would put the palm in the table) is taken from above as a
-  precision grasp, when one of its sizes fits between the tips. An upright part (its axis within
-  45 degrees of vertical) is not taken from above: its top is too small for the grip and the
-  fingers close past it. It is wrapped from the side as ``"wrap"`` does, with the hand's large
+  precision grasp, when one of its sizes fits between the tips; so is a large wrap of such a
+  part (`SIDE_TYPES`: a bar lying flat, whose side the palm cannot face). An upright part (its
+  axis within 45 degrees of vertical) is not taken from above: its top is too small for the grip
+  and the fingers close past it. It is wrapped from the side as ``"wrap"`` does, with the hand's large
   wrap.
 - ``"tips"`` (a fingertip grasp along the surface normal, the pinch): as ``"top"`` does for
   the fingertip grasps, the pose of the closing path at which the tips are the part's width
@@ -58,6 +59,10 @@ TOUCH = 0.005
 UPRIGHT = math.radians(45)
 """A part whose axis is within this angle of vertical stands upright (`"top"` wraps it instead)."""
 
+
+SIDE_TYPES = ("pinch", "large_wrap")
+"""The grasp types a hand takes from the side (rules ``"tips"`` and ``"wrap"``): of a part lower
+than half the palm's width they are taken from above as a precision grasp (`fit_preshape`)."""
 
 CLOSING_STEPS = 21
 """Poses of the closing path (`reach`) that forward kinematics measures, open to closed."""
@@ -247,8 +252,8 @@ def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
     ):
         return fit_preshape(hand, "large_wrap", part)
     if (
-        grasp_type == "pinch"
-        and pre.rule in (None, "tips")
+        grasp_type in SIDE_TYPES
+        and pre.rule in (None, "tips", "wrap")
         and part is not None
         and part.height < hand.palm_width / 2
         and hand.preshape("precision").rule == "top"

@@ -99,6 +99,21 @@ def test_a_pinch_lower_than_half_the_palm_comes_from_above_a_high_one_from_the_s
 
 
 @needs_shadow
+def test_a_large_wrap_of_a_bar_lying_flat_comes_from_above_between_the_fingertips():
+    """A jenga block lying flat (15 x 5 x 3 cm): the palm cannot face a side 3 cm high."""
+    hand = get_hand("shadow")
+    low = fit_preshape(hand, "large_wrap", part((1, 0, 0), 0.05, length=0.15, height=0.03))
+    assert low == fit_preshape(hand, "precision", part((1, 0, 0), 0.05, length=0.15, height=0.03))
+    assert low.grasp_type == "precision" and low.preshape.top_down
+    high = fit_preshape(hand, "large_wrap", part((1, 0, 0), 0.05, length=0.15, height=0.1))
+    assert high.grasp_type == "large_wrap" and high.preshape.rule == "wrap"
+    # nothing of it fits between the tips: the side wrap stays
+    small = part((1, 0, 0), 0.02, length=0.03, height=0.03)
+    assert max(small.width, small.length) < reach(hand, "precision").min_gap
+    assert fit_preshape(hand, "large_wrap", small).grasp_type == "large_wrap"
+
+
+@needs_shadow
 def test_a_pinch_puts_the_parts_middle_where_thumb_and_index_are_its_width_apart():
     """The soda bottle's 2.4 cm cap: the pose of the pinch's closing path at which thumb and
     index are 2.4 cm apart; their middle half the width behind the surface point, the closing

@@ -1,0 +1,74 @@
+"""This stage's runs against the code before it (README.md): ours' trials held / strict /
+DexGraspBench and mean attempts, per run and summed.
+
+usage: python summary.py > summary.md   (from this folder)
+"""
+
+import csv
+import itertools
+from pathlib import Path
+
+TURNS = Path("../turns")
+MESHES = Path("../../pybullet_dev")
+TABLES = {
+    "Run 1, the low large-wrap meshes (pb_jenga, pb_785), oracle": (
+        ["seed 6 (8)", "seed 7 (8)"],
+        {
+            "before (`planner-v3`)": ["before_s6", "before_s7"],
+            "after": ["after_s6", "after_s7"],
+        },
+    ),
+    "Run 2, the 122 development trials, oracle": (
+        ["tune, seed 1 (18)", "tune, seed 2 (18)", "43 meshes, seed 5 (86)"],
+        {
+            "before (`planner-v3`: stage 4 of ../turns)": [
+                TURNS / "shadow_fb_s1",
+                TURNS / "shadow_fb_s2",
+                TURNS / "pybullet_fb_s5",
+            ],
+            "after": ["dev_s1", "dev_s2", "dev_pybullet_s5"],
+        },
+    ),
+    "Run 3, the 122 development trials, the `sim` model": (
+        ["tune, seed 1 (18)", "tune, seed 2 (18)", "43 meshes, seed 5 (86)"],
+        {
+            "before (K = 0 of ../turns, the code before the power fallback)": [
+                TURNS / "model_k0_s1",
+                TURNS / "model_k0_s2",
+                MESHES / "shadow_sim_s5",
+            ],
+            "after": ["model_s1", "model_s2", "model_pybullet_s5"],
+        },
+    ),
+}
+
+
+def rows(folder: Path | str, method: str = "prior") -> list[dict[str, str]]:
+    with open(Path(folder) / "results.csv", newline="") as f:
+        return [r for r in csv.DictReader(f) if r["method"] == method]
+
+
+def counts(trials: list[dict[str, str]]) -> str:
+    held = sum(int(r["success"]) for r in trials)
+    strict = sum(int(r["success_strict"]) for r in trials)
+    dgb = sum(int(r["success_dgb"]) for r in trials)
+    attempts = sum(int(r["attempts"]) for r in trials) / len(trials)
+    return f"{held} / {strict} / {dgb} / {attempts:.2f}"
+
+
+print("Ours, Shadow hand: trials held / strict / DexGraspBench (counts) and mean attempts")
+print("(all trials); the baseline's row is from the same runs as `after`.")
+for title, (columns, runs) in TABLES.items():
+    if not all(Path(f, "results.csv").exists() for f in runs["after"]):
+        continue
+    print(f"\n{title}\n")
+    print("| code | " + " | ".join(columns) + " | all |")
+    print("|---" * (len(columns) + 2) + "|")
+    for name, folders in {**runs, "baseline": runs["after"]}.items():
+        method = "baseline" if name == "baseline" else "prior"
+        got = [rows(f, method) for f in folders]
+        print(
+            f"| {name} | "
+            + " | ".join(counts(r) for r in [*got, list(itertools.chain(*got))])
+            + " |"
+        )
