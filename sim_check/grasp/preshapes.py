@@ -25,10 +25,10 @@ The rules (`PreShape.rule`; pre-shapes without a rule keep their offsets):
   it, the part along the palm's y as in every wrap (no turn). A pinch of a part lower than half
   the palm's width (a side approach would put the palm in the table) is taken from above as a
   precision grasp, when one of its sizes fits between the tips; so is a large wrap of such a
-  part (`SIDE_TYPES`: a bar lying flat, whose side the palm cannot face). An upright part (its
-  axis within 45 degrees of vertical) is not taken from above: its top is too small for the grip
-  and the fingers close past it. It is wrapped from the side as ``"wrap"`` does, with the hand's large
-  wrap.
+  part lying down (`SIDE_TYPES`: a bar lying flat, whose side the palm cannot face). An upright
+  part (its axis within 45 degrees of vertical) is not taken from above: its top is too small
+  for the grip and the fingers close past it. It is wrapped from the side as ``"wrap"`` does,
+  with the hand's large wrap.
 - ``"tips"`` (a fingertip grasp along the surface normal, the pinch): as ``"top"`` does for
   the fingertip grasps, the pose of the closing path at which the tips are the part's width
   apart; their middle there goes half the part's width behind the surface point, the closing
@@ -256,6 +256,7 @@ def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
         and pre.rule in (None, "tips", "wrap")
         and part is not None
         and part.height < hand.palm_width / 2
+        and not (grasp_type == "large_wrap" and upright(part))  # "top" wraps those from the side
         and hand.preshape("precision").rule == "top"
     ):  # a side approach this low puts the palm in the table: the fingertips from above
         above = fit_preshape(hand, "precision", part)

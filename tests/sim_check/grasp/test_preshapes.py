@@ -111,6 +111,11 @@ def test_a_large_wrap_of_a_bar_lying_flat_comes_from_above_between_the_fingertip
     small = part((1, 0, 0), 0.02, length=0.03, height=0.03)
     assert max(small.width, small.length) < reach(hand, "precision").min_gap
     assert fit_preshape(hand, "large_wrap", small).grasp_type == "large_wrap"
+    # a low upright part (a 3 cm peg): the side wrap, which a grasp from above of it also takes
+    peg = part((0, 0, 1), 0.015, length=0.03, height=0.03)
+    assert upright(peg)
+    for grasp_type in ("large_wrap", "precision", "pinch"):
+        assert fit_preshape(hand, grasp_type, peg).grasp_type in ("large_wrap", "pinch")
 
 
 @needs_shadow
