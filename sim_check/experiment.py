@@ -16,7 +16,8 @@ the same attempt budget, kinematic pre-filter and counting rule (`sim_check.tria
 - `summary.json`: the same numbers, per method and per object;
 - `timing.json`: seconds per plan and per attempt;
 - `snapshots/`: PNGs of the frame with Ω and the grasps found (the first `--snapshots` trials);
-- `config.json`: the options that identify the experiment (a rerun with others is refused), and
+- `config.json`: the options that identify the experiment and the code that ran it
+  (`code_digest`; a rerun with other options or other code is refused), and
   `config.yaml`: the resolved settings (`sim_check.spec.SimCheckConfig`; `--config FILE` reads
   such a file, `key=value` arguments override it, e.g. `attempt.lift=0.12`).
 
@@ -31,6 +32,8 @@ from __future__ import annotations
 
 import argparse
 import functools
+import hashlib
+import importlib.util
 import json
 import multiprocessing
 import os
@@ -279,6 +282,26 @@ def _worker_init(objects: tuple[ObjectSpec, ...] = ()) -> None:
         pass
 
 
+CODE_PACKAGES = ("gtd", "models", "sim_check")
+"""The packages whose sources decide a trial's outcome (`code_digest`)."""
+
+
+@functools.cache
+def code_digest() -> str:
+    """The first 16 hex digits of the sha256 of `CODE_PACKAGES`' Python sources (each file's path
+    inside its package and its bytes): which code a folder's trials ran with, whatever the
+    checkout (a `git worktree` of a tag gives the tag's digest)."""
+    h = hashlib.sha256()
+    for package in CODE_PACKAGES:
+        spec = importlib.util.find_spec(package)
+        if spec is None or spec.origin is None:  # pragma: no cover - the layout ships all three
+            raise ExperimentError(f"package {package} not found")
+        root = Path(spec.origin).parent
+        for f in sorted(root.rglob("*.py")):
+            h.update(f.relative_to(root.parent).as_posix().encode() + b"\0" + f.read_bytes())
+    return h.hexdigest()[:16]
+
+
 def experiment_config(cfg: SimCheckConfig, prior: str) -> dict[str, Any]:
     """What `config.json` records of an experiment, the keys a resumed run must match (then the
     objects and trials). Keys appear only where they differ from the settings of older folders
@@ -369,18 +392,24 @@ def run_experiment(
             raise ExperimentError(
                 f"{out} holds results of another experiment (differs in {diff}); use a new --out"
             )
-    config = {**config, "objects": list(objects), "trials": cfg.trials}
+    results = (out if shard is None else shard_dir(out, shard)) / "results.csv"
+    rows: list[Row] = list(read_results(results))
+    done = complete_trials(rows)
+    ran_with = read_config(cfg_path).get("code") if cfg_path.exists() else None
+    if done and ran_with not in (None, code_digest()):  # folders before the key still resume
+        raise ExperimentError(
+            f"{out} holds trials of other code (sources {ran_with}, now {code_digest()}): one "
+            "table from two versions of the planner is no result; use a new --out"
+        )
+    config = {**config, "code": code_digest(), "objects": list(objects), "trials": cfg.trials}
     if shard is not None:
         check_shard_config(out, shard, config)
     out.mkdir(parents=True, exist_ok=True)
     atomic_write_text(cfg_path, json.dumps(config, indent=2) + "\n")
     save_config(out / "config.yaml", cfg)
-    results = (out if shard is None else shard_dir(out, shard)) / "results.csv"
     results.parent.mkdir(parents=True, exist_ok=True)
     if shard is not None:
         atomic_write_text(results.parent / "config.json", json.dumps(config, indent=2) + "\n")
-    rows: list[Row] = list(read_results(results))
-    done = complete_trials(rows)
     rows = [r for r in rows if (r["object"], int(r["trial"])) in done]
     snap = out / "snapshots"
     specs = [

@@ -8,7 +8,8 @@ import pytest
 # torchvision (and triton with it) must load before any Mesa EGL context exists, or it crashes:
 # importing it here, at collection, keeps it ahead of the rendering tests
 import models  # noqa: F401
-from sim_check.experiment import main
+from sim_check import experiment
+from sim_check.experiment import code_digest, main
 
 
 def test_cli_writes_results_resumes_and_refuses_another_experiment(tmp_path, capsys):
@@ -180,6 +181,33 @@ def test_switch_after_and_fallback_are_checked_and_recorded_so_a_run_does_not_re
     assert "choose from none, power" in capsys.readouterr().err
     assert main([*TINY, "--fallback", "none", "--out", str(out)]) == 2  # another experiment
     assert "fallback" in capsys.readouterr().err
+
+
+def test_a_folder_of_other_code_is_not_resumed_and_the_digest_follows_the_sources(
+    tmp_path, capsys, monkeypatch
+):
+    out = tmp_path / "run"
+    assert main([*TINY, "--out", str(out)]) == 0
+    path = out / "config.json"
+    config = json.loads(path.read_text())
+    assert config["code"] == code_digest()
+    path.write_text(json.dumps({**config, "code": "0" * 16}))
+    capsys.readouterr()
+    assert main([*TINY, "--out", str(out)]) == 2
+    assert f"other code (sources {'0' * 16}, now {code_digest()})" in capsys.readouterr().err
+    del config["code"]  # a folder from before the key resumes
+    path.write_text(json.dumps(config))
+    assert main([*TINY, "--out", str(out)]) == 0
+    assert "0 trials run" in capsys.readouterr().out
+    assert json.loads(path.read_text())["code"] == code_digest()
+    package = tmp_path / "src" / "planner"
+    package.mkdir(parents=True)
+    (package / "__init__.py").write_text("LIFT = 0.1\n")
+    monkeypatch.syspath_prepend(str(tmp_path / "src"))
+    monkeypatch.setattr(experiment, "CODE_PACKAGES", ("planner",))
+    before = code_digest.__wrapped__()
+    (package / "__init__.py").write_text("LIFT = 0.12\n")
+    assert code_digest.__wrapped__() != before
 
 
 @pytest.mark.slow

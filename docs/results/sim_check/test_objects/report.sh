@@ -7,6 +7,9 @@
 set -e
 tag=$1 ck=$2
 here=$(dirname "$(realpath "$0")")
+for run in shadow_seed100 barrett_seed100 gripper_seed100 shadow_model_seed100 clutter_given_seed100 clutter_none_seed100; do
+  if [ -e "$here/$run" ]; then echo "error: $here/$run exists: an earlier report run (git rm it, its figures to docs/history.md)" >&2; exit 2; fi
+done
 run() { bash "$here/run.sh" "$tag" "$here/$1" "${@:2}"; }
 tree=/tmp/gtd-test-objects-$tag  # made once here, before runs start side by side
 [ -d "$tree" ] || git -C "$here" worktree add --detach "$tree" "$tag"

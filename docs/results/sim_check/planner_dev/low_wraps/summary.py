@@ -9,7 +9,6 @@ import itertools
 from pathlib import Path
 
 TURNS = Path("../turns")
-MESHES = Path("../../pybullet_dev")
 TABLES = {
     "Run 1, the low large-wrap meshes (pb_jenga, pb_785), oracle": (
         ["seed 6 (8)", "seed 7 (8)"],
@@ -29,13 +28,13 @@ TABLES = {
             "after": ["dev_s1", "dev_s2", "dev_pybullet_s5"],
         },
     ),
-    "Run 3, the 122 development trials, the `sim` model": (
+    "Run 3, the 122 development trials, the `sim` model (its sha256 in command.txt)": (
         ["tune, seed 1 (18)", "tune, seed 2 (18)", "43 meshes, seed 5 (86)"],
         {
-            "before (K = 0 of ../turns, the code before the power fallback)": [
-                TURNS / "model_k0_s1",
-                TURNS / "model_k0_s2",
-                MESHES / "shadow_sim_s5",
+            "before (`planner-v3`)": [
+                "model_before_s1",
+                "model_before_s2",
+                "model_before_pybullet_s5",
             ],
             "after": ["model_s1", "model_s2", "model_pybullet_s5"],
         },
