@@ -256,7 +256,7 @@ def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
         and pre.rule in (None, "tips", "wrap")
         and part is not None
         and part.height < hand.palm_width / 2
-        and not (grasp_type == "large_wrap" and upright(part))  # "top" wraps those from the side
+        and not (grasp_type == "large_wrap" and upright(part))  # "top" sends those back here
         and hand.preshape("precision").rule == "top"
     ):  # a side approach this low puts the palm in the table: the fingertips from above
         above = fit_preshape(hand, "precision", part)
