@@ -259,6 +259,25 @@ def middle_move(points: np.ndarray | None, point: np.ndarray, axis: np.ndarray) 
     return 0.5 * float(t.min() + t.max()) * axis
 
 
+def footprint_move(
+    points: np.ndarray | None, point: np.ndarray, rotation: np.ndarray
+) -> np.ndarray:
+    """The move (3,) of `point` along the horizontal x and y axes of `rotation` (a palm frame
+    facing down) to the middle of the extent (2nd to 98th percentile) of `points` along each:
+    the middle of the part's footprint as depth shows it (no move without points)."""
+    if points is None:
+        return np.zeros(3)
+    move = np.zeros(3)
+    for axis in (rotation[:, 0], rotation[:, 1]):
+        flat = np.array([axis[0], axis[1], 0.0])
+        if np.linalg.norm(flat) < 1e-6:
+            continue
+        flat /= np.linalg.norm(flat)
+        lo, hi = np.percentile((points - point) @ flat, [2, 98])
+        move += 0.5 * float(lo + hi) * flat
+    return move
+
+
 @dataclass(frozen=True)
 class PartGeometry:
     """A part as depth and its mask show it (`measure_part`), in the table frame (z up, the

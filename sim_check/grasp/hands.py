@@ -82,6 +82,11 @@ class PreShape:
         middle: a grasp that takes its part at the middle: p' (from above: the part's top) moves
             along the palm's y (a wrap's: the part's axis) to the middle of the part
             (`sim_check.grasp.ours.pregrasp`); False: p' as it is.
+        centred: a grasp from above (`top_down`) aims at the middle of the part's footprint:
+            the part's top moves along the palm's x and y to the middle of the extent of the
+            part's points along each (`sim_check.grasp.geometry.footprint_move`), so that the
+            grip passes near the part's centre of mass and a push turns it less; False: the
+            centre of the part's highest points.
         slide: where the palm would reach into the table, the pre-grasp first moves straight up
             by up to this much (m) before it is tilted (`sim_check.grasp.ours.clear_pregrasp`;
             for a wrap along an upright part, which still lies in the hand a little higher up).
@@ -104,6 +109,7 @@ class PreShape:
     along_x: bool = False
     top_down: bool = False
     middle: bool = False
+    centred: bool = False
     slide: float = 0.0
     squeeze: float | None = None
     rule: Literal["top", "wrap", "tips", "jaw", "jaw_tips", "jaw_palm"] | None = None
@@ -319,12 +325,12 @@ def _shadow_preshapes() -> dict[str, PreShape]:
         "large_wrap": PreShape(
             (), post, 0.0, middle=True, slide=_SHADOW_PALM_WIDTH / 2, rule="wrap"
         ),
-        "small_wrap": PreShape((), _RIM, 0.0, top_down=True, squeeze=1.2, rule="top"),
+        "small_wrap": PreShape((), _RIM, 0.0, top_down=True, centred=True, squeeze=1.2, rule="top"),
         "power": PreShape((), wrap, -0.01, up),
         "pinch": PreShape(
             (), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up, rule="tips"
         ),
-        "precision": PreShape((), _RIM, 0.0, top_down=True, squeeze=1.2, rule="top"),
+        "precision": PreShape((), _RIM, 0.0, top_down=True, centred=True, squeeze=1.2, rule="top"),
         "tripod": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, **tuck), 0.03, up),
     }
     return _with_fingers(pre, _SHADOW_MAP, _SHADOW_FINGERS)

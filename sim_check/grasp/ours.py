@@ -8,7 +8,7 @@ which spot of the palm (e.g. the Shadow hand's upper palm, where its fingers clo
 wraps the palm's y axis (along which a wrapped cylinder lies) follows the principal axis of Ω's
 region (its x instead for the pre-shapes with `along_x`). Pre-shapes with `top_down` face straight
 down onto the top of Ω's whole part instead (`region_top`); those with `middle` move p' along the
-part's axis to the part's middle. When the palm would reach into the table (a low side face), a
+part's axis to the part's middle, those with `centred` to the middle of the part's footprint. When the palm would reach into the table (a low side face), a
 pre-shape with `slide` first slides up, then the approach is tilted towards top-down and aimed at
 the top of the region (`clear_pregrasp`). The local search (`sim_check.grasp.search`) then tries
 the pre-grasp's neighbours nearest first under the baseline's budget and pre-filter; once a held
@@ -34,6 +34,7 @@ from gtd.camera import Camera
 from sim_check.grasp.attempt import AttemptConfig, AttemptResult, table_clearance
 from sim_check.grasp.geometry import (
     Grasp,
+    footprint_move,
     grasp_at,
     measure_part,
     middle_move,
@@ -105,8 +106,9 @@ def pregrasp(
             `shift` and `side` (the spot of the palm that faces p'), `along_x` (the palm's x,
             not its y, follows the region's principal axis), `top_down` (the palm faces straight
             down onto the top of `part`, `region_top`, instead of along the normal at p': near a
-            rim the depth normal at p' mixes the lid's and the side's) and `middle` (p', or the
-            top, moves along the palm's y to the middle of `part`).
+            rim the depth normal at p' mixes the lid's and the side's), `middle` (p', or the
+            top, moves along the palm's y to the middle of `part`) and `centred` (the top
+            moves to the middle of `part`'s footprint, `footprint_move`).
         region: (H, W) bool, pixels of the s* region (sets the palm's axes); optional.
         part: (H, W) bool, the whole part the region lies on (the ROI may cut the region to a
             strip of it); default `region`.
@@ -127,6 +129,8 @@ def pregrasp(
     rot = palm_frame(-normal, axis) @ rotation_about(2, turn)
     if preshape.middle and axis is not None and part is not None:
         point = point + middle_move(region_points(depth, part, camera), point, rot[:, 1])
+    if preshape.centred and top is not None and part is not None:
+        point = point + footprint_move(region_points(depth, part, camera), point, rot)
     return grasp_at(grasp_type, point, rot, preshape.offset, preshape.shift, preshape.side), point
 
 

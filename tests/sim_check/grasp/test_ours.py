@@ -1,4 +1,4 @@
-"""Our pre-grasp: the pre-shape flags (along_x, top_down, middle, slide), p' from rendered depth,
+"""Our pre-grasp: the pre-shape flags (along_x, top_down, middle, centred, slide), p' from rendered depth,
 the tilt that clears the table, plan from Ω."""
 
 import math
@@ -108,6 +108,32 @@ def test_a_middle_grasp_from_above_moves_the_top_to_the_parts_middle_along_the_p
         t = (points - point) @ grasp.rotation[:, 1]
         # the middle of the extent along the palm's y, or the top far from it
         assert bool(abs(t.min() + t.max()) < 0.004) is middle
+
+
+def test_a_centred_grasp_from_above_aims_at_the_middle_of_the_parts_footprint():
+    """The banana with its top at one end: `centred` moves the top point to the middle of the
+    part's extent along the palm's x and y (2nd to 98th percentile), the height kept."""
+    camera, scene, frame = gripper_frame("banana", yaw=0.6)
+    body = np.isin(frame["geom"], scene.object_geoms)
+    ys, xs = np.nonzero(body)
+    depth = frame["depth"].copy()
+    depth[body & (np.arange(depth.shape[1])[None, :] < np.percentile(xs, 30))] -= 0.03
+    end = (int(xs[np.argmin(xs)]), int(ys[np.argmin(xs)]))
+    points = region_points(depth, body, camera)
+    assert points is not None
+    tops = []
+    for centred in (False, True):
+        pre = shape(0.05, top_down=True, centred=centred)
+        grasp, point = pregrasp(depth, end, "precision", camera, pre, region=body, part=body)
+        middles = [
+            abs(sum(np.percentile((points - point) @ grasp.rotation[:, column], [2, 98])))
+            for column in (0, 1)
+        ]
+        # centred: the middle along both; not: the top, far from it along the banana (y)
+        assert max(middles) < 0.004 if centred else middles[1] > 0.02
+        tops.append(point)
+    assert tops[1][2] == pytest.approx(tops[0][2])  # the same height: only across the table
+    assert np.linalg.norm(tops[1] - tops[0]) > 0.02  # the top was far from the middle
 
 
 def test_pregrasp_from_rendered_depth_lands_on_the_can_facing_its_side():
