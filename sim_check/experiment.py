@@ -370,8 +370,8 @@ def run_experiment(
     prior = "oracle" if checkpoint is None else f"checkpoint {checkpoint}"
     config = experiment_config(cfg, prior)
     cfg_path = out / "config.json"
-    if cfg_path.exists():
-        old = read_config(cfg_path)
+    old = read_config(cfg_path) if cfg_path.exists() else None
+    if old is not None:
         diff = {k: (old.get(k), v) for k, v in config.items() if old.get(k) != v}
         diff.update(
             {
@@ -395,7 +395,7 @@ def run_experiment(
     results = (out if shard is None else shard_dir(out, shard)) / "results.csv"
     rows: list[Row] = list(read_results(results))
     done = complete_trials(rows)
-    ran_with = read_config(cfg_path).get("code") if cfg_path.exists() else None
+    ran_with = None if old is None else old.get("code")
     if done and ran_with not in (None, code_digest()):  # folders before the key still resume
         raise ExperimentError(
             f"{out} holds trials of other code (sources {ran_with}, now {code_digest()}): one "
