@@ -10,6 +10,7 @@ principal axis and top (`region_points`, `region_axis`, `region_top`).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -343,3 +344,35 @@ def measure_part(
         top=top,
         depth=extent(np.array([0.0, 0.0, 1.0])),
     )
+
+
+def section(
+    part: PartGeometry,
+    points: np.ndarray | None,
+    centre: np.ndarray,
+    line: np.ndarray,
+    *,
+    band: float,
+    span: float,
+    tolerance: float = 0.01,
+) -> PartGeometry | None:
+    """The part as the digits of a grasp from above meet it: its points within `band` of the
+    vertical plane through `centre` along the horizontal part of `line`, and within `span` of
+    `centre` along it. Where the part's highest points lie outside that band (more than
+    `tolerance` above the band's highest point: a post or a fin beside the grip), the part
+    with the band's top (at `centre`'s x and y) and visible depth, measured as `measure_part`
+    measures them; else None (the part as measured).
+    """
+    flat = np.array([line[0], line[1], 0.0])
+    if points is None or np.linalg.norm(flat) < 1e-6:
+        return None
+    flat /= np.linalg.norm(flat)
+    across = np.array([-flat[1], flat[0], 0.0])
+    rel = points - centre
+    inside = points[(np.abs(rel @ across) <= band) & (np.abs(rel @ flat) <= span)]
+    if len(inside) < 10 or inside[:, 2].max() >= points[:, 2].max() - tolerance:
+        return None
+    z = inside[:, 2]
+    lo, hi = np.percentile(z, [2.0, 98.0])
+    top = np.array([centre[0], centre[1], float(z[z >= z.max() - tolerance].mean())])
+    return dataclasses.replace(part, height=float(z.max()), top=top, depth=float(hi - lo))

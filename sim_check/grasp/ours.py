@@ -8,13 +8,16 @@ which spot of the palm (e.g. the Shadow hand's upper palm, where its fingers clo
 wraps the palm's y axis (along which a wrapped cylinder lies) follows the principal axis of Ω's
 region (its x instead for the pre-shapes with `along_x`). Pre-shapes with `top_down` face straight
 down onto the top of Ω's whole part instead (`region_top`); those with `middle` move p' along the
-part's axis to the part's middle, those with `centred` to the middle of the part's footprint. When the palm would reach into the table (a low side face), a
-pre-shape with `slide` first slides up, then the approach is tilted towards top-down and aimed at
-the top of the region (`clear_pregrasp`). The local search (`sim_check.grasp.search`) then tries
-the pre-grasp's neighbours nearest first under the baseline's budget and pre-filter; once a held
-grasp fails the strict test, it alternates them with power grasps around the same Ω (the power
-fallback, `after_weak`), and with `switch_after` it takes turns between Ω's predicted grasp types
-(`take_turns`).
+part's axis to the part's middle, those with `centred` to the middle of the part's footprint.
+Where the part's highest points then lie beside the band in which a grasp from above closes (a
+post or a fin off the middle), its pre-shape is fitted to the part in that band and faces its top
+(`sim_check.grasp.geometry.section`). When the palm would reach into the table (a low side face),
+a pre-shape with `slide` first slides up, then the approach is tilted towards top-down and aimed
+at the top of the region, or of that band (`clear_pregrasp`). The local search
+(`sim_check.grasp.search`) then tries the pre-grasp's neighbours nearest first under the
+baseline's budget and pre-filter; once a held grasp fails the strict test, it alternates them
+with power grasps around the same Ω (the power fallback, `after_weak`), and with `switch_after`
+it takes turns between Ω's predicted grasp types (`take_turns`).
 
 `plan` takes Ω as it comes from the analysis (`Prior`: s*, p, and the region and part masks made
 with the analysis's one threshold rule, so p lies in the region the planner reads).
@@ -45,11 +48,12 @@ from sim_check.grasp.geometry import (
     region_points,
     region_top,
     rotation_about,
+    section,
     surface_normal,
     tilted_towards_table,
 )
 from sim_check.grasp.hands import PreShape
-from sim_check.grasp.preshapes import fit_preshape
+from sim_check.grasp.preshapes import Fit, fit_preshape
 from sim_check.grasp.scene import Frame, TrialScene
 from sim_check.grasp.search import (
     PAPER_BUDGET,
@@ -94,6 +98,7 @@ def pregrasp(
     region: np.ndarray | None = None,
     part: np.ndarray | None = None,
     turn: float = 0.0,
+    top: np.ndarray | None = None,
 ) -> tuple[Grasp, np.ndarray]:
     """The pre-grasp of Ω: palm at p' + d n facing the surface.
 
@@ -114,13 +119,16 @@ def pregrasp(
             strip of it); default `region`.
         turn: radians the palm turns about the approach once it faces the part
             (`sim_check.grasp.preshapes.Fit.turn`).
+        top: the point a `top_down` pre-shape faces, instead of `part`'s highest points (the
+            top of the part's `section` under the grip).
 
     Returns:
         (grasp, the surface point it faces (3,): p', or the part's top).
     """
     point, normal = surface_normal(depth, point_xy, camera)
     part = region if part is None else part
-    top = region_top(depth, part, camera) if preshape.top_down and part is not None else None
+    if top is None and preshape.top_down and part is not None:
+        top = region_top(depth, part, camera)
     if top is not None:
         point, normal = top, np.array([0.0, 0.0, 1.0])
     axis = region_axis(depth, region, camera) if region is not None else None
@@ -202,8 +210,10 @@ def prior_pregrasp(
 ) -> tuple[Grasp, np.ndarray]:
     """The pre-grasp our local search starts from: `pregrasp` with the hand's pre-shape for s*
     fitted to the part as depth and Ω's part mask show it (`measure_part`, `fit_preshape`: the
-    same for a model's Ω and the oracle's), cleared of the table (`clear_pregrasp`: the pre-grasp slides up by at most the pre-shape's
-    `slide`, then the approach tilts towards the top of Ω's region).
+    same for a model's Ω and the oracle's), fitted again to the part under its digits where a
+    grasp from above would close beside the part's highest points (`section`), and cleared of
+    the table (`clear_pregrasp`: the pre-grasp slides up by at most the pre-shape's `slide`,
+    then the approach tilts towards the top of Ω's region, or of that section).
 
     Args:
         scene: the trial scene (its camera took `depth`).
@@ -219,20 +229,37 @@ def prior_pregrasp(
     mask = omega.part if omega.part is not None else region
     measured = measure_part(depth, mask, scene.camera) if mask is not None else None
     fit = fit_preshape(scene.hand, omega.grasp_type, measured)
-    pre = fit.preshape
-    base, pivot = pregrasp(
-        depth,
-        omega.point,
-        fit.grasp_type,
-        scene.camera,
-        pre,
-        region=region,
-        part=omega.part,
-        turn=fit.turn,
-    )
+
+    def facing(fit: Fit, top: np.ndarray | None = None) -> tuple[Grasp, np.ndarray]:
+        return pregrasp(
+            depth,
+            omega.point,
+            fit.grasp_type,
+            scene.camera,
+            fit.preshape,
+            region=region,
+            part=omega.part,
+            turn=fit.turn,
+            top=top,
+        )
+
+    base, pivot = facing(fit)
     top = region_top(depth, region, scene.camera) if region is not None else None
+    if fit.closing is not None and measured is not None and mask is not None:
+        local = section(
+            measured,
+            region_points(depth, mask, scene.camera),
+            pivot,
+            base.rotation @ np.asarray(fit.closing.line),
+            band=fit.closing.band,
+            span=fit.closing.span,
+        )
+        refit = fit_preshape(scene.hand, omega.grasp_type, local) if local is not None else None
+        if local is not None and refit is not None and refit.grasp_type == fit.grasp_type:
+            fit, top = refit, local.top  # the highest points lie beside the grip
+            base, pivot = facing(fit, top)
     return clear_pregrasp(
-        scene, base, pivot, top=top, clearance=clearance, gap=gap, slide=pre.slide
+        scene, base, pivot, top=top, clearance=clearance, gap=gap, slide=fit.preshape.slide
     )
 
 
@@ -355,9 +382,14 @@ def plan(
             return
         yield from local_search_candidates(base, pivot, rng=rng)
 
-    priors = (omega, *alternatives) if switch_after > 0 else (omega,)
-    candidates = take_turns(
-        [around(p) for p in priors], attempted=prefilter.passed, turn=max(1, switch_after)
+    candidates = (
+        take_turns(
+            [around(p) for p in (omega, *alternatives)],
+            attempted=prefilter.passed,
+            turn=switch_after,
+        )
+        if switch_after > 0
+        else around(omega)
     )
     last: list[AttemptResult] = []
     if fallback is not None and fallback != omega.grasp_type:

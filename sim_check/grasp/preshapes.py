@@ -28,7 +28,9 @@ The rules (`PreShape.rule`; pre-shapes without a rule keep their offsets):
   part lying down (`SIDE_TYPES`: a bar lying flat, whose side the palm cannot face). An upright
   part (its axis within 45 degrees of vertical) is not taken from above: its top is too small
   for the grip and the fingers close past it. It is wrapped from the side as ``"wrap"`` does,
-  with the hand's large wrap.
+  with the hand's large wrap. A fit of this rule carries the band its digits close in
+  (`Fit.closing`): where the part's highest points lie beside it, the planner fits the rule
+  again to the part in that band (`sim_check.grasp.geometry.section`).
 - ``"tips"`` (a fingertip grasp along the surface normal, the pinch): as ``"top"`` does for
   the fingertip grasps, the pose of the closing path at which the tips are the part's width
   apart; their middle there goes half the part's width behind the surface point, the closing
@@ -82,6 +84,9 @@ class Reach:
         knuckle_x: x of the first closing finger's base joint (the knuckle line).
         thumb_radius: radius of the thumb's distal collision geom.
         tip_radius: mean radius of the closing fingers' distal collision geoms.
+        band: half the width of the band the distal phalanges sweep as they close, across the
+            thumb-to-fingers line in the palm's plane: the farthest digit's centre from that
+            line in the open pose, plus its geom's radius.
     """
 
     thumb: np.ndarray
@@ -90,6 +95,7 @@ class Reach:
     knuckle_x: float
     thumb_radius: float
     tip_radius: float
+    band: float = 0.0
 
     def at_width(self, width: float) -> int:
         """The first pose of the path at which thumb and fingers are no more than `width` apart,
@@ -146,6 +152,7 @@ def reach(hand: Hand, grasp_type: str) -> Reach:
         ][-1]
 
     geoms = {f: distal_geom(f) for f in (thumb_name, *others)}
+    radii = {f: float(m.geom_size[g][0]) for f, g in geoms.items()}
     thumbs, fingers, ys = [], [], []
     for s in np.linspace(0.0, 1.0, CLOSING_STEPS):
         mujoco.mj_resetData(m, d)
@@ -165,16 +172,39 @@ def reach(hand: Hand, grasp_type: str) -> Reach:
         if s == 0.0:
             first = m.body(hand.finger(others[0]).bodies[0]).id
             knuckle_x = float((rot.T @ (d.xpos[first] - origin))[0])
+            line = (fingers[0] - thumbs[0])[:2]
+            across = np.array([-line[1], line[0]]) / max(float(np.linalg.norm(line)), 1e-9)
+            band = max(
+                abs(float((p[:2] - thumbs[0][:2]) @ across)) + radii[f] for f, p in at.items()
+            )
     out = Reach(
         thumb=np.array(thumbs),
         fingers=np.array(fingers),
         digits_y=ys[0],
         knuckle_x=knuckle_x,
-        thumb_radius=float(m.geom_size[geoms[thumb_name]][0]),
-        tip_radius=float(np.mean([m.geom_size[geoms[f]][0] for f in others])),
+        thumb_radius=radii[thumb_name],
+        tip_radius=float(np.mean([radii[f] for f in others])),
+        band=band,
     )
     _REACH[key] = out
     return out
+
+
+@dataclass(frozen=True)
+class Closing:
+    """Where the digits of a grasp from above close, in the palm frame once turned: the part's
+    points they can meet (`sim_check.grasp.geometry.section`).
+
+    Attributes:
+        line: (3,) unit vector from the thumb to the fingers at the fitted pose.
+        band: half the band's width across the line (`Reach.band`).
+        span: half the thumb-to-fingers distance in the open pose, plus the tip radius: how far
+            along the line from the digits' middle they sweep.
+    """
+
+    line: tuple[float, float, float]
+    band: float
+    span: float
 
 
 @dataclass(frozen=True)
@@ -187,11 +217,14 @@ class Fit:
         preshape: its offsets and flags, from the rule.
         turn: radians about the approach that the palm turns after facing the part (``"top"``:
             the thumb-to-fingers line across the part's axis).
+        closing: the ``"top"`` rule's closing band (the height its digits close at follows
+            from the part's points in it); None for the other rules.
     """
 
     grasp_type: str
     preshape: PreShape
     turn: float = 0.0
+    closing: Closing | None = None
 
 
 def upright(part: PartGeometry) -> bool:
@@ -287,12 +320,19 @@ def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
                 turn = quarter - math.atan2(float(line[pose, 1]), float(line[pose, 0]))
         c = r.centre(pose)
         grip = 0.5 * part.depth if part is not None and pose > 0 else 0.0
+        line = r.fingers[pose] - r.thumb[pose]
+        open_gap = float(np.linalg.norm(r.fingers[0] - r.thumb[0]))
         return Fit(
             grasp_type,
             dataclasses.replace(
                 pre, offset=float(c[2]) - grip, shift=float(c[0]), side=float(c[1])
             ),
             turn,
+            Closing(
+                tuple(float(v) for v in line / np.linalg.norm(line)),  # type: ignore[arg-type]
+                r.band,
+                0.5 * open_gap + r.tip_radius,
+            ),
         )
     if pre.rule == "tips":
         return tips_fit(hand, grasp_type, part)

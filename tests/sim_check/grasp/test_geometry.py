@@ -1,4 +1,5 @@
-"""Grasp geometry: palm frames, perturbations about a pivot, the closing spot, the middle move."""
+"""Grasp geometry: palm frames, perturbations about a pivot, the closing spot, the middle move,
+the part under a grasp from above (`section`)."""
 
 import math
 
@@ -8,11 +9,13 @@ import pytest
 from gtd.camera import Camera
 from sim_check.grasp.baseline import OFFSET
 from sim_check.grasp.geometry import (
+    PartGeometry,
     grasp_at,
     palm_frame,
     palm_offsets,
     perturb,
     rotation_about,
+    section,
     surface_normal,
 )
 from tests.sim_check.grasp.grasps import SOUP_R, side_grasp
@@ -72,3 +75,34 @@ def test_surface_normal_widens_its_window_where_depth_is_sparse():
     lone[24, 32] = 0.1
     with pytest.raises(ValueError, match="too few depth points within 24 px"):
         surface_normal(lone, (32, 24), camera)
+
+
+def finned_bar(fin_x: float) -> np.ndarray:
+    """(N, 3) points of a bar 12 x 5 cm and 2.5 cm high along x, and of a fin 6 mm thick rising
+    to 7.5 cm at x = `fin_x`."""
+    g = np.linspace(-1.0, 1.0, 25)
+    bar = np.stack(np.meshgrid(0.06 * g, 0.025 * g, [0.025]), axis=-1).reshape(-1, 3)
+    fin = np.stack(np.meshgrid(fin_x + 0.003 * g, 0.02 * g, 0.025 + 0.05 * (g + 1) / 2), axis=-1)
+    return np.concatenate([bar, fin.reshape(-1, 3)])
+
+
+def test_section_measures_the_part_under_the_grip_where_its_top_lies_beside_it():
+    """Across the bar at its middle (the closing line along y), a fin at its end lies outside
+    the 2 cm band: the part there is 2.5 cm high; a fin inside the band changes nothing."""
+    points = finned_bar(0.057)
+    whole = PartGeometry(
+        np.array([1.0, 0, 0]), 0.12, 0.05, 0.075, np.array([0.057, 0, 0.075]), 0.05
+    )
+    centre = np.array([0.0, 0.0, 0.075])
+    before = points.copy()
+    local = section(whole, points, centre, np.array([0.0, 1.0, 0.0]), band=0.02, span=0.06)
+    assert local is not None
+    assert local.height == pytest.approx(0.025) and local.top == pytest.approx([0, 0, 0.025])
+    assert (local.axis, local.length, local.width) == (whole.axis, whole.length, whole.width)
+    assert local.depth == pytest.approx(0.0, abs=1e-9)  # the bar's top is all depth shows here
+    assert np.array_equal(points, before) and whole.top[2] == 0.075  # inputs unchanged
+    near = finned_bar(0.01)
+    assert section(whole, near, centre, np.array([0.0, 1.0, 0.0]), band=0.02, span=0.06) is None
+    along = np.array([1.0, 0.0, 0.0])  # the closing line along the bar reaches the fin
+    assert section(whole, points, centre, along, band=0.02, span=0.06) is None
+    assert section(whole, None, centre, along, band=0.02, span=0.06) is None

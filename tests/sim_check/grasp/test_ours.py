@@ -1,23 +1,27 @@
 """Our pre-grasp: the pre-shape flags (along_x, top_down, middle, centred, slide), p' from rendered depth,
-the tilt that clears the table, plan from Ω."""
+the tilt that clears the table, the part under a grasp from above, plan from Ω."""
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import pytest
 
 from gtd.camera import Camera
+from gtd.object_files import load_object_file
 from gtd.objects import OBJECTS
 from sim_check.grasp.attempt import table_clearance
 from sim_check.grasp.geometry import (
     grasp_at,
+    measure_part,
     middle_move,
     palm_frame,
     region_axis,
     region_points,
 )
 from sim_check.grasp.hands import PreShape, get_hand
-from sim_check.grasp.ours import clear_pregrasp, pregrasp
+from sim_check.grasp.ours import clear_pregrasp, pregrasp, prior_pregrasp
+from sim_check.grasp.preshapes import fit_preshape, reach
 from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
 from sim_check.vision.analysis import part_mask
 from tests.sim_check.grasp.grasps import HAS_SHADOW, SOUP_R
@@ -362,3 +366,61 @@ def test_plan_falls_back_to_power_around_the_same_point_after_a_weak_held_grasp(
         ours.plan(None, frame, omega, rng=np.random.default_rng(0), fallback=None)
         == ["precision"] * 3
     )
+
+
+FINNED_BAR = """version: 1
+objects:
+  - name: finned_bar
+    mass: 0.1
+    parts:
+      - name: bar
+        geom: box
+        size: [0.06, 0.025, 0.0125]
+        pos: [0, 0, 0.0125]
+        grasp_types: [precision]
+      - name: fin
+        geom: box
+        size: [0.003, 0.02, 0.025]
+        pos: [0.057, 0, 0.05]
+        grasp_types: [precision]
+"""
+
+
+@dataclass(frozen=True)
+class GivenPrior:
+    grasp_type: str
+    point: tuple[int, int]
+    region: np.ndarray
+    part: np.ndarray
+
+
+@pytest.mark.skipif(not HAS_SHADOW, reason="needs gymnasium-robotics")
+def test_a_grasp_from_above_closes_at_the_part_under_its_digits_not_at_a_fin_beside_them(
+    tmp_path,
+):
+    """A bar 2.5 cm high with a fin rising to 7.5 cm at one end: the precision grasp aims at the
+    middle of the footprint, where the fin lies outside the band the digits close in, so it faces
+    the bar's top and its digits close at the bar's half height, not at the fin's."""
+    (tmp_path / "objects.yaml").write_text(FINNED_BAR)
+    (spec,) = load_object_file(tmp_path / "objects.yaml")
+    camera = trial_camera(width=320, height=240)
+    scene = TrialScene(get_hand("shadow"), spec, yaw=0.4, camera=camera)
+    frame = start_frame(scene)
+    body = np.isin(frame["geom"], scene.object_geoms)
+    ys, xs = np.nonzero(body)
+    omega = GivenPrior("precision", (int(np.median(xs)), int(np.median(ys))), body, body)
+    grasp, pivot = prior_pregrasp(scene, frame["depth"], omega)
+    assert grasp.rotation[:, 2] == pytest.approx([0.0, 0.0, -1.0])
+    assert pivot[2] == pytest.approx(0.025, abs=0.004)  # the bar's top, not the fin's 0.075
+    whole = measure_part(frame["depth"], body, camera)
+    assert whole is not None and whole.height == pytest.approx(0.075, abs=0.004)
+    fit = fit_preshape(scene.hand, "precision", whole)
+    above, top = pregrasp(
+        frame["depth"], omega.point, "precision", camera, fit.preshape, region=body, part=body,
+        turn=fit.turn,
+    )  # fmt: skip
+    assert top[2] == pytest.approx(0.075, abs=0.004)  # as the whole part's top would put it
+    r = reach(scene.hand, "precision")
+    digits = r.centre(r.at_width(whole.width))[2]  # their middle's height below the palm
+    assert grasp.position[2] - digits == pytest.approx(0.0125, abs=0.004)  # the bar's half height
+    assert above.position[2] - digits > 0.03  # above the bar

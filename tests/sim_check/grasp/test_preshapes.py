@@ -141,6 +141,26 @@ def test_a_pinch_puts_the_parts_middle_where_thumb_and_index_are_its_width_apart
 
 
 @needs_shadow
+def test_a_grasp_from_above_carries_the_band_its_digits_close_in_the_side_grasps_none():
+    """`Fit.closing`: the thumb-to-fingers line at the fitted pose, the band the four digits
+    sweep across it (wider than a fingertip, narrower than the palm) and the open hand's reach
+    along it; a side wrap, a pinch from the side and the jaw hands carry none."""
+    hand = get_hand("shadow")
+    r = reach(hand, "precision")
+    fit = fit_preshape(hand, "precision", part((1, 0, 0), 0.05, depth=0.03))
+    assert fit.closing is not None
+    line = r.fingers[r.at_width(0.05)] - r.thumb[r.at_width(0.05)]
+    assert np.asarray(fit.closing.line) == pytest.approx(line / np.linalg.norm(line))
+    assert 2 * r.tip_radius < fit.closing.band < hand.palm_width / 2
+    assert fit.closing.span == pytest.approx(
+        0.5 * np.linalg.norm(r.fingers[0] - r.thumb[0]) + r.tip_radius
+    )
+    assert fit_preshape(hand, "large_wrap", part((0, 0, 1), 0.06)).closing is None
+    assert fit_preshape(hand, "pinch", part((1, 0, 0), 0.02, height=0.08)).closing is None
+    assert fit_preshape(get_hand("gripper"), "precision", part((1, 0, 0), 0.05)).closing is None
+
+
+@needs_shadow
 def test_a_wrap_from_above_keeps_the_open_digits_level_with_the_top_and_does_not_turn():
     hand = get_hand("shadow")
     fit = fit_preshape(hand, "small_wrap", part((1, 0, 0), 0.04, length=0.09))

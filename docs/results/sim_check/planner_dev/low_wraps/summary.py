@@ -4,9 +4,12 @@ DexGraspBench and mean attempts, per run and summed.
 usage: python summary.py > summary.md   (from this folder)
 """
 
-import csv
 import itertools
+import sys
 from pathlib import Path
+
+sys.path.insert(0, "..")
+from stage_counts import counts, rows
 
 TURNS = Path("../turns")
 TABLES = {
@@ -40,19 +43,6 @@ TABLES = {
         },
     ),
 }
-
-
-def rows(folder: Path | str, method: str = "prior") -> list[dict[str, str]]:
-    with open(Path(folder) / "results.csv", newline="") as f:
-        return [r for r in csv.DictReader(f) if r["method"] == method]
-
-
-def counts(trials: list[dict[str, str]]) -> str:
-    held = sum(int(r["success"]) for r in trials)
-    strict = sum(int(r["success_strict"]) for r in trials)
-    dgb = sum(int(r["success_dgb"]) for r in trials)
-    attempts = sum(int(r["attempts"]) for r in trials) / len(trials)
-    return f"{held} / {strict} / {dgb} / {attempts:.2f}"
 
 
 print("Ours, Shadow hand: trials held / strict / DexGraspBench (counts) and mean attempts")

@@ -3,8 +3,11 @@
 usage: python summary.py > summary.md   (from this folder)
 """
 
-import csv
+import sys
 from pathlib import Path
+
+sys.path.insert(0, "..")
+from stage_counts import counts, rows
 
 MESHES = Path("../../pybullet_dev")
 STAGES = {
@@ -26,19 +29,6 @@ STAGES = {
 }
 
 
-def ours(folder: Path | str) -> list[dict[str, str]]:
-    with open(Path(folder) / "results.csv", newline="") as f:
-        return [r for r in csv.DictReader(f) if r["method"] == "prior"]
-
-
-def counts(rows: list[dict[str, str]]) -> str:
-    held = sum(int(r["success"]) for r in rows)
-    strict = sum(int(r["success_strict"]) for r in rows)
-    dgb = sum(int(r["success_dgb"]) for r in rows)
-    attempts = sum(int(r["attempts"]) for r in rows) / len(rows)
-    return f"{held} | {strict} | {dgb} | {attempts:.2f}"
-
-
 print(
     "Ours, Shadow hand: trials held / strict / DexGraspBench (counts) and mean attempts (all trials)"
 )
@@ -46,6 +36,6 @@ print()
 print("| run | tune, seed 1 (18) | tune, seed 2 (18) | 43 meshes, seed 5 (86) | all 122 trials |")
 print("|---|---|---|---|---|")
 for name, folders in STAGES.items():
-    runs = [ours(f) for f in folders]
-    cells = [counts(r).replace(" | ", " / ") for r in [*runs, sum(runs, [])]]
+    runs = [rows(f) for f in folders]
+    cells = [counts(r) for r in [*runs, [t for r in runs for t in r]]]
     print(f"| {name} | " + " | ".join(cells) + " |")

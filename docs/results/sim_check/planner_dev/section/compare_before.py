@@ -1,0 +1,13 @@
+"""This stage's runs against `planner-v5` on the same trials (README.md): ours' held / strict /
+DexGraspBench / mean attempts per run and summed, and every trial whose outcome changed.
+
+usage: python compare_before.py > summary.md   (from this folder)
+"""
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, "..")
+from stage_counts import print_comparison
+
+print_comparison(Path("../centred"), ("before (`planner-v5`)", "after (the part under the grip)"))

@@ -1,0 +1,60 @@
+"""Ours' counts in development runs, for the stages' summary scripts: trials held / strict /
+DexGraspBench, mean attempts, and the trials whose outcome changed between two runs.
+
+usage: from a stage's folder, `sys.path.insert(0, "..")` then `import stage_counts`.
+"""
+
+import csv
+from pathlib import Path
+
+COLUMNS = ("success", "success_strict", "success_dgb", "attempts")
+
+
+def rows(folder: Path | str, method: str = "prior") -> list[dict[str, str]]:
+    """The rows of one method (ours: "prior") in a run's results.csv."""
+    with open(Path(folder) / "results.csv", newline="") as f:
+        return [r for r in csv.DictReader(f) if r["method"] == method]
+
+
+def counts(trials: list[dict[str, str]]) -> str:
+    """ "held / strict / DexGraspBench / mean attempts" of `trials`."""
+    held, strict, dgb = (sum(int(r[c]) for r in trials) for c in COLUMNS[:3])
+    return (
+        f"{held} / {strict} / {dgb} / {sum(int(r['attempts']) for r in trials) / len(trials):.2f}"
+    )
+
+
+def changed(run: str, before: Path | str, after: Path | str) -> list[str]:
+    """One line per trial of ours whose held, strict, DexGraspBench or attempts differ."""
+    old = {(r["object"], r["trial"]): r for r in rows(before)}
+    lines = []
+    for r in rows(after):
+        key = (r["object"], r["trial"])
+        a, b = (tuple(x[c] for c in COLUMNS) for x in (old[key], r))
+        if a != b:
+            lines.append(f"- {run} {key[0]} trial {key[1]}: {', '.join(a)} -> {', '.join(b)}")
+    return lines
+
+
+DEV_RUNS = ("dev_s1", "dev_s2", "dev_pybullet_s5")
+DEV_COLUMNS = "| code | tune, seed 1 (18) | tune, seed 2 (18) | 43 meshes, seed 5 (86) | all 122 |"
+
+
+def print_comparison(
+    before: Path, labels: tuple[str, str], runs: tuple[str, ...] = DEV_RUNS
+) -> None:
+    """The 122 development trials of ours before (`before`/RUN) and after (./RUN): the counts per
+    run and summed, then every trial whose outcome changed (a stage's summary.md)."""
+    print("Ours, Shadow hand, oracle: held / strict / DexGraspBench (counts) and mean attempts\n")
+    print(DEV_COLUMNS)
+    print("|---|---|---|---|---|")
+    for label, base in zip(labels, (before, Path(".")), strict=True):
+        got = [rows(base / run) for run in runs]
+        cells = [counts(r) for r in [*got, [t for r in got for t in r]]]
+        print(f"| {label} | " + " | ".join(cells) + " |")
+    print(
+        "\nTrials whose outcome changed (held, strict, DexGraspBench, attempts: before -> after):\n"
+    )
+    for run in runs:
+        for line in changed(run, before / run, run):
+            print(line)
