@@ -4,7 +4,8 @@
 #   [CODE=DIR] bash docs/results/sim_check/planner_dev/dev_runs.sh STAGE_DIR [CHECKPOINT]
 # into STAGE_DIR/dev_s1, dev_s2, dev_pybullet_s5 with the oracle prior, or with CHECKPOINT into
 # STAGE_DIR/model_s1, model_s2, model_pybullet_s5 (its sha256 in each command.txt); NAME=PREFIX
-# names them PREFIX_s1 ... instead. CODE: the code that runs (default: this checkout). Needs /tmp/pbdata_import/pybullet_dev.yaml
+# names them PREFIX_s1 ... instead; SEEDS="3 4" MESH_SEED=6 run other development seeds (default
+# 1 2 and 5). CODE: the code that runs (default: this checkout). Needs /tmp/pbdata_import/pybullet_dev.yaml
 # (made by ../pybullet_dev/run.sh).
 set -eu
 stage=$(realpath "${1:?usage: [CODE=DIR] dev_runs.sh STAGE_DIR [CHECKPOINT]}")
@@ -20,5 +21,6 @@ check() {  # OUT OPTIONS...: one gtd-sim-check run, its command and code beside 
   { echo "# python -m sim_check.experiment ${prior[*]} $* (code: $(git describe --tags --always --dirty); wall $(( $(date +%s) - start )) s)"
     if [ -n "$ck" ]; then echo "# checkpoint sha256 $(sha256sum "$ck" | cut -c1-64)"; fi; } > "$out/command.txt"
 }
-for seed in 1 2; do check "$stage/${name}_s$seed" --objects tune --trials 2 --seed $seed; done
-check "$stage/${name}_pybullet_s5" --objects /tmp/pbdata_import/pybullet_dev.yaml --placement table --trials 2 --seed 5
+for seed in ${SEEDS:-1 2}; do check "$stage/${name}_s$seed" --objects tune --trials 2 --seed $seed; done
+mesh=${MESH_SEED:-5}
+check "$stage/${name}_pybullet_s$mesh" --objects /tmp/pbdata_import/pybullet_dev.yaml --placement table --trials 2 --seed $mesh
