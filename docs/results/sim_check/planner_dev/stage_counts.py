@@ -41,20 +41,28 @@ DEV_COLUMNS = "| code | tune, seed 1 (18) | tune, seed 2 (18) | 43 meshes, seed 
 
 
 def print_comparison(
-    before: Path, labels: tuple[str, str], runs: tuple[str, ...] = DEV_RUNS
+    before: Path,
+    labels: tuple[str, str],
+    runs: tuple[str, ...] = DEV_RUNS,
+    *,
+    before_runs: tuple[str, ...] | None = None,
+    prior: str = "oracle",
+    header: str = DEV_COLUMNS,
 ) -> None:
-    """The 122 development trials of ours before (`before`/RUN) and after (./RUN): the counts per
-    run and summed, then every trial whose outcome changed (a stage's summary.md)."""
-    print("Ours, Shadow hand, oracle: held / strict / DexGraspBench (counts) and mean attempts\n")
-    print(DEV_COLUMNS)
+    """The 122 development trials of ours before (`before`/RUN, or `before`/`before_runs`) and
+    after (./RUN): the counts per run and summed, then every trial whose outcome changed (a
+    stage's summary.md)."""
+    olds = [before / run for run in (before_runs or runs)]
+    print(f"Ours, Shadow hand, {prior}: held / strict / DexGraspBench (counts) and mean attempts\n")
+    print(header)
     print("|---|---|---|---|---|")
-    for label, base in zip(labels, (before, Path(".")), strict=True):
-        got = [rows(base / run) for run in runs]
+    for label, folders in zip(labels, (olds, [Path(run) for run in runs]), strict=True):
+        got = [rows(folder) for folder in folders]
         cells = [counts(r) for r in [*got, [t for r in got for t in r]]]
         print(f"| {label} | " + " | ".join(cells) + " |")
     print(
         "\nTrials whose outcome changed (held, strict, DexGraspBench, attempts: before -> after):\n"
     )
-    for run in runs:
-        for line in changed(run, before / run, run):
+    for run, old in zip(runs, olds, strict=True):
+        for line in changed(run, old, run):
             print(line)

@@ -14,4 +14,5 @@ from stage_counts import print_comparison
 labels = ("before (`planner-v6`)", "after (masks above the table, wide parts)")
 print_comparison(Path("../section"), labels)
 print("\n## With the `sim` model\n")
-print_comparison(Path("../section"), labels, ("model_s1", "model_s2", "model_pybullet_s5"))
+model = ("model_s1", "model_s2", "model_pybullet_s5")
+print_comparison(Path("../section"), labels, model, prior="the `sim` model")

@@ -1,0 +1,20 @@
+"""This stage's runs, the two changes against `planner-v6` on fresh development trials
+(README.md): ours' held / strict / DexGraspBench / mean attempts per run and summed, and every
+trial whose outcome changed, with the oracle prior and with the `sim` model.
+
+usage: python compare_before.py > summary.md   (from this folder)
+"""
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, "..")
+from stage_counts import print_comparison
+
+HEADER = "| code | tune, seed 3 (18) | tune, seed 4 (18) | 43 meshes, seed 6 (86) | all 122 |"
+LABELS = ("before (`planner-v6`)", "after (masks above the table, wide parts)")
+for prior, name in (("oracle", "dev"), ("the `sim` model", "model")):
+    runs = tuple(f"{name}_{run}" for run in ("s3", "s4", "pybullet_s6"))
+    before = tuple(f"{name}_before_{run}" for run in ("s3", "s4", "pybullet_s6"))
+    print_comparison(Path("."), LABELS, runs, before_runs=before, prior=prior, header=HEADER)
+    print()
