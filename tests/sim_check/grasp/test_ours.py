@@ -2,7 +2,6 @@
 the tilt that clears the table, the part under a grasp from above, plan from Ω."""
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 import pytest
@@ -20,7 +19,7 @@ from sim_check.grasp.geometry import (
     region_points,
 )
 from sim_check.grasp.hands import PreShape, get_hand
-from sim_check.grasp.ours import clear_pregrasp, pregrasp, prior_pregrasp
+from sim_check.grasp.ours import Typed, clear_pregrasp, pregrasp, prior_pregrasp
 from sim_check.grasp.preshapes import fit_preshape, reach
 from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
 from sim_check.vision.analysis import part_mask
@@ -386,14 +385,6 @@ objects:
 """
 
 
-@dataclass(frozen=True)
-class GivenPrior:
-    grasp_type: str
-    point: tuple[int, int]
-    region: np.ndarray
-    part: np.ndarray
-
-
 @pytest.mark.skipif(not HAS_SHADOW, reason="needs gymnasium-robotics")
 def test_a_grasp_from_above_closes_at_the_part_under_its_digits_not_at_a_fin_beside_them(
     tmp_path,
@@ -408,7 +399,7 @@ def test_a_grasp_from_above_closes_at_the_part_under_its_digits_not_at_a_fin_bes
     frame = start_frame(scene)
     body = np.isin(frame["geom"], scene.object_geoms)
     ys, xs = np.nonzero(body)
-    omega = GivenPrior("precision", (int(np.median(xs)), int(np.median(ys))), body, body)
+    omega = Typed("precision", (int(np.median(xs)), int(np.median(ys))), body, body)
     grasp, pivot = prior_pregrasp(scene, frame["depth"], omega)
     assert grasp.rotation[:, 2] == pytest.approx([0.0, 0.0, -1.0])
     assert pivot[2] == pytest.approx(0.025, abs=0.004)  # the bar's top, not the fin's 0.075
