@@ -1,0 +1,18 @@
+"""This stage's runs against `planner-v6` on the same trials (README.md): ours' held / strict /
+DexGraspBench / mean attempts per run and summed, and every trial whose outcome changed, with
+the oracle prior and with the `sim` model.
+
+usage: python compare_before.py > summary.md   (from this folder)
+"""
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, "..")
+from stage_counts import print_comparison
+
+labels = ("before (`planner-v6`)", "after (power from above)")
+print_comparison(Path("../section"), labels)
+print("\n## With the `sim` model\n")
+model = ("model_s1", "model_s2", "model_pybullet_s5")
+print_comparison(Path("../section"), labels, model, prior="the `sim` model")
