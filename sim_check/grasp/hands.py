@@ -312,7 +312,10 @@ def _shadow_preshapes() -> dict[str, PreShape]:
     tuck_mf = {f"MF{j}": v for j, v in _TUCK.items()}
     # power, pinch and tripod close around the upper palm, just below the knuckles (body z
     # 0.095): they aim that spot, 5 cm above the palm contact point, at the surface point;
-    # power ends the approach on the touch, the palm pressed on (offset -1 cm). The large wrap
+    # power ends the approach on the touch, the palm pressed on (offset -1 cm). Power comes
+    # down onto the middle of a lying part's footprint: along the depth normal of a rounded
+    # part the palm pressed on one flank and the part slid out as it rose (docs/grasping.md,
+    # "Power grasps from above"); an upright part it takes from the side (`fit_preshape`). The large wrap
     # raises the thumb straight out of the palm beside the wrist (THJ3 at its limit, THJ4
     # -0.25): the fingers push the part towards the wrist, where the raised thumb stops it; it
     # takes its part at the middle. Where the palm goes for the large wrap and the grasps from
@@ -326,7 +329,7 @@ def _shadow_preshapes() -> dict[str, PreShape]:
             (), post, 0.0, middle=True, slide=_SHADOW_PALM_WIDTH / 2, rule="wrap"
         ),
         "small_wrap": PreShape((), _RIM, 0.0, top_down=True, centred=True, squeeze=1.2, rule="top"),
-        "power": PreShape((), wrap, -0.01, up),
+        "power": PreShape((), wrap, -0.01, up, top_down=True, centred=True),
         "pinch": PreShape(
             (), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up, rule="tips"
         ),

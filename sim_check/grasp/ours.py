@@ -254,10 +254,11 @@ def prior_pregrasp(
             band=fit.closing.band,
             span=fit.closing.span,
         )
-        refit = fit_preshape(scene.hand, omega.grasp_type, local) if local is not None else None
-        if local is not None and refit is not None and refit.grasp_type == fit.grasp_type:
-            fit, top = refit, local.top  # the highest points lie beside the grip
-            base, pivot = facing(fit, top)
+        if local is not None:
+            refit = fit_preshape(scene.hand, omega.grasp_type, local)
+            if refit.grasp_type == fit.grasp_type:
+                fit, top = refit, local.top  # the highest points lie beside the grip
+                base, pivot = facing(fit, top)
     return clear_pregrasp(
         scene, base, pivot, top=top, clearance=clearance, gap=gap, slide=fit.preshape.slide
     )

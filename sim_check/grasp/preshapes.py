@@ -41,6 +41,10 @@ The rules (`PreShape.rule`; pre-shapes without a rule keep their offsets):
   (shift >= thumb x + r + thumb radius: the raised thumb must not stand in the part). `side`: the
   mean y of the closing digits (the thumb's and the fingers' phalanges). The palm stops `TOUCH`
   before the surface.
+
+A pre-shape without a rule that comes from above (`PreShape.top_down`: the Shadow power grasp)
+takes an upright part from the side instead, along the normal at p': its top is too small for
+the palm.
 """
 
 from __future__ import annotations
@@ -276,6 +280,8 @@ def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
         from sim_check.grasp.jaw_rules import fit_jaws
 
         return fit_jaws(hand, grasp_type, part)
+    if pre.rule is None and pre.top_down and part is not None and upright(part):
+        return Fit(grasp_type, dataclasses.replace(pre, top_down=False, centred=False))
     if (
         pre.rule == "top"
         and part is not None
