@@ -310,19 +310,18 @@ def _shadow_preshapes() -> dict[str, PreShape]:
     post = _shadow_ctrl(THJ4=-0.25, THJ3=1.222)
     tuck = {f"{k}{j}": v for k in ("RF", "LF") for j, v in _TUCK.items()}
     tuck_mf = {f"MF{j}": v for j, v in _TUCK.items()}
-    # power, pinch and tripod close around the upper palm, just below the knuckles (body z
-    # 0.095): they aim that spot, 5 cm above the palm contact point, at the surface point;
-    # power ends the approach on the touch, the palm pressed on (offset -1 cm). Power comes
-    # down onto the middle of a lying part's footprint: along the depth normal of a rounded
-    # part the palm pressed on one flank and the part slid out as it rose (docs/grasping.md,
-    # "Power grasps from above"); an upright part it takes from the side (`fit_preshape`). The large wrap
-    # raises the thumb straight out of the palm beside the wrist (THJ3 at its limit, THJ4
-    # -0.25): the fingers push the part towards the wrist, where the raised thumb stops it; it
-    # takes its part at the middle. Where the palm goes for the large wrap and the grasps from
-    # above (precision, small wrap) follows from the measured part and the hand's own
-    # kinematics (`rule`, `sim_check.grasp.preshapes`), not from numbers fitted to objects.
-    # The grasps from above squeeze by an angle: from the flexed rim pose a fraction of the
-    # closing range is little.
+    # power, pinch and tripod close around the upper palm, just below the knuckles (body z 0.095):
+    # they aim that spot, 5 cm above the palm contact point, at the surface point; power ends the
+    # approach on the touch, the palm pressed on (offset -1 cm). Power comes down onto the middle of
+    # a lying part's footprint: along the depth normal of a rounded part the palm pressed on one
+    # flank and the part slid out as it rose (docs/grasping.md, "Power grasps from above"); an
+    # upright part it takes from the side (`fit_preshape`). The large wrap raises the thumb straight
+    # out of the palm beside the wrist (THJ3 at its limit, THJ4 -0.25): the fingers push the part
+    # towards the wrist, where the raised thumb stops it; it takes its part at the middle. Where the
+    # palm goes for the large wrap and the grasps from above (precision, small wrap) follows from
+    # the measured part and the hand's own kinematics (`rule`, `sim_check.grasp.preshapes`), not
+    # from numbers fitted to objects. The grasps from above squeeze by an angle: from the flexed rim
+    # pose a fraction of the closing range is little.
     up = _SHADOW_CLOSING_SHIFT
     pre = {
         "large_wrap": PreShape(

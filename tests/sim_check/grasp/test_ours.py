@@ -1,5 +1,6 @@
 """Our pre-grasp: the pre-shape flags (along_x, top_down, middle, centred, slide), p' from rendered depth,
-the tilt that clears the table, the part under a grasp from above, plan from Ω."""
+the tilt that clears the table, the part under a grasp from above, the Shadow power grasp, plan
+from Ω."""
 
 import math
 
@@ -68,11 +69,13 @@ def test_small_wraps_lie_along_the_fingers_only_where_a_thumb_presses_them_on(ha
 
 @pytest.mark.parametrize("hand", ["shadow", "barrett"])
 def test_every_hand_takes_a_precision_grasp_from_above_and_wraps_along_the_normal(hand):
-    """(The gripper's approach follows from the part, whatever s*: `jaw_rules`.)"""
+    """(The gripper's approach follows from the part, whatever s*: `jaw_rules`.) The Shadow
+    power grasp comes from above too, the Barrett-like hand's along the normal."""
     if hand == "shadow" and not HAS_SHADOW:
         pytest.skip("needs gymnasium-robotics")
     assert get_hand(hand).preshape("precision").top_down
-    assert not any(get_hand(hand).preshape(t).top_down for t in ("large_wrap", "power"))
+    assert not get_hand(hand).preshape("large_wrap").top_down
+    assert get_hand(hand).preshape("power").top_down is (hand == "shadow")
 
 
 def test_a_top_down_pregrasp_faces_down_onto_the_parts_top_not_the_rim_normal():
@@ -415,3 +418,33 @@ def test_a_grasp_from_above_closes_at_the_part_under_its_digits_not_at_a_fin_bes
     digits = r.centre(r.at_width(whole.width))[2]  # their middle's height below the palm
     assert grasp.position[2] - digits == pytest.approx(0.0125, abs=0.004)  # the bar's half height
     assert above.position[2] - digits > 0.03  # above the bar
+
+
+@pytest.mark.skipif(not HAS_SHADOW, reason="needs gymnasium-robotics")
+def test_a_shadow_power_grasp_comes_down_on_a_lying_parts_middle_and_wraps_an_upright_one():
+    """The lying banana with Ω's point at one end: the palm faces straight down, aimed at the
+    middle of its footprint. The upright soup can: the palm faces its side along the normal."""
+    camera = trial_camera(width=320, height=240)
+    hand = get_hand("shadow")
+    banana = TrialScene(hand, OBJECTS["banana"], yaw=0.6, camera=camera)
+    frame = start_frame(banana)
+    body = np.isin(frame["geom"], banana.object_geoms)
+    ys, xs = np.nonzero(body)
+    end = (int(xs[np.argmin(xs)]), int(ys[np.argmin(xs)]))
+    grasp, pivot = prior_pregrasp(banana, frame["depth"], Typed("power", end, body, body))
+    assert grasp.rotation[:, 2] == pytest.approx([0.0, 0.0, -1.0], abs=1e-6)
+    points = region_points(frame["depth"], body, camera)
+    assert points is not None
+    for column in (0, 1):  # the middle of the extent along the palm's x and y
+        t = (points - pivot) @ grasp.rotation[:, column]
+        assert abs(sum(np.percentile(t, [2, 98]))) < 0.004
+    t = (points - pivot) @ grasp.rotation[:, 1]
+    assert t.max() - t.min() > 0.1  # the banana lies along y, its ends far from the middle
+    can = TrialScene(hand, OBJECTS["tomato_soup_can"], camera=camera)
+    frame = start_frame(can)
+    body = frame["geom"] == can.object_geoms[0]
+    ys, xs = np.nonzero(body)
+    centre = (int(np.median(xs)), int(np.median(ys)))
+    grasp, pivot = prior_pregrasp(can, frame["depth"], Typed("power", centre, body, body))
+    assert abs(grasp.rotation[2, 2]) < 0.3  # from the side
+    assert math.hypot(pivot[0], pivot[1]) == pytest.approx(SOUP_R, abs=0.004)

@@ -1,6 +1,7 @@
 """Pre-shapes from measured geometry: the part measured from depth and its mask, the rules that
 place the palm from those measures and the hand's own kinematics."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -197,5 +198,18 @@ def test_pre_shapes_without_a_rule_keep_their_own_offsets():
     hand = get_hand("shadow")
     free = [t for t in ("power", "pinch", "tripod") if hand.preshape(t).rule is None]
     assert free == ["power", "tripod"]
+    lying = part((1, 0, 0), 0.03, height=0.03)
     for t in free:
-        assert fit_preshape(hand, t, part((0, 0, 1), 0.03)).preshape == hand.preshape(t)
+        assert fit_preshape(hand, t, lying).preshape == hand.preshape(t)
+    assert fit_preshape(hand, "tripod", part((0, 0, 1), 0.03)).preshape == hand.preshape("tripod")
+
+
+@needs_shadow
+def test_a_power_grasp_from_above_takes_an_upright_part_from_the_side():
+    hand = get_hand("shadow")
+    power = hand.preshape("power")
+    assert power.top_down and power.centred
+    fit = fit_preshape(hand, "power", part((0, 0.1, 1), 0.05, length=0.15))
+    assert fit.grasp_type == "power"
+    assert fit.preshape == dataclasses.replace(power, top_down=False, centred=False)
+    assert fit_preshape(hand, "power", None).preshape == power
