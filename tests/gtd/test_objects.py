@@ -6,6 +6,7 @@ import mujoco
 import numpy as np
 import pytest
 
+from gtd.object_files import registered_objects
 from gtd.objects import (
     HOUSEHOLD,
     OBJECTS,
@@ -26,7 +27,8 @@ from gtd.taxonomy import GRASP_TYPES, class_index
 def test_sets_have_the_documented_members():
     assert len(HOUSEHOLD) == 12 and len(set(HOUSEHOLD)) == 12
     assert YCB6 == ("tomato_soup_can", "tuna_fish_can", "banana", "apple", "orange", "chips_can")
-    assert set(HOUSEHOLD) | set(YCB6) == set(OBJECTS)
+    # other tests of the session may have registered objects from files
+    assert set(HOUSEHOLD) | set(YCB6) == set(OBJECTS) - {s.name for s in registered_objects()}
     assert all(OBJECTS[n].category == "household" for n in HOUSEHOLD)
     assert all(OBJECTS[n].category == "ycb6" for n in YCB6)
 
