@@ -66,3 +66,13 @@ def print_comparison(
     for run, old in zip(runs, olds, strict=True):
         for line in changed(run, old, run):
             print(line)
+
+
+MODEL_RUNS = ("model_s1", "model_s2", "model_pybullet_s5")
+
+
+def print_both(before: Path, labels: tuple[str, str]) -> None:
+    """`print_comparison` with the oracle prior, then with the `sim` model (./model_*)."""
+    print_comparison(before, labels)
+    print("\n## With the `sim` model\n")
+    print_comparison(before, labels, MODEL_RUNS, prior="the `sim` model")

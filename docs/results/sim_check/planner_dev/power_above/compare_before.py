@@ -9,10 +9,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, "..")
-from stage_counts import print_comparison
+from stage_counts import print_both
 
 labels = ("before (`planner-v6`)", "after (power from above)")
-print_comparison(Path("../section"), labels)
-print("\n## With the `sim` model\n")
-model = ("model_s1", "model_s2", "model_pybullet_s5")
-print_comparison(Path("../section"), labels, model, prior="the `sim` model")
+print_both(Path("../section"), labels)
