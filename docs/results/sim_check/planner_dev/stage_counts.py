@@ -68,11 +68,19 @@ def print_comparison(
             print(line)
 
 
-MODEL_RUNS = ("model_s1", "model_s2", "model_pybullet_s5")
-
-
-def print_both(before: Path, labels: tuple[str, str]) -> None:
-    """`print_comparison` with the oracle prior, then with the `sim` model (./model_*)."""
-    print_comparison(before, labels)
-    print("\n## With the `sim` model\n")
-    print_comparison(before, labels, MODEL_RUNS, prior="the `sim` model")
+def print_both(
+    before: Path,
+    labels: tuple[str, str],
+    *,
+    seeds: tuple[str, ...] = ("s1", "s2", "pybullet_s5"),
+    before_prefix: str = "",
+    header: str = DEV_COLUMNS,
+) -> None:
+    """`print_comparison` with the oracle prior (./dev_SEED), then with the `sim` model
+    (./model_SEED), each against `before`/NAME_`before_prefix`SEED."""
+    for prior, name in (("oracle", "dev"), ("the `sim` model", "model")):
+        if name == "model":
+            print("\n## With the `sim` model\n")
+        runs = tuple(f"{name}_{seed}" for seed in seeds)
+        olds = tuple(f"{name}_{before_prefix}{seed}" for seed in seeds)
+        print_comparison(before, labels, runs, before_runs=olds, prior=prior, header=header)

@@ -9,14 +9,14 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, "..")
-from stage_counts import print_comparison
+from stage_counts import print_both
 
 HEADER = "| code | tune, seed 3 (18) | tune, seed 4 (18) | 43 meshes, seed 6 (86) | all 122 |"
 LABELS = ("`planner-v6`", "`planner-v7` (power from above)")
-for prior, name in (("oracle", "dev"), ("the `sim` model", "model")):
-    runs = tuple(f"{name}_{run}" for run in ("s3", "s4", "pybullet_s6"))
-    before = tuple(f"{name}_before_{run}" for run in ("s3", "s4", "pybullet_s6"))
-    print_comparison(
-        Path("../model_masks_fresh"), LABELS, runs, before_runs=before, prior=prior, header=HEADER
-    )
-    print()
+print_both(
+    Path("../model_masks_fresh"),
+    LABELS,
+    seeds=("s3", "s4", "pybullet_s6"),
+    before_prefix="before_",
+    header=HEADER,
+)
