@@ -319,8 +319,18 @@ def measure_part(
         The measures, or None when fewer than 10 pixels of the mask have depth.
     """
     pts = region_points(depth, mask, camera)
-    if pts is None:
-        return None
+    return None if pts is None else part_geometry(pts, camera, band=band)
+
+
+def part_geometry(pts: np.ndarray, camera: Camera, *, band: float = 0.01) -> PartGeometry:
+    """`measure_part`'s measures of a part's back-projected points (`region_points`), for a
+    caller that needs the points too.
+
+    Args:
+        pts: (N, 3) world points, N >= 10.
+        camera: the camera they were seen from (the width is measured across its line of sight).
+        band: as `region_top`.
+    """
     centre = pts.mean(axis=0)
     _, _, vt = np.linalg.svd(pts - centre, full_matrices=False)
     axis = vt[0]

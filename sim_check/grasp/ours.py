@@ -39,10 +39,10 @@ from sim_check.grasp.geometry import (
     Grasp,
     footprint_move,
     grasp_at,
-    measure_part,
     middle_move,
     palm_frame,
     palm_offsets,
+    part_geometry,
     perturb,
     region_axis,
     region_points,
@@ -227,7 +227,8 @@ def prior_pregrasp(
     """
     region = omega.region
     mask = omega.part if omega.part is not None else region
-    measured = measure_part(depth, mask, scene.camera) if mask is not None else None
+    points = region_points(depth, mask, scene.camera) if mask is not None else None
+    measured = part_geometry(points, scene.camera) if points is not None else None
     fit = fit_preshape(scene.hand, omega.grasp_type, measured)
 
     def facing(fit: Fit, top: np.ndarray | None = None) -> tuple[Grasp, np.ndarray]:
@@ -245,10 +246,10 @@ def prior_pregrasp(
 
     base, pivot = facing(fit)
     top = region_top(depth, region, scene.camera) if region is not None else None
-    if fit.closing is not None and measured is not None and mask is not None:
+    if fit.closing is not None and measured is not None:
         local = section(
             measured,
-            region_points(depth, mask, scene.camera),
+            points,
             pivot,
             base.rotation @ np.asarray(fit.closing.line),
             band=fit.closing.band,
