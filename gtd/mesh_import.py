@@ -49,7 +49,7 @@ import os
 import re
 import tempfile
 import xml.etree.ElementTree as ET
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
@@ -311,11 +311,13 @@ STRAY_SHARE = 0.01
 
 
 def close_open_mesh(mesh: Any) -> tuple[Any, str]:
-    """A closed copy of an open mesh, where that is simple, else None and why.
+    """A closed copy of an open mesh, else None and why.
 
-    Pieces (connected components) that are closed stay; open pieces under `STRAY_SHARE` of the
-    mesh's area (stray triangles) are dropped; each hole of the other open pieces is closed by a
-    fan of triangles around its centroid, wound as its border. The copy has no texture coordinates.
+    Pieces (connected components) under `STRAY_SHARE` of the mesh's area (stray triangles, a
+    scan's debris) are dropped; the other closed pieces stay; each hole of the open ones is closed by a
+    fan of triangles around its centroid, wound as its border. A piece whose holes are not simple
+    loops (a scan's ragged rim, edges of three faces) is rebuilt closed by MeshFix (`pymeshfix`,
+    the `mesh` extra), where it is installed. The copy has no texture coordinates.
 
     Returns:
         (the closed trimesh.Trimesh or None, what was done or why not).
@@ -327,25 +329,73 @@ def close_open_mesh(mesh: Any) -> tuple[Any, str]:
     solid.remove_unreferenced_vertices()
     total = float(solid.area)
     keep: list[Any] = []
-    dropped = holes = 0
+    dropped = debris = holes = rebuilt = 0
     for piece in solid.split(only_watertight=False):
-        if piece.is_watertight:
+        small = float(piece.area) < STRAY_SHARE * total
+        if piece.is_watertight and small:
+            debris += 1  # a scan's closed specks would touch the surface they float in
+        elif piece.is_watertight:
             keep.append(piece)
-        elif float(piece.area) < STRAY_SHARE * total:
+        elif small:
             dropped += 1
         else:
             filled, n = _fill_holes(piece)
             if filled is None:
-                return None, "its holes are not simple loops"
+                filled, why = meshfix(piece)
+                if filled is None:
+                    return None, f"its holes are not simple loops ({why})"
+                rebuilt += 1
             keep.append(filled)
             holes += n
     if not keep:
         return None, "no closed piece is left"
-    if not dropped and not holes:
+    if not dropped and not debris and not holes and not rebuilt:
         return None, "its pieces are closed but share edges (that needs a boolean union)"
     done = [f"{dropped} stray open piece(s) dropped"] if dropped else []
+    done += [f"{debris} small closed piece(s) dropped"] if debris else []
     done += [f"{holes} hole(s) closed"] if holes else []
+    done += [f"{rebuilt} piece(s) rebuilt closed by MeshFix"] if rebuilt else []
     return trimesh.util.concatenate(keep), ", ".join(done)
+
+
+def meshfix(piece: Any) -> tuple[Any, str]:
+    """One open piece rebuilt closed by MeshFix (Attene's repair of raw scans: holes filled,
+    self-intersections and non-manifold edges removed; `pymeshfix`), or None and why.
+
+    MeshFix keeps the piece's largest component, so it is given one piece at a time.
+    """
+    try:
+        import pymeshfix
+    except ImportError:
+        return None, "pip install pymeshfix, the `mesh` extra, rebuilds such a piece"
+    import trimesh
+
+    with _quiet_stderr():  # MeshFix prints what it could not fix, and the checks below decide
+        vertices, faces = pymeshfix.clean_from_arrays(
+            np.asarray(piece.vertices, dtype=np.float64), np.asarray(piece.faces, dtype=np.int32)
+        )
+    if len(faces) < 4:
+        return None, "MeshFix left no surface"
+    closed = trimesh.Trimesh(vertices, faces, process=True)
+    if not (closed.is_watertight and closed.is_winding_consistent):
+        return None, "MeshFix did not close it"
+    with np.errstate(all="ignore"):
+        if closed.volume < 0:
+            closed.invert()
+    return closed, "rebuilt by MeshFix"
+
+
+@contextlib.contextmanager
+def _quiet_stderr() -> Iterator[None]:
+    """File descriptor 2 to /dev/null while a C library writes there."""
+    saved = os.dup(2)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), 2)
+            yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
 
 
 def _fill_holes(piece: Any) -> tuple[Any, int]:

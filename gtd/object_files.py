@@ -284,7 +284,7 @@ def closed_solid(mesh: Any) -> Any:
         bad = len(solid.edges_unique) - len(edges)
         raise MeshError(
             f"not watertight ({bad} edges not shared by exactly two faces); object files need "
-            "closed meshes: close it (e.g. a remesher) or give a closed collision mesh"
+            "closed meshes: close it (gtd-data import-meshes repairs open ones)"
         )
     if not solid.is_winding_consistent:
         raise MeshError("faces not consistently oriented")

@@ -1,6 +1,7 @@
 """Tests for gtd.mesh_import and `gtd-data import-meshes`: meshes made with trimesh in tmp_path."""
 
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -273,6 +274,50 @@ def test_an_open_mesh_is_closed_beside_the_output(tmp_path, capsys):
     assert s.parts[0].mesh.source == str(tmp_path / "o_assets" / "cup.obj")
     assert s.parts[0].mesh.volume == pytest.approx(can.volume, rel=1e-6)
     assert sorted(p.name for p in src.iterdir()) == ["cup.obj"]
+
+
+def _scan_like(path: Path, monkeypatch) -> float:
+    """A ball as a scan leaves it, as OBJ: its cap off and a closed speck beside it; the hole
+    stands for a ragged one (the fan fill is made to fail, as on a rim that is no simple loop).
+    Returns the ball's volume."""
+    ball = trimesh.creation.icosphere(subdivisions=3, radius=0.04)
+    scan = trimesh.Trimesh(ball.vertices, ball.faces[ball.triangles_center[:, 2] < 0.03])
+    speck = trimesh.creation.icosphere(subdivisions=0, radius=0.001)
+    speck.apply_translation([0.0, 0.0, -0.045])
+    trimesh.util.concatenate([scan, speck]).export(path)
+    monkeypatch.setattr(mesh_import, "_fill_holes", lambda piece: (None, 0))
+    return float(ball.volume)
+
+
+def test_a_scan_whose_holes_are_not_simple_loops_is_rebuilt_by_meshfix(
+    tmp_path, capsys, monkeypatch
+):
+    pytest.importorskip("pymeshfix")
+    src = tmp_path / "src"
+    src.mkdir()
+    volume = _scan_like(src / "scan.obj", monkeypatch)
+    out = tmp_path / "o.yaml"
+    assert main(["import-meshes", str(src), "--out", str(out), "--scale", "1"]) == 0
+    printed = capsys.readouterr().out
+    assert (
+        "repaired (1 small closed piece(s) dropped, 1 piece(s) rebuilt closed by MeshFix)"
+        in printed
+    )
+    (s,) = load_object_file(out)
+    assert s.parts[0].mesh.source == str(tmp_path / "o_assets" / "scan.obj")
+    # the hole closed: the ball less at most its cap (4.3 % of it), the speck gone
+    assert 0.95 * volume < s.parts[0].mesh.volume <= 1.001 * volume
+
+
+def test_without_pymeshfix_such_a_scan_is_skipped_naming_it(tmp_path, capsys, monkeypatch):
+    monkeypatch.setitem(sys.modules, "pymeshfix", None)  # import pymeshfix: ImportError
+    src = tmp_path / "src"
+    src.mkdir()
+    _scan_like(src / "scan.obj", monkeypatch)
+    assert main(["import-meshes", str(src), "--out", str(tmp_path / "o.yaml")]) == 2
+    err = capsys.readouterr().err
+    assert f"warning: {src / 'scan.obj'}: " in err
+    assert "its holes are not simple loops (pip install pymeshfix" in err and "; skipped" in err
 
 
 def test_a_flat_mesh_is_skipped(tmp_path, capsys):
