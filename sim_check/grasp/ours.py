@@ -15,8 +15,9 @@ post or a fin off the middle), its pre-shape is fitted to the part in that band 
 a pre-shape with `slide` first slides up, then the approach is tilted towards top-down and aimed
 at the top of the region, or of that band (`clear_pregrasp`). The local search
 (`sim_check.grasp.search`) then tries the pre-grasp's neighbours nearest first under the
-baseline's budget and pre-filter; once a held grasp fails the strict test, it alternates them
-with power grasps around the same Ω (the power fallback, `after_weak`), and with `switch_after`
+baseline's budget and pre-filter; once a held grasp fails the strict test, or nothing held in
+`STALL` attempts, or s*'s candidates run out, it alternates them with power grasps around the same
+Ω (the power fallback, `with_fallback`), and with `switch_after`
 it takes turns between Ω's predicted grasp types (`take_turns`).
 
 `plan` takes Ω as it comes from the analysis (`Prior`: s*, p, and the region and part masks made
@@ -295,8 +296,11 @@ def take_turns(
 
 
 FALLBACK = "power"
-"""The grasp type ours alternates with the rest once a held grasp fails the strict test (`plan`'s
-`fallback`; docs/grasping.md "The power fallback": it passed its development rule)."""
+"""The grasp type ours alternates with the rest once a held grasp fails the strict test, or
+nothing held in `STALL` attempts (`plan`'s `fallback`; docs/grasping.md "The power fallback")."""
+STALL = 20
+"""Attempts without a held grasp after which ours' fallback starts: half of the paper's budget of
+40 (in development ours' first held grasp came within 20 in 216 of 220 trials, within 25 in all)."""
 
 
 @dataclass(frozen=True)
@@ -309,18 +313,16 @@ class Typed:
     part: np.ndarray | None
 
 
-def after_weak(
-    primary: Iterator[Grasp], fallback: Iterator[Grasp], *, weak: Callable[[Grasp], bool]
+def with_fallback(
+    primary: Iterator[Grasp], fallback: Iterator[Grasp], *, switch: Callable[[Grasp], bool]
 ) -> Iterator[Grasp]:
-    """`primary`'s candidates until one held but failed the strict test (`weak(grasp)`, asked
-    when the consumer takes the next), then `fallback`'s and the rest of `primary`'s in
-    alternation, `fallback` first; a stream that runs out leaves the alternation."""
+    """`primary`'s candidates until `switch(grasp)` (asked when the consumer takes the next) or
+    until they run out, then `fallback`'s and the rest of `primary`'s in alternation, `fallback`
+    first; a stream that runs out leaves the alternation."""
     for grasp in primary:
         yield grasp
-        if weak(grasp):
+        if switch(grasp):
             break
-    else:
-        return
     live = [fallback, primary]
     while live:
         for stream in list(live):
@@ -367,8 +369,9 @@ def plan(
         alternatives: Ω of the grasp types to turn to, in order.
         switch_after: attempts per turn; 0: s* alone (the paper's search).
         fallback: a grasp type (e.g. "power") whose pre-grasp around Ω's point and part the
-            search alternates with the rest once a held grasp fails the strict test
-            (`after_weak`); None, or s* itself: no fallback.
+            search alternates with the rest once a held grasp fails the strict test, once
+            `STALL` attempts held nothing, or once the rest has no candidates left
+            (`with_fallback`); None, or s* itself: no fallback.
     """
     t0 = time.perf_counter()
     prefilter = TableFilter(scene, clearance=clearance)
@@ -396,12 +399,13 @@ def plan(
     last: list[AttemptResult] = []
     if fallback is not None and fallback != omega.grasp_type:
 
-        def weak(grasp: Grasp) -> bool:
+        def switch(grasp: Grasp) -> bool:
             res = last[-1] if last else None
-            return res is not None and res.grasp is grasp and res.success and not res.strict
+            weak = res is not None and res.grasp is grasp and res.success and not res.strict
+            return weak or (len(last) >= STALL and not any(r.success for r in last))
 
         other = Typed(fallback, omega.point, omega.region, omega.part)
-        candidates = after_weak(candidates, around(other), weak=weak)
+        candidates = with_fallback(candidates, around(other), switch=switch)
     return search(
         scene,
         candidates,

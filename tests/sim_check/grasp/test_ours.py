@@ -321,17 +321,21 @@ def test_plan_turns_to_the_next_types_after_switch_after_attempts(monkeypatch):
     assert [p.grasp_type for p in made] == ["precision"]
 
 
-def test_after_weak_alternates_the_fallback_with_the_rest_once_a_grasp_was_weak():
-    from sim_check.grasp.ours import after_weak
+def test_with_fallback_alternates_the_fallback_with_the_rest_once_switched_or_run_out():
+    from sim_check.grasp.ours import with_fallback
 
-    weak = {"a2"}
+    switch = {"a2"}
     out = list(
-        after_weak(iter(["a1", "a2", "a3", "a4"]), iter(["f1", "f2"]), weak=weak.__contains__)
+        with_fallback(
+            iter(["a1", "a2", "a3", "a4"]), iter(["f1", "f2"]), switch=switch.__contains__
+        )
     )  # type: ignore[arg-type]
     assert out == ["a1", "a2", "f1", "a3", "f2", "a4"]
-    fallback = iter(["f1"])
-    assert list(after_weak(iter(["a1", "a3"]), fallback, weak=weak.__contains__)) == ["a1", "a3"]  # type: ignore[arg-type]
-    assert next(fallback) == "f1"  # never taken
+    # the rest runs out before any switch (or has no candidates at all): the fallback's follow
+    out = list(with_fallback(iter(["a1", "a3"]), iter(["f1"]), switch=switch.__contains__))  # type: ignore[arg-type]
+    assert out == ["a1", "a3", "f1"]
+    empty = with_fallback(iter([]), iter(["f1", "f2"]), switch=switch.__contains__)  # type: ignore[arg-type]
+    assert list(empty) == ["f1", "f2"]
 
 
 def test_plan_falls_back_to_power_around_the_same_point_after_a_weak_held_grasp(monkeypatch):
@@ -368,6 +372,36 @@ def test_plan_falls_back_to_power_around_the_same_point_after_a_weak_held_grasp(
         ours.plan(None, frame, omega, rng=np.random.default_rng(0), fallback=None)
         == ["precision"] * 3
     )
+
+
+def test_plan_falls_back_to_power_when_nothing_held_in_stall_attempts_or_s_runs_out(monkeypatch):
+    """Nothing held: the power pre-grasp is made once `STALL` attempts held nothing, or once s*'s
+    candidates ran out; then both alternate."""
+    from types import SimpleNamespace
+
+    from sim_check.grasp import ours
+
+    made = _fake_planning(monkeypatch)
+
+    def search(scene, candidates, *, prefilter, on_attempt, **kwargs):
+        tried: list[str] = []
+        for g in candidates:
+            if prefilter(g):
+                on_attempt(SimpleNamespace(grasp=g, success=False, strict=False))
+                tried.append(g.grasp_type)
+        return tried
+
+    monkeypatch.setattr(ours, "search", search)
+    omega = SimpleNamespace(grasp_type="precision", point=(3, 4), region=None, part=None)
+    frame = SimpleNamespace(depth=None)
+    # s*'s three candidates run out long before STALL: then power's
+    out = ours.plan(None, frame, omega, rng=np.random.default_rng(0), fallback="power")
+    assert out == ["precision"] * 3 + ["power"] * 3
+    made.clear()
+    monkeypatch.setattr(ours, "STALL", 2)
+    out = ours.plan(None, frame, omega, rng=np.random.default_rng(0), fallback="power")
+    assert out == ["precision", "precision", "power", "precision", "power", "power"]
+    assert [(p.grasp_type, p.point) for p in made] == [("precision", (3, 4)), ("power", (3, 4))]
 
 
 FINNED_BAR = """version: 1
