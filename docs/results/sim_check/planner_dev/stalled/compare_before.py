@@ -1,0 +1,22 @@
+"""This stage's runs against `planner-v7` on the same trials (README.md): ours' held / strict /
+DexGraspBench / mean attempts per run and summed, and every trial whose outcome changed, with
+the oracle prior and with the `sim` model; then the five scans before and after.
+
+usage: python compare_before.py > summary.md   (from this folder)
+"""
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, "..")
+from stage_counts import changed, counts, print_both, rows
+
+labels = ("before (`planner-v7`)", "after (fallback when stalled)")
+print_both(Path("../power_above"), labels)
+print("\n## The five scans, oracle, 2 trials each (seed 5)\n")
+print("| code | ours | baseline |\n|---|---|---|")
+for label, run in zip(labels, ("scans_before", "scans_after"), strict=True):
+    print(f"| {label} | {counts(rows(run))} | {counts(rows(run, 'baseline'))} |")
+print("\nTrials whose outcome changed:\n")
+for line in changed("scans", "scans_before", "scans_after"):
+    print(line)
