@@ -338,6 +338,26 @@ def test_with_fallback_alternates_the_fallback_with_the_rest_once_switched_or_ru
     assert list(empty) == ["f1", "f2"]
 
 
+def _scripted_search(monkeypatch, *, held_at: int | None) -> None:
+    """`ours.search` replaced: every candidate the pre-filter passes is attempted, attempt number
+    `held_at` (from 0) holds but fails the strict test, the others hold nothing; it returns the
+    attempted grasp types."""
+    from types import SimpleNamespace
+
+    from sim_check.grasp import ours
+
+    def search(scene, candidates, *, prefilter, on_attempt, **kwargs):
+        tried: list[str] = []
+        for g in candidates:
+            if prefilter(g):
+                held = len(tried) == held_at
+                on_attempt(SimpleNamespace(grasp=g, success=held, strict=False))
+                tried.append(g.grasp_type)
+        return tried
+
+    monkeypatch.setattr(ours, "search", search)
+
+
 def test_plan_falls_back_to_power_around_the_same_point_after_a_weak_held_grasp(monkeypatch):
     """--fallback power: the power pre-grasp is made from Ω's point and part only after a held
     grasp of s* failed the strict test; then both alternate."""
@@ -346,17 +366,7 @@ def test_plan_falls_back_to_power_around_the_same_point_after_a_weak_held_grasp(
     from sim_check.grasp import ours
 
     made = _fake_planning(monkeypatch)
-
-    def search(scene, candidates, *, prefilter, on_attempt, **kwargs):
-        tried: list[str] = []
-        for g in candidates:
-            if prefilter(g):
-                held = len(tried) == 1  # the second attempt holds but fails the strict test
-                on_attempt(SimpleNamespace(grasp=g, success=held, strict=False))
-                tried.append(g.grasp_type)
-        return tried
-
-    monkeypatch.setattr(ours, "search", search)
+    _scripted_search(monkeypatch, held_at=1)  # the second attempt holds, fails the strict test
     omega = SimpleNamespace(grasp_type="precision", point=(3, 4), region=None, part=None)
     frame = SimpleNamespace(depth=None)
     out = ours.plan(None, frame, omega, rng=np.random.default_rng(0), fallback="power")
@@ -382,16 +392,7 @@ def test_plan_falls_back_to_power_when_nothing_held_in_stall_attempts_or_s_runs_
     from sim_check.grasp import ours
 
     made = _fake_planning(monkeypatch)
-
-    def search(scene, candidates, *, prefilter, on_attempt, **kwargs):
-        tried: list[str] = []
-        for g in candidates:
-            if prefilter(g):
-                on_attempt(SimpleNamespace(grasp=g, success=False, strict=False))
-                tried.append(g.grasp_type)
-        return tried
-
-    monkeypatch.setattr(ours, "search", search)
+    _scripted_search(monkeypatch, held_at=None)
     omega = SimpleNamespace(grasp_type="precision", point=(3, 4), region=None, part=None)
     frame = SimpleNamespace(depth=None)
     # s*'s three candidates run out long before STALL: then power's
