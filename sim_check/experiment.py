@@ -57,6 +57,7 @@ from gtd.shard import (
     shard_argv,
 )
 from sim_check.grasp.attempt import AttemptConfig
+from sim_check.grasp.ours import STALL
 from sim_check.report import write_reports
 from sim_check.results import Row, read_results, write_results
 from sim_check.shards import (
@@ -202,8 +203,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--fallback",
         choices=FALLBACKS,
-        help="power: once a held grasp of ours fails the strict test, the search alternates "
-        f"power grasps around the same point and part with the rest (default {d.fallback})",
+        help=f"power: once a held grasp of ours fails the strict test, or {STALL} attempts held "
+        "nothing, the search alternates power grasps around the same point and part with the "
+        f"rest (default {d.fallback})",
     )
     p.add_argument(
         "--push-k", type=float, help=f"strict test force, times the weight (default {PUSH_K:g})"

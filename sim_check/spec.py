@@ -85,8 +85,9 @@ class SimCheckConfig:
             passes the strict test, and execute the best-ranked.
         switch_after: ours gives each of Ω's predicted grasp types, s* first, this many
             attempts in turn (`sim_check.grasp.ours.plan`); 0: s* alone, as the paper.
-        fallback: "power": once a held grasp of ours fails the strict test, its search
-            alternates power grasps around Ω with the rest; "none": no fallback.
+        fallback: "power": once a held grasp of ours fails the strict test, or `STALL`
+            attempts held nothing (`sim_check.grasp.ours`), its search alternates power grasps
+            around Ω with the rest; "none": no fallback.
         width: frame width (pixels).
         height: frame height (pixels).
         snapshots: trials per object with PNG snapshots.
@@ -219,7 +220,7 @@ class TrialSpec:
         placement: "centre" or "table" (`PLACEMENTS`).
         occlusion: the tallest clutter object hides part of the target (`sim_check.occlusion`).
         switch_after: ours' attempts per grasp type in turn (`SimCheckConfig.switch_after`).
-        fallback: ours' grasp type after a weak held grasp, or None (`SimCheckConfig.fallback`).
+        fallback: ours' grasp type after a weak held grasp or a stall, or None (`SimCheckConfig.fallback`).
     """
 
     hand: str
