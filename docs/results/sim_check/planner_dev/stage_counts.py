@@ -48,12 +48,13 @@ def print_comparison(
     before_runs: tuple[str, ...] | None = None,
     prior: str = "oracle",
     header: str = DEV_COLUMNS,
+    hand: str = "Shadow hand",
 ) -> None:
     """The 122 development trials of ours before (`before`/RUN, or `before`/`before_runs`) and
     after (./RUN): the counts per run and summed, then every trial whose outcome changed (a
     stage's summary.md)."""
     olds = [before / run for run in (before_runs or runs)]
-    print(f"Ours, Shadow hand, {prior}: held / strict / DexGraspBench (counts) and mean attempts\n")
+    print(f"Ours, {hand}, {prior}: held / strict / DexGraspBench (counts) and mean attempts\n")
     print(header)
     print("|---|---|---|---|---|")
     for label, folders in zip(labels, (olds, [Path(run) for run in runs]), strict=True):

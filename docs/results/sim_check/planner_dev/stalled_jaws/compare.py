@@ -11,8 +11,8 @@ sys.path.insert(0, "..")
 from stage_counts import print_comparison
 
 labels = ("`planner-v7`", "`planner-v8`")
-for hand in ("gripper", "barrett"):
-    print(f"\n## {hand}\n")
+for hand, title in (("gripper", "parallel gripper"), ("barrett", "Barrett-like hand")):
+    print(f"\n## {title}\n")
     runs = tuple(f"{hand}_v8_{s}" for s in ("s1", "s2", "pybullet_s5"))
     olds = tuple(f"{hand}_v7_{s}" for s in ("s1", "s2", "pybullet_s5"))
-    print_comparison(Path("."), labels, runs, before_runs=olds, prior=f"oracle, {hand}")
+    print_comparison(Path("."), labels, runs, before_runs=olds, hand=title)
