@@ -9,14 +9,13 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, "..")
-from stage_counts import print_both
+from stage_counts import FRESH_COLUMNS, FRESH_SEEDS, print_both
 
-HEADER = "| code | tune, seed 3 (18) | tune, seed 4 (18) | 43 meshes, seed 6 (86) | all 122 |"
 LABELS = ("before (`planner-v6`)", "after (masks above the table, wide parts)")
 print_both(
     Path("."),
     LABELS,
-    seeds=("s3", "s4", "pybullet_s6"),
+    seeds=FRESH_SEEDS,
     before_prefix="before_",
-    header=HEADER,
+    header=FRESH_COLUMNS,
 )
