@@ -360,7 +360,7 @@ def close_open_mesh(mesh: Any) -> tuple[Any, str]:
 
 def meshfix(piece: Any) -> tuple[Any, str]:
     """One open piece rebuilt closed by MeshFix (Attene's repair of raw scans: holes filled,
-    self-intersections and non-manifold edges removed; `pymeshfix`), or None and why.
+    self-intersections and non-manifold edges removed; `pymeshfix`) and "", or None and why.
 
     MeshFix keeps the piece's largest component, so it is given one piece at a time.
     """
@@ -382,7 +382,7 @@ def meshfix(piece: Any) -> tuple[Any, str]:
     with np.errstate(all="ignore"):
         if closed.volume < 0:
             closed.invert()
-    return closed, "rebuilt by MeshFix"
+    return closed, ""
 
 
 @contextlib.contextmanager
