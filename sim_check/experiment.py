@@ -71,6 +71,7 @@ from sim_check.shards import (
 from sim_check.spec import (
     FALLBACKS,
     PUSH_K,
+    ROI_MASKS,
     ExperimentError,
     SimCheckConfig,
     TrialSpec,
@@ -93,6 +94,7 @@ CONFIG_FLAGS = {
     "n_feasible": "n_feasible",
     "switch_after": "switch_after",
     "fallback": "fallback",
+    "roi_mask": "roi_mask",
     "push_k": "attempt.push_k",
     "width": "width",
     "height": "height",
@@ -208,6 +210,12 @@ def build_parser() -> argparse.ArgumentParser:
         f"rest (default {d.fallback})",
     )
     p.add_argument(
+        "--roi-mask",
+        choices=ROI_MASKS,
+        help="support: VOCUS2's ROI is looked for only on what depth shows standing on the "
+        f"table; none: on the whole image, as the paper (default {d.roi_mask})",
+    )
+    p.add_argument(
         "--push-k", type=float, help=f"strict test force, times the weight (default {PUSH_K:g})"
     )
     p.add_argument("--snapshots", type=int, help="trials per object with PNG snapshots (default 1)")
@@ -266,6 +274,7 @@ def run_vision(args: argparse.Namespace, cfg: SimCheckConfig) -> Row:
         width=cfg.width,
         height=cfg.height,
         object_set=functools.partial(object_set, cfg.objects),
+        roi_mask=cfg.roi_mask,
     )
     print(summary_line(summary) + f"; {summary['seconds_per_frame']:.2f} s per frame")
     print(f"wrote {Path(args.out) / 'vision.csv'}")
@@ -330,6 +339,8 @@ def experiment_config(cfg: SimCheckConfig, prior: str) -> dict[str, Any]:
         config["switch_after"] = cfg.switch_after
     if cfg.fallback != "none":
         config["fallback"] = cfg.fallback
+    if cfg.roi_mask != "none":
+        config["roi_mask"] = cfg.roi_mask
     default = asdict(AttemptConfig())
     changed = {k: v for k, v in asdict(cfg.attempt).items() if k != "push_k" and v != default[k]}
     if changed:
@@ -386,6 +397,7 @@ def run_experiment(
                     "attempt",
                     "switch_after",
                     "fallback",
+                    "roi_mask",
                 )
                 if k in old and k not in config
             }
@@ -436,6 +448,7 @@ def run_experiment(
             occlusion=cfg.occlusion,
             switch_after=cfg.switch_after,
             fallback=None if cfg.fallback == "none" else cfg.fallback,
+            roi_mask=cfg.roi_mask,
         )
         for obj, t in shard_trials(objects, cfg.trials, shard)
         if (obj, t) not in done

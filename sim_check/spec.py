@@ -88,6 +88,9 @@ class SimCheckConfig:
         fallback: "power": once a held grasp of ours fails the strict test, or `STALL`
             attempts held nothing (`sim_check.grasp.ours`), its search alternates power grasps
             around Ω with the rest; "none": no fallback.
+        roi_mask: "support": VOCUS2's most salient region is looked for only on what depth
+            shows standing on the table (`sim_check.vision.support`); "none": on the whole
+            image, as the paper.
         width: frame width (pixels).
         height: frame height (pixels).
         snapshots: trials per object with PNG snapshots.
@@ -108,6 +111,7 @@ class SimCheckConfig:
     n_feasible: int = 3
     switch_after: int = SWITCH_AFTER
     fallback: str = FALLBACK
+    roi_mask: str = "support"
     width: int = 640
     height: int = 480
     snapshots: int = 1
@@ -163,6 +167,8 @@ def check_sim_config(cfg: SimCheckConfig) -> None:
         raise ExperimentError(f"--switch-after must be >= 0, got {cfg.switch_after}")
     if cfg.fallback not in FALLBACKS:
         raise ExperimentError(f"--fallback {cfg.fallback!r}: choose from {', '.join(FALLBACKS)}")
+    if cfg.roi_mask not in ROI_MASKS:
+        raise ExperimentError(f"--roi-mask {cfg.roi_mask!r}: choose from {', '.join(ROI_MASKS)}")
     if cfg.snapshots < 0:
         raise ExperimentError("--snapshots must be >= 0")
     if cfg.failure_snapshots not in (0, 1, 2):
@@ -221,6 +227,7 @@ class TrialSpec:
         occlusion: the tallest clutter object hides part of the target (`sim_check.occlusion`).
         switch_after: ours' attempts per grasp type in turn (`SimCheckConfig.switch_after`).
         fallback: ours' grasp type after a weak held grasp or a stall, or None (`SimCheckConfig.fallback`).
+        roi_mask: where VOCUS2's ROI is looked for (`SimCheckConfig.roi_mask`).
     """
 
     hand: str
@@ -243,10 +250,14 @@ class TrialSpec:
     occlusion: bool = False
     switch_after: int = SWITCH_AFTER
     fallback: str | None = FALLBACK
+    roi_mask: str = "support"
 
 
 FALLBACKS = ("none", "power")
 """`--fallback` choices."""
+
+ROI_MASKS = ("support", "none")
+"""`--roi-mask` choices."""
 
 TABLE_AREA = ((-0.14, 0.10), (-0.14, 0.14))
 """`--placement table`: the (x, y) ranges (m) the object's centre is drawn from, a 24 x 28 cm

@@ -88,20 +88,23 @@ def frame_omega(
     *,
     roi: tuple[int, int, int, int] | None = None,
     with_alternatives: bool = False,
+    roi_mask: str = "support",
 ) -> Perception:
-    """Ω of a trial's frame: VOCUS2's ROI (fast mode) or the given `roi`, the maps
-    (`frame_probs`) and the visual analysis, whose threshold rule also makes Ω's region and part
-    masks, with `with_alternatives` also the Ω of the next-ranked types (only the turns of
-    `--switch-after` read them); the oracle's Ω in the same ROI."""
+    """Ω of a trial's frame: VOCUS2's ROI (fast mode; with `roi_mask` "support" on what depth
+    shows standing on the table, `frame_saliency`) or the given `roi`, the maps (`frame_probs`)
+    and the visual analysis, whose threshold rule also makes Ω's region and part masks, with
+    `with_alternatives` also the Ω of the next-ranked types (only the turns of `--switch-after`
+    read them); the oracle's Ω in the same ROI."""
     from sim_check.vision.analysis import alternatives, analyze_image, visual_analysis
-    from sim_check.vision_check import oracle_omega
+    from sim_check.vision_check import frame_saliency, oracle_omega
 
     t0 = time.perf_counter()
     probs, thresholds = frame_probs(frame, scene, predictor)
     sal: np.ndarray | None = None
     if roi is None:
+        sal = frame_saliency(frame.image, frame.depth, roi_mask=roi_mask)
         omegas, _, sal = visual_analysis(
-            frame.image, probs, count=1, mode="fast", thresholds=thresholds
+            frame.image, probs, count=1, saliency=sal, thresholds=thresholds
         )
     else:
         omegas = list(
@@ -286,7 +289,14 @@ def run_trial(spec: TrialSpec) -> TrialResult:
         scene.reset()
         frame = renderer.frame()
         roi = target_box(frame, scene) if spec.target == "given" else None
-        seen = frame_omega(frame, scene, network, roi=roi, with_alternatives=spec.switch_after > 0)
+        seen = frame_omega(
+            frame,
+            scene,
+            network,
+            roi=roi,
+            with_alternatives=spec.switch_after > 0,
+            roi_mask=spec.roi_mask,
+        )
         base = [spec.seed, object_index(spec.object), spec.trial]
         ours = plan(
             scene,

@@ -83,6 +83,19 @@ def oracle_omega(
     ).omegas[0]
 
 
+def frame_saliency(
+    image: np.ndarray, depth: np.ndarray, *, roi_mask: str = "support", mode: str = "fast"
+) -> np.ndarray:
+    """VOCUS2's map of a trial's frame, where its ROI is looked for: with `roi_mask` "support"
+    only on what depth shows standing on the table (`sim_check.vision.support.gate_saliency`),
+    with "none" on the whole image (the paper)."""
+    from sim_check.vision.saliency import saliency_map
+    from sim_check.vision.support import gate_saliency
+
+    sal = saliency_map(image, mode=mode)  # type: ignore[arg-type]
+    return gate_saliency(sal, depth) if roi_mask == "support" else sal
+
+
 def tied_types(omega: Omega) -> tuple[str, ...]:
     """The grasp types whose ROI score ties with s*'s (s* first)."""
     from gtd.taxonomy import GRASP_TYPES
@@ -93,18 +106,22 @@ def tied_types(omega: Omega) -> tuple[str, ...]:
 
 
 def compare_frame(
-    frame: dict[str, np.ndarray], scene: TrialScene, predictor: Predictor, *, mode: str = "fast"
+    frame: dict[str, np.ndarray],
+    scene: TrialScene,
+    predictor: Predictor,
+    *,
+    mode: str = "fast",
+    roi_mask: str = "support",
 ) -> dict[str, Any]:
-    """The model's Ω against the oracle's on one frame (same ROI).
+    """The model's Ω against the oracle's on one frame (same ROI, `frame_saliency`'s).
 
     Returns:
         {"grasp_type", "oracle_grasp_type", "oracle_tied_types" (tuple), "point_error_mm" (float,
         nan if depth is unknown at a point), "roi_on_object" (0/1), "model": Ω, "oracle": Ω}.
     """
     from sim_check.vision.analysis import analyze_image
-    from sim_check.vision.saliency import saliency_map
 
-    sal = saliency_map(frame["image"], mode=mode)  # type: ignore[arg-type]
+    sal = frame_saliency(frame["image"], frame["depth"], roi_mask=roi_mask, mode=mode)
     ours = analyze_image(
         frame["image"], predictor=predictor, depth=frame["depth"], saliency=sal
     ).omegas[0]
@@ -166,16 +183,17 @@ def vision_trial(
     width: int = 640,
     height: int = 480,
     object_set: str = "",
+    roi_mask: str = "support",
 ) -> dict[str, Any]:
-    """Render a trial's frame as the experiment does (same scene, same reset) and compare;
-    `object_set` is recorded in the row."""
+    """Render a trial's frame as the experiment does (same scene, same reset) and compare
+    (`compare_frame`, its ROI as `roi_mask` says); `object_set` is recorded in the row."""
     from sim_check.grasp.hands import get_hand
     from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
 
     camera = trial_camera(width=width, height=height)
     scene = TrialScene(get_hand(hand), OBJECTS[obj], xy=xy, yaw=yaw, camera=camera)
     frame = start_frame(scene)
-    result = compare_frame(frame, scene, predictor)
+    result = compare_frame(frame, scene, predictor, roi_mask=roi_mask)
     err = result["point_error_mm"]
     return {
         "object": obj,
@@ -257,10 +275,12 @@ def run_vision_only(
     height: int = 480,
     progress: bool | None = None,
     object_set: str | Callable[[str], str] = "",
+    roi_mask: str = "support",
 ) -> dict[str, Any]:
     """Every trial frame of an experiment, model against oracle; writes vision.csv and vision.json.
 
-    `object_set`: the set name written in every row, or a function of the object name.
+    `object_set`: the set name written in every row, or a function of the object name;
+    `roi_mask`: where the ROI is looked for (`frame_saliency`).
 
     Returns:
         the summary (`vision_summary`) with "seconds_per_frame".
@@ -291,6 +311,7 @@ def run_vision_only(
                 width=width,
                 height=height,
                 object_set=object_set(obj) if callable(object_set) else object_set,
+                roi_mask=roi_mask,
             )
         )
         write_vision_csv(out / "vision.csv", rows)  # after every frame: an interruption keeps them
@@ -305,6 +326,7 @@ def run_vision_only(
         "trials": trials,
         "width": width,
         "height": height,
+        "roi_mask": roi_mask,
         "summary": summary,
     }
     atomic_write_text(out / "vision.json", json.dumps(doc, indent=2, allow_nan=True) + "\n")

@@ -183,6 +183,17 @@ def test_switch_after_and_fallback_are_checked_and_recorded_so_a_run_does_not_re
     assert "fallback" in capsys.readouterr().err
 
 
+def test_roi_mask_is_checked_and_recorded_so_a_run_does_not_resume_as_another(tmp_path, capsys):
+    assert main([*TINY, "roi_mask=depth", "--out", str(tmp_path / "bad")]) == 2
+    assert "choose from support, none" in capsys.readouterr().err
+    out = tmp_path / "paper"
+    assert main([*TINY, "--roi-mask", "none", "--out", str(out)]) == 0
+    # a folder without the key (made before the mask) resumes as the paper's ROI
+    assert "roi_mask" not in json.loads((out / "config.json").read_text())
+    assert main([*TINY, "--out", str(out)]) == 2  # the default, "support", is another experiment
+    assert "roi_mask" in capsys.readouterr().err
+
+
 def test_a_folder_of_other_code_is_not_resumed_and_the_digest_follows_the_sources(
     tmp_path, capsys, monkeypatch
 ):

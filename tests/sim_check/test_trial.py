@@ -104,3 +104,25 @@ def _scene_of(spec):
     scene = trial_scene(spec)
     scene.reset()
     return scene
+
+
+def test_the_roi_mask_keeps_the_roi_off_the_table_s_far_edge():
+    # a development frame whose most salient region is the table's far edge against the backdrop
+    # (docs/results/sim_check/planner_dev/roi_depth): the mask puts Ω's point on the tea cup
+    from sim_check.grasp.scene import TrialRenderer
+    from sim_check.spec import object_names
+    from sim_check.trial import point_on_target
+
+    object_names("tune")
+    spec = TrialSpec("shadow", "tea_cup", 0, 1, True, None, Budget(1), None, placement="table")
+    scene = trial_scene(spec)
+    renderer = TrialRenderer(scene)
+    try:
+        scene.reset()
+        frame = renderer.frame()
+    finally:
+        renderer.close()
+    paper = frame_omega(frame, scene, None, roi_mask="none").omega
+    masked = frame_omega(frame, scene, None).omega
+    assert paper.point[1] < 20 and not point_on_target(frame, scene, paper.point)
+    assert point_on_target(frame, scene, masked.point)
