@@ -106,14 +106,18 @@ def _scene_of(spec):
     return scene
 
 
-def test_the_roi_mask_keeps_the_roi_off_the_table_s_far_edge():
+def test_the_roi_mask_keeps_the_roi_off_the_table_s_far_edge(monkeypatch):
     # a development frame whose most salient region is the table's far edge against the backdrop
     # (docs/results/sim_check/planner_dev/roi_depth): the mask puts Ω's point on the tea cup
+    import sim_check.spec
     from sim_check.grasp.scene import TrialRenderer
     from sim_check.spec import object_names
     from sim_check.trial import point_on_target
 
     object_names("tune")
+    # the tea cup's place among the objects a `--objects tune` run registers (other tests
+    # register more objects, which would move the placement)
+    monkeypatch.setattr(sim_check.spec, "object_index", lambda name: 24)
     spec = TrialSpec("shadow", "tea_cup", 0, 1, True, None, Budget(1), None, placement="table")
     scene = trial_scene(spec)
     renderer = TrialRenderer(scene)

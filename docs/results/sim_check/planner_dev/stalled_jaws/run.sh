@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# CODE=WORKTREE bash run.sh HAND NAME: the jaw hand's 122 development trials into ./NAME_s1, NAME_s2,
-# NAME_pybullet_s5 (oracle prior; needs /tmp/pbdata_import/pybullet_dev.yaml, ../pybullet_dev/run.sh)
+# CODE=WORKTREE [OUT=DIR] bash run.sh HAND NAME: the jaw hand's 122 development trials into
+# DIR/NAME_s1, NAME_s2, NAME_pybullet_s5 (DIR default: this folder; oracle prior; needs
+# /tmp/pbdata_import/pybullet_dev.yaml, ../pybullet_dev/run.sh)
 set -eu
-here=$(cd "$(dirname "$0")" && pwd)
+here=$(realpath "${OUT:-$(dirname "$0")}")
 hand=${1:?usage: CODE=DIR run.sh HAND NAME} name=${2:?usage: CODE=DIR run.sh HAND NAME}
 cd "${CODE:?}"
 export PYTHONPATH=$PWD OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 MUJOCO_GL=egl
