@@ -1,11 +1,11 @@
 """`gtd-analyze`: images to Ω = {ROI, grasp type, grasp point}, with timings per stage.
 
     gtd-analyze IMAGE|FOLDER... [--checkpoint MODEL] [--depth DEPTH.png|DIR] [--saliency exact|fast]
-                [--rois K | --roi X,Y,W,H ...] [--size trained|native|WxH] [--no-figure] --out DIR
+                [--roi-mask none|support] [--rois K | --roi X,Y,W,H ...] [--size trained|native|WxH] [--no-figure] --out DIR
 
 For each image, writes analysis.json (Ω per ROI, the salient regions, the resolved options and
-the time of every stage), saliency.npy (float32 (H, W) VOCUS2 map at the input's size; not with
---roi) and analysis.png (the paper's Figure 5: input with ROIs and points, saliency, six
+the time of every stage), saliency.npy (float32 (H, W) VOCUS2 map at the input's size, zero off
+what stands on the table with --roi-mask support; not with --roi) and analysis.png (the paper's Figure 5: input with ROIs and points, saliency, six
 grasp-type maps): into DIR for one image file, into DIR/STEM/ for several or a folder (plus
 DIR/summary.json), with a progress bar. Without a model it runs saliency and ROI only. A thin
 layer over `sim_check.vision.analysis.analyze_image`; the model comes from `models.load_predictor` and
@@ -54,7 +54,8 @@ from sim_check.vision.analysis import (
     analyze_image,
     overlay_figure,
 )
-from sim_check.vision.saliency import MODES, PRESETS, SaliencyConfig
+from sim_check.vision.saliency import MODES, PRESETS, SaliencyConfig, as_rgb, saliency_map
+from sim_check.vision.support import gate_saliency
 
 if TYPE_CHECKING:
     from models.predictor import Predictor
@@ -104,8 +105,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--depth",
-        help="uint16 depth PNG for RGB-D models (0 = unknown); with many images a folder of "
-        "STEM.png depth files",
+        help="uint16 depth PNG for RGB-D models and --roi-mask support (0 = unknown); with many "
+        "images a folder of STEM.png depth files",
     )
     p.add_argument(
         "--depth-scale",
@@ -127,6 +128,14 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--saliency-config", help="YAML file of SaliencyConfig fields (may name a preset)"
+    )
+    p.add_argument(
+        "--roi-mask",
+        choices=("none", "support"),
+        default="none",
+        help="support: look for the salient ROI only on what the --depth image shows standing "
+        "on the largest plane (the table), as gtd-sim-check does; none: the whole image "
+        "(default)",
     )
     p.add_argument(
         "--rois", type=int, default=1, help="number of ROIs by inhibition of return (default 1)"
@@ -292,6 +301,13 @@ def analyze_file(
         raise AnalyzeError(
             f"{image_path}: the model takes RGB-D input: pass --depth DEPTH.png (uint16)"
         )
+    saliency = None
+    if args.roi_mask == "support" and args.roi is None and depth is not None:
+        t = time.perf_counter()
+        saliency = gate_saliency(
+            saliency_map(as_rgb(image), config=config, mode=args.saliency), depth
+        )
+        timings["saliency"] = time.perf_counter() - t
     result = analyze_image(
         image,
         predictor=predictor,
@@ -300,6 +316,7 @@ def analyze_file(
         count=args.rois,
         config=config,
         mode=args.saliency,
+        saliency=saliency,
         method=args.mean_shift,
         bandwidth=args.bandwidth,
         all_types=not args.no_figure,
@@ -313,7 +330,7 @@ def analyze_file(
         "image_size": [int(image.shape[1]), int(image.shape[0])],
         "saliency": None
         if result.saliency is None
-        else {"mode": args.saliency, "config": config.to_dict()},
+        else {"mode": args.saliency, "config": config.to_dict(), "roi_mask": args.roi_mask},
         **image_report(result, predictor),
     }
     if predictor is not None:
@@ -361,6 +378,8 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         raise AnalyzeError(f"--bandwidth must be a positive number of pixels, got {args.bandwidth}")
     if not (args.depth_scale > 0 and math.isfinite(args.depth_scale)):
         raise AnalyzeError(f"--depth-scale must be a positive number, got {args.depth_scale}")
+    if args.roi_mask == "support" and args.depth is None:
+        raise AnalyzeError("--roi-mask support needs --depth (the plane is fitted to depth)")
     config = _saliency_config(args)
     out = Path(args.out)
     if out.exists() and not out.is_dir():

@@ -138,6 +138,7 @@ def test_fast_mode_and_preset_and_config_file(image_path: Path, tmp_path: Path) 
         (["{img}", "--checkpoint", "{tmp}/none.pt"], "none.pt: checkpoint file not found"),
         (["{img}", "--checkpoint", "{tmp}/ck.pt"], "ck.pt: not a GTD model checkpoint"),
         (["{img}", "--depth", "{tmp}/depth8.png"], "16-bit"),
+        (["{img}", "--roi-mask", "support"], "--roi-mask support needs --depth"),
         (["{img}", "--roi", "1,2,3"], None),
         (["{img}", "--roi", "70,60,5,5"], "outside the 64x48 image"),
         (["{img}", "--size", "big"], None),
@@ -434,3 +435,29 @@ def test_start_up_is_light(image_path: Path, tmp_path: Path) -> None:
         "assert not heavy, heavy"
     )
     subprocess.run([sys.executable, "-c", code], check=True, cwd=Path(__file__).parents[3])
+
+
+def test_roi_mask_support_keeps_the_roi_on_what_stands_on_the_table(tmp_path: Path) -> None:
+    # a pale box on a grey table, and past the table's far edge a green backdrop, the most
+    # salient thing in the picture
+    h, w = 96, 128
+    image = np.full((h, w, 3), 150, np.uint8)
+    image[:10] = (60, 200, 90)
+    image[50:70, 50:80] = 185
+    ys, xs = np.mgrid[0:h, 0:w]
+    depth = 1000.0 / (0.0004 * xs + 0.006 * ys + 1.2)  # mm: the table, seen at a slant
+    depth[50:70, 50:80] -= 30  # the box stands 3 cm
+    depth[:10] = 60000  # the backdrop, 60 m away
+    write_png(tmp_path / "scene.png", image)
+    write_png(tmp_path / "depth.png", depth.astype(np.uint16))
+    argv = [str(tmp_path / "scene.png"), "--depth", str(tmp_path / "depth.png"), "--no-figure"]
+
+    def roi(*extra: str) -> list[int]:
+        out = tmp_path / "-".join(extra or ("plain",))
+        assert main([*argv, *extra, "--out", str(out)]) == 0
+        return json.loads((out / "analysis.json").read_text())["regions"][0]["roi"]
+
+    x, y, _, _ = roi()
+    assert y < 10  # the paper's ROI: the backdrop
+    x, y, bw, bh = roi("--roi-mask", "support")
+    assert 40 <= x and x + bw <= 90 and 40 <= y and y + bh <= 80  # on the box
