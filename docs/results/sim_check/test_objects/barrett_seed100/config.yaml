@@ -10,6 +10,7 @@ max_attempts: 40
 n_feasible: 3
 switch_after: 0
 fallback: power
+roi_mask: support
 width: 640
 height: 480
 snapshots: 0

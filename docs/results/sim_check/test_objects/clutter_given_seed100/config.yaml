@@ -10,6 +10,7 @@ max_attempts: 8
 n_feasible: 3
 switch_after: 0
 fallback: power
+roi_mask: support
 width: 320
 height: 240
 snapshots: 0
