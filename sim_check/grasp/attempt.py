@@ -243,6 +243,27 @@ def _merged_contacts(c: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
     return np.array(keep_p), np.array(keep_n)
 
 
+def attempt_key(scene: TrialScene, grasp: Grasp) -> tuple[object, ...]:
+    """What an attempt of `grasp` depends on (`execute`, from the reset scene): the grasp type's
+    open pre-shape controls, closing fingers and squeeze, the palm pose and the guarded move's
+    target, rounded to 1e-9. Two grasps with one key give the same attempt (the physics is
+    deterministic), whatever their grasp types are called (the gripper's pre-shape is one rule
+    for every type)."""
+    pre = scene.hand.preshape(grasp.grasp_type)
+
+    def rounded(a: np.ndarray | None) -> tuple[float, ...] | None:
+        return None if a is None else tuple(np.round(np.asarray(a, float), 9).ravel().tolist())
+
+    return (
+        pre.ctrl,
+        pre.fingers,
+        pre.squeeze,
+        rounded(grasp.position),
+        rounded(grasp.rotation),
+        rounded(grasp.target),
+    )
+
+
 def execute(
     scene: TrialScene,
     grasp: Grasp,

@@ -25,6 +25,7 @@ import numpy as np
 from sim_check.grasp.attempt import (
     AttemptConfig,
     AttemptResult,
+    attempt_key,
     execute,
     strict_test,
     table_clearance,
@@ -140,7 +141,9 @@ def search(
     """Try grasps from an iterator until `n_feasible` are feasible or the budget is spent.
 
     Every candidate the pre-filter passes is an attempt and counts against the budget; those it
-    rejects are skipped without an attempt (the same rule for every method).
+    rejects are skipped without an attempt, and so is a candidate whose attempt was already
+    made (`attempt_key`: from the reset scene it would end as it ended), without a check (the
+    same rules for every method).
 
     Args:
         scene: the trial scene.
@@ -151,8 +154,8 @@ def search(
         config: attempt settings.
         started: `time.perf_counter()` when planning began (default: now), for `seconds`.
         prefilter: the kinematic check (`TableFilter`); None: every candidate is attempted.
-        max_rejected: stop after this many rejected candidates in a row (an endless generator
-            whose every pose is rejected).
+        max_rejected: stop after this many rejected or repeated candidates in a row (an endless
+            generator whose every pose is rejected).
         strict: run the strict test on every held grasp as it is found, from its kept held
             state, stop at the first that passes, and rank those that passed first
             (`rank_held`).
@@ -169,13 +172,19 @@ def search(
     first = None
     seconds_first = math.nan
     streak = 0
+    made: set[tuple[object, ...]] = set()
     for grasp in candidates:
         if len(tried) >= max_attempts or streak >= max_rejected:
             break
+        key = attempt_key(scene, grasp)
+        if key in made:
+            streak += 1
+            continue
         if prefilter is not None and not prefilter(grasp):
             streak += 1
             continue
         streak = 0
+        made.add(key)
         res = execute(scene, grasp, config=config, strict=False)
         if res.success:
             if first is None:

@@ -1,6 +1,7 @@
 """The shared search: stops at the first feasible grasp, goes on to K held grasps ranked, the
 pre-filter, the local search neighbourhood."""
 
+import dataclasses
 import itertools
 import math
 
@@ -8,7 +9,7 @@ import numpy as np
 import pytest
 
 from gtd.objects import OBJECTS
-from sim_check.grasp.attempt import AttemptConfig
+from sim_check.grasp.attempt import AttemptConfig, attempt_key
 from sim_check.grasp.geometry import grasp_at, palm_frame
 from sim_check.grasp.hands import get_hand
 from sim_check.grasp.preshapes import fit_preshape
@@ -20,16 +21,42 @@ from tests.sim_check.grasp.grasps import HAS_SHADOW, SOUP_R, side_grasp
 def test_search_stops_at_the_first_feasible_grasp_and_counts_attempts():
     scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
     air = side_grasp("gripper", shift=(0.0, 0.12, 0.0))
+    wide = side_grasp("gripper", shift=(0.0, 0.14, 0.0))
     good = side_grasp("gripper")
     cfg = AttemptConfig()
-    res = search(scene, iter([air, air, good, good]), method="prior", budget=Budget(40), config=cfg)
+    res = search(
+        scene, iter([air, wide, good, good]), method="prior", budget=Budget(40), config=cfg
+    )
     assert res.success and res.attempts == 3 and len(res.tried) == 3
     assert res.best is not None and res.best.success
     # the strict test runs after the search: the plan's first-grasp time excludes it
     assert 0 < res.seconds_first < res.seconds
-    res = search(scene, iter([air] * 5), method="prior", budget=Budget(2), config=cfg)
+    res = search(scene, iter([air, wide] * 3), method="prior", budget=Budget(2), config=cfg)
     assert not res.success and res.attempts == 2 and len(res.tried) == 2
     assert np.isnan(res.seconds_first)
+
+
+def test_an_attempt_already_made_is_skipped_whatever_its_grasp_type_is_called():
+    """From the reset scene an attempt ends as it ended: a repeat is not made, nor counted. The
+    gripper's pre-shape is one rule for every grasp type, so its power grasp at a pose is its
+    large wrap there; the Barrett-like hand's power grasp is its large wrap, not its precision
+    grasp."""
+    scene = TrialScene(get_hand("gripper"), OBJECTS["tomato_soup_can"])
+    air = side_grasp("gripper", shift=(0.0, 0.12, 0.0))
+    good = side_grasp("gripper")
+    as_power = dataclasses.replace(air, grasp_type="power")
+    assert attempt_key(scene, air) == attempt_key(scene, as_power) != attempt_key(scene, good)
+    f = TableFilter(scene)
+    res = search(scene, iter([air, as_power, air, good]), method="prior", prefilter=f)
+    assert res.attempts == 2 and [r.grasp for r in res.tried] == [air, good]
+    assert f.checks == 2  # a repeat is not checked either
+    barrett = TrialScene(get_hand("barrett"), OBJECTS["tomato_soup_can"])
+    as_precision = dataclasses.replace(air, grasp_type="precision")
+    assert attempt_key(barrett, air) == attempt_key(barrett, as_power)  # wraps and power
+    assert attempt_key(barrett, as_precision) != attempt_key(barrett, as_power)
+    # an endless stream of repeats ends instead of spinning
+    res = search(scene, itertools.repeat(air), method="prior", max_rejected=5)
+    assert not res.success and len(res.tried) == 1
 
 
 def test_search_goes_on_to_k_held_grasps_counting_every_attempt_and_executes_the_best():
@@ -38,9 +65,10 @@ def test_search_goes_on_to_k_held_grasps_counting_every_attempt_and_executes_the
     good = side_grasp("gripper")
     low = side_grasp("gripper", shift=(0.0, 0.0, -0.03))  # a grasp low on the can
     cfg = AttemptConfig()
+    wide = side_grasp("gripper", shift=(0.0, 0.14, 0.0))
     res = search(
         scene,
-        iter([air, low, air, good, air]),
+        iter([air, low, wide, good, air]),
         method="prior",
         budget=Budget(n_feasible=2),
         config=cfg,
