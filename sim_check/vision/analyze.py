@@ -1,14 +1,16 @@
 """`gtd-analyze`: images to Ω = {ROI, grasp type, grasp point}, with timings per stage.
 
     gtd-analyze IMAGE|FOLDER... [--checkpoint MODEL] [--depth DEPTH.png|DIR] [--saliency exact|fast]
-                [--roi-mask none|support] [--rois K | --roi X,Y,W,H ...] [--size trained|native|WxH] [--no-figure] --out DIR
+                [--roi-mask none|support] [--rois K | --roi X,Y,W,H ...]
+                [--size trained|native|WxH] [--no-figure] --out DIR
 
 For each image, writes analysis.json (Ω per ROI, the salient regions, the resolved options and
 the time of every stage), saliency.npy (float32 (H, W) VOCUS2 map at the input's size, zero off
-what stands on the table with --roi-mask support; not with --roi) and analysis.png (the paper's Figure 5: input with ROIs and points, saliency, six
-grasp-type maps): into DIR for one image file, into DIR/STEM/ for several or a folder (plus
-DIR/summary.json), with a progress bar. Without a model it runs saliency and ROI only. A thin
-layer over `sim_check.vision.analysis.analyze_image`; the model comes from `models.load_predictor` and
+what stands on the table with --roi-mask support; not with --roi) and analysis.png (the paper's
+Figure 5: input with ROIs and points, saliency, six grasp-type maps): into DIR for one image
+file, into DIR/STEM/ for several or a folder (plus DIR/summary.json), with a progress bar.
+Without a model it runs saliency and ROI only. A thin layer over
+`sim_check.vision.analysis.analyze_image`; the model comes from `models.load_predictor` and
 runs at its training input size unless --size says otherwise. Light start-up: torch (and
 scipy.spatial) load only when a model (or Mean Shift) needs them.
 """

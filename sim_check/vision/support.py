@@ -30,8 +30,8 @@ def support_plane(
     Args:
         depth: (H, W) float32 metres; 0 or not finite: unknown.
         samples: pixels of known depth the fit draws from (evenly spaced).
-        tolerance: an inlier's depth lies this many metres from the plane at 1 m (scaled with
-            the squared depth, as inverse depth is).
+        tolerance: an inlier's depth lies this many metres from the plane at the frame's median
+            depth (a tolerance on inverse depth, so nearer pixels get a tighter one).
         seed: RANSAC's random seed (the same frame gives the same plane).
 
     Returns:
