@@ -110,7 +110,7 @@ def test_the_roi_mask_keeps_the_roi_off_the_table_s_far_edge(monkeypatch):
     # a development frame whose most salient region is the table's far edge against the backdrop
     # (docs/results/sim_check/planner_dev/roi_depth): the mask puts Ω's point on the tea cup
     import sim_check.spec
-    from sim_check.grasp.scene import TrialRenderer
+    from sim_check.grasp.scene import Frame, start_frame
     from sim_check.spec import object_names
     from sim_check.trial import point_on_target
 
@@ -120,12 +120,7 @@ def test_the_roi_mask_keeps_the_roi_off_the_table_s_far_edge(monkeypatch):
     monkeypatch.setattr(sim_check.spec, "object_index", lambda name: 24)
     spec = TrialSpec("shadow", "tea_cup", 0, 1, True, None, Budget(1), None, placement="table")
     scene = trial_scene(spec)
-    renderer = TrialRenderer(scene)
-    try:
-        scene.reset()
-        frame = renderer.frame()
-    finally:
-        renderer.close()
+    frame = Frame(**start_frame(scene))
     paper = frame_omega(frame, scene, None, roi_mask="none").omega
     masked = frame_omega(frame, scene, None).omega
     assert paper.point[1] < 20 and not point_on_target(frame, scene, paper.point)

@@ -460,4 +460,4 @@ def test_roi_mask_support_keeps_the_roi_on_what_stands_on_the_table(tmp_path: Pa
     x, y, _, _ = roi()
     assert y < 10  # the paper's ROI: the backdrop
     x, y, bw, bh = roi("--roi-mask", "support")
-    assert 40 <= x and x + bw <= 90 and 40 <= y and y + bh <= 80  # on the box
+    assert x >= 40 and y >= 40 and x + bw <= 90 and y + bh <= 80  # on the box

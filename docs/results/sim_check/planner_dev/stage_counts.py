@@ -88,3 +88,15 @@ def print_both(
         runs = tuple(f"{name}_{seed}" for seed in seeds)
         olds = tuple(f"{name}_{before_prefix}{seed}" for seed in seeds)
         print_comparison(before, labels, runs, before_runs=olds, prior=prior, header=header)
+
+
+def print_scans(labels: tuple[str, str], before: Path | str, after: Path | str) -> None:
+    """The five scans' runs (Shadow, oracle, 2 trials each, seed 5) before and after: ours' and
+    the baseline's counts, then every trial of ours whose outcome changed."""
+    print("\n## The five scans, oracle, 2 trials each (seed 5)\n")
+    print("| code | ours | baseline |\n|---|---|---|")
+    for label, run in zip(labels, (before, after), strict=True):
+        print(f"| {label} | {counts(rows(run))} | {counts(rows(run, 'baseline'))} |")
+    print("\nTrials whose outcome changed:\n")
+    for line in changed("scans", before, after):
+        print(line)

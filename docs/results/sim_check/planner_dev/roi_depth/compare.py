@@ -11,7 +11,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, "..")
-from stage_counts import changed, counts, print_both, print_comparison, rows
+from stage_counts import print_both, print_comparison, print_scans
 
 labels = ("`planner-v8`", "the ROI mask")
 print("## Frames whose ROI misses the object (`probe.py`)\n")
@@ -30,10 +30,4 @@ for hand, title in (("gripper", "parallel gripper"), ("barrett", "Barrett-like h
     runs = tuple(f"{hand}_{s}" for s in ("s1", "s2", "pybullet_s5"))
     olds = tuple(f"{hand}_v8_{s}" for s in ("s1", "s2", "pybullet_s5"))
     print_comparison(Path("../stalled_jaws"), labels, runs, before_runs=olds, hand=title)
-print("\n## The five scans, Shadow, oracle, 2 trials each (seed 5)\n")
-print("| code | ours | baseline |\n|---|---|---|")
-for label, run in zip(labels, ("../stalled/scans_after", "scans"), strict=True):
-    print(f"| {label} | {counts(rows(run))} | {counts(rows(run, 'baseline'))} |")
-print("\nTrials whose outcome changed:\n")
-for line in changed("scans", "../stalled/scans_after", "scans"):
-    print(line)
+print_scans(labels, "../stalled/scans_after", "scans")

@@ -10,7 +10,7 @@ line per frame whose point misses the object, then the count.
 
 import argparse
 
-from sim_check.grasp.scene import TrialRenderer
+from sim_check.grasp.scene import Frame, start_frame
 from sim_check.grasp.search import PAPER_BUDGET
 from sim_check.spec import TrialSpec, object_names
 from sim_check.trial import frame_omega, point_on_target, trial_scene
@@ -42,13 +42,8 @@ def main() -> None:
                 placement=args.placement,
             )
             scene = trial_scene(spec)
-            renderer = TrialRenderer(scene)
-            try:
-                scene.reset()
-                frame = renderer.frame()
-                omega = frame_omega(frame, scene, None, roi_mask=args.roi_mask).omega
-            finally:
-                renderer.close()
+            frame = Frame(**start_frame(scene))
+            omega = frame_omega(frame, scene, None, roi_mask=args.roi_mask).omega
             frames += 1
             if not point_on_target(frame, scene, omega.point):
                 missed += 1

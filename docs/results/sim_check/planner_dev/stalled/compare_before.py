@@ -9,14 +9,8 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, "..")
-from stage_counts import changed, counts, print_both, rows
+from stage_counts import print_both, print_scans
 
 labels = ("before (`planner-v7`)", "after (fallback when stalled)")
 print_both(Path("../power_above"), labels)
-print("\n## The five scans, oracle, 2 trials each (seed 5)\n")
-print("| code | ours | baseline |\n|---|---|---|")
-for label, run in zip(labels, ("scans_before", "scans_after"), strict=True):
-    print(f"| {label} | {counts(rows(run))} | {counts(rows(run, 'baseline'))} |")
-print("\nTrials whose outcome changed:\n")
-for line in changed("scans", "scans_before", "scans_after"):
-    print(line)
+print_scans(labels, "scans_before", "scans_after")
