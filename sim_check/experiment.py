@@ -71,7 +71,6 @@ from sim_check.shards import (
 from sim_check.spec import (
     FALLBACKS,
     PUSH_K,
-    ROI_MASKS,
     ExperimentError,
     SimCheckConfig,
     TrialSpec,
@@ -80,6 +79,7 @@ from sim_check.spec import (
     object_set,
     placement,
 )
+from sim_check.vision.support import ROI_MASKS
 
 CONFIG_FLAGS = {
     "hand": "hand",

@@ -24,6 +24,7 @@ from gtd.objects import HOUSEHOLD, OBJECTS, YCB6, footprint_radius, object_bound
 from sim_check.grasp.attempt import AttemptConfig
 from sim_check.grasp.ours import FALLBACK, SWITCH_AFTER
 from sim_check.grasp.search import Budget
+from sim_check.vision.support import ROI_MASK, ROI_MASKS
 
 OBJECT_SETS = {"ycb6": YCB6, "household": HOUSEHOLD}
 
@@ -111,7 +112,7 @@ class SimCheckConfig:
     n_feasible: int = 3
     switch_after: int = SWITCH_AFTER
     fallback: str = FALLBACK
-    roi_mask: str = "support"
+    roi_mask: str = ROI_MASK
     width: int = 640
     height: int = 480
     snapshots: int = 1
@@ -250,14 +251,11 @@ class TrialSpec:
     occlusion: bool = False
     switch_after: int = SWITCH_AFTER
     fallback: str | None = FALLBACK
-    roi_mask: str = "support"
+    roi_mask: str = ROI_MASK
 
 
 FALLBACKS = ("none", "power")
 """`--fallback` choices."""
-
-ROI_MASKS = ("support", "none")
-"""`--roi-mask` choices."""
 
 TABLE_AREA = ((-0.14, 0.10), (-0.14, 0.14))
 """`--placement table`: the (x, y) ranges (m) the object's centre is drawn from, a 24 x 28 cm

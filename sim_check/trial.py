@@ -23,6 +23,7 @@ import numpy as np
 from gtd.objects import OBJECTS
 from sim_check.results import Row, format_pairs, trial_cause
 from sim_check.spec import TrialSpec, clutter, object_index, placement, table_view
+from sim_check.vision.support import ROI_MASK
 
 if TYPE_CHECKING:
     from models.predictor import Predictor
@@ -88,7 +89,7 @@ def frame_omega(
     *,
     roi: tuple[int, int, int, int] | None = None,
     with_alternatives: bool = False,
-    roi_mask: str = "support",
+    roi_mask: str = ROI_MASK,
 ) -> Perception:
     """Ω of a trial's frame: VOCUS2's ROI (fast mode; with `roi_mask` "support" on what depth
     shows standing on the table, `frame_saliency`) or the given `roi`, the maps (`frame_probs`)

@@ -35,6 +35,7 @@ import numpy as np
 
 from gtd.io import atomic_write_text
 from gtd.objects import OBJECTS
+from sim_check.vision.support import ROI_MASK
 
 if TYPE_CHECKING:
     from models.predictor import Predictor
@@ -84,7 +85,7 @@ def oracle_omega(
 
 
 def frame_saliency(
-    image: np.ndarray, depth: np.ndarray, *, roi_mask: str = "support", mode: str = "fast"
+    image: np.ndarray, depth: np.ndarray, *, roi_mask: str = ROI_MASK, mode: str = "fast"
 ) -> np.ndarray:
     """VOCUS2's map of a trial's frame, where its ROI is looked for: with `roi_mask` "support"
     only on what depth shows standing on the table (`sim_check.vision.support.gate_saliency`),
@@ -111,7 +112,7 @@ def compare_frame(
     predictor: Predictor,
     *,
     mode: str = "fast",
-    roi_mask: str = "support",
+    roi_mask: str = ROI_MASK,
 ) -> dict[str, Any]:
     """The model's Ω against the oracle's on one frame (same ROI, `frame_saliency`'s).
 
@@ -183,7 +184,7 @@ def vision_trial(
     width: int = 640,
     height: int = 480,
     object_set: str = "",
-    roi_mask: str = "support",
+    roi_mask: str = ROI_MASK,
 ) -> dict[str, Any]:
     """Render a trial's frame as the experiment does (same scene, same reset) and compare
     (`compare_frame`, its ROI as `roi_mask` says); `object_set` is recorded in the row."""
@@ -275,7 +276,7 @@ def run_vision_only(
     height: int = 480,
     progress: bool | None = None,
     object_set: str | Callable[[str], str] = "",
-    roi_mask: str = "support",
+    roi_mask: str = ROI_MASK,
 ) -> dict[str, Any]:
     """Every trial frame of an experiment, model against oracle; writes vision.csv and vision.json.
 

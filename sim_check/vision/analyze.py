@@ -57,7 +57,7 @@ from sim_check.vision.analysis import (
     overlay_figure,
 )
 from sim_check.vision.saliency import MODES, PRESETS, SaliencyConfig, as_rgb, saliency_map
-from sim_check.vision.support import gate_saliency
+from sim_check.vision.support import ROI_MASKS, gate_saliency
 
 if TYPE_CHECKING:
     from models.predictor import Predictor
@@ -133,7 +133,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument(
         "--roi-mask",
-        choices=("none", "support"),
+        choices=ROI_MASKS,
         default="none",
         help="support: look for the salient ROI only on what the --depth image shows standing "
         "on the largest plane (the table), as gtd-sim-check does; none: the whole image "

@@ -13,6 +13,12 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+ROI_MASKS = ("support", "none")
+"""Where VOCUS2's ROI is looked for (`--roi-mask`): "support", on what stands on the support plane
+(`gate_saliency`), or "none", on the whole image (the paper)."""
+ROI_MASK = "support"
+"""The default of `gtd-sim-check` (`sim_check.spec.SimCheckConfig.roi_mask`)."""
+
 MIN_HEIGHT = 0.005
 """Metres a pixel's depth must lie before the support plane, along its ray (the plane fit's
 inliers are within a fifth of it)."""
