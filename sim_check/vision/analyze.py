@@ -137,7 +137,7 @@ def build_parser() -> argparse.ArgumentParser:
         default="none",
         help="support: look for the salient ROI only on what the --depth image shows standing "
         "on the largest plane (the table), as gtd-sim-check does; none: the whole image "
-        "(default)",
+        "(default); given --roi boxes are used as they are",
     )
     p.add_argument(
         "--rois", type=int, default=1, help="number of ROIs by inhibition of return (default 1)"
