@@ -5,13 +5,13 @@
 # into STAGE_DIR/dev_s1, dev_s2, dev_pybullet_s5 with the oracle prior, or with CHECKPOINT into
 # STAGE_DIR/model_s1, model_s2, model_pybullet_s5 (its sha256 in each command.txt); NAME=PREFIX
 # names them PREFIX_s1 ... instead; SEEDS="3 4" MESH_SEED=6 run other development seeds (default
-# 1 2 and 5). CODE: the code that runs (default: this checkout). Needs /tmp/pbdata_import/pybullet_dev.yaml
+# 1 2 and 5); HAND=gripper|barrett another hand. CODE: the code that runs (default: this checkout). Needs /tmp/pbdata_import/pybullet_dev.yaml
 # (made by ../pybullet_dev/run.sh).
 set -eu
 stage=$(realpath "${1:?usage: [CODE=DIR] dev_runs.sh STAGE_DIR [CHECKPOINT]}")
 here=$(cd "$(dirname "$0")" && pwd)
-prior=(--oracle-prior) name=dev ck=
-if [ -n "${2:-}" ]; then ck=$(realpath "$2"); prior=(--checkpoint "$ck") name=model; fi
+prior=(--hand "${HAND:-shadow}" --oracle-prior) name=dev ck=
+if [ -n "${2:-}" ]; then ck=$(realpath "$2"); prior=(--hand "${HAND:-shadow}" --checkpoint "$ck") name=model; fi
 name=${NAME:-$name}
 cd "${CODE:-$here/../../../..}"
 export PYTHONPATH=$PWD OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 MUJOCO_GL=egl
