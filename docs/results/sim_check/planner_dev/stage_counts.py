@@ -40,7 +40,9 @@ DEV_RUNS = ("dev_s1", "dev_s2", "dev_pybullet_s5")
 DEV_COLUMNS = "| code | tune, seed 1 (18) | tune, seed 2 (18) | 43 meshes, seed 5 (86) | all 122 |"
 FRESH_SEEDS = ("s3", "s4", "pybullet_s6")
 """The fresh development trials (dev_runs.sh with SEEDS="3 4" MESH_SEED=6), for `print_both`."""
-FRESH_COLUMNS = "| code | tune, seed 3 (18) | tune, seed 4 (18) | 43 meshes, seed 6 (86) | all 122 |"
+FRESH_COLUMNS = (
+    "| code | tune, seed 3 (18) | tune, seed 4 (18) | 43 meshes, seed 6 (86) | all 122 |"
+)
 
 
 def print_comparison(
