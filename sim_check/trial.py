@@ -92,18 +92,19 @@ def frame_omega(
     roi_mask: str = ROI_MASK,
 ) -> Perception:
     """Ω of a trial's frame: VOCUS2's ROI (fast mode; with `roi_mask` "support" on what depth
-    shows standing on the table, `frame_saliency`) or the given `roi`, the maps (`frame_probs`)
+    shows standing on the table, `sim_check.vision.support.roi_saliency`) or the given `roi`, the maps (`frame_probs`)
     and the visual analysis, whose threshold rule also makes Ω's region and part masks, with
     `with_alternatives` also the Ω of the next-ranked types (only the turns of `--switch-after`
     read them); the oracle's Ω in the same ROI."""
     from sim_check.vision.analysis import alternatives, analyze_image, visual_analysis
-    from sim_check.vision_check import frame_saliency, oracle_omega
+    from sim_check.vision.support import roi_saliency
+    from sim_check.vision_check import oracle_omega
 
     t0 = time.perf_counter()
     probs, thresholds = frame_probs(frame, scene, predictor)
     sal: np.ndarray | None = None
     if roi is None:
-        sal = frame_saliency(frame.image, frame.depth, roi_mask=roi_mask)
+        sal = roi_saliency(frame.image, frame.depth, roi_mask=roi_mask)
         omegas, _, sal = visual_analysis(
             frame.image, probs, count=1, saliency=sal, thresholds=thresholds
         )

@@ -35,7 +35,7 @@ import numpy as np
 
 from gtd.io import atomic_write_text
 from gtd.objects import OBJECTS
-from sim_check.vision.support import ROI_MASK
+from sim_check.vision.support import ROI_MASK, roi_saliency
 
 if TYPE_CHECKING:
     from models.predictor import Predictor
@@ -84,19 +84,6 @@ def oracle_omega(
     ).omegas[0]
 
 
-def frame_saliency(
-    image: np.ndarray, depth: np.ndarray, *, roi_mask: str = ROI_MASK, mode: str = "fast"
-) -> np.ndarray:
-    """VOCUS2's map of a trial's frame, where its ROI is looked for: with `roi_mask` "support"
-    only on what depth shows standing on the table (`sim_check.vision.support.gate_saliency`),
-    with "none" on the whole image (the paper)."""
-    from sim_check.vision.saliency import saliency_map
-    from sim_check.vision.support import gate_saliency
-
-    sal = saliency_map(image, mode=mode)  # type: ignore[arg-type]
-    return gate_saliency(sal, depth) if roi_mask == "support" else sal
-
-
 def tied_types(omega: Omega) -> tuple[str, ...]:
     """The grasp types whose ROI score ties with s*'s (s* first)."""
     from gtd.taxonomy import GRASP_TYPES
@@ -114,7 +101,7 @@ def compare_frame(
     mode: str = "fast",
     roi_mask: str = ROI_MASK,
 ) -> dict[str, Any]:
-    """The model's Ω against the oracle's on one frame (same ROI, `frame_saliency`'s).
+    """The model's Ω against the oracle's on one frame (same ROI, `roi_saliency`'s).
 
     Returns:
         {"grasp_type", "oracle_grasp_type", "oracle_tied_types" (tuple), "point_error_mm" (float,
@@ -122,7 +109,7 @@ def compare_frame(
     """
     from sim_check.vision.analysis import analyze_image
 
-    sal = frame_saliency(frame["image"], frame["depth"], roi_mask=roi_mask, mode=mode)
+    sal = roi_saliency(frame["image"], frame["depth"], roi_mask=roi_mask, mode=mode)  # type: ignore[arg-type]
     ours = analyze_image(
         frame["image"], predictor=predictor, depth=frame["depth"], saliency=sal
     ).omegas[0]
@@ -281,7 +268,7 @@ def run_vision_only(
     """Every trial frame of an experiment, model against oracle; writes vision.csv and vision.json.
 
     `object_set`: the set name written in every row, or a function of the object name;
-    `roi_mask`: where the ROI is looked for (`frame_saliency`).
+    `roi_mask`: where the ROI is looked for (`sim_check.vision.support.roi_saliency`).
 
     Returns:
         the summary (`vision_summary`) with "seconds_per_frame".

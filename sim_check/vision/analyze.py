@@ -56,8 +56,8 @@ from sim_check.vision.analysis import (
     analyze_image,
     overlay_figure,
 )
-from sim_check.vision.saliency import MODES, PRESETS, SaliencyConfig, as_rgb, saliency_map
-from sim_check.vision.support import ROI_MASKS, gate_saliency
+from sim_check.vision.saliency import MODES, PRESETS, SaliencyConfig
+from sim_check.vision.support import ROI_MASKS, roi_saliency
 
 if TYPE_CHECKING:
     from models.predictor import Predictor
@@ -306,9 +306,7 @@ def analyze_file(
     saliency = None
     if args.roi_mask == "support" and args.roi is None and depth is not None:
         t = time.perf_counter()
-        saliency = gate_saliency(
-            saliency_map(as_rgb(image), config=config, mode=args.saliency), depth
-        )
+        saliency = roi_saliency(image, depth, roi_mask="support", config=config, mode=args.saliency)
         timings["saliency"] = time.perf_counter() - t
     result = analyze_image(
         image,

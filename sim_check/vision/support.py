@@ -5,13 +5,16 @@ is fitted without the camera's intrinsics (RANSAC, `sklearn.linear_model.RANSACR
 pixel stands on the support when its depth lies at least `min_height` before the plane along its
 ray and the plane lies before the camera there: the backdrop seen past the table's edge lies
 behind the plane, or where the plane is not seen at all. `gate_saliency` keeps VOCUS2's map on
-those pixels, so that the most salient region is an object rather than the table's far edge.
+those pixels, so that the most salient region is an object rather than the table's far edge;
+`roi_saliency` is the map where the ROI is looked for, as `--roi-mask` says.
 """
 
 from __future__ import annotations
 
 import cv2
 import numpy as np
+
+from sim_check.vision.saliency import PRESETS, Mode, SaliencyConfig, saliency_map
 
 ROI_MASKS = ("support", "none")
 """Where VOCUS2's ROI is looked for (`--roi-mask`): "support", on what stands on the support plane
@@ -116,3 +119,26 @@ def gate_saliency(saliency: np.ndarray, depth: np.ndarray) -> np.ndarray:
     if mask is None or int(mask.sum()) < MIN_PIXELS:
         return saliency.copy()
     return np.where(mask, saliency, 0).astype(saliency.dtype)
+
+
+def roi_saliency(
+    image: np.ndarray,
+    depth: np.ndarray | None,
+    *,
+    roi_mask: str = ROI_MASK,
+    config: SaliencyConfig = PRESETS["default"],
+    mode: Mode = "fast",
+) -> np.ndarray:
+    """VOCUS2's map of an image where its ROI is looked for: with `roi_mask` "support" only on
+    what `depth` shows standing on the table (`gate_saliency`), with "none" on the whole image
+    (the paper).
+
+    Raises:
+        ValueError: "support" without depth.
+    """
+    sal = saliency_map(image, config=config, mode=mode)
+    if roi_mask == "none":
+        return sal
+    if depth is None:
+        raise ValueError("--roi-mask support needs depth (the support plane is fitted to it)")
+    return gate_saliency(sal, depth)

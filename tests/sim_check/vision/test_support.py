@@ -3,7 +3,14 @@
 import numpy as np
 import pytest
 
-from sim_check.vision.support import MIN_PIXELS, gate_saliency, on_support, support_plane
+from sim_check.vision.saliency import saliency_map
+from sim_check.vision.support import (
+    MIN_PIXELS,
+    gate_saliency,
+    on_support,
+    roi_saliency,
+    support_plane,
+)
 
 H, W = 120, 160
 
@@ -54,3 +61,14 @@ def test_bad_inputs_are_refused_or_give_no_plane():
         support_plane(np.ones((2, 3, 4)))
     assert support_plane(np.zeros((H, W), np.float32)) is None  # no depth at all
     assert on_support(np.zeros((H, W), np.float32)) is None
+
+
+def test_roi_saliency_is_the_paper_s_map_or_the_gated_one_and_needs_depth_to_gate():
+    depth, _, box = table_frame()
+    image = np.full((H, W, 3), 120, np.uint8)
+    image[box] = 200
+    paper = saliency_map(image, mode="fast")
+    np.testing.assert_array_equal(roi_saliency(image, None, roi_mask="none"), paper)
+    np.testing.assert_array_equal(roi_saliency(image, depth), gate_saliency(paper, depth))
+    with pytest.raises(ValueError, match="needs depth"):
+        roi_saliency(image, None)
