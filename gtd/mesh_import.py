@@ -315,9 +315,10 @@ def close_open_mesh(mesh: Any) -> tuple[Any, str]:
 
     Pieces (connected components) under `STRAY_SHARE` of the mesh's area (stray triangles, a
     scan's debris) are dropped; the other closed pieces stay; each hole of the open ones is
-    closed by a fan of triangles around its centroid, wound as its border. A piece whose holes are not simple
-    loops (a scan's ragged rim, edges of three faces) is rebuilt closed by MeshFix (`pymeshfix`,
-    the `mesh` extra), where it is installed. The copy has no texture coordinates.
+    closed by a fan of triangles around its centroid, wound as its border. A piece whose holes
+    are not simple loops (a scan's ragged rim, edges of three faces) is rebuilt closed by
+    MeshFix (`pymeshfix`, the `mesh` extra), where it is installed. The copy has no texture
+    coordinates.
 
     Returns:
         (the closed trimesh.Trimesh or None, what was done or why not).
