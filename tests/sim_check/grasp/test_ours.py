@@ -331,7 +331,7 @@ def test_with_fallback_alternates_the_fallback_with_the_rest_once_switched_or_ru
         )
     )  # type: ignore[arg-type]
     assert out == ["a1", "a2", "f1", "a3", "f2", "a4"]
-    # the rest runs out before any switch (or has no candidates at all): the fallback's follow
+    # the rest runs out before any switch (or has none): the fallback's candidates follow
     out = list(with_fallback(iter(["a1", "a3"]), iter(["f1"]), switch=switch.__contains__))  # type: ignore[arg-type]
     assert out == ["a1", "a3", "f1"]
     empty = with_fallback(iter([]), iter(["f1", "f2"]), switch=switch.__contains__)  # type: ignore[arg-type]
