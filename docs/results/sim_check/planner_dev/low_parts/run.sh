@@ -2,7 +2,7 @@
 # The low-parts probe (README): the generated objects, ours and the baseline on them (Shadow,
 # oracle, table placements, 2 trials per object, development seeds 1 and 2), under the code of
 # this checkout and under the two turn variants (turn_variants.patch, LOWV=x|half, in a
-# worktree), then summary.md and the contacts of one trial:
+# worktree) and with an opposed thumb (opposed_thumb.patch, OPPOSED=1), then summary.md and the contacts of one trial:
 #   bash docs/results/sim_check/planner_dev/low_parts/run.sh
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
@@ -25,5 +25,10 @@ for control in friction05 mass005; do
     --workers 2 --snapshots 0 --failure-snapshots 0 --out "$here/${control}_s1" > /dev/null)
 done
 for s in 1 2; do check "$wt" half "$here/half_s$s" $s; done
+wt2=/tmp/gtd-low-parts-opposed
+[ -d "$wt2" ] || { git -C "$root" worktree add -q --detach "$wt2" HEAD && git -C "$wt2" apply "$here/opposed_thumb.patch"; }
+(cd "$wt2" && OPPOSED=1 PYTHONPATH=$wt2 python -m sim_check.experiment --hand shadow --oracle-prior \
+  --objects /tmp/low_parts/low_parts.yaml --placement table --trials 2 --seed 1 --workers 2 \
+  --snapshots 0 --failure-snapshots 0 --out "$here/opposed_s1" > /dev/null)
 python "$here/summary.py" > "$here/summary.md"
 cd "$root" && PYTHONPATH=$root python "$here/contacts.py" /tmp/low_parts/low_parts.yaml slab_b 0 1 > "$here/contacts_slab_b.txt"

@@ -18,6 +18,7 @@ RUNS = {
     "x_s1": "turn: palm x across the part, seed 1",
     "half_s1": "turn: half way, seed 1",
     "half_s2": "turn: half way, seed 2",
+    "opposed_s1": "precision's thumb opposed, seed 1",
 }
 
 print("| run | method | held | strict | DexGraspBench | mean attempts |")
@@ -69,4 +70,20 @@ for method, name in (("prior", "ours"), ("baseline", "baseline")):
     print(
         f"| {name} | {r.success.sum()} / {len(r)} | {r.success_strict.sum()} | "
         f"{r.success_dgb.sum()} | {r.attempts.mean():.2f} |"
+    )
+
+# per object: the opposed thumb against the code as it is, seed 1
+base = pd.read_csv(HERE / "base_s1" / "results.csv")
+opposed = pd.read_csv(HERE / "opposed_s1" / "results.csv")
+print()
+print("Seed 1, ours per object: held / strict, as it is and with the precision thumb opposed:")
+print()
+print("| object | as it is | thumb opposed |")
+print("|---|---:|---:|")
+for name in sorted(base.object.unique()):
+    a = base[(base.method == "prior") & (base.object == name)]
+    b = opposed[(opposed.method == "prior") & (opposed.object == name)]
+    print(
+        f"| {name} | {a.success.sum()} / {a.success_strict.sum()} | "
+        f"{b.success.sum()} / {b.success_strict.sum()} |"
     )
