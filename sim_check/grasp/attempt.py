@@ -243,6 +243,12 @@ def _merged_contacts(c: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
     return np.array(keep_p), np.array(keep_n)
 
 
+def open_pose(scene: TrialScene, grasp: Grasp) -> tuple[tuple[str, float], ...]:
+    """The open pose an attempt of `grasp` starts from: its own (`Grasp.ctrl`), else its grasp
+    type's pre-shape's."""
+    return grasp.ctrl if grasp.ctrl is not None else scene.hand.preshape(grasp.grasp_type).ctrl
+
+
 def attempt_key(scene: TrialScene, grasp: Grasp) -> tuple[object, ...]:
     """What an attempt of `grasp` depends on (`execute`, from the reset scene): the grasp type's
     open pre-shape controls, closing fingers and squeeze, the palm pose and the guarded move's
@@ -255,7 +261,7 @@ def attempt_key(scene: TrialScene, grasp: Grasp) -> tuple[object, ...]:
         return None if a is None else tuple(np.round(np.asarray(a, float), 9).ravel().tolist())
 
     return (
-        pre.ctrl,
+        open_pose(scene, grasp),
         pre.fingers,
         pre.squeeze,
         rounded(grasp.position),
@@ -296,7 +302,7 @@ def execute(
     dt = m.opt.timestep
     hand = scene.hand
     scene.reset()
-    scene.set_ctrl_open(grasp.grasp_type)
+    scene.set_ctrl_open(grasp.grasp_type, open_pose(scene, grasp))
     pre = hand.preshape(grasp.grasp_type)
     closing = [i for i, f in enumerate(hand.fingers) if f.name in pre.fingers]
     open_ctrl = d.ctrl.copy()
@@ -710,7 +716,7 @@ def table_clearance(scene: TrialScene, grasp: Grasp, *, distmax: float = 0.05) -
     """
     m, d = scene.model, scene.data
     scene.reset()
-    scene.set_ctrl_open(grasp.grasp_type)
+    scene.set_ctrl_open(grasp.grasp_type, open_pose(scene, grasp))
     _set_joints_to_ctrl(scene)
     scene.place_hand(grasp.position, grasp.rotation)
     gap = distmax

@@ -30,12 +30,15 @@ class Grasp:
         rotation: (3, 3) palm orientation; column 2 is the approach direction (into the object).
         target: (3,) where the guarded approach ends at the latest (the palm contact point on the
             surface); None: at `position`.
+        ctrl: the open pose's (actuator, value) pairs where the pre-shape's fit chose its own
+            (`sim_check.grasp.hands.PreShape.opposed`); None: the grasp type's pre-shape.
     """
 
     grasp_type: str
     position: np.ndarray
     rotation: np.ndarray
     target: np.ndarray | None = None
+    ctrl: tuple[tuple[str, float], ...] | None = None
 
 
 def rotation_about(axis: int, angle: float) -> np.ndarray:
@@ -81,6 +84,7 @@ def grasp_at(
     side: float = 0.0,
     *,
     guarded: bool = False,
+    ctrl: tuple[tuple[str, float], ...] | None = None,
 ) -> Grasp:
     """The grasp whose palm faces `point` along rotation's z at distance `offset`.
 
@@ -94,6 +98,7 @@ def grasp_at(
         side: and `side` metres along the palm's y (a pre-shape's `side`; 0 for the baseline).
         guarded: the approach goes on past the pre-grasp towards the surface point until the
             first touch (the baseline's stand-off pre-grasp); False: it ends at the pre-grasp.
+        ctrl: the open pose, where it is not the grasp type's (`Grasp.ctrl`).
     """
     point = np.asarray(point, dtype=np.float64)
     rotation = np.asarray(rotation, dtype=np.float64)
@@ -103,6 +108,7 @@ def grasp_at(
         on_surface - offset * rotation[:, 2],
         rotation,
         on_surface if guarded else None,
+        ctrl,
     )
 
 
@@ -130,7 +136,14 @@ def perturb(
     )
     offset, shift, side = palm_offsets(grasp, pivot)
     return grasp_at(
-        grasp.grasp_type, pivot, rot, offset + d, shift, side, guarded=grasp.target is not None
+        grasp.grasp_type,
+        pivot,
+        rot,
+        offset + d,
+        shift,
+        side,
+        guarded=grasp.target is not None,
+        ctrl=grasp.ctrl,
     )
 
 
@@ -153,7 +166,12 @@ def tilted_towards_table(grasp: Grasp, pivot: np.ndarray, angle: float) -> Grasp
     r = np.eye(3) + math.sin(a) * k + (1 - math.cos(a)) * (k @ k)
     rot = r @ grasp.rotation
     return grasp_at(
-        grasp.grasp_type, pivot, rot, *palm_offsets(grasp, pivot), guarded=grasp.target is not None
+        grasp.grasp_type,
+        pivot,
+        rot,
+        *palm_offsets(grasp, pivot),
+        guarded=grasp.target is not None,
+        ctrl=grasp.ctrl,
     )
 
 

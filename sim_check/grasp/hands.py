@@ -99,6 +99,10 @@ class PreShape:
             `offset`, `shift` and `side` are not this pre-shape's own but follow from the
             measured part and the hand's forward kinematics at `ctrl`
             (`sim_check.grasp.preshapes.fit_preshape`); None: as given.
+        opposed: for rule "top": a second open pose with the thumb opposed to the closing
+            fingers' middle, which the rule takes for a part lower than half the palm's width
+            that fits between that pose's thumb and fingers (so the fingers meet it side by
+            side); empty: none.
     """
 
     fingers: tuple[str, ...]
@@ -113,6 +117,7 @@ class PreShape:
     slide: float = 0.0
     squeeze: float | None = None
     rule: Literal["top", "wrap", "tips", "jaw", "jaw_tips", "jaw_palm"] | None = None
+    opposed: tuple[tuple[str, float], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -303,6 +308,13 @@ _TUCK = {"J2": 1.571, "J1": 1.571}  # a finger that takes no part curls into the
 # banana slipped more often (development seeds 1-5: held in 29 of 35 against 35, after 10.0
 # attempts against 5.3).
 _RIM = _shadow_ctrl(THJ4=-0.5, THJ3=1.2, THJ1=0.5, FFJ2=1.1, MFJ2=1.1, RFJ2=1.1)
+# the same fingers with the thumb opposed: its distal phalanx level with the closing fingers'
+# middle across the palm, below the palm's wrist end (forward kinematics over the thumb's joint
+# ranges); a low part between them meets the fingers side by side, where `_RIM`'s thumb, 8 cm to
+# the side, holds it against the index alone (docs/grasping.md, "Low, wide parts")
+_RIM_OPPOSED = _shadow_ctrl(
+    THJ4=0.63, THJ3=1.22, THJ2=0.21, THJ1=0.26, FFJ2=1.1, MFJ2=1.1, RFJ2=1.1
+)
 
 
 def _shadow_preshapes() -> dict[str, PreShape]:
@@ -332,7 +344,16 @@ def _shadow_preshapes() -> dict[str, PreShape]:
         "pinch": PreShape(
             (), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, **tuck, **tuck_mf), 0.03, up, rule="tips"
         ),
-        "precision": PreShape((), _RIM, 0.0, top_down=True, centred=True, squeeze=1.2, rule="top"),
+        "precision": PreShape(
+            (),
+            _RIM,
+            0.0,
+            top_down=True,
+            centred=True,
+            squeeze=1.2,
+            rule="top",
+            opposed=_RIM_OPPOSED,
+        ),
         "tripod": PreShape((), _shadow_ctrl(THJ4=0.5, FFJ2=0.3, MFJ2=0.3, **tuck), 0.03, up),
     }
     return _with_fingers(pre, _SHADOW_MAP, _SHADOW_FINGERS)

@@ -140,7 +140,16 @@ def pregrasp(
         point = point + middle_move(region_points(depth, part, camera), point, rot[:, 1])
     if preshape.centred and top is not None and part is not None:
         point = point + footprint_move(region_points(depth, part, camera), point, rot)
-    return grasp_at(grasp_type, point, rot, preshape.offset, preshape.shift, preshape.side), point
+    grasp = grasp_at(
+        grasp_type,
+        point,
+        rot,
+        preshape.offset,
+        preshape.shift,
+        preshape.side,
+        ctrl=preshape.ctrl,
+    )
+    return grasp, point
 
 
 def clear_pregrasp(
@@ -176,7 +185,7 @@ def clear_pregrasp(
     for i in range(round(slide / slide_step) + 1 if slide > 0 else 0):
         up = np.array([0.0, 0.0, i * slide_step])
         target = None if grasp.target is None else grasp.target + up
-        slid = Grasp(grasp.grasp_type, grasp.position + up, grasp.rotation, target)
+        slid = Grasp(grasp.grasp_type, grasp.position + up, grasp.rotation, target, grasp.ctrl)
         if measure(slid) >= clearance:
             return slid, pivot + up
     for k in range(int(math.pi / 2 / step) + 1):
@@ -189,6 +198,7 @@ def clear_pregrasp(
                 tilted.rotation,
                 *palm_offsets(grasp, pivot),
                 guarded=grasp.target is not None,
+                ctrl=grasp.ctrl,
             )
             aim = np.asarray(top, dtype=np.float64)
         for flip in (0.0, math.pi):

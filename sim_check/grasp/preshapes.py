@@ -111,6 +111,13 @@ class Reach:
         return int(below[0]) if below.size else len(gaps) - 1 if width < gaps.min() else 0
 
     @property
+    def open_gap(self) -> float:
+        """How far apart the thumb and fingers are in the open pose, surface to surface: the
+        widest part that fits between them."""
+        gap = float(np.linalg.norm(self.fingers[0] - self.thumb[0]))
+        return gap - self.thumb_radius - self.tip_radius
+
+    @property
     def min_gap(self) -> float:
         """The narrowest the thumb and fingers come together, surface to surface: a part
         narrower than this is not held between them."""
@@ -122,19 +129,20 @@ class Reach:
         return 0.5 * (self.thumb[pose] + self.fingers[pose])
 
 
-_REACH: dict[tuple[str, str], Reach] = {}
+_REACH: dict[tuple[str, str, bool], Reach] = {}
 
 
-def reach(hand: Hand, grasp_type: str) -> Reach:
-    """The digits of `hand`'s pre-shape for `grasp_type` along its closing path (cached per hand
-    name and type)."""
-    key = (hand.name, grasp_type)
+def reach(hand: Hand, grasp_type: str, *, opposed: bool = False) -> Reach:
+    """The digits of `hand`'s pre-shape for `grasp_type` along its closing path, from its open
+    pose or with `opposed` from its `PreShape.opposed` one (cached per hand name, type and
+    pose)."""
+    key = (hand.name, grasp_type, opposed)
     if key in _REACH:
         return _REACH[key]
     m = hand.load().compile()
     d = mujoco.MjData(m)
     pre = hand.preshape(grasp_type)
-    open_ctrl = dict(pre.ctrl)
+    open_ctrl = dict(pre.opposed if opposed else pre.ctrl)
     closed = {
         a: c
         for f in hand.fingers
@@ -303,6 +311,10 @@ def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
             return above
     if pre.rule == "top":
         r = reach(hand, grasp_type)
+        if pre.opposed and part is not None and part.height < hand.palm_width / 2:
+            opposed = reach(hand, grasp_type, opposed=True)
+            if part.width <= opposed.open_gap:  # the fingers meet it side by side
+                pre, r = dataclasses.replace(pre, ctrl=pre.opposed), opposed
         pose, turn = 0, 0.0
         if part is not None:
             line = r.fingers - r.thumb

@@ -286,9 +286,11 @@ class TrialScene:
         self.set_ctrl_open("power")
         mujoco.mj_forward(m, d)
 
-    def set_ctrl_open(self, grasp_type: str) -> None:
-        """Put every actuator at the grasp type's open pre-shape."""
-        for name, value in self.hand.preshape(grasp_type).ctrl:
+    def set_ctrl_open(
+        self, grasp_type: str, ctrl: tuple[tuple[str, float], ...] | None = None
+    ) -> None:
+        """Put every actuator at the grasp type's open pre-shape, or at `ctrl` when given."""
+        for name, value in ctrl if ctrl is not None else self.hand.preshape(grasp_type).ctrl:
             self.data.ctrl[self.model.actuator(f"hand/{name}").id] = value
 
     def root_pose_for_palm(self, pos: np.ndarray, rot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
