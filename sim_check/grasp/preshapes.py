@@ -20,11 +20,15 @@ The rules (`PreShape.rule`; pre-shapes without a rule keep their offsets):
   the part between their tips: across its width where the width is at least the closest the
   thumb and fingers come on that path (`Reach.min_gap`), else along its length (the closing
   line along the axis) where that is, else the hand's pinch (thumb against the index, opposed,
-  ``"tips"``) takes it along the surface normal. A wrap from above curls the fingers under the
-  part: the open pose's middle between thumb and fingers goes over the part's top, level with
-  it, the part along the palm's y as in every wrap (no turn). A pinch of a part lower than half
-  the palm's width (a side approach would put the palm in the table) is taken from above as a
-  precision grasp, when one of its sizes fits between the tips; so is a large wrap of such a
+  ``"tips"``) takes it along the surface normal. A part lower than half the palm's width that
+  fits between the thumb and fingers of the pre-shape's opposed open pose (`PreShape.opposed`,
+  the thumb level with the fingers' middle: `Reach.open_gap`) is taken from that pose, so that
+  the fingers meet it side by side rather than the index alone. A wrap from above curls the
+  fingers under the part: the open pose's middle between thumb and fingers goes over the part's
+  top, level with it, the part along the palm's y as in every wrap (no turn). A pinch of a part
+  lower than half the palm's width (a side approach would put the palm in the table) is taken
+  from above as a precision grasp, when one of its sizes fits between the tips (of either open
+  pose); so is a large wrap of such a
   part lying down (`SIDE_TYPES`: a bar lying flat, whose side the palm cannot face). An upright
   part (its axis within 45 degrees of vertical) is not taken from above: its top is too small
   for the grip and the fingers close past it. It is wrapped from the side as ``"wrap"`` does,

@@ -1,6 +1,7 @@
 """Grasp geometry: palm frames, perturbations about a pivot, the closing spot, the middle move,
 the part under a grasp from above (`section`)."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -17,6 +18,7 @@ from sim_check.grasp.geometry import (
     rotation_about,
     section,
     surface_normal,
+    tilted_towards_table,
 )
 from tests.sim_check.grasp.grasps import SOUP_R, side_grasp
 
@@ -43,6 +45,11 @@ def test_perturb_pivots_about_the_surface_point():
     assert np.allclose(to_pivot / np.linalg.norm(to_pivot), turned.rotation[:, 2])
     assert np.linalg.norm(to_pivot) == pytest.approx(np.linalg.norm(pivot - g.position) + 0.01)
     assert np.allclose(rotation_about(2, 0.3) @ rotation_about(2, -0.3), np.eye(3))
+    # a grasp's own open pose goes with it through the search's moves
+    own = dataclasses.replace(g, ctrl=(("a", 1.0),))
+    assert perturb(own, pivot, d=0.01, alpha=0.2, beta=0.0, gamma=0.0).ctrl == own.ctrl
+    assert tilted_towards_table(own, pivot, 0.3).ctrl == own.ctrl
+    assert perturb(g, pivot, d=0.01, alpha=0.2, beta=0.0, gamma=0.0).ctrl is None
 
 
 def test_a_preshape_side_moves_the_palm_along_its_y_and_the_search_keeps_it():

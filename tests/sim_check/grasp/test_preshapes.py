@@ -100,6 +100,34 @@ def test_a_pinch_lower_than_half_the_palm_comes_from_above_a_high_one_from_the_s
 
 
 @needs_shadow
+def test_a_low_part_that_fits_the_opposed_thumb_opens_with_it_a_wider_or_higher_one_does_not():
+    """The Shadow precision pre-shape's opposed pose: its thumb level with the closing fingers'
+    middle across the palm (today's stands 8 cm to the side); a low part that fits between its
+    thumb and fingers opens with it, its offsets from that pose's kinematics."""
+    hand = get_hand("shadow")
+    pre = hand.preshape("precision")
+    today, opposed = reach(hand, "precision"), reach(hand, "precision", opposed=True)
+    assert abs(opposed.thumb[0][1] - opposed.fingers[0][1]) < 0.02
+    assert abs(today.thumb[0][1] - today.fingers[0][1]) > 0.06
+    assert 0.04 < opposed.open_gap < today.open_gap
+    low = part((1, 0, 0), opposed.open_gap - 0.005, length=0.08, height=0.025, depth=0.02)
+    fit = fit_preshape(hand, "precision", low)
+    assert fit.grasp_type == "precision" and fit.preshape.ctrl == pre.opposed != pre.ctrl
+    c = opposed.centre(opposed.at_width(low.width))
+    assert (fit.preshape.shift, fit.preshape.side) == pytest.approx((c[0], c[1]))
+    # a low pinch comes from above with it too; a wider or a higher part opens as today
+    assert fit_preshape(hand, "pinch", low).preshape.ctrl == pre.opposed
+    wide = dataclasses.replace(low, width=opposed.open_gap + 0.005)
+    high = dataclasses.replace(low, height=0.1)
+    for other in (wide, high):
+        assert fit_preshape(hand, "precision", other).preshape.ctrl == pre.ctrl
+    # the other hands' grasps from above have no opposed pose
+    assert all(
+        not p.opposed for h in ("barrett", "gripper") for p in get_hand(h).preshapes.values()
+    )
+
+
+@needs_shadow
 def test_a_large_wrap_of_a_bar_lying_flat_comes_from_above_between_the_fingertips():
     """A jenga block lying flat (15 x 5 x 3 cm): the palm cannot face a side 3 cm high."""
     hand = get_hand("shadow")
@@ -108,10 +136,12 @@ def test_a_large_wrap_of_a_bar_lying_flat_comes_from_above_between_the_fingertip
     assert low.grasp_type == "precision" and low.preshape.top_down
     high = fit_preshape(hand, "large_wrap", part((1, 0, 0), 0.05, length=0.15, height=0.1))
     assert high.grasp_type == "large_wrap" and high.preshape.rule == "wrap"
-    # nothing of it fits between the tips: the side wrap stays
+    # nothing of it fits between today's tips, but it fits the opposed thumb's: taken with it
     small = part((1, 0, 0), 0.02, length=0.03, height=0.03)
     assert max(small.width, small.length) < reach(hand, "precision").min_gap
-    assert fit_preshape(hand, "large_wrap", small).grasp_type == "large_wrap"
+    taken = fit_preshape(hand, "large_wrap", small)
+    assert taken.grasp_type == "precision"
+    assert taken.preshape.ctrl == hand.preshape("precision").opposed
     # a low upright part (a 3 cm peg): the side wrap, which a grasp from above of it also takes
     peg = part((0, 0, 1), 0.015, length=0.03, height=0.03)
     assert upright(peg)

@@ -54,6 +54,13 @@ def test_an_attempt_already_made_is_skipped_whatever_its_grasp_type_is_called():
     as_precision = dataclasses.replace(air, grasp_type="precision")
     assert attempt_key(barrett, air) == attempt_key(barrett, as_power)  # wraps and power
     assert attempt_key(barrett, as_precision) != attempt_key(barrett, as_power)
+    # a grasp's own open pose (`Grasp.ctrl`) is part of it: the same pose opened otherwise is
+    # another attempt, the type's own pose given explicitly the same one
+    own = dataclasses.replace(air, ctrl=scene.hand.preshape("power").ctrl)
+    opened = dataclasses.replace(air, ctrl=scene.hand.preshape("pinch").ctrl)
+    assert attempt_key(scene, own) == attempt_key(scene, air)
+    if scene.hand.preshape("pinch").ctrl != scene.hand.preshape("power").ctrl:
+        assert attempt_key(scene, opened) != attempt_key(scene, air)
     # an endless stream of repeats ends instead of spinning
     res = search(scene, itertools.repeat(air), method="prior", max_rejected=5)
     assert not res.success and len(res.tried) == 1
