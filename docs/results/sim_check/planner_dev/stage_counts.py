@@ -61,7 +61,7 @@ def print_comparison(
     olds = [before / run for run in (before_runs or runs)]
     print(f"Ours, {hand}, {prior}: held / strict / DexGraspBench (counts) and mean attempts\n")
     print(header)
-    print("|---|---|---|---|---|")
+    print("|" + "---|" * (header.count("|") - 1))
     for label, folders in zip(labels, (olds, [Path(run) for run in runs]), strict=True):
         got = [rows(folder) for folder in folders]
         cells = [counts(r) for r in [*got, [t for r in got for t in r]]]

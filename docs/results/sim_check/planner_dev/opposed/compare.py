@@ -1,0 +1,25 @@
+"""This stage's runs against `planner-v10` (the `distinct` stage's runs) on the same trials
+(README.md): ours' held / strict / DexGraspBench / mean attempts per run and summed, and every
+trial whose outcome changed, for the Shadow hand with the oracle and with the `sim` model; then
+the low parts of `../low_parts` (seeds 1 and 2) against that probe's runs of the same trials.
+
+usage: python compare.py > summary.md   (from this folder)
+"""
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, "..")
+from stage_counts import print_both, print_comparison
+
+labels = ("`planner-v10`", "opposed thumb")
+print("## Shadow hand\n")
+print_both(Path("../distinct"), labels)
+print("\n## The generated low parts (seen before the rule was written; not part of it)\n")
+print_comparison(
+    Path("../low_parts"),
+    labels,
+    ("low_s1", "low_s2"),
+    before_runs=("base_s1", "base_s2"),
+    header="| code | low parts, seed 1 (20) | low parts, seed 2 (20) | all 40 |",
+)
