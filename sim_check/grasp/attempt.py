@@ -250,9 +250,9 @@ def open_pose(scene: TrialScene, grasp: Grasp) -> tuple[tuple[str, float], ...]:
 
 
 def attempt_key(scene: TrialScene, grasp: Grasp) -> tuple[object, ...]:
-    """What an attempt of `grasp` depends on (`execute`, from the reset scene): the grasp type's
-    open pre-shape controls, closing fingers and squeeze, the palm pose and the guarded move's
-    target, rounded to 1e-9. Two grasps with one key give the same attempt (the physics is
+    """What an attempt of `grasp` depends on (`execute`, from the reset scene): its open pose
+    (`open_pose`), the grasp type's closing fingers and squeeze, the palm pose and the guarded
+    move's target, rounded to 1e-9. Two grasps with one key give the same attempt (the physics is
     deterministic), whatever their grasp types are called (the gripper's pre-shape is one rule
     for every type)."""
     pre = scene.hand.preshape(grasp.grasp_type)

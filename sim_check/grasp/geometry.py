@@ -30,8 +30,9 @@ class Grasp:
         rotation: (3, 3) palm orientation; column 2 is the approach direction (into the object).
         target: (3,) where the guarded approach ends at the latest (the palm contact point on the
             surface); None: at `position`.
-        ctrl: the open pose's (actuator, value) pairs where the pre-shape's fit chose its own
-            (`sim_check.grasp.hands.PreShape.opposed`); None: the grasp type's pre-shape.
+        ctrl: the open pose, (actuator, value) pairs: ours carries its fitted pre-shape's (one of
+            `sim_check.grasp.hands.PreShape.opposed` where the fit took it); None: the grasp
+            type's pre-shape (the baseline).
     """
 
     grasp_type: str
@@ -98,7 +99,7 @@ def grasp_at(
         side: and `side` metres along the palm's y (a pre-shape's `side`; 0 for the baseline).
         guarded: the approach goes on past the pre-grasp towards the surface point until the
             first touch (the baseline's stand-off pre-grasp); False: it ends at the pre-grasp.
-        ctrl: the open pose, where it is not the grasp type's (`Grasp.ctrl`).
+        ctrl: the open pose (`Grasp.ctrl`); None: the grasp type's.
     """
     point = np.asarray(point, dtype=np.float64)
     rotation = np.asarray(rotation, dtype=np.float64)
