@@ -218,6 +218,7 @@ def prior_pregrasp(
     *,
     clearance: float = 0.005,
     gap: Callable[[Grasp], float] | None = None,
+    standing: Callable[[tuple[float, float]], np.ndarray | None] | None = None,
 ) -> tuple[Grasp, np.ndarray]:
     """The pre-grasp our local search starts from: `pregrasp` with the hand's pre-shape for s*
     fitted to the part as depth and Ω's part mask show it (`measure_part`, `fit_preshape`: the
@@ -232,6 +233,10 @@ def prior_pregrasp(
         omega: Ω (`Prior`).
         clearance: hand-table distance (m) a candidate must keep at its pre-grasp.
         gap: measures a candidate's table clearance (`TableFilter.gap` counts the checks).
+        standing: the (H, W) mask of the object depth shows standing on the table at a pixel
+            (`sim_check.vision.support.standing_object` on `depth`, which the trial passes),
+            measured as a part is: the outline an opposed open pose must fit too
+            (`fit_preshape`); None: not known.
 
     Returns:
         (pre-grasp, the surface point the search pivots about).
@@ -240,7 +245,10 @@ def prior_pregrasp(
     mask = omega.part if omega.part is not None else region
     points = region_points(depth, mask, scene.camera) if mask is not None else None
     measured = part_geometry(points, scene.camera) if points is not None else None
-    fit = fit_preshape(scene.hand, omega.grasp_type, measured)
+    whole = standing(omega.point) if standing is not None else None
+    object_points = region_points(depth, whole, scene.camera) if whole is not None else None
+    outline = part_geometry(object_points, scene.camera) if object_points is not None else None
+    fit = fit_preshape(scene.hand, omega.grasp_type, measured, outline=outline)
 
     def facing(fit: Fit, top: np.ndarray | None = None) -> tuple[Grasp, np.ndarray]:
         return pregrasp(
@@ -267,7 +275,7 @@ def prior_pregrasp(
             span=fit.closing.span,
         )
         if local is not None:
-            refit = fit_preshape(scene.hand, omega.grasp_type, local)
+            refit = fit_preshape(scene.hand, omega.grasp_type, local, outline=outline)
             if refit.grasp_type == fit.grasp_type:
                 fit, top = refit, local.top  # the highest points lie beside the grip
                 base, pivot = facing(fit, top)
@@ -355,6 +363,7 @@ def plan(
     alternatives: Sequence[Prior] = (),
     switch_after: int = SWITCH_AFTER,
     fallback: str | None = FALLBACK,
+    standing: Callable[[tuple[float, float]], np.ndarray | None] | None = None,
 ) -> PlanResult:
     """Ours: the pre-grasp of Ω, then the local search over (d, alpha, beta, gamma).
 
@@ -382,6 +391,7 @@ def plan(
             search alternates with the rest once a held grasp fails the strict test, once
             `STALL` attempts held nothing, or once the rest has no candidates left
             (`with_fallback`); None, or s* itself: no fallback.
+        standing: the object depth shows standing on the table at a pixel (`prior_pregrasp`).
     """
     t0 = time.perf_counter()
     prefilter = TableFilter(scene, clearance=clearance)
@@ -389,7 +399,12 @@ def plan(
     def around(prior: Prior) -> Iterator[Grasp]:
         try:
             base, pivot = prior_pregrasp(
-                scene, frame.depth, prior, clearance=clearance, gap=prefilter.gap
+                scene,
+                frame.depth,
+                prior,
+                clearance=clearance,
+                gap=prefilter.gap,
+                standing=standing,
             )
         except ValueError:
             # depth shows too little around p' for a surface normal (p' on a sliver of the

@@ -22,8 +22,9 @@ The rules (`PreShape.rule`; pre-shapes without a rule keep their offsets):
   line along the axis) where that is, else the hand's pinch (thumb against the index, opposed,
   ``"tips"``) takes it along the surface normal. A part lower than half the palm's width that
   fits between the thumb and fingers of the pre-shape's opposed open pose (`PreShape.opposed`,
-  the thumb level with the fingers' middle: `Reach.open_gap`) is taken from that pose, so that
-  the fingers meet it side by side rather than the index alone. A wrap from above curls the
+  the thumb level with the fingers' middle: `Reach.open_gap`), and whose whole object as depth
+  shows it standing on the table fits there too (`fit_preshape`'s `outline`), is taken from
+  that pose, so that the fingers meet it side by side rather than the index alone. A wrap from above curls the
   fingers under the part: the open pose's middle between thumb and fingers goes over the part's
   top, level with it, the part along the palm's y as in every wrap (no turn). A pinch of a part
   lower than half the palm's width (a side approach would put the palm in the table) is taken
@@ -278,7 +279,13 @@ def tips_fit(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
     )
 
 
-def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
+def fit_preshape(
+    hand: Hand,
+    grasp_type: str,
+    part: PartGeometry | None,
+    *,
+    outline: PartGeometry | None = None,
+) -> Fit:
     """The pre-shape of s* for the measured part (the module's rules; none: as the hand has it).
 
     Args:
@@ -286,6 +293,9 @@ def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
         grasp_type: s*.
         part: the part as measured (`measure_part`), or None when depth shows too little of it
             (a ``"wrap"`` then takes r as a quarter of the thumb-to-fingers distance).
+        outline: the whole object under the part, as depth shows it standing on the table
+            (`sim_check.vision.support.standing_object`, measured as a part is); an opposed open
+            pose is taken only where it fits too. None: not known.
     """
     pre = hand.preshape(grasp_type)
     if pre.rule in ("jaw", "jaw_tips", "jaw_palm"):  # the jaw hands' rules
@@ -301,7 +311,7 @@ def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
         and grasp_type != "large_wrap"
         and hand.preshape("large_wrap").rule == "wrap"
     ):
-        return fit_preshape(hand, "large_wrap", part)
+        return fit_preshape(hand, "large_wrap", part, outline=outline)
     if (
         grasp_type in SIDE_TYPES
         and pre.rule in (None, "tips", "wrap")
@@ -310,14 +320,15 @@ def fit_preshape(hand: Hand, grasp_type: str, part: PartGeometry | None) -> Fit:
         and not (grasp_type == "large_wrap" and upright(part))  # "top" sends those back here
         and hand.preshape("precision").rule == "top"
     ):  # a side approach this low puts the palm in the table: the fingertips from above
-        above = fit_preshape(hand, "precision", part)
+        above = fit_preshape(hand, "precision", part, outline=outline)
         if above.grasp_type == "precision":
             return above
     if pre.rule == "top":
         r = reach(hand, grasp_type)
         if pre.opposed and part is not None and part.height < hand.palm_width / 2:
             opposed = reach(hand, grasp_type, opposed=True)
-            if part.width <= opposed.open_gap:  # the fingers meet it side by side
+            widths = [part.width] + ([outline.width] if outline is not None else [])
+            if max(widths) <= opposed.open_gap:  # the fingers meet it side by side
                 pre, r = dataclasses.replace(pre, ctrl=pre.opposed), opposed
         pose, turn = 0, 0.0
         if part is not None:

@@ -105,6 +105,19 @@ def on_support(
     return mask > 0
 
 
+def standing_object(depth: np.ndarray, xy: tuple[float, float]) -> np.ndarray | None:
+    """(H, W) bool: the object standing on the support at pixel `xy` (x = column, y = row), as
+    depth shows it: the connected component (8-neighbours) of `on_support`'s pixels, not
+    dilated, that holds `xy`; None when no plane fits or `xy` is not on such a pixel."""
+    mask = on_support(depth, dilate=0)
+    x, y = (round(float(v)) for v in xy)
+    h, w = depth.shape
+    if mask is None or not (0 <= x < w and 0 <= y < h) or not mask[y, x]:
+        return None
+    _, labels = cv2.connectedComponents(mask.astype(np.uint8), connectivity=8)
+    return labels == labels[y, x]
+
+
 def gate_saliency(saliency: np.ndarray, depth: np.ndarray) -> np.ndarray:
     """The saliency map set to zero off what stands on the support (`on_support`); unchanged
     (a copy) when no plane fits or fewer than `MIN_PIXELS` pixels stand on it.

@@ -121,6 +121,10 @@ def test_a_low_part_that_fits_the_opposed_thumb_opens_with_it_a_wider_or_higher_
     high = dataclasses.replace(low, height=0.1)
     for other in (wide, high):
         assert fit_preshape(hand, "precision", other).preshape.ctrl == pre.ctrl
+    # the object under the part, as depth shows it, must fit the opening too
+    assert fit_preshape(hand, "precision", low, outline=low).preshape.ctrl == pre.opposed
+    assert fit_preshape(hand, "precision", low, outline=wide).preshape.ctrl == pre.ctrl
+    assert fit_preshape(hand, "pinch", low, outline=wide).preshape.ctrl == pre.ctrl
     # the other hands' grasps from above have no opposed pose
     assert all(
         not p.opposed for h in ("barrett", "gripper") for p in get_hand(h).preshapes.values()

@@ -9,6 +9,7 @@ from sim_check.vision.support import (
     gate_saliency,
     on_support,
     roi_saliency,
+    standing_object,
     support_plane,
 )
 
@@ -39,6 +40,20 @@ def test_the_plane_is_found_without_intrinsics_and_only_the_box_stands_on_it():
     np.testing.assert_array_equal(mask, box)  # neither the table nor the backdrop past its edge
     grown = on_support(depth)
     assert grown[box].all() and grown[55:85, 65:105].all() and not grown[:12].any()
+
+
+def test_the_object_standing_at_a_pixel_is_its_own_component_of_what_stands():
+    depth, _, box = table_frame()
+    other = np.zeros_like(box)
+    other[90:100, 20:40] = True  # a second box, apart from the first
+    depth = np.where(other, depth - 0.02, depth).astype(np.float32)
+    before = depth.copy()
+    np.testing.assert_array_equal(standing_object(depth, (85.2, 70.0)), box)
+    np.testing.assert_array_equal(standing_object(depth, (30, 95)), other)
+    np.testing.assert_array_equal(depth, before)  # not modified
+    assert standing_object(depth, (5, 40)) is None  # the table: nothing stands there
+    assert standing_object(depth, (500, 40)) is None  # off the frame
+    assert standing_object(table_frame(height=0.0)[0], (85, 70)) is None
 
 
 def test_gate_saliency_keeps_the_map_on_the_box_and_the_whole_map_without_one():
