@@ -1,0 +1,24 @@
+"""This stage's runs against `planner-v11` (the `opposed` stage's runs) on the same trials
+(README.md): ours' held / strict / DexGraspBench / mean attempts per run and summed, and every
+trial whose outcome changed, for the Shadow hand with the oracle and with the `sim` model, then
+on the low parts of `../low_parts` (seeds 1 and 2).
+
+usage: python compare.py > summary.md   (from this folder)
+"""
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, "..")
+from stage_counts import print_both, print_comparison
+
+labels = ("`planner-v11`", "the outline fits too")
+print("## Shadow hand\n")
+print_both(Path("../opposed"), labels)
+print("\n## The generated low parts, oracle\n")
+print_comparison(
+    Path("../opposed"),
+    labels,
+    ("low_s1", "low_s2"),
+    header="| code | low parts, seed 1 (20) | low parts, seed 2 (20) | all 40 |",
+)
