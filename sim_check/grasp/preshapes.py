@@ -24,17 +24,17 @@ The rules (`PreShape.rule`; pre-shapes without a rule keep their offsets):
   fits between the thumb and fingers of the pre-shape's opposed open pose (`PreShape.opposed`,
   the thumb level with the fingers' middle: `Reach.open_gap`), and whose whole object as depth
   shows it standing on the table fits there too (`fit_preshape`'s `outline`), is taken from
-  that pose, so that the fingers meet it side by side rather than the index alone. A wrap from above curls the
-  fingers under the part: the open pose's middle between thumb and fingers goes over the part's
-  top, level with it, the part along the palm's y as in every wrap (no turn). A pinch of a part
-  lower than half the palm's width (a side approach would put the palm in the table) is taken
-  from above as a precision grasp, when one of its sizes fits between the tips (of either open
-  pose); so is a large wrap of such a part lying down (`SIDE_TYPES`: a bar lying flat, whose
-  side the palm cannot face). An upright part (its axis within 45 degrees of vertical) is not
-  taken from above: its top is too small for the grip and the fingers close past it. It is
-  wrapped from the side as ``"wrap"`` does, with the hand's large wrap. A fit of this rule
-  carries the band its digits close in (`Fit.closing`): where the part's highest points lie
-  beside it, the planner fits the rule again to the part in that band
+  that pose, so that the fingers meet it side by side rather than the index alone. A wrap from
+  above curls the fingers under the part: the open pose's middle between thumb and fingers goes
+  over the part's top, level with it, the part along the palm's y as in every wrap (no turn).
+  A pinch of a part lower than half the palm's width (a side approach would put the palm in the
+  table) is taken from above as a precision grasp, when one of its sizes fits between the tips
+  (of either open pose); so is a large wrap of such a part lying down (`SIDE_TYPES`: a bar lying
+  flat, whose side the palm cannot face). An upright part (its axis within 45 degrees of
+  vertical) is not taken from above: its top is too small for the grip and the fingers close
+  past it. It is wrapped from the side as ``"wrap"`` does, with the hand's large wrap. A fit of
+  this rule carries the band its digits close in (`Fit.closing`): where the part's highest
+  points lie beside it, the planner fits the rule again to the part in that band
   (`sim_check.grasp.geometry.section`).
 - ``"tips"`` (a fingertip grasp along the surface normal, the pinch): as ``"top"`` does for
   the fingertip grasps, the pose of the closing path at which the tips are the part's width
