@@ -1,7 +1,8 @@
 """This stage's runs against `planner-v10` (the `distinct` stage's runs) on the same trials
 (README.md): ours' held / strict / DexGraspBench / mean attempts per run and summed, and every
 trial whose outcome changed, for the Shadow hand with the oracle and with the `sim` model; then
-the low parts of `../low_parts` (seeds 1 and 2) against that probe's runs of the same trials.
+the low parts of `../low_parts` (seeds 1 and 2) against that probe's runs of the same trials, and
+the jaw hands' tune trials of seed 1 against the `distinct` stage's.
 
 usage: python compare.py > summary.md   (from this folder)
 """
@@ -23,3 +24,12 @@ print_comparison(
     before_runs=("base_s1", "base_s2"),
     header="| code | low parts, seed 1 (20) | low parts, seed 2 (20) | all 40 |",
 )
+for hand, title in (("gripper", "parallel gripper"), ("barrett", "Barrett-like hand")):
+    print(f"\n## {title}, tune objects, seed 1 (the rule does not act on it)\n")
+    print_comparison(
+        Path("../distinct"),
+        labels,
+        (f"{hand}_s1",),
+        header="| code | tune, seed 1 (18) | all 18 |",
+        hand=title,
+    )
