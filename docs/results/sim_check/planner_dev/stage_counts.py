@@ -102,3 +102,16 @@ def print_scans(labels: tuple[str, str], before: Path | str, after: Path | str) 
     print("\nTrials whose outcome changed:\n")
     for line in changed("scans", before, after):
         print(line)
+
+
+LOW_COLUMNS = "| code | low parts, seed 1 (20) | low parts, seed 2 (20) | all 40 |"
+
+
+def print_low_parts(
+    before: Path, labels: tuple[str, str], *, before_runs: tuple[str, str] = ("low_s1", "low_s2")
+) -> None:
+    """`print_comparison` on the 40 trials of `low_parts`' generated parts (Shadow, oracle, seeds
+    1 and 2): ./low_s1, ./low_s2 against `before`/`before_runs`."""
+    print_comparison(
+        before, labels, ("low_s1", "low_s2"), before_runs=before_runs, header=LOW_COLUMNS
+    )

@@ -11,19 +11,13 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, "..")
-from stage_counts import print_both, print_comparison
+from stage_counts import print_both, print_comparison, print_low_parts
 
 labels = ("`planner-v10`", "opposed thumb")
 print("## Shadow hand\n")
 print_both(Path("../distinct"), labels)
 print("\n## The generated low parts (seen before the rule was written; not part of it)\n")
-print_comparison(
-    Path("../low_parts"),
-    labels,
-    ("low_s1", "low_s2"),
-    before_runs=("base_s1", "base_s2"),
-    header="| code | low parts, seed 1 (20) | low parts, seed 2 (20) | all 40 |",
-)
+print_low_parts(Path("../low_parts"), labels, before_runs=("base_s1", "base_s2"))
 for hand, title in (("gripper", "parallel gripper"), ("barrett", "Barrett-like hand")):
     print(f"\n## {title}, tune objects, seed 1 (the rule does not act on it)\n")
     print_comparison(

@@ -9,14 +9,8 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, "..")
-from stage_counts import print_comparison
+from stage_counts import print_low_parts
 
 labels = ("`planner-v11`", "wider openings")
 print("## The generated low parts, Shadow hand (part of the rule)\n")
-print_comparison(
-    Path("../opposed"),
-    labels,
-    ("low_s1", "low_s2"),
-    before_runs=("low_s1", "low_s2"),
-    header="| code | low parts, seed 1 (20) | low parts, seed 2 (20) | all 40 |",
-)
+print_low_parts(Path("../opposed"), labels)

@@ -10,15 +10,10 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, "..")
-from stage_counts import print_both, print_comparison
+from stage_counts import print_both, print_low_parts
 
 labels = ("`planner-v11`", "the outline fits too")
 print("## Shadow hand\n")
 print_both(Path("../opposed"), labels)
 print("\n## The generated low parts, oracle\n")
-print_comparison(
-    Path("../opposed"),
-    labels,
-    ("low_s1", "low_s2"),
-    header="| code | low parts, seed 1 (20) | low parts, seed 2 (20) | all 40 |",
-)
+print_low_parts(Path("../opposed"), labels)
