@@ -283,7 +283,7 @@ def run_trial(spec: TrialSpec) -> TrialResult:
     from sim_check.grasp.scene import TrialRenderer
     from sim_check.grasp.search import confirm_strict
     from sim_check.snapshots import failure_snapshot, snapshot
-    from sim_check.vision.support import standing_object
+    from sim_check.vision.support import standing_objects
 
     network = None if spec.oracle else load_model(str(spec.checkpoint))
     scene = trial_scene(spec)
@@ -311,7 +311,7 @@ def run_trial(spec: TrialSpec) -> TrialResult:
             alternatives=seen.alternatives,
             switch_after=spec.switch_after,
             fallback=spec.fallback,
-            standing=lambda xy: standing_object(frame.depth, xy),
+            standing=standing_objects(frame.depth),
         )
         theirs = plan_baseline(
             scene,

@@ -11,6 +11,8 @@ those pixels, so that the most salient region is an object rather than the table
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import cv2
 import numpy as np
 
@@ -105,17 +107,35 @@ def on_support(
     return mask > 0
 
 
+def standing_objects(depth: np.ndarray) -> Callable[[tuple[float, float]], np.ndarray | None]:
+    """`standing_object` of one depth image at any pixel: the support plane is fitted and the
+    components labelled once, at the first call (a planner asks for several pixels of a frame,
+    and for none with hands that never need it)."""
+    labels: np.ndarray | None = None
+
+    def at(xy: tuple[float, float]) -> np.ndarray | None:
+        nonlocal labels
+        if labels is None:
+            mask = on_support(depth, dilate=0)
+            labels = (
+                np.zeros(depth.shape, np.int32)  # label 0: nothing stands there
+                if mask is None
+                else cv2.connectedComponents(mask.astype(np.uint8), connectivity=8)[1]
+            )
+        x, y = (round(float(v)) for v in xy)
+        h, w = depth.shape
+        if not (0 <= x < w and 0 <= y < h) or labels[y, x] == 0:
+            return None
+        return labels == labels[y, x]
+
+    return at
+
+
 def standing_object(depth: np.ndarray, xy: tuple[float, float]) -> np.ndarray | None:
     """(H, W) bool: the object standing on the support at pixel `xy` (x = column, y = row), as
     depth shows it: the connected component (8-neighbours) of `on_support`'s pixels, not
     dilated, that holds `xy`; None when no plane fits or `xy` is not on such a pixel."""
-    mask = on_support(depth, dilate=0)
-    x, y = (round(float(v)) for v in xy)
-    h, w = depth.shape
-    if mask is None or not (0 <= x < w and 0 <= y < h) or not mask[y, x]:
-        return None
-    _, labels = cv2.connectedComponents(mask.astype(np.uint8), connectivity=8)
-    return labels == labels[y, x]
+    return standing_objects(depth)(xy)
 
 
 def gate_saliency(saliency: np.ndarray, depth: np.ndarray) -> np.ndarray:

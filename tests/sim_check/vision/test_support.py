@@ -10,6 +10,7 @@ from sim_check.vision.support import (
     on_support,
     roi_saliency,
     standing_object,
+    standing_objects,
     support_plane,
 )
 
@@ -51,6 +52,10 @@ def test_the_object_standing_at_a_pixel_is_its_own_component_of_what_stands():
     np.testing.assert_array_equal(standing_object(depth, (85.2, 70.0)), box)
     np.testing.assert_array_equal(standing_object(depth, (30, 95)), other)
     np.testing.assert_array_equal(depth, before)  # not modified
+    lookup = standing_objects(depth)  # one plane and one labelling for every pixel asked
+    np.testing.assert_array_equal(lookup((85.2, 70.0)), box)
+    np.testing.assert_array_equal(lookup((30, 95)), other)
+    assert lookup((5, 40)) is None
     assert standing_object(depth, (5, 40)) is None  # the table: nothing stands there
     assert standing_object(depth, (500, 40)) is None  # off the frame
     assert standing_object(table_frame(height=0.0)[0], (85, 70)) is None
