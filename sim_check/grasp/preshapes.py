@@ -67,6 +67,9 @@ from sim_check.grasp.hands import Hand, PreShape, fingers_for
 TOUCH = 0.005
 """Palm stand-off (m) of a side wrap at its pre-grasp: the approach ends 5 mm before the touch
 (every hand's wraps, every object)."""
+OPEN_CLEARANCE = 0.01
+"""How far (m) the open digits of a grasp from above stay outside the part's sides as they come
+down, where the opening allows (`clear_open_digits`)."""
 UPRIGHT = math.radians(45)
 """A part whose axis is within this angle of vertical stands upright (`"top"` wraps it instead)."""
 
@@ -207,6 +210,27 @@ def reach(hand: Hand, grasp_type: str, *, opposed: bool = False) -> Reach:
     return out
 
 
+def clear_open_digits(
+    r: Reach, centre: np.ndarray, width: float, *, margin: float = OPEN_CLEARANCE
+) -> np.ndarray:
+    """Where the digits' middle goes (palm frame) so that a part `width` wide, centred under
+    it, clears both open digits by `margin`: `centre` (the middle at the pose where the digits
+    are `width` apart), moved along the open thumb-to-fingers line as far as that needs; where
+    the opening leaves less than `margin` on either side, the middle of what it leaves. The
+    thumb of an open pose barely moves as it closes, so that pose's middle lies nearer the
+    thumb than the open digits' middle does, and a part almost as wide as the opening meets the
+    open thumb on its top."""
+    u = r.fingers[0][:2] - r.thumb[0][:2]
+    u = u / np.linalg.norm(u)
+    at = float(centre[:2] @ u)
+    lo = float(r.thumb[0][:2] @ u) + r.thumb_radius + width / 2 + margin
+    hi = float(r.fingers[0][:2] @ u) - r.tip_radius - width / 2 - margin
+    target = 0.5 * (lo + hi) if lo > hi else min(max(at, lo), hi)
+    out = np.array(centre, dtype=np.float64)
+    out[:2] += (target - at) * u
+    return out
+
+
 @dataclass(frozen=True)
 class Closing:
     """Where the digits of a grasp from above close, in the palm frame once turned: the part's
@@ -331,9 +355,9 @@ def fit_preshape(
             if max(widths) <= opposed.open_gap:  # the fingers meet it side by side
                 pre, r = dataclasses.replace(pre, ctrl=pre.opposed), opposed
         pose, turn = 0, 0.0
+        across: tuple[float, float] | None = None
         if part is not None:
             line = r.fingers - r.thumb
-            across = None
             if grasp_type in ("precision", "tripod"):  # the tips must hold it between them
                 fits = [
                     (size, quarter)
@@ -352,6 +376,8 @@ def fit_preshape(
                 pose = r.at_width(size)
                 turn = quarter - math.atan2(float(line[pose, 1]), float(line[pose, 0]))
         c = r.centre(pose)
+        if across is not None:
+            c = clear_open_digits(r, c, across[0])
         grip = 0.5 * part.depth if part is not None and pose > 0 else 0.0
         line = r.fingers[pose] - r.thumb[pose]
         open_gap = float(np.linalg.norm(r.fingers[0] - r.thumb[0]))

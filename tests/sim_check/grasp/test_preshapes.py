@@ -12,6 +12,7 @@ from sim_check.grasp.geometry import PartGeometry, measure_part
 from sim_check.grasp.hands import get_hand
 from sim_check.grasp.preshapes import (
     TOUCH,
+    clear_open_digits,
     fit_preshape,
     reach,
     tips_fit,
@@ -100,6 +101,39 @@ def test_a_pinch_lower_than_half_the_palm_comes_from_above_a_high_one_from_the_s
 
 
 @needs_shadow
+def test_the_open_digits_clear_the_part_by_the_margin_or_by_as_much_as_either_can():
+    """The digits' middle moves along the open thumb-to-fingers line only as far as the open
+    thumb and fingers need to clear a part centred under it: not at all for a narrow part in
+    the wide precision opening, to equal clearances for a part nearly as wide as the opposed
+    pose's opening (whose closing-pose middle leaves the thumb 1 mm or less)."""
+    hand = get_hand("shadow")
+
+    def clearances(r, c, width):
+        u = (r.fingers[0] - r.thumb[0])[:2]
+        u = u / np.linalg.norm(u)
+        return (
+            float((c[:2] - r.thumb[0][:2]) @ u) - r.thumb_radius - width / 2,
+            float((r.fingers[0][:2] - c[:2]) @ u) - r.tip_radius - width / 2,
+        )
+
+    wide = reach(hand, "precision")
+    c = wide.centre(wide.at_width(0.04))
+    before = c.copy()
+    assert np.array_equal(clear_open_digits(wide, c, 0.04), c) and np.array_equal(c, before)
+    narrow = reach(hand, "precision", opposed=True)
+    width = narrow.open_gap - 0.004
+    c = narrow.centre(narrow.at_width(width))
+    assert min(clearances(narrow, c, width)) < 0.001
+    moved = clear_open_digits(narrow, c, width)
+    assert clearances(narrow, moved, width) == pytest.approx((0.002, 0.002), abs=5e-4)
+    assert moved[2] == c[2]  # along the palm only, the height is the fit's
+    c = narrow.centre(narrow.at_width(0.03))
+    assert min(clearances(narrow, c, 0.03)) < 0.004 < max(clearances(narrow, c, 0.03))
+    mid = clear_open_digits(narrow, c, 0.03, margin=0.004)
+    assert min(clearances(narrow, mid, 0.03)) == pytest.approx(0.004, abs=1e-6)
+
+
+@needs_shadow
 def test_a_low_part_that_fits_the_opposed_thumb_opens_with_it_a_wider_or_higher_one_does_not():
     """The Shadow precision pre-shape's opposed pose: its thumb level with the closing fingers'
     middle across the palm (today's stands 8 cm to the side); a low part that fits between its
@@ -113,7 +147,7 @@ def test_a_low_part_that_fits_the_opposed_thumb_opens_with_it_a_wider_or_higher_
     low = part((1, 0, 0), opposed.open_gap - 0.005, length=0.08, height=0.025, depth=0.02)
     fit = fit_preshape(hand, "precision", low)
     assert fit.grasp_type == "precision" and fit.preshape.ctrl == pre.opposed != pre.ctrl
-    c = opposed.centre(opposed.at_width(low.width))
+    c = clear_open_digits(opposed, opposed.centre(opposed.at_width(low.width)), low.width)
     assert (fit.preshape.shift, fit.preshape.side) == pytest.approx((c[0], c[1]))
     # a low pinch comes from above with it too; a wider or a higher part opens as today
     assert fit_preshape(hand, "pinch", low).preshape.ctrl == pre.opposed
