@@ -99,9 +99,9 @@ class PreShape:
             `offset`, `shift` and `side` are not this pre-shape's own but follow from the
             measured part and the hand's forward kinematics at `ctrl`
             (`sim_check.grasp.preshapes.fit_preshape`); None: as given.
-        opposed: for rule "top": a second open pose with the thumb opposed to the closing
-            fingers' middle, which the rule takes for a part lower than half the palm's width
-            that fits between that pose's thumb and fingers (so the fingers meet it side by
+        opposed: for rule "top": open poses with the thumb opposed to the closing fingers'
+            middle, from the narrowest opening to the widest; the rule takes the first that a
+            part lower than half the palm's width fits between (so the fingers meet it side by
             side); empty: none.
     """
 
@@ -117,7 +117,7 @@ class PreShape:
     slide: float = 0.0
     squeeze: float | None = None
     rule: Literal["top", "wrap", "tips", "jaw", "jaw_tips", "jaw_palm"] | None = None
-    opposed: tuple[tuple[str, float], ...] = ()
+    opposed: tuple[tuple[tuple[str, float], ...], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -311,9 +311,11 @@ _RIM = _shadow_ctrl(THJ4=-0.5, THJ3=1.2, THJ1=0.5, FFJ2=1.1, MFJ2=1.1, RFJ2=1.1)
 # the same fingers with the thumb opposed: its distal phalanx level with the closing fingers'
 # middle across the palm, below the palm's wrist end (forward kinematics over the thumb's joint
 # ranges); a low part between them meets the fingers side by side, where `_RIM`'s thumb, 8 cm to
-# the side, holds it against the index alone (docs/grasping.md, "Low, wide parts")
-_RIM_OPPOSED = _shadow_ctrl(
-    THJ4=0.63, THJ3=1.22, THJ2=0.21, THJ1=0.26, FFJ2=1.1, MFJ2=1.1, RFJ2=1.1
+# the side, holds it against the index alone (docs/grasping.md, "Low, wide parts"). The fingers
+# flexed less at the knuckles open it wider (5.0, 6.4 and 7.8 cm between the tips).
+_RIM_OPPOSED = tuple(
+    _shadow_ctrl(THJ4=0.63, THJ3=1.22, THJ2=0.21, THJ1=0.26, FFJ2=f, MFJ2=f, RFJ2=f)
+    for f in (1.1, 0.9, 0.7)
 )
 
 

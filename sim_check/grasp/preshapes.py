@@ -21,10 +21,11 @@ The rules (`PreShape.rule`; pre-shapes without a rule keep their offsets):
   thumb and fingers come on that path (`Reach.min_gap`), else along its length (the closing
   line along the axis) where that is, else the hand's pinch (thumb against the index, opposed,
   ``"tips"``) takes it along the surface normal. A part lower than half the palm's width that
-  fits between the thumb and fingers of the pre-shape's opposed open pose (`PreShape.opposed`,
-  the thumb level with the fingers' middle: `Reach.open_gap`), and whose whole object as depth
-  shows it standing on the table fits there too (`fit_preshape`'s `outline`), is taken from
-  that pose, so that the fingers meet it side by side rather than the index alone. A wrap from
+  fits, with `OPEN_CLEARANCE` to spare on either side, between the thumb and fingers of one of
+  the pre-shape's opposed open poses (`PreShape.opposed`, the thumb level with the fingers'
+  middle; `Reach.open_gap`), and whose whole object as depth shows it standing on the table fits
+  there too (`fit_preshape`'s `outline`), is taken from the narrowest of them that it fits, so
+  that the fingers meet it side by side rather than the index alone. A wrap from
   above curls the fingers under the part: the open pose's middle between thumb and fingers goes
   over the part's top, level with it, the part along the palm's y as in every wrap (no turn).
   A pinch of a part lower than half the palm's width (a side approach would put the palm in the
@@ -137,20 +138,20 @@ class Reach:
         return 0.5 * (self.thumb[pose] + self.fingers[pose])
 
 
-_REACH: dict[tuple[str, str, bool], Reach] = {}
+_REACH: dict[tuple[str, str, int | None], Reach] = {}
 
 
-def reach(hand: Hand, grasp_type: str, *, opposed: bool = False) -> Reach:
+def reach(hand: Hand, grasp_type: str, *, opposed: int | None = None) -> Reach:
     """The digits of `hand`'s pre-shape for `grasp_type` along its closing path, from its open
-    pose or with `opposed` from its `PreShape.opposed` one (cached per hand name, type and
-    pose)."""
+    pose or, with `opposed` k, from its k-th `PreShape.opposed` one (cached per hand name, type
+    and pose)."""
     key = (hand.name, grasp_type, opposed)
     if key in _REACH:
         return _REACH[key]
     m = hand.load().compile()
     d = mujoco.MjData(m)
     pre = hand.preshape(grasp_type)
-    open_ctrl = dict(pre.opposed if opposed else pre.ctrl)
+    open_ctrl = dict(pre.ctrl if opposed is None else pre.opposed[opposed])
     closed = {
         a: c
         for f in hand.fingers
@@ -349,11 +350,13 @@ def fit_preshape(
             return above
     if pre.rule == "top":
         r = reach(hand, grasp_type)
-        if pre.opposed and part is not None and part.height < hand.palm_width / 2:
-            opposed = reach(hand, grasp_type, opposed=True)
+        if part is not None and part.height < hand.palm_width / 2:
             widths = [part.width] + ([outline.width] if outline is not None else [])
-            if max(widths) <= opposed.open_gap:  # the fingers meet it side by side
-                pre, r = dataclasses.replace(pre, ctrl=pre.opposed), opposed
+            for k, ctrl in enumerate(pre.opposed):  # the narrowest opening it fits, to spare
+                opposed = reach(hand, grasp_type, opposed=k)
+                if max(widths) + 2 * OPEN_CLEARANCE <= opposed.open_gap:
+                    pre, r = dataclasses.replace(pre, ctrl=ctrl), opposed
+                    break
         pose, turn = 0, 0.0
         across: tuple[float, float] | None = None
         if part is not None:

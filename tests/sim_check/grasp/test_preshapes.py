@@ -11,6 +11,7 @@ from gtd.objects import OBJECTS
 from sim_check.grasp.geometry import PartGeometry, measure_part
 from sim_check.grasp.hands import get_hand
 from sim_check.grasp.preshapes import (
+    OPEN_CLEARANCE,
     TOUCH,
     clear_open_digits,
     fit_preshape,
@@ -120,7 +121,7 @@ def test_the_open_digits_clear_the_part_by_the_margin_or_by_as_much_as_either_ca
     c = wide.centre(wide.at_width(0.04))
     before = c.copy()
     assert np.array_equal(clear_open_digits(wide, c, 0.04), c) and np.array_equal(c, before)
-    narrow = reach(hand, "precision", opposed=True)
+    narrow = reach(hand, "precision", opposed=0)
     width = narrow.open_gap - 0.004
     c = narrow.centre(narrow.at_width(width))
     assert min(clearances(narrow, c, width)) < 0.001
@@ -134,31 +135,38 @@ def test_the_open_digits_clear_the_part_by_the_margin_or_by_as_much_as_either_ca
 
 
 @needs_shadow
-def test_a_low_part_that_fits_the_opposed_thumb_opens_with_it_a_wider_or_higher_one_does_not():
-    """The Shadow precision pre-shape's opposed pose: its thumb level with the closing fingers'
-    middle across the palm (today's stands 8 cm to the side); a low part that fits between its
-    thumb and fingers opens with it, its offsets from that pose's kinematics."""
+def test_a_low_part_opens_with_the_narrowest_opposed_pose_it_fits_with_room_a_high_one_does_not():
+    """The Shadow precision pre-shape's opposed poses: the thumb level with the closing fingers'
+    middle across the palm (the other pose's stands 8 cm to the side), opening wider in turn; a
+    low part opens with the narrowest that leaves `OPEN_CLEARANCE` beside it on either side
+    (where the part and the object under it both fit), its offsets from that pose's kinematics."""
     hand = get_hand("shadow")
     pre = hand.preshape("precision")
-    today, opposed = reach(hand, "precision"), reach(hand, "precision", opposed=True)
-    assert abs(opposed.thumb[0][1] - opposed.fingers[0][1]) < 0.02
-    assert abs(today.thumb[0][1] - today.fingers[0][1]) > 0.06
-    assert 0.04 < opposed.open_gap < today.open_gap
-    low = part((1, 0, 0), opposed.open_gap - 0.005, length=0.08, height=0.025, depth=0.02)
-    fit = fit_preshape(hand, "precision", low)
-    assert fit.grasp_type == "precision" and fit.preshape.ctrl == pre.opposed != pre.ctrl
-    c = clear_open_digits(opposed, opposed.centre(opposed.at_width(low.width)), low.width)
-    assert (fit.preshape.shift, fit.preshape.side) == pytest.approx((c[0], c[1]))
-    # a low pinch comes from above with it too; a wider or a higher part opens as today
-    assert fit_preshape(hand, "pinch", low).preshape.ctrl == pre.opposed
-    wide = dataclasses.replace(low, width=opposed.open_gap + 0.005)
-    high = dataclasses.replace(low, height=0.1)
-    for other in (wide, high):
-        assert fit_preshape(hand, "precision", other).preshape.ctrl == pre.ctrl
-    # the object under the part, as depth shows it, must fit the opening too
-    assert fit_preshape(hand, "precision", low, outline=low).preshape.ctrl == pre.opposed
-    assert fit_preshape(hand, "precision", low, outline=wide).preshape.ctrl == pre.ctrl
-    assert fit_preshape(hand, "pinch", low, outline=wide).preshape.ctrl == pre.ctrl
+    today = reach(hand, "precision")
+    opposed = [reach(hand, "precision", opposed=k) for k in range(len(pre.opposed))]
+    assert len(opposed) > 1 and abs(today.thumb[0][1] - today.fingers[0][1]) > 0.06
+    assert all(abs(r.thumb[0][1] - r.fingers[0][1]) < 0.02 for r in opposed)
+    gaps = [r.open_gap for r in opposed]
+    assert gaps[0] > 0.04 and gaps == sorted(set(gaps))
+    for k, r in enumerate(opposed):
+        width = r.open_gap - 2 * OPEN_CLEARANCE - 0.002
+        low = part((1, 0, 0), width, length=0.1, height=0.025, depth=0.02)
+        fit = fit_preshape(hand, "precision", low)
+        assert fit.grasp_type == "precision" and fit.preshape.ctrl == pre.opposed[k] != pre.ctrl
+        c = clear_open_digits(r, r.centre(r.at_width(width)), width)
+        assert (fit.preshape.shift, fit.preshape.side) == pytest.approx((c[0], c[1]))
+        # a low pinch comes from above with it too; a high part opens as the other pose
+        assert fit_preshape(hand, "pinch", low).preshape.ctrl == pre.opposed[k]
+        high = dataclasses.replace(low, height=0.1)
+        assert fit_preshape(hand, "precision", high).preshape.ctrl == pre.ctrl
+        # the object under the part, as depth shows it, must fit with room too
+        wider = dataclasses.replace(low, width=r.open_gap - 2 * OPEN_CLEARANCE + 0.002)
+        taken = fit_preshape(hand, "precision", low, outline=wider).preshape.ctrl
+        assert taken == (pre.opposed[k + 1] if k + 1 < len(gaps) else pre.ctrl)
+    # a part that fits the widest opening without the room: the other pose
+    wide = part((1, 0, 0), gaps[-1] - OPEN_CLEARANCE, length=0.12, height=0.025, depth=0.02)
+    assert fit_preshape(hand, "precision", wide).preshape.ctrl == pre.ctrl
+    assert fit_preshape(hand, "pinch", wide).preshape.ctrl != pre.opposed[-1]
     # the other hands' grasps from above have no opposed pose
     assert all(
         not p.opposed for h in ("barrett", "gripper") for p in get_hand(h).preshapes.values()
@@ -179,7 +187,7 @@ def test_a_large_wrap_of_a_bar_lying_flat_comes_from_above_between_the_fingertip
     assert max(small.width, small.length) < reach(hand, "precision").min_gap
     taken = fit_preshape(hand, "large_wrap", small)
     assert taken.grasp_type == "precision"
-    assert taken.preshape.ctrl == hand.preshape("precision").opposed
+    assert taken.preshape.ctrl == hand.preshape("precision").opposed[0]
     # a low upright part (a 3 cm peg): the side wrap, which a grasp from above of it also takes
     peg = part((0, 0, 1), 0.015, length=0.03, height=0.03)
     assert upright(peg)
