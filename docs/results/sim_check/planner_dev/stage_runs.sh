@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# This stage's runs (README.md): the 40 low-part trials, then the 122 development trials with the
-# oracle and with the `sim` model; needs /tmp/low_parts/low_parts.yaml (../low_parts/make.py) and
-# /tmp/pbdata_import/pybullet_dev.yaml (../../pybullet_dev/run.sh):
-#   bash docs/results/sim_check/planner_dev/opposed_room/run.sh /work/runs/sim/best.pt
+# A stage's runs (its README.md): the 40 low-part trials, then the 122 development trials with the
+# oracle and with the `sim` model; needs /tmp/low_parts/low_parts.yaml (low_parts/make.py) and
+# /tmp/pbdata_import/pybullet_dev.yaml (../pybullet_dev/run.sh):
+#   bash docs/results/sim_check/planner_dev/stage_runs.sh STAGE_DIR /work/runs/sim/best.pt
 set -eu
-here=$(cd "$(dirname "$0")" && pwd)
-ck=${1:?usage: run.sh SIM_CHECKPOINT}
-cd "$here/../../../../.."
+here=$(realpath "${1:?usage: stage_runs.sh STAGE_DIR SIM_CHECKPOINT}")
+ck=${2:?usage: stage_runs.sh STAGE_DIR SIM_CHECKPOINT}
+dev=$(cd "$(dirname "$0")" && pwd)
+cd "$dev/../../../.."
 export PYTHONPATH=$PWD OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1 MUJOCO_GL=egl
 for s in 1 2; do
   start=$(date +%s)
@@ -15,5 +16,5 @@ for s in 1 2; do
     --out "$here/low_s$s" > /dev/null
   echo "# python -m sim_check.experiment --hand shadow --oracle-prior --objects /tmp/low_parts/low_parts.yaml --placement table --trials 2 --seed $s (code: $(git describe --tags --always --dirty); wall $(( $(date +%s) - start )) s)" > "$here/low_s$s/command.txt"
 done
-bash "$here/../dev_runs.sh" "$here"
-bash "$here/../dev_runs.sh" "$here" "$ck"
+bash "$dev/dev_runs.sh" "$here"
+bash "$dev/dev_runs.sh" "$here" "$ck"
