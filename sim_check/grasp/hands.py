@@ -101,8 +101,9 @@ class PreShape:
             (`sim_check.grasp.preshapes.fit_preshape`); None: as given.
         opposed: for rule "top": open poses with the thumb opposed to the closing fingers'
             middle, from the narrowest opening to the widest; the rule takes the first that a
-            part lower than half the palm's width fits between (so the fingers meet it side by
-            side); empty: none.
+            part lower than half the palm's width fits between with room to spare
+            (`sim_check.grasp.preshapes.OPEN_CLEARANCE` on either side), so the fingers meet it
+            side by side; empty: none.
     """
 
     fingers: tuple[str, ...]
