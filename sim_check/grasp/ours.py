@@ -211,6 +211,15 @@ def clear_pregrasp(
     return best
 
 
+def on_object(mask: np.ndarray | None, whole: np.ndarray | None) -> np.ndarray | None:
+    """`mask`'s pixels on `whole` (the object depth shows standing under Ω's point), where it
+    has any there; else `mask` as it is (nothing stands there, or the mask misses it)."""
+    if mask is None or whole is None:
+        return mask
+    inside = mask & whole
+    return inside if inside.any() else mask
+
+
 def prior_pregrasp(
     scene: TrialScene,
     depth: np.ndarray,
@@ -222,7 +231,8 @@ def prior_pregrasp(
 ) -> tuple[Grasp, np.ndarray]:
     """The pre-grasp our local search starts from: `pregrasp` with the hand's pre-shape for s*
     fitted to the part as depth and Ω's part mask show it (`measure_part`, `fit_preshape`: the
-    same for a model's Ω and the oracle's), fitted again to the part under its digits where a
+    same for a model's Ω and the oracle's; Ω's masks cut to the object depth shows standing
+    under Ω's point, `on_object`), fitted again to the part under its digits where a
     grasp from above would close beside the part's highest points (`section`), and cleared of
     the table (`clear_pregrasp`: the pre-grasp slides up by at most the pre-shape's `slide`,
     then the approach tilts towards the top of Ω's region, or of that section).
@@ -236,16 +246,17 @@ def prior_pregrasp(
         standing: the (H, W) mask of the object depth shows standing on the table at a pixel
             (`sim_check.vision.support.standing_object` on `depth`, which the trial passes),
             measured as a part is: the outline an opposed open pose must fit too
-            (`fit_preshape`); None: not known.
+            (`fit_preshape`), and what Ω's region and part masks are cut to; None: not known.
 
     Returns:
         (pre-grasp, the surface point the search pivots about).
     """
-    region = omega.region
-    mask = omega.part if omega.part is not None else region
+    whole = standing(omega.point) if standing is not None else None
+    # the part is one of the object's: a mask's pixels off it (on the table, behind) are not
+    region, part = on_object(omega.region, whole), on_object(omega.part, whole)
+    mask = part if part is not None else region
     points = region_points(depth, mask, scene.camera) if mask is not None else None
     measured = part_geometry(points, scene.camera) if points is not None else None
-    whole = standing(omega.point) if standing is not None else None
     object_points = region_points(depth, whole, scene.camera) if whole is not None else None
     outline = part_geometry(object_points, scene.camera) if object_points is not None else None
     fit = fit_preshape(scene.hand, omega.grasp_type, measured, outline=outline)
@@ -258,7 +269,7 @@ def prior_pregrasp(
             scene.camera,
             fit.preshape,
             region=region,
-            part=omega.part,
+            part=part,
             turn=fit.turn,
             top=top,
         )

@@ -20,10 +20,11 @@ from sim_check.grasp.geometry import (
     region_points,
 )
 from sim_check.grasp.hands import PreShape, get_hand
-from sim_check.grasp.ours import Typed, clear_pregrasp, pregrasp, prior_pregrasp
+from sim_check.grasp.ours import Typed, clear_pregrasp, on_object, pregrasp, prior_pregrasp
 from sim_check.grasp.preshapes import fit_preshape, reach
 from sim_check.grasp.scene import TrialScene, start_frame, trial_camera
 from sim_check.vision.analysis import part_mask
+from sim_check.vision.support import standing_objects
 from tests.sim_check.grasp.grasps import HAS_SHADOW, SOUP_R
 
 
@@ -483,3 +484,45 @@ def test_a_shadow_power_grasp_comes_down_on_a_lying_parts_middle_and_wraps_an_up
     grasp, pivot = prior_pregrasp(can, frame["depth"], Typed("power", centre, body, body))
     assert abs(grasp.rotation[2, 2]) < 0.3  # from the side
     assert math.hypot(pivot[0], pivot[1]) == pytest.approx(SOUP_R, abs=0.004)
+
+
+def test_on_object_keeps_a_masks_pixels_on_the_object_or_the_mask_where_it_has_none():
+    mask = np.zeros((4, 6), bool)
+    mask[1:3, 1:5] = True
+    whole = np.zeros((4, 6), bool)
+    whole[:, :3] = True
+    before = mask.copy()
+    cut = on_object(mask, whole)
+    assert cut is not None and cut.sum() == 4 and not cut[:, 3:].any()
+    assert np.array_equal(mask, before)  # input untouched
+    elsewhere = np.zeros((4, 6), bool)
+    elsewhere[0, 5] = True
+    assert on_object(mask, elsewhere) is mask and on_object(None, whole) is None
+    assert on_object(mask, None) is mask
+
+
+@pytest.mark.skipif(not HAS_SHADOW, reason="needs gymnasium-robotics")
+def test_a_part_mask_that_spills_onto_the_table_is_cut_to_the_object_standing_under_the_point():
+    """A model's mask can run off the object onto the table: given the object depth shows
+    standing under Ω's point, the pre-grasp is the one of the object's own pixels."""
+    camera = trial_camera(width=320, height=240)
+    scene = TrialScene(get_hand("shadow"), OBJECTS["banana"], yaw=0.6, camera=camera)
+    frame = start_frame(scene)
+    body = np.isin(frame["geom"], scene.object_geoms)
+    ys, xs = np.nonzero(body)
+    point = (int(np.median(xs)), int(np.median(ys)))
+    spilled = body.copy()
+    spilled[ys.max() + 5 : ys.max() + 40, xs.min() : xs.max()] = True  # table in front of it
+    standing = standing_objects(frame["depth"])
+    assert standing(point) is not None and not (standing(point) & spilled & ~body).any()
+    own, own_pivot = prior_pregrasp(scene, frame["depth"], Typed("power", point, body, body))
+    cut, cut_pivot = prior_pregrasp(
+        scene, frame["depth"], Typed("power", point, spilled, spilled), standing=standing
+    )
+    leaked, leaked_pivot = prior_pregrasp(
+        scene, frame["depth"], Typed("power", point, spilled, spilled)
+    )
+    assert np.linalg.norm(cut_pivot - own_pivot) < 0.005
+    assert np.linalg.norm(cut.position - own.position) < 0.005
+    assert np.linalg.norm(leaked_pivot - own_pivot) > 0.01  # without it the table pulls it off
+    assert np.linalg.norm(leaked.position - own.position) > 0.01
