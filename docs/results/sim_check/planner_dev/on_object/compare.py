@@ -1,7 +1,8 @@
 """This stage's runs against `planner-v14` (the `opposed_room` stage's runs) on the same trials
 (README.md): ours' held / strict / DexGraspBench / mean attempts per run and summed, and every
 trial whose outcome changed, for the Shadow hand with the oracle and with the `sim` model, then
-on the low parts of `../low_parts` (seeds 1 and 2).
+on the low parts of `../low_parts` (seeds 1 and 2), and the jaw hands' tune trials of seed 1
+against the `opposed` stage's (their rules unchanged since).
 
 usage: python compare.py > summary.md   (from this folder)
 """
@@ -10,10 +11,19 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, "..")
-from stage_counts import print_both, print_low_parts
+from stage_counts import print_both, print_comparison, print_low_parts
 
 labels = ("`planner-v14`", "masks cut to the object")
 print("## Shadow hand\n")
 print_both(Path("../opposed_room"), labels)
 print("\n## The generated low parts, oracle\n")
 print_low_parts(Path("../opposed_room"), labels)
+for hand, title in (("gripper", "parallel gripper"), ("barrett", "Barrett-like hand")):
+    print(f"\n## {title}, tune objects, seed 1\n")
+    print_comparison(
+        Path("../opposed"),
+        labels,
+        (f"{hand}_s1",),
+        header="| code | tune, seed 1 (18) | all 18 |",
+        hand=title,
+    )
