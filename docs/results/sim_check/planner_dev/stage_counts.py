@@ -115,3 +115,24 @@ def print_low_parts(
     print_comparison(
         before, labels, ("low_s1", "low_s2"), before_runs=before_runs, header=LOW_COLUMNS
     )
+
+
+def print_stage(before: Path, labels: tuple[str, str], *, jaws: Path | None = None) -> None:
+    """A stage's summary.md (`stage_runs.sh`'s runs): the Shadow hand's 122 development trials
+    with either prior and the 40 low-part trials against `before`'s, then, with `jaws`, the jaw
+    hands' tune trials of seed 1 (./gripper_s1, ./barrett_s1) against `jaws`'."""
+    print("## Shadow hand\n")
+    print_both(before, labels)
+    print("\n## The generated low parts, oracle\n")
+    print_low_parts(before, labels)
+    for hand, title in (("gripper", "parallel gripper"), ("barrett", "Barrett-like hand")):
+        if jaws is None:
+            break
+        print(f"\n## {title}, tune objects, seed 1\n")
+        print_comparison(
+            jaws,
+            labels,
+            (f"{hand}_s1",),
+            header="| code | tune, seed 1 (18) | all 18 |",
+            hand=title,
+        )

@@ -10,10 +10,6 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, "..")
-from stage_counts import print_both, print_low_parts
+from stage_counts import print_stage
 
-labels = ("`planner-v12`", "the open digits clear the part")
-print("## Shadow hand\n")
-print_both(Path("../outline"), labels)
-print("\n## The generated low parts, oracle\n")
-print_low_parts(Path("../outline"), labels)
+print_stage(Path("../outline"), ("`planner-v12`", "the open digits clear the part"))

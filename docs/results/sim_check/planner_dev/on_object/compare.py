@@ -11,19 +11,8 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, "..")
-from stage_counts import print_both, print_comparison, print_low_parts
+from stage_counts import print_stage
 
-labels = ("`planner-v14`", "masks cut to the object")
-print("## Shadow hand\n")
-print_both(Path("../opposed_room"), labels)
-print("\n## The generated low parts, oracle\n")
-print_low_parts(Path("../opposed_room"), labels)
-for hand, title in (("gripper", "parallel gripper"), ("barrett", "Barrett-like hand")):
-    print(f"\n## {title}, tune objects, seed 1\n")
-    print_comparison(
-        Path("../opposed"),
-        labels,
-        (f"{hand}_s1",),
-        header="| code | tune, seed 1 (18) | all 18 |",
-        hand=title,
-    )
+print_stage(
+    Path("../opposed_room"), ("`planner-v14`", "masks cut to the object"), jaws=Path("../opposed")
+)

@@ -10,10 +10,6 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, "..")
-from stage_counts import print_both, print_low_parts
+from stage_counts import print_stage
 
-labels = ("`planner-v13`", "wider opposed openings, with room")
-print("## Shadow hand\n")
-print_both(Path("../clearance"), labels)
-print("\n## The generated low parts, oracle\n")
-print_low_parts(Path("../clearance"), labels)
+print_stage(Path("../clearance"), ("`planner-v13`", "wider opposed openings, with room"))
