@@ -1,0 +1,36 @@
+hand: shadow
+objects: tune
+trials: 2
+seed: 3
+clutter: 1
+placement: centre
+occlusion: false
+target: saliency
+max_attempts: 40
+n_feasible: 3
+switch_after: 0
+fallback: power
+roi_mask: support
+width: 640
+height: 480
+snapshots: 0
+failure_snapshots: 0
+attempt:
+  approach: 0.08
+  approach_s: 0.25
+  stop_force: 4.0
+  close_s: 0.6
+  squeeze_s: 0.25
+  lift: 0.1
+  lift_s: 0.5
+  hold_s: 0.3
+  held_fraction: 0.7
+  push_k: 2.0
+  push_s: 1.0
+  push_move: 0.02
+  push_turn: 0.2617993877991494
+  push_settle: true
+  early_exit: false
+  slip_margin: 0.01
+  check_every: 10
+  other_rise: 0.02
