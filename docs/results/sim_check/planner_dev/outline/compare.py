@@ -10,10 +10,6 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, "..")
-from stage_counts import print_both, print_low_parts
+from stage_counts import print_stage
 
-labels = ("`planner-v11`", "the outline fits too")
-print("## Shadow hand\n")
-print_both(Path("../opposed"), labels)
-print("\n## The generated low parts, oracle\n")
-print_low_parts(Path("../opposed"), labels)
+print_stage(Path("../opposed"), ("`planner-v11`", "the outline fits too"))
